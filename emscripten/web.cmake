@@ -1,0 +1,25 @@
+# Emscripten link settings for the web build (Debian's Emscripten 3.1.6). Included by CMakeLists.txt.
+# - GLFW 3 and WebGL 2 must be asked for explicitly (3.1.6 defaults to GLFW 2 and WebGL 1).
+# - Linked to .js (not .html: Debian has no html minifier); the page is our own web/index.html.
+# - MODULARIZE: web/app.js creates the module, so the page needs no inline script (strict CSP).
+set(WEB_EXPORTS
+  _main _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
+  _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
+  _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at)
+list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
+target_link_options(grass PRIVATE
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB
+  -sMODULARIZE=1 -sEXPORT_NAME=createGrassModule -sENVIRONMENT=web
+  -sDYNAMIC_EXECUTION=0 -sMINIFY_HTML=0 -sEXIT_RUNTIME=0
+  -sEXPORTED_FUNCTIONS=${WEB_EXPORTS_CSV}
+  -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8
+  "$<$<CONFIG:Debug>:-sASSERTIONS=2;-g>")
+set_target_properties(grass PROPERTIES SUFFIX ".js")
+
+# The page: static files copied next to grass.js / grass.wasm.
+file(GLOB WEB_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/web/*")
+file(GLOB ASSET_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assets/*")
+add_custom_command(TARGET grass POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WEB_FILES} ${ASSET_FILES} "${GRASS_OUTPUT_DIR}/"
+  COMMENT "Copying the page (web/, assets/) into ${GRASS_OUTPUT_DIR}")

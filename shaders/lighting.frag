@@ -1,0 +1,143 @@
+// Deferred lighting: reads the G-buffer, reconstructs the world position from depth, and shades one
+// light (the sun, or a point light when POINT_LIGHT is defined) with Cook-Torrance, shadowed by its
+// shadow map with PCF. Indirect light (sky ambient and, except on grass, sky specular) is scaled by
+// ambient occlusion and is never shadowed. Sky, aerial fog, ACES tone mapping and gamma end it.
+#include "common.glsl"
+#include "pbr.glsl"
+
+in vec2 vUV;
+out vec4 outColor;
+
+uniform sampler2D uAlbedo;
+uniform sampler2D uNormal;
+uniform sampler2D uMaterial;
+uniform sampler2D uDepth;
+
+uniform mat4 uInvViewProj;
+uniform vec3 uCameraPos;
+uniform vec3 uLightColor;      // colour * intensity
+uniform vec3 uSkyColor;
+uniform float uAmbient;        // the ambientOcclusion setting: strength of the indirect light
+uniform bool uShadows;
+
+#ifdef POINT_LIGHT
+uniform samplerCubeShadow uShadowCube;
+uniform vec3 uLightPos;
+uniform float uLightFar;
+#else
+uniform sampler2DShadow uShadowMap;
+uniform mat4 uLightViewProj;
+uniform vec3 uLightDir;        // towards the light
+uniform vec2 uShadowTexel;     // 1 / shadow map size
+#endif
+
+vec3 skyRadiance(vec3 dir) {
+  float up = clamp(dir.y, -0.2, 1.0);
+  vec3 horizon = mix(uSkyColor, vec3(0.95, 0.93, 0.88), 0.45);
+  vec3 zenith = uSkyColor * 0.75;
+  vec3 sky = mix(horizon, zenith, pow(max(up, 0.0), 0.6));
+#ifndef POINT_LIGHT
+  float s = max(dot(dir, uLightDir), 0.0);
+  sky += uLightColor * (pow(s, 900.0) * 3.0 + pow(s, 12.0) * 0.08);
+#endif
+  return sky;
+}
+
+#ifndef POINT_LIGHT
+float sunShadow(vec3 world, vec3 n) {
+  float NdotL = clamp(dot(n, uLightDir), 0.0, 1.0);
+  // Normal offset grows at grazing angles; the shadow pass also applies slope-scaled polygon offset.
+  vec3 p = world + n * (0.03 + 0.06 * (1.0 - NdotL));
+  vec4 ls = uLightViewProj * vec4(p, 1.0);
+  vec3 c = ls.xyz / ls.w * 0.5 + 0.5;
+  if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
+  float bias = 0.0004;
+  float sum = 0.0;
+  // 3x3 PCF over hardware-filtered (bilinear) comparisons: a soft 4x4-texel footprint.
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x)
+      sum += texture(uShadowMap, vec3(c.xy + vec2(x, y) * uShadowTexel * 1.25, c.z - bias));
+  return sum / 9.0;
+}
+#else
+float pointShadow(vec3 world, vec3 n, vec3 L) {
+  vec3 p = world + n * 0.04;
+  vec3 d = p - uLightPos;
+  float dist = length(d) / uLightFar - 0.002;
+  // PCF on the cube: four taps around the direction, spread in proportion to distance.
+  vec3 a = normalize(abs(d.x) < 0.9 * length(d) ? cross(d, vec3(1, 0, 0)) : cross(d, vec3(0, 1, 0)));
+  vec3 b = normalize(cross(d, a));
+  float r = 0.012 * length(d);
+  float s = 0.0;
+  s += texture(uShadowCube, vec4(d + a * r, dist));
+  s += texture(uShadowCube, vec4(d - a * r, dist));
+  s += texture(uShadowCube, vec4(d + b * r, dist));
+  s += texture(uShadowCube, vec4(d - b * r, dist));
+  return s * 0.25;
+}
+#endif
+
+vec3 acesFilm(vec3 x) {
+  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+void main() {
+  float depth = texture(uDepth, vUV).r;
+  vec4 clip = vec4(vUV * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  vec4 w = uInvViewProj * clip;
+  vec3 world = w.xyz / w.w;
+  vec3 toCamera = uCameraPos - world;
+  vec3 V = normalize(toCamera);
+
+  if (depth >= 1.0) {
+    vec3 sky = skyRadiance(-V);
+    outColor = vec4(pow(acesFilm(sky), vec3(1.0 / 2.2)), 1.0);
+    return;
+  }
+
+  vec3 albedo = decodeAlbedo(texture(uAlbedo, vUV).rgb);
+  vec4 nEnc = texture(uNormal, vUV);
+  vec3 N = decodeNormal(nEnc);
+  bool noIndirectSpecular = nEnc.w > 0.5;
+  vec3 mat = texture(uMaterial, vUV).rgb;
+  float roughness = clamp(mat.r, 0.05, 1.0);
+  float ao = mat.g;
+  float translucency = mat.b;
+
+#ifdef POINT_LIGHT
+  vec3 Lvec = uLightPos - world;
+  float dist = length(Lvec);
+  vec3 L = Lvec / dist;
+  float falloff = 1.0 / (1.0 + dist * dist);
+  falloff *= clamp(1.0 - pow(dist / uLightFar, 4.0), 0.0, 1.0);
+  vec3 radiance = uLightColor * 12.0 * falloff;
+  float shadow = uShadows ? pointShadow(world, N, L) : 1.0;
+#else
+  vec3 L = uLightDir;
+  vec3 radiance = uLightColor;
+  float shadow = uShadows ? sunShadow(world, N) : 1.0;
+#endif
+
+  vec3 direct = cookTorrance(N, V, L, albedo, roughness, radiance);
+  // Thin leaves let light through: seen against the light, lit blades glow.
+  float back = pow(clamp(dot(-V, L), 0.0, 1.0), 3.0);
+  direct += albedo * translucency * radiance * (0.08 + 0.5 * back) * step(0.0, L.y);
+  direct *= shadow;
+
+  // Indirect: a sky/ground hemisphere for diffuse, the sky for specular; scaled by AO, unshadowed.
+  vec3 groundBounce = vec3(0.16, 0.16, 0.09);
+  vec3 hemi = mix(groundBounce, uSkyColor, N.y * 0.5 + 0.5);
+  float occlusion = ao * uAmbient;
+  vec3 indirect = albedo * hemi * occlusion;
+  if (!noIndirectSpecular) {
+    vec3 R = reflect(-V, N);
+    vec3 F = fresnelSchlickRoughness(max(dot(N, V), 0.0), vec3(0.04), roughness);
+    indirect += F * skyRadiance(R) * (1.0 - roughness) * occlusion;
+  }
+
+  vec3 color = direct + indirect;
+  // Aerial perspective: distant hills fade into the horizon colour.
+  float fog = 1.0 - exp(-length(toCamera) * 0.0045);
+  color = mix(color, skyRadiance(normalize(vec3(-V.x, 0.02, -V.z))), fog);
+  outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
+}

@@ -1,0 +1,34 @@
+// Terrain G-buffer: tiling PBR maps (albedo, normal, roughness, AO), normal mapped in a tangent frame
+// built from the heightfield normal; a second, larger-scale sample breaks up visible tiling.
+#include "common.glsl"
+#include "gbuffer_out.glsl"
+
+in vec3 vWorld;
+in vec3 vNormal;
+
+uniform sampler2D uAlbedoMap;
+uniform sampler2D uNormalMap;
+uniform sampler2D uRoughnessMap;
+uniform sampler2D uOcclusionMap;
+
+const float kTileMetres = 3.0;
+
+void main() {
+  vec2 uv = vWorld.xz / kTileMetres;
+  vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + 0.31;
+  vec3 albedo = mix(texture(uAlbedoMap, uv).rgb, texture(uAlbedoMap, uvLarge).rgb, 0.4);
+  vec3 tn = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+  float rough = texture(uRoughnessMap, uv).r;
+  float ao = texture(uOcclusionMap, uv).r;
+
+  // Tangent frame of a heightfield whose texture u runs along +x and v along +z.
+  vec3 n = normalize(vNormal);
+  vec3 t = normalize(vec3(n.y, -n.x, 0.0));
+  vec3 b = normalize(cross(t, n));
+  b = -b;  // v grows towards +z
+  vec3 mapped = normalize(t * tn.x + b * tn.y + n * tn.z);
+
+  outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
+  outNormal = encodeNormal(mapped, 0.0);
+  outMaterial = vec4(rough, ao, 0.0, 1.0);
+}

@@ -1,0 +1,116 @@
+#include "app/App.h"
+
+#include "scene/Light.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace app {
+
+namespace {
+double nowSeconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+App::App() {
+  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), kFieldSize, kTerrainCells);
+  // The starting view: on a slope looking across the meadow, the sun from the side.
+  camera_.pose = {-8.0f, 0.0f, 22.0f, 20.0f, -6.0f};
+  camera_.settle(*terrain_);
+}
+
+App::~App() { releaseGraphics(); }
+
+bool App::initGraphics(std::string& error) {
+  if (!renderer_.create(error)) {
+    renderer_.release();
+    return false;
+  }
+  graphicsReady_ = true;
+  sceneBuilt_ = false;
+  syncScene();
+  return true;
+}
+
+void App::releaseGraphics() {
+  if (!graphicsReady_) return;
+  renderer_.release();
+  graphicsReady_ = false;
+  sceneBuilt_ = false;
+}
+
+void App::syncScene() {
+  if (!sceneBuilt_ || settings_.seed != built_.seed) {
+    if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed))
+      terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), kFieldSize, kTerrainCells);
+    camera_.settle(*terrain_);
+    if (graphicsReady_) renderer_.setTerrain(*terrain_);
+  }
+  if (graphicsReady_ && (!sceneBuilt_ || settings_.seed != built_.seed || settings_.bladeCount != built_.bladeCount)) {
+    scene::GrassLayout layout(settings_.bladeCount, kFieldSize, static_cast<std::uint32_t>(settings_.seed));
+    if (!renderer_.setGrass(layout, *terrain_)) {
+      grassError_ = renderer_.error();
+      std::fprintf(stderr, "[grass] %s\n", grassError_.c_str());
+    } else {
+      grassError_.clear();
+    }
+  }
+  if (graphicsReady_) {
+    built_ = settings_;
+    sceneBuilt_ = true;
+  }
+}
+
+void App::frame(const FrameInput& in) {
+  const double t0 = nowSeconds();
+  if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
+  const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
+  if (stats_.frame > 0) {
+    float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
+    stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
+  }
+  lastSeconds_ = in.seconds;
+  time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
+
+  // Input: look and walk.
+  if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
+  camera_.walk(in.move, dt, *terrain_);
+
+  // The settings panel edits settings_ directly; what it changed is rebuilt below.
+  renderer_.beginUiFrame();
+  ImGui::NewFrame();
+  if (settings_.ui) {
+    ui::PanelView view;
+    view.frameMs = stats_.frameMs;
+    view.bladesDrawn = stats_.counters.instances;
+    view.verticesDrawn = stats_.counters.vertices;
+    view.renderer = renderer_.rendererName();
+    view.error = grassError_;
+    view.cursorLocked = in.cursorLocked;
+    for (int p = 0; p < render::kPassCount; ++p) view.gpuMs[p] = renderer_.timer().ms(p);
+    view.gpuTimers = renderer_.timer().available();
+    if (panel_.draw(settings_, view) == ui::PanelAction::Reset) resetSettings();
+  }
+  syncScene();
+
+  const int w = std::max(in.width, 1), h = std::max(in.height, 1);
+  render::FrameContext ctx{settings_, camera_, *terrain_, scene::makeLight(settings_, *terrain_), {}, {}, {}, w, h,
+                           time_, {}};
+  ctx.view = camera_.view();
+  ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
+  ctx.viewProj = ctx.projection * ctx.view;
+  renderer_.render(ctx, w, h, &capture_);
+
+  stats_.counters = ctx.counters;
+  stats_.frame += 1;
+  float cpu = static_cast<float>((nowSeconds() - t0) * 1000.0);
+  stats_.cpuMs = stats_.frame == 1 ? cpu : stats_.cpuMs * 0.9f + cpu * 0.1f;
+}
+
+}  // namespace app

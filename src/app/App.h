@@ -1,0 +1,90 @@
+// The application: owns the settings, the scene (terrain, grass layout, camera) and the renderer,
+// and exposes one frame() that the platform loop calls. The automation interface (window.grass on
+// the web, command-line flags natively) is a set of plain methods here, so both targets share it.
+#pragma once
+
+#include "render/Renderer.h"
+#include "scene/Camera.h"
+#include "scene/GrassField.h"
+#include "scene/Settings.h"
+#include "scene/Terrain.h"
+#include "ui/SettingsPanel.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct FrameInput {
+  int width = 1, height = 1;  // framebuffer pixels
+  double seconds = 0.0;       // monotonic wall clock
+  scene::MoveInput move;
+  float lookDx = 0.0f, lookDy = 0.0f;  // pixels of mouse motion while the cursor is locked
+  bool cursorLocked = false;
+};
+
+struct FrameStats {
+  std::uint64_t frame = 0;
+  float frameMs = 0.0f;        // wall time between the last two frames (smoothed)
+  float cpuMs = 0.0f;          // time spent in frame() (smoothed)
+  render::DrawCounters counters;
+};
+
+class App {
+ public:
+  static constexpr float kFieldSize = 100.0f;   // metres
+  static constexpr int kTerrainCells = 200;     // 0.5 m grid
+
+  App();
+  ~App();
+
+  // After the GL context exists (and again after it was lost and restored).
+  bool initGraphics(std::string& error);
+  void releaseGraphics();
+  bool graphicsReady() const { return graphicsReady_; }
+
+  void frame(const FrameInput& in);
+
+  // --- automation ---------------------------------------------------------------------------------
+  // Applies "name=value" pairs (newline- or &-separated); logs and returns one warning per rejected
+  // or clamped pair.
+  std::vector<std::string> applySettings(const std::string& pairs, bool urlDecode);
+  void resetSettings();
+  std::string settingsJson() const { return scene::toJson(settings_); }
+  std::string defaultsJson() const { return scene::toJson(scene::Settings{}); }
+  std::string cameraJson() const;
+  // "x,y,z,yaw,pitch" or a JSON-like object; y is ignored (the camera stands on the ground).
+  bool setCamera(const scene::CameraPose& pose);
+  void freeze(std::optional<float> t);
+  std::string statsJson() const;
+  float heightAt(float x, float z) const { return terrain_->heightAt(x, z); }
+  void requestCapture(bool withUi);
+  const render::Capture& capture() const { return capture_; }
+
+  const scene::Settings& settings() const { return settings_; }
+  scene::Settings& settings() { return settings_; }
+  const FrameStats& stats() const { return stats_; }
+  const scene::Camera& camera() const { return camera_; }
+
+ private:
+  void syncScene();  // rebuilds what the changed settings invalidate
+
+  scene::Settings settings_;
+  scene::Settings built_;  // the settings the GPU scene was built from
+  std::unique_ptr<scene::Terrain> terrain_;
+  scene::Camera camera_;
+  render::Renderer renderer_;
+  ui::SettingsPanel panel_;
+  render::Capture capture_;
+  FrameStats stats_;
+  bool graphicsReady_ = false;
+  bool sceneBuilt_ = false;
+  std::optional<float> frozenTime_;
+  double startSeconds_ = -1.0, lastSeconds_ = -1.0;
+  float time_ = 0.0f;
+  std::string grassError_;
+};
+
+}  // namespace app

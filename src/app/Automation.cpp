@@ -1,0 +1,82 @@
+// The automation interface of App: what window.grass (web) and the command-line flags (native) call.
+// Everything crosses as strings (name=value pairs in, JSON out) so both targets share one parser.
+#include "app/App.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace app {
+
+namespace {
+std::string num(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
+  return buf;
+}
+}  // namespace
+
+std::vector<std::string> App::applySettings(const std::string& pairs, bool urlDecode) {
+  std::vector<std::string> warnings = scene::applySettings(settings_, pairs, urlDecode);
+  for (const auto& w : warnings) std::fprintf(stderr, "[settings] %s\n", w.c_str());
+  return warnings;
+}
+
+void App::resetSettings() { settings_ = scene::Settings{}; }
+
+std::string App::cameraJson() const {
+  const auto& p = camera_.pose;
+  return "{\"x\":" + num(p.x) + ",\"y\":" + num(p.y) + ",\"z\":" + num(p.z) + ",\"yaw\":" + num(p.yaw) +
+         ",\"pitch\":" + num(p.pitch) + "}";
+}
+
+bool App::setCamera(const scene::CameraPose& pose) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.z) || !std::isfinite(pose.yaw) || !std::isfinite(pose.pitch)) {
+    std::fprintf(stderr, "[camera] ignored a pose with a value that is not a finite number\n");
+    return false;
+  }
+  camera_.setPose(pose);
+  camera_.settle(*terrain_);
+  return true;
+}
+
+void App::freeze(std::optional<float> t) {
+  if (t && !std::isfinite(*t)) {
+    std::fprintf(stderr, "[clock] ignored freeze time that is not a finite number\n");
+    return;
+  }
+  frozenTime_ = t;
+  if (t) time_ = *t;
+}
+
+void App::requestCapture(bool withUi) {
+  capture_.requested = true;
+  capture_.withUi = withUi;
+  capture_.ready = false;
+}
+
+std::string App::statsJson() const {
+  const auto& c = stats_.counters;
+  std::string gpu = "null";
+  if (renderer_.timer().available()) {
+    gpu = "{";
+    for (int p = 0; p < render::kPassCount; ++p) {
+      if (p) gpu += ",";
+      float ms = renderer_.timer().ms(p);
+      gpu += "\"" + renderer_.timer().names()[p] + "\":" + (ms < 0 ? std::string("null") : num(ms));
+    }
+    gpu += "}";
+  }
+  std::string renderer;
+  for (char ch : renderer_.rendererName())
+    if (ch != '"' && ch != '\\' && static_cast<unsigned char>(ch) >= 0x20) renderer += ch;
+  return "{\"frame\":" + std::to_string(stats_.frame) + ",\"frameMs\":" + num(stats_.frameMs) +
+         ",\"cpuMs\":" + num(stats_.cpuMs) + ",\"instancesDrawn\":" + std::to_string(c.instances) +
+         ",\"verticesDrawn\":" + std::to_string(c.vertices) + ",\"drawCalls\":" + std::to_string(c.drawCalls) +
+         ",\"bladeCount\":" + std::to_string(renderer_.grass().bladeCount()) +
+         ",\"bytesPerBlade\":" + std::to_string(renderer_.grass().bytesPerBlade()) +
+         ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
+         ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
+         ",\"error\":" + (grassError_.empty() ? "null" : "\"" + grassError_ + "\"") + "}";
+}
+
+}  // namespace app

@@ -1,0 +1,122 @@
+#include "app/CommandLine.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace app {
+
+namespace {
+bool parseInt(const std::string& s, int lo, int hi, int& out) {
+  char* end = nullptr;
+  errno = 0;
+  long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end || errno || v < lo || v > hi) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+bool parseFloat(const std::string& s, float& out) {
+  char* end = nullptr;
+  errno = 0;
+  float v = std::strtof(s.c_str(), &end);
+  if (s.empty() || *end || errno || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+}  // namespace
+
+bool parseCameraPose(const std::string& text, scene::CameraPose& pose) {
+  std::stringstream in(text);
+  std::string part;
+  float v[5];
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 5 || !parseFloat(part, v[n])) return false;
+    ++n;
+  }
+  if (n != 5) return false;
+  pose = {v[0], v[1], v[2], v[3], v[4]};
+  return true;
+}
+
+const char* usageText() {
+  return "usage: grass [options]\n"
+         "  --set name=value      change a setting (repeatable), e.g. --set bladeCount=500000\n"
+         "  --camera x,y,z,yaw,pitch  start pose (metres, degrees; y follows the ground)\n"
+         "  --time t              freeze the animation clock at t seconds\n"
+         "  --frames n            render n frames, then exit\n"
+         "  --width w --height h  window size in pixels (default 1280x720)\n"
+         "  --screenshot out.png  save the last frame as PNG\n"
+         "  --stats out.json      save the last frame's statistics as JSON\n"
+         "  --benchmark           no vsync; wait for the GPU after every frame\n"
+         "  --help                this text\n";
+}
+
+bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, std::string& error) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= args.size()) {
+        error = "option " + a + " needs a value";
+        return false;
+      }
+      v = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") out.help = true;
+    else if (a == "--benchmark") out.benchmark = true;
+    else if (a == "--set") {
+      if (!value(v)) return false;
+      if (v.find('=') == std::string::npos) {
+        error = "--set expects name=value, got '" + v + "'";
+        return false;
+      }
+      out.sets.push_back(v);
+    } else if (a == "--query") {
+      if (!value(v)) return false;
+      out.query = v;
+    } else if (a == "--camera") {
+      if (!value(v)) return false;
+      scene::CameraPose p;
+      if (!parseCameraPose(v, p)) {
+        error = "--camera expects x,y,z,yaw,pitch (five numbers), got '" + v + "'";
+        return false;
+      }
+      out.camera = p;
+    } else if (a == "--time") {
+      if (!value(v)) return false;
+      float t;
+      if (!parseFloat(v, t)) {
+        error = "--time expects a number of seconds, got '" + v + "'";
+        return false;
+      }
+      out.time = t;
+    } else if (a == "--frames") {
+      if (!value(v)) return false;
+      if (!parseInt(v, 1, 100000000, out.frames)) {
+        error = "--frames expects a whole number >= 1, got '" + v + "'";
+        return false;
+      }
+    } else if (a == "--width" || a == "--height") {
+      if (!value(v)) return false;
+      int px;
+      if (!parseInt(v, 1, 16384, px)) {
+        error = a + " expects a size in pixels (1 to 16384), got '" + v + "'";
+        return false;
+      }
+      (a == "--width" ? out.width : out.height) = px;
+    } else if (a == "--screenshot") {
+      if (!value(out.screenshot)) return false;
+    } else if (a == "--stats") {
+      if (!value(out.statsPath)) return false;
+    } else {
+      error = "unknown option '" + a + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace app

@@ -1,0 +1,32 @@
+// Command-line options of the program (natively from argv; on the web the page passes the URL's
+// parameters the same way). Pure parsing, unit-tested.
+#pragma once
+
+#include "scene/Camera.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct CommandLine {
+  std::vector<std::string> sets;     // --set name=value
+  std::string query;                 // --query a=1&b=2 (URL syntax, percent-decoded)
+  std::optional<scene::CameraPose> camera;
+  std::optional<float> time;         // --time t: freeze the animation clock at t seconds
+  int frames = -1;                   // --frames n: render n frames, then exit (-1: until closed)
+  int width = 1280, height = 720;
+  std::string screenshot;            // --screenshot out.png (the last frame)
+  std::string statsPath;             // --stats out.json (after the last frame)
+  bool benchmark = false;            // --benchmark: no vsync, glFinish after each frame
+  bool help = false;
+};
+
+// Returns false with a message naming the bad argument.
+bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, std::string& error);
+// "x,y,z,yaw,pitch" -> pose.
+bool parseCameraPose(const std::string& text, scene::CameraPose& pose);
+const char* usageText();
+
+}  // namespace app

@@ -1,0 +1,75 @@
+// GL error reporting and extension queries shared by the GL layer.
+#include "gfx/Gl.h"
+
+#include <cstdio>
+#include <cstring>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace gfx {
+
+const char* glEnumName(GLenum e) {
+  switch (e) {
+    case GL_NO_ERROR: return "GL_NO_ERROR";
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    case GL_FRAMEBUFFER_COMPLETE: return "GL_FRAMEBUFFER_COMPLETE";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS: return "GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS";
+    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    default: return "(unknown GL enum)";
+  }
+}
+
+void checkGl(const char* what, const char* file, int line) {
+  static std::set<std::string> reported;
+  for (GLenum err = glGetError(); err != GL_NO_ERROR; err = glGetError()) {
+    std::string key = std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(err);
+    if (reported.insert(key).second)
+      std::fprintf(stderr, "[gl] %s after %s (%s:%d)\n", glEnumName(err), what, file, line);
+  }
+}
+
+namespace {
+std::vector<std::string>& extensionCache() {
+  static std::vector<std::string> cache;
+  return cache;
+}
+bool& extensionCacheValid() {
+  static bool valid = false;
+  return valid;
+}
+}  // namespace
+
+void resetExtensionCache() {
+  extensionCache().clear();
+  extensionCacheValid() = false;
+}
+
+bool hasExtension(const char* name) {
+  auto& cache = extensionCache();
+  if (!extensionCacheValid()) {
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i) {
+      const char* ext = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+      if (ext) cache.emplace_back(ext);
+    }
+    extensionCacheValid() = true;
+  }
+  // WebGL names differ from GLES names ("EXT_color_buffer_float" vs "GL_EXT_color_buffer_float");
+  // Emscripten reports both forms for the extensions it knows, so match either.
+  for (const auto& ext : cache) {
+    if (ext == name) return true;
+    if (ext.size() > 3 && ext.compare(0, 3, "GL_") == 0 && ext.compare(3, std::string::npos, name) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace gfx

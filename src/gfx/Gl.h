@@ -1,0 +1,30 @@
+// The only header that includes OpenGL. Both targets speak OpenGL ES 3.0 (WebGL2 in the browser, a
+// GLES 3.0 context from Mesa or the driver natively), so the same calls and GLSL ES 3.00 work on both.
+// GL errors are checked after calls in native debug builds only (glGetError stalls; WebGL logs its own).
+#pragma once
+
+#include <GLES3/gl3.h>
+#include <GLES2/gl2ext.h>
+
+#include <string>
+
+namespace gfx {
+
+// Reports (once per site and code) a GL error left by the call named `what`. Compiled to nothing in
+// release and on the web.
+void checkGl(const char* what, const char* file, int line);
+
+// Human-readable name of a GL enum, for error messages.
+const char* glEnumName(GLenum e);
+
+// True if the context lists the named extension (queried once per context).
+bool hasExtension(const char* name);
+void resetExtensionCache();
+
+}  // namespace gfx
+
+#if defined(GRASS_DEBUG_GL) && GRASS_DEBUG_GL && !defined(__EMSCRIPTEN__)
+#define GL_CHECK(what) ::gfx::checkGl(what, __FILE__, __LINE__)
+#else
+#define GL_CHECK(what) ((void)0)
+#endif

@@ -1,0 +1,47 @@
+// A GL texture (2D or cube map): move-only RAII, labelled. Depth textures can be set up for
+// hardware shadow comparison (sampler2DShadow / samplerCubeShadow, which give bilinear PCF).
+#pragma once
+
+#include "gfx/Buffer.h"
+#include "gfx/Gl.h"
+
+#include <string>
+
+namespace gfx {
+
+struct TextureDesc {
+  GLenum target = GL_TEXTURE_2D;      // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
+  int width = 1, height = 1;
+  GLenum internalFormat = GL_RGBA8;
+  GLenum format = GL_RGBA;
+  GLenum type = GL_UNSIGNED_BYTE;
+  GLenum minFilter = GL_LINEAR;
+  GLenum magFilter = GL_LINEAR;
+  GLenum wrap = GL_CLAMP_TO_EDGE;
+  bool mipmaps = false;
+  bool shadowCompare = false;         // GL_COMPARE_REF_TO_TEXTURE for depth textures
+};
+
+class Texture {
+ public:
+  explicit Texture(NoCreateT) {}
+  Texture(const TextureDesc& desc, std::string label, const void* pixels = nullptr);
+  ~Texture();
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+  Texture(Texture&& o) noexcept;
+  Texture& operator=(Texture&& o) noexcept;
+
+  void bind(int unit) const;
+  GLuint id() const { return id_; }
+  const TextureDesc& desc() const { return desc_; }
+  const std::string& label() const { return label_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  GLuint id_ = 0;
+  TextureDesc desc_;
+  std::string label_;
+};
+
+}  // namespace gfx

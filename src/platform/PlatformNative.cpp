@@ -1,0 +1,155 @@
+// The desktop platform: a GLFW window with an OpenGL ES 3.0 context (Mesa or the driver provides
+// it), the same GL calls and shaders as WebGL2. Owns the `while` loop, keyboard (GLFW keys are
+// physical positions, so AZERTY walks too), mouse look with a disabled cursor, and the
+// --frames/--screenshot/--stats automation. ImGui's GLFW backend lives here.
+#include "platform/Platform.h"
+
+#include "platform/ImageWriter.h"
+#include "ui/SettingsPanel.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace platform {
+
+namespace {
+
+void onGlfwError(int code, const char* text) { std::fprintf(stderr, "[glfw] error %d: %s\n", code, text); }
+
+GLFWwindow* openWindow(int width, int height) {
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  GLFWwindow* w = glfwCreateWindow(width, height, "Grass", nullptr, nullptr);
+  if (!w) {
+    // Some X servers offer ES contexts only through EGL.
+    glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
+    w = glfwCreateWindow(width, height, "Grass", nullptr, nullptr);
+  }
+  return w;
+}
+
+struct KeyEdge {
+  bool down = false;
+  bool pressed(GLFWwindow* w, int key) {
+    bool now = glfwGetKey(w, key) == GLFW_PRESS;
+    bool edge = now && !down;
+    down = now;
+    return edge;
+  }
+};
+
+}  // namespace
+
+int run(app::App& app, const app::CommandLine& cmd) {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "grass: could not initialise GLFW (no display? run it under xvfb-run)\n");
+    return 1;
+  }
+  GLFWwindow* window = openWindow(cmd.width, cmd.height);
+  if (!window) {
+    std::fprintf(stderr, "grass: could not create an OpenGL ES 3.0 window (install libgles-dev / Mesa)\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(cmd.frames > 0 || cmd.benchmark ? 0 : 1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ui::SettingsPanel::applyStyle(1.0f);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+
+  std::string error;
+  if (!app.initGraphics(error)) {
+    std::fprintf(stderr, "grass: %s\n", error.c_str());
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 1;
+  }
+
+  // The report starts with the cursor locked; automated runs leave it alone.
+  bool locked = cmd.frames < 0;
+  if (locked) glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
+  double lastX = 0, lastY = 0;
+  glfwGetCursorPos(window, &lastX, &lastY);
+  KeyEdge fKey;
+
+  int exitCode = 0;
+  for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+    glfwPollEvents();
+    ImGui_ImplGlfw_NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+
+    app::FrameInput in;
+    glfwGetFramebufferSize(window, &in.width, &in.height);
+    in.seconds = glfwGetTime();
+    if (!io.WantTextInput) {
+      if (fKey.pressed(window, GLFW_KEY_F)) {
+        locked = !locked;
+        glfwSetInputMode(window, GLFW_CURSOR, locked ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+        glfwGetCursorPos(window, &lastX, &lastY);
+      }
+      auto key = [&](int a, int b) { return glfwGetKey(window, a) == GLFW_PRESS || glfwGetKey(window, b) == GLFW_PRESS; };
+      in.move.forward = (key(GLFW_KEY_W, GLFW_KEY_UP) ? 1.0f : 0.0f) - (key(GLFW_KEY_S, GLFW_KEY_DOWN) ? 1.0f : 0.0f);
+      in.move.right = (key(GLFW_KEY_D, GLFW_KEY_RIGHT) ? 1.0f : 0.0f) - (key(GLFW_KEY_A, GLFW_KEY_LEFT) ? 1.0f : 0.0f);
+      in.move.fast = key(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+    }
+    if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS && locked) {
+      locked = false;
+      glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_NORMAL);
+    }
+    double x, y;
+    glfwGetCursorPos(window, &x, &y);
+    if (locked) {
+      in.lookDx = static_cast<float>(x - lastX);
+      in.lookDy = static_cast<float>(y - lastY);
+    }
+    lastX = x;
+    lastY = y;
+    in.cursorLocked = locked;
+
+    const bool last = cmd.frames > 0 && frame + 1 >= cmd.frames;
+    if (last && !cmd.screenshot.empty()) app.requestCapture(app.settings().ui);
+    app.frame(in);
+    if (cmd.benchmark) glFinish();  // the frame is drawn before its time is taken
+    glfwSwapBuffers(window);
+
+    if (last) {
+      if (!cmd.screenshot.empty()) {
+        const auto& c = app.capture();
+        if (!c.ready || !writePng(cmd.screenshot, c.width, c.height, c.rgba, error)) {
+          std::fprintf(stderr, "grass: %s\n", c.ready ? error.c_str() : "the screenshot was not captured");
+          exitCode = 1;
+        }
+      }
+      if (!cmd.statsPath.empty()) {
+        std::ofstream out(cmd.statsPath);
+        out << app.statsJson() << "\n";
+        if (!out) {
+          std::fprintf(stderr, "grass: could not write %s\n", cmd.statsPath.c_str());
+          exitCode = 1;
+        }
+      }
+      break;
+    }
+  }
+
+  app.releaseGraphics();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exitCode;
+}
+
+}  // namespace platform

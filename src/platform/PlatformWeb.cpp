@@ -1,0 +1,222 @@
+// The browser platform: Emscripten's GLFW port with a WebGL2 context on <canvas id="canvas">, the
+// frame driven by emscripten_set_main_loop (requestAnimationFrame). Keyboard movement follows
+// KeyboardEvent.code (physical keys: AZERTY walks too), the mouse looks under pointer lock, and the
+// canvas follows its CSS size times the device pixel ratio. The C functions at the end are what
+// web/app.js calls to implement window.grass.
+#include "platform/Platform.h"
+
+#include "ui/SettingsPanel.h"
+
+#include <GLFW/glfw3.h>
+#include <emscripten/emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <set>
+#include <string>
+
+namespace platform {
+
+namespace {
+
+constexpr float kMaxPixelRatio = 2.0f;
+
+struct WebState {
+  app::App* app = nullptr;
+  GLFWwindow* window = nullptr;
+  std::set<std::string> keys;  // KeyboardEvent.code of keys held down
+  float lookDx = 0, lookDy = 0;
+  bool locked = false;
+  int width = 0, height = 0;
+  std::uint64_t frame = 0;
+};
+WebState g;
+
+bool isMovementKey(const char* code) {
+  static const char* kKeys[] = {"KeyW", "KeyA", "KeyS", "KeyD", "ArrowUp", "ArrowDown", "ArrowLeft", "ArrowRight",
+                                "ShiftLeft", "ShiftRight"};
+  for (const char* k : kKeys)
+    if (std::strcmp(code, k) == 0) return true;
+  return false;
+}
+
+bool held(const char* a, const char* b) { return g.keys.count(a) || g.keys.count(b); }
+
+void togglePointerLock() {
+  if (g.locked) emscripten_exit_pointerlock();
+  else emscripten_request_pointerlock("#canvas", 1);
+}
+
+EM_BOOL onKey(int type, const EmscriptenKeyboardEvent* e, void*) {
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput) return EM_FALSE;
+  if (type == EMSCRIPTEN_EVENT_KEYDOWN) {
+    if (std::strcmp(e->code, "KeyF") == 0 && !e->repeat) togglePointerLock();
+    if (isMovementKey(e->code)) g.keys.insert(e->code);
+  } else {
+    g.keys.erase(e->code);
+  }
+  // Arrow keys would scroll the page.
+  return std::strncmp(e->code, "Arrow", 5) == 0 ? EM_TRUE : EM_FALSE;
+}
+
+EM_BOOL onBlur(int, const EmscriptenFocusEvent*, void*) {
+  g.keys.clear();
+  return EM_FALSE;
+}
+
+EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
+  if (g.locked) {
+    g.lookDx += static_cast<float>(e->movementX);
+    g.lookDy += static_cast<float>(e->movementY);
+  }
+  return EM_FALSE;
+}
+
+EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
+  if (!g.locked && e->button == 0 && !(ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse))
+    emscripten_request_pointerlock("#canvas", 1);
+  return EM_FALSE;
+}
+
+EM_BOOL onPointerLock(int, const EmscriptenPointerlockChangeEvent* e, void*) {
+  g.locked = e->isActive;
+  g.lookDx = g.lookDy = 0;
+  EM_ASM({ if (Module.onPointerLock) Module.onPointerLock($0); }, e->isActive ? 1 : 0);
+  return EM_FALSE;
+}
+
+void frame(void*) {
+  // Follow the canvas's CSS size at the device pixel ratio (capped: huge backbuffers cost more
+  // than they show).
+  double cssW = 0, cssH = 0;
+  emscripten_get_element_css_size("#canvas", &cssW, &cssH);
+  const double ratio = std::min<double>(emscripten_get_device_pixel_ratio(), kMaxPixelRatio);
+  int w = std::clamp(static_cast<int>(std::lround(cssW * ratio)), 1, 8192);
+  int h = std::clamp(static_cast<int>(std::lround(cssH * ratio)), 1, 8192);
+  if (w != g.width || h != g.height) {
+    // Not glfwSetWindowSize: Emscripten's GLFW turns a window the size of the screen into a
+    // fullscreen request. This sets the canvas and tells GLFW through its resize listener.
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wdeprecated-declarations"
+    emscripten_set_canvas_size(w, h);
+#pragma clang diagnostic pop
+    g.width = w;
+    g.height = h;
+  }
+
+  ImGui_ImplGlfw_NewFrame();
+  app::FrameInput in;
+  in.width = w;
+  in.height = h;
+  in.seconds = emscripten_get_now() / 1000.0;
+  in.move.forward = (held("KeyW", "ArrowUp") ? 1.0f : 0.0f) - (held("KeyS", "ArrowDown") ? 1.0f : 0.0f);
+  in.move.right = (held("KeyD", "ArrowRight") ? 1.0f : 0.0f) - (held("KeyA", "ArrowLeft") ? 1.0f : 0.0f);
+  in.move.fast = held("ShiftLeft", "ShiftRight");
+  in.lookDx = g.lookDx;
+  in.lookDy = g.lookDy;
+  in.cursorLocked = g.locked;
+  g.lookDx = g.lookDy = 0;
+
+  g.app->frame(in);
+  ++g.frame;
+  EM_ASM({ if (Module.onFrame) Module.onFrame($0); }, static_cast<double>(g.frame));
+}
+
+}  // namespace
+
+int run(app::App& app, const app::CommandLine& cmd) {
+  g.app = &app;
+  if (!glfwInit()) {
+    std::fprintf(stderr, "grass: GLFW could not initialise\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  g.window = glfwCreateWindow(cmd.width, cmd.height, "Grass", nullptr, nullptr);
+  if (!g.window) {
+    EM_ASM({ if (Module.onFatal) Module.onFatal("This browser could not create a WebGL2 context."); });
+    return 1;
+  }
+  glfwMakeContextCurrent(g.window);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no file system to keep imgui.ini in
+  const float ratio = std::min<float>(static_cast<float>(emscripten_get_device_pixel_ratio()), kMaxPixelRatio);
+  ui::SettingsPanel::applyStyle(std::max(ratio, 1.0f));
+  ImGui_ImplGlfw_InitForOpenGL(g.window, true);
+
+  std::string error;
+  if (!app.initGraphics(error)) {
+    std::fprintf(stderr, "grass: %s\n", error.c_str());
+    EM_ASM({ if (Module.onFatal) Module.onFatal(UTF8ToString($0)); }, error.c_str());
+    return 1;
+  }
+
+  emscripten_set_keydown_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onKey);
+  emscripten_set_keyup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onKey);
+  emscripten_set_blur_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onBlur);
+  emscripten_set_mousemove_callback("#canvas", nullptr, EM_TRUE, onMouseMove);
+  emscripten_set_mousedown_callback("#canvas", nullptr, EM_TRUE, onMouseDown);
+  emscripten_set_pointerlockchange_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, EM_TRUE, onPointerLock);
+
+  emscripten_set_main_loop_arg(frame, nullptr, 0, 1);
+  return 0;
+}
+
+}  // namespace platform
+
+// --- window.grass, through web/app.js -----------------------------------------------------------------
+// Strings returned here stay valid until the next call of the same function.
+namespace {
+std::string g_out;
+const char* out(std::string s) {
+  g_out = std::move(s);
+  return g_out.c_str();
+}
+app::App& theApp() { return *platform::g.app; }
+}  // namespace
+
+extern "C" {
+
+EMSCRIPTEN_KEEPALIVE void* grass_malloc(int bytes) { return std::malloc(static_cast<std::size_t>(std::max(bytes, 1))); }
+EMSCRIPTEN_KEEPALIVE void grass_free(void* p) { std::free(p); }
+
+// Applies newline-separated name=value pairs; returns the settings after clamping, as JSON.
+EMSCRIPTEN_KEEPALIVE const char* grass_set(const char* pairs) {
+  theApp().applySettings(pairs ? pairs : "", false);
+  return out(theApp().settingsJson());
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_settings() { return out(theApp().settingsJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_defaults() { return out(theApp().defaultsJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_reset() {
+  theApp().resetSettings();
+  return out(theApp().settingsJson());
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_camera_get() { return out(theApp().cameraJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_camera_set(double x, double y, double z, double yaw, double pitch) {
+  theApp().setCamera({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(yaw),
+                      static_cast<float>(pitch)});
+  return out(theApp().cameraJson());
+}
+EMSCRIPTEN_KEEPALIVE void grass_freeze(int frozen, double t) {
+  theApp().freeze(frozen ? std::optional<float>(static_cast<float>(t)) : std::nullopt);
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_stats() { return out(theApp().statsJson()); }
+EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
+  return theApp().heightAt(static_cast<float>(x), static_cast<float>(z));
+}
+EMSCRIPTEN_KEEPALIVE void grass_request_capture(int withUi) { theApp().requestCapture(withUi != 0); }
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {
+  const auto& c = theApp().capture();
+  return c.ready ? c.rgba.data() : nullptr;
+}
+EMSCRIPTEN_KEEPALIVE int grass_capture_width() { return theApp().capture().width; }
+EMSCRIPTEN_KEEPALIVE int grass_capture_height() { return theApp().capture().height; }
+
+}  // extern "C"

@@ -1,0 +1,65 @@
+#include "render/LightingPass.h"
+
+#include <algorithm>
+
+namespace render {
+
+bool LightingPass::create(bool floatNormals, std::string& error) {
+  std::vector<std::string> defines;
+  if (!floatNormals) defines.push_back("NORMAL_8BIT");
+  sun_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
+  defines.push_back("POINT_LIGHT");
+  point_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
+  for (const gfx::Program* p : {&sun_, &point_})
+    if (!*p) {
+      error = p->error();
+      return false;
+    }
+  return true;
+}
+
+void LightingPass::release() {
+  sun_ = gfx::Program(gfx::NoCreate);
+  point_ = gfx::Program(gfx::NoCreate);
+}
+
+void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, int outWidth,
+                          int outHeight) {
+  gfx::Framebuffer::bindDefault();
+  glViewport(0, 0, outWidth, outHeight);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+
+  const bool point = ctx.light.type == scene::LightType::Point;
+  const gfx::Program& p = point ? point_ : sun_;
+  p.use();
+  gbuffer.bindTextures(0);
+  p.set("uAlbedo", 0);
+  p.set("uNormal", 1);
+  p.set("uMaterial", 2);
+  p.set("uDepth", 3);
+  shadow.depth.bind(4);
+  p.set(point ? "uShadowCube" : "uShadowMap", 4);
+
+  p.set("uInvViewProj", glm::inverse(ctx.viewProj));
+  p.set("uCameraPos", ctx.camera.position());
+  p.set("uLightColor", ctx.light.radiance);
+  p.set("uSkyColor", ctx.settings.skyColor);
+  p.set("uAmbient", ctx.settings.ambientOcclusion);
+  p.set("uShadows", ctx.settings.shadows ? 1 : 0);
+  if (point) {
+    p.set("uLightPos", ctx.light.position);
+    p.set("uLightFar", ctx.light.range);
+  } else {
+    p.set("uLightViewProj", shadow.viewProj[0]);
+    p.set("uLightDir", ctx.light.direction);
+    p.set("uShadowTexel", glm::vec2(1.0f / static_cast<float>(std::max(shadow.resolution, 1))));
+  }
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ctx.counters.add(0, 3);
+  glDepthMask(GL_TRUE);
+}
+
+}  // namespace render

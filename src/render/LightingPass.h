@@ -1,0 +1,24 @@
+// The deferred lighting pass: a full-screen triangle that shades the G-buffer with the light and its
+// shadow map, and draws the sky, into the default framebuffer.
+#pragma once
+
+#include "gfx/Program.h"
+#include "render/FrameContext.h"
+#include "render/GBuffer.h"
+#include "render/ShadowPass.h"
+
+#include <string>
+
+namespace render {
+
+class LightingPass {
+ public:
+  bool create(bool floatNormals, std::string& error);
+  void release();
+  void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, int outWidth, int outHeight);
+
+ private:
+  gfx::Program sun_{gfx::NoCreate}, point_{gfx::NoCreate};
+};
+
+}  // namespace render

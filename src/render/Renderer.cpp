@@ -1,0 +1,99 @@
+#include "render/Renderer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace render {
+
+bool Renderer::create(std::string& error) {
+  gfx::resetExtensionCache();
+  const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  rendererName_ = name ? name : "unknown";
+  // RGBA16F normals need float colour rendering; without it the G-buffer stores 8-bit normals.
+  floatNormals_ = gfx::hasExtension("EXT_color_buffer_float");
+  if (!floatNormals_)
+    std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals fall back to RGBA8\n");
+
+  if (!shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) || !lighting_.create(floatNormals_, error))
+    return false;
+  terrain_.createMaterials();
+  grass_.create();
+  if (!ui_.create()) {
+    error = "Dear ImGui's OpenGL ES 3 backend failed to initialise";
+    return false;
+  }
+  timer_.init({"shadow", "gbuffer", "lighting", "ui"});
+  return true;
+}
+
+void Renderer::release() {
+  timer_.release();
+  ui_.release();
+  shadow_.release();
+  gbufferPass_.release();
+  lighting_.release();
+  gbuffer_.release();
+  terrain_.release();
+  grass_.release();
+}
+
+void Renderer::setTerrain(const scene::Terrain& terrain) { terrain_.build(terrain); }
+
+bool Renderer::setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain) {
+  bool ok = grass_.setBlades(layout, terrain);
+  error_ = grass_.error();
+  return ok;
+}
+
+void Renderer::readBack(Capture& c, int w, int h) const {
+  c.width = w;
+  c.height = h;
+  c.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, c.rgba.data());
+  // GL's rows start at the bottom; images start at the top.
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < h / 2; ++y) {
+    std::uint8_t* a = c.rgba.data() + y * row;
+    std::uint8_t* b = c.rgba.data() + (h - 1 - y) * row;
+    std::memcpy(tmp.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, tmp.data(), row);
+  }
+  c.ready = true;
+  c.requested = false;
+}
+
+void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture) {
+  timer_.collect();
+  if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
+  shadow_.prepare(ctx.light);
+
+  // 1. Shadow map(s) of the light.
+  if (ctx.settings.shadows) {
+    timer_.begin(kPassShadow);
+    shadow_.render(ctx, terrain_, grass_);
+    timer_.end(kPassShadow);
+  }
+
+  // 2. Geometry into the G-buffer.
+  timer_.begin(kPassGBuffer);
+  gbufferPass_.render(ctx, gbuffer_, terrain_, grass_);
+  timer_.end(kPassGBuffer);
+
+  // 3. Deferred lighting into the default framebuffer.
+  timer_.begin(kPassLighting);
+  lighting_.render(ctx, gbuffer_, shadow_.map(), outWidth, outHeight);
+  timer_.end(kPassLighting);
+  if (capture && capture->requested && !capture->withUi) readBack(*capture, outWidth, outHeight);
+
+  // 4. The settings panel.
+  timer_.begin(kPassUi);
+  ui_.render();
+  timer_.end(kPassUi);
+  if (capture && capture->requested && capture->withUi) readBack(*capture, outWidth, outHeight);
+}
+
+}  // namespace render

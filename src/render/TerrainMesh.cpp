@@ -1,0 +1,80 @@
+#include "render/TerrainMesh.h"
+
+#include "scene/Materials.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace render {
+
+namespace {
+struct TerrainVertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+};
+
+gfx::Texture upload(const scene::Image& img, GLenum internalFormat, const char* label) {
+  gfx::TextureDesc d;
+  d.width = img.width;
+  d.height = img.height;
+  d.internalFormat = internalFormat;
+  d.wrap = GL_REPEAT;
+  d.minFilter = GL_LINEAR_MIPMAP_LINEAR;
+  d.mipmaps = true;
+  return gfx::Texture(d, label, img.rgba.data());
+}
+}  // namespace
+
+void TerrainMesh::build(const scene::Terrain& terrain) {
+  const int n = terrain.cells() + 1;
+  const float cell = terrain.cellSize();
+  std::vector<TerrainVertex> vertices;
+  vertices.reserve(static_cast<std::size_t>(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      vertices.push_back({glm::vec3(-terrain.half() + i * cell, terrain.gridHeight(i, j), -terrain.half() + j * cell),
+                          terrain.vertexNormal(i, j)});
+  std::vector<std::uint32_t> indices;
+  indices.reserve(static_cast<std::size_t>(terrain.cells()) * terrain.cells() * 6);
+  for (int j = 0; j < terrain.cells(); ++j)
+    for (int i = 0; i < terrain.cells(); ++i) {
+      std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      // Split along a-d, the diagonal scene::Terrain::heightAt interpolates on. Counter-clockwise
+      // seen from above.
+      indices.insert(indices.end(), {a, d, b, a, c, d});
+    }
+  gfx::VertexFormat format;
+  format.add<float>(3).add<float>(3);  // position, normal
+  mesh_ = std::make_unique<gfx::Mesh>("terrain");
+  mesh_->addSubmesh(format, vertices, indices);
+  vertexCount_ = vertices.size();
+}
+
+void TerrainMesh::createMaterials() {
+  scene::GroundMaterial m = scene::makeGroundMaterial(256);
+  albedo_ = upload(m.albedo, GL_SRGB8_ALPHA8, "ground albedo");
+  normal_ = upload(m.normal, GL_RGBA8, "ground normal");
+  roughness_ = upload(m.roughness, GL_RGBA8, "ground roughness");
+  occlusion_ = upload(m.occlusion, GL_RGBA8, "ground occlusion");
+}
+
+void TerrainMesh::release() {
+  mesh_.reset();
+  albedo_ = gfx::Texture(gfx::NoCreate);
+  normal_ = gfx::Texture(gfx::NoCreate);
+  roughness_ = gfx::Texture(gfx::NoCreate);
+  occlusion_ = gfx::Texture(gfx::NoCreate);
+}
+
+void TerrainMesh::bindMaterials() const {
+  albedo_.bind(0);
+  normal_.bind(1);
+  roughness_.bind(2);
+  occlusion_.bind(3);
+}
+
+void TerrainMesh::draw() const {
+  if (mesh_) mesh_->draw(0);
+}
+
+}  // namespace render

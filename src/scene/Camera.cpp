@@ -1,0 +1,67 @@
+#include "scene/Camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scene {
+
+glm::vec3 Camera::forward() const {
+  float yaw = glm::radians(pose.yaw), pitch = glm::radians(pose.pitch);
+  return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw)};
+}
+
+glm::vec3 Camera::right() const {
+  float yaw = glm::radians(pose.yaw);
+  return {std::cos(yaw), 0.0f, std::sin(yaw)};
+}
+
+glm::mat4 Camera::view() const { return glm::lookAt(position(), position() + forward(), glm::vec3(0, 1, 0)); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  return glm::perspective(glm::radians(kFovY), std::max(aspect, 1e-3f), kNear, kFar);
+}
+
+void Camera::look(float dx, float dy, float sensitivity) {
+  pose.yaw = std::remainder(pose.yaw + dx * sensitivity, 360.0f);
+  pose.pitch = std::clamp(pose.pitch - dy * sensitivity, -89.0f, 89.0f);
+}
+
+void Camera::walk(const MoveInput& in, float dt, const Terrain& terrain) {
+  glm::vec3 f = forward();
+  glm::vec2 ahead = glm::length(glm::vec2(f.x, f.z)) > 1e-4f ? glm::normalize(glm::vec2(f.x, f.z)) : glm::vec2(0, -1);
+  glm::vec2 side(right().x, right().z);
+  glm::vec2 dir = ahead * in.forward + side * in.right;
+  if (glm::length(dir) > 1.0f) dir = glm::normalize(dir);
+  float speed = kWalkSpeed * (in.fast ? kFastFactor : 1.0f);
+  pose.x += dir.x * speed * dt;
+  pose.z += dir.y * speed * dt;
+  settle(terrain);
+}
+
+void Camera::settle(const Terrain& terrain) {
+  const float limit = terrain.half() - 0.5f;
+  if (!std::isfinite(pose.x)) pose.x = 0;
+  if (!std::isfinite(pose.z)) pose.z = 0;
+  pose.x = std::clamp(pose.x, -limit, limit);
+  pose.z = std::clamp(pose.z, -limit, limit);
+  pose.y = terrain.heightAt(pose.x, pose.z) + kEyeHeight;
+  if (!std::isfinite(pose.yaw)) pose.yaw = 0;
+  if (!std::isfinite(pose.pitch)) pose.pitch = 0;
+  pose.yaw = std::remainder(pose.yaw, 360.0f);
+  pose.pitch = std::clamp(pose.pitch, -89.0f, 89.0f);
+}
+
+void frustumCorners(const glm::mat4& viewProj, glm::vec3 out[8]) {
+  glm::mat4 inv = glm::inverse(viewProj);
+  int n = 0;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) {
+        glm::vec4 p = inv * glm::vec4(x * 2.0f - 1.0f, y * 2.0f - 1.0f, z * 2.0f - 1.0f, 1.0f);
+        out[n++] = glm::vec3(p) / p.w;
+      }
+}
+
+}  // namespace scene

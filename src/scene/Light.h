@@ -1,0 +1,39 @@
+// The scene's light as the renderer needs it, derived from the settings each frame: the sun (a
+// direction) or a point light (a position above the ground), with its colour and shadow resolution.
+#pragma once
+
+#include "scene/Settings.h"
+#include "scene/Terrain.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+
+namespace scene {
+
+struct Light {
+  LightType type = LightType::Sun;
+  glm::vec3 direction{0, 1, 0};  // towards the light (sun)
+  glm::vec3 position{0, 5, 0};   // world position (point)
+  glm::vec3 radiance{1, 1, 1};   // colour * intensity
+  float range = 40.0f;           // point light: distance where it fades out; shadow far plane
+  int shadowResolution = 2048;   // texels per side (per cube face for a point light)
+};
+
+inline glm::vec3 directionFromAngles(float yawDeg, float pitchDeg) {
+  float y = glm::radians(yawDeg), p = glm::radians(pitchDeg);
+  return {std::cos(p) * std::sin(y), std::sin(p), -std::cos(p) * std::cos(y)};
+}
+
+inline Light makeLight(const Settings& s, const Terrain& terrain) {
+  Light l;
+  l.type = s.lightType;
+  l.direction = directionFromAngles(s.lightYaw, s.lightPitch);
+  const glm::vec3& p = s.pointLightPosition;
+  l.position = glm::vec3(p.x, terrain.heightAt(p.x, p.z) + p.y, p.z);
+  l.radiance = s.lightColor * s.lightIntensity;
+  l.shadowResolution = static_cast<int>(s.lightType == LightType::Point ? s.shadowMapSize / 2 : s.shadowMapSize);
+  return l;
+}
+
+}  // namespace scene

@@ -1,0 +1,294 @@
+#include "scene/Settings.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <sstream>
+
+namespace scene {
+
+bool Settings::operator==(const Settings& o) const {
+  return lightPitch == o.lightPitch && lightYaw == o.lightYaw && lightIntensity == o.lightIntensity &&
+         lightColor == o.lightColor && ambientOcclusion == o.ambientOcclusion && bladeCount == o.bladeCount &&
+         skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
+         windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
+         pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui;
+}
+
+namespace {
+
+std::string trim(const std::string& s) {
+  auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  auto b = s.find_last_not_of(" \t\r\n");
+  return s.substr(a, b - a + 1);
+}
+
+// Strict number parsing: the whole string must be a finite number.
+bool parseDouble(const std::string& text, double& out) {
+  std::string t = trim(text);
+  if (t.empty() || t.size() > 64) return false;
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parseBool(const std::string& text, bool& out) {
+  std::string t = trim(text);
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (t == "true" || t == "1" || t == "on" || t == "yes") { out = true; return true; }
+  if (t == "false" || t == "0" || t == "off" || t == "no") { out = false; return true; }
+  return false;
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+// One entry per setting: how to parse it into Settings, how to print it.
+struct Field {
+  const char* name;
+  std::function<SetResult(Settings&, const std::string&, std::string&)> set;
+  std::function<std::string(const Settings&)> json;
+};
+
+template <typename T>
+Field floatField(const char* name, T Settings::*member, double lo, double hi) {
+  return {name,
+          [=](Settings& s, const std::string& v, std::string& why) {
+            double d;
+            if (!parseDouble(v, d)) {
+              why = "expected a number";
+              return SetResult::Invalid;
+            }
+            double c = std::clamp(d, lo, hi);
+            s.*member = static_cast<T>(c);
+            if (c != d) {
+              why = "out of range [" + fmt(lo) + ", " + fmt(hi) + "], clamped to " + fmt(c);
+              return SetResult::Clamped;
+            }
+            return SetResult::Applied;
+          },
+          [=](const Settings& s) { return fmt(static_cast<double>(s.*member)); }};
+}
+
+Field intField(const char* name, std::int64_t Settings::*member, std::int64_t lo, std::int64_t hi) {
+  return {name,
+          [=](Settings& s, const std::string& v, std::string& why) {
+            double d;
+            if (!parseDouble(v, d) || d != std::floor(d)) {
+              why = "expected a whole number";
+              return SetResult::Invalid;
+            }
+            // Clamp in double first: values like 1e300 must not overflow the integer conversion.
+            double c = std::clamp(d, static_cast<double>(lo), static_cast<double>(hi));
+            s.*member = static_cast<std::int64_t>(c);
+            if (c != d) {
+              why = "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "], clamped to " +
+                    std::to_string(s.*member);
+              return SetResult::Clamped;
+            }
+            return SetResult::Applied;
+          },
+          [=](const Settings& s) { return std::to_string(s.*member); }};
+}
+
+Field boolField(const char* name, bool Settings::*member) {
+  return {name,
+          [=](Settings& s, const std::string& v, std::string& why) {
+            bool b;
+            if (!parseBool(v, b)) {
+              why = "expected true or false";
+              return SetResult::Invalid;
+            }
+            s.*member = b;
+            return SetResult::Applied;
+          },
+          [=](const Settings& s) { return std::string(s.*member ? "true" : "false"); }};
+}
+
+Field colorField(const char* name, glm::vec3 Settings::*member) {
+  return {name,
+          [=](Settings& s, const std::string& v, std::string& why) {
+            if (!parseColor(v, s.*member)) {
+              why = "expected a colour as #rrggbb";
+              return SetResult::Invalid;
+            }
+            return SetResult::Applied;
+          },
+          [=](const Settings& s) { return quote(formatColor(s.*member)); }};
+}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = {
+      floatField("lightPitch", &Settings::lightPitch, -10.0, 90.0),
+      floatField("lightYaw", &Settings::lightYaw, -180.0, 180.0),
+      floatField("lightIntensity", &Settings::lightIntensity, 0.0, 20.0),
+      colorField("lightColor", &Settings::lightColor),
+      floatField("ambientOcclusion", &Settings::ambientOcclusion, 0.0, 1.0),
+      intField("bladeCount", &Settings::bladeCount, 0, kMaxBlades),
+      colorField("skyColor", &Settings::skyColor),
+      floatField("mouseSensitivity", &Settings::mouseSensitivity, 0.01, 2.0),
+      boolField("shadows", &Settings::shadows),
+      floatField("windDirection", &Settings::windDirection, -360.0, 360.0),
+      floatField("windSpeed", &Settings::windSpeed, 0.0, 20.0),
+      intField("seed", &Settings::seed, 0, kMaxSeed),
+      {"lightType",
+       [](Settings& s, const std::string& v, std::string& why) {
+         std::string t = trim(v);
+         if (t == "sun" || t == "directional") s.lightType = LightType::Sun;
+         else if (t == "point") s.lightType = LightType::Point;
+         else {
+           why = "expected sun or point";
+           return SetResult::Invalid;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(s.lightType == LightType::Point ? "point" : "sun"); }},
+      {"pointLightPosition",
+       [](Settings& s, const std::string& v, std::string& why) {
+         // "x,y,z": x and z in metres on the field, y in metres above the ground there.
+         std::stringstream in(v);
+         std::string part;
+         double c[3];
+         int n = 0;
+         while (std::getline(in, part, ',')) {
+           if (n == 3 || !parseDouble(part, c[n])) { n = -1; break; }
+           ++n;
+         }
+         if (n != 3) {
+           why = "expected x,y,z (three numbers)";
+           return SetResult::Invalid;
+         }
+         glm::vec3 want(c[0], c[1], c[2]);
+         glm::vec3 got = glm::clamp(want, glm::vec3(-1000.0f, 0.2f, -1000.0f), glm::vec3(1000.0f, 100.0f, 1000.0f));
+         s.pointLightPosition = got;
+         if (got != want) {
+           why = "out of range (x, z in [-1000, 1000], y in [0.2, 100]), clamped";
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) {
+         const auto& p = s.pointLightPosition;
+         return quote(fmt(p.x) + "," + fmt(p.y) + "," + fmt(p.z));
+       }},
+      intField("shadowMapSize", &Settings::shadowMapSize, 256, 4096),
+      boolField("ui", &Settings::ui),
+  };
+  return table;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+std::string urlDecode(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') out += ' ';
+    else if (s[i] == '%' && i + 2 < s.size() && hexDigit(s[i + 1]) >= 0 && hexDigit(s[i + 2]) >= 0) {
+      out += static_cast<char>(hexDigit(s[i + 1]) * 16 + hexDigit(s[i + 2]));
+      i += 2;
+    } else out += s[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+bool parseColor(const std::string& text, glm::vec3& out) {
+  std::string t = trim(text);
+  if (t.size() == 6) t = "#" + t;  // URL-friendly: "ffcc88" as well as "#ffcc88"
+  if (t.size() != 7 || t[0] != '#') return false;
+  int v[6];
+  for (int i = 0; i < 6; ++i)
+    if ((v[i] = hexDigit(t[i + 1])) < 0) return false;
+  out = glm::vec3(v[0] * 16 + v[1], v[2] * 16 + v[3], v[4] * 16 + v[5]) / 255.0f;
+  return true;
+}
+
+std::string formatColor(const glm::vec3& c) {
+  auto byte = [](float f) { return static_cast<int>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f)); };
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buf;
+}
+
+SetResult setSetting(Settings& s, const std::string& name, const std::string& value, std::string* warning) {
+  constexpr std::size_t kMaxValue = 256;
+  std::string shownValue = value.size() > 40 ? value.substr(0, 40) + "..." : value;
+  for (const auto& f : fields()) {
+    if (name != f.name) continue;
+    std::string why;
+    SetResult r;
+    if (value.size() > kMaxValue) {
+      why = "value is too long";
+      r = SetResult::Invalid;
+    } else {
+      r = f.set(s, value, why);
+    }
+    if (r != SetResult::Applied && warning)
+      *warning = std::string("setting '") + f.name + "': " + (r == SetResult::Invalid ? "ignored '" : "'") +
+                 shownValue + "': " + why;
+    return r;
+  }
+  if (warning) {
+    std::string shownName = name.size() > 40 ? name.substr(0, 40) + "..." : name;
+    *warning = "unknown setting '" + shownName + "' ignored";
+  }
+  return SetResult::Unknown;
+}
+
+std::vector<std::string> applySettings(Settings& s, const std::string& pairs, bool decode) {
+  std::vector<std::string> warnings;
+  std::string item;
+  auto flush = [&] {
+    std::string t = trim(item);
+    item.clear();
+    if (t.empty()) return;
+    auto eq = t.find('=');
+    std::string name = decode ? urlDecode(t.substr(0, eq)) : t.substr(0, eq);
+    std::string value = eq == std::string::npos ? "" : (decode ? urlDecode(t.substr(eq + 1)) : t.substr(eq + 1));
+    std::string w;
+    if (setSetting(s, trim(name), value, &w) != SetResult::Applied) warnings.push_back(w);
+  };
+  for (char c : pairs) {
+    if (c == '\n' || (decode && c == '&')) flush();
+    else item += c;
+  }
+  flush();
+  return warnings;
+}
+
+std::string toJson(const Settings& s) {
+  std::string out = "{";
+  bool first = true;
+  for (const auto& f : fields()) {
+    if (!first) out += ",";
+    first = false;
+    out += quote(f.name) + ":" + f.json(s);
+  }
+  return out + "}";
+}
+
+std::vector<std::string> settingNames() {
+  std::vector<std::string> names;
+  for (const auto& f : fields()) names.push_back(f.name);
+  return names;
+}
+
+}  // namespace scene

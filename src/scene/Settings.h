@@ -1,0 +1,65 @@
+// Every user-facing setting, as plain data with default member initialisers. The settings panel
+// edits it, the renderer reads it, URL parameters / window.grass.set / native --set write it through
+// one parser (Settings::set), and reset restores the defaults. No GL in here.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace scene {
+
+enum class LightType : int { Sun = 0, Point = 1 };
+
+struct Settings {
+  // Light (the report's menu).
+  float lightPitch = 32.0f;                      // degrees above the horizon
+  float lightYaw = -35.0f;                       // degrees, 0 = from +Z towards -Z, clockwise from above
+  float lightIntensity = 3.2f;                   // multiplier of the light colour
+  glm::vec3 lightColor{1.0f, 0.95f, 0.86f};      // linear-ish RGB from #rrggbb
+  float ambientOcclusion = 0.75f;                // 0..1: strength of the AO-scaled indirect light
+  std::int64_t bladeCount = 250000;
+  glm::vec3 skyColor{0.45f, 0.64f, 0.90f};
+  float mouseSensitivity = 0.12f;                // degrees per pixel
+  bool shadows = true;
+  // Beyond the report.
+  float windDirection = 30.0f;                   // degrees, direction the wind blows towards
+  float windSpeed = 3.0f;                        // m/s
+  std::int64_t seed = 1337;
+  LightType lightType = LightType::Sun;
+  glm::vec3 pointLightPosition{0.0f, 2.5f, -6.0f};  // x, height above the ground, z (metres)
+  std::int64_t shadowMapSize = 2048;             // texels per side of each shadow map (face)
+  bool ui = true;                                // show the settings panel
+
+  bool operator==(const Settings& o) const;
+  bool operator!=(const Settings& o) const { return !(*this == o); }
+};
+
+// Limits shared by the parser, the panel and the renderer.
+inline constexpr std::int64_t kMaxBlades = 4000000;
+inline constexpr std::int64_t kMaxSeed = 2147483647;
+
+enum class SetResult { Applied, Clamped, Invalid, Unknown };
+
+// Applies one "name" = "value" pair. Out-of-range values are clamped (Clamped); values that do not
+// parse leave the setting unchanged (Invalid); unknown names change nothing (Unknown). `warning`
+// receives one human-readable line for anything but Applied.
+SetResult setSetting(Settings& s, const std::string& name, const std::string& value, std::string* warning);
+
+// Applies "name=value" pairs separated by newlines or '&' (URL query syntax, with %XX decoding when
+// `urlDecode`); returns the warnings, one per rejected or clamped pair.
+std::vector<std::string> applySettings(Settings& s, const std::string& pairs, bool urlDecode);
+
+// All settings as one flat JSON object with the public names.
+std::string toJson(const Settings& s);
+
+// The names, in panel order (for the URL builder and tests).
+std::vector<std::string> settingNames();
+
+// "#rrggbb" <-> colour. parseColor returns false (and leaves `out`) for anything else.
+bool parseColor(const std::string& text, glm::vec3& out);
+std::string formatColor(const glm::vec3& c);
+
+}  // namespace scene

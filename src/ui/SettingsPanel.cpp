@@ -1,0 +1,77 @@
+#include "ui/SettingsPanel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace ui {
+
+void SettingsPanel::applyStyle(float scale) {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& st = ImGui::GetStyle();
+  st.WindowRounding = 6.0f;
+  st.FrameRounding = 4.0f;
+  st.GrabRounding = 4.0f;
+  st.WindowBorderSize = 0.0f;
+  st.Colors[ImGuiCol_WindowBg].w = 0.82f;
+  st.ScaleAllSizes(scale);
+  ImGui::GetIO().FontGlobalScale = scale;
+}
+
+PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
+  PanelAction action = PanelAction::None;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Grass settings");
+
+  ImGui::Text("%.2f ms/frame (%.0f FPS)", view.frameMs, view.frameMs > 0 ? 1000.0f / view.frameMs : 0.0f);
+  ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
+              static_cast<unsigned long long>(view.verticesDrawn));
+  if (view.gpuTimers)
+    ImGui::Text("GPU ms: shadow %.2f  gbuffer %.2f  light %.2f  ui %.2f", std::max(view.gpuMs[0], 0.0f),
+                std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f), std::max(view.gpuMs[3], 0.0f));
+  if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
+  ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
+                                        : "Click the scene (or press F) to walk and look");
+
+  if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int type = static_cast<int>(s.lightType);
+    ImGui::RadioButton("Sun", &type, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("Point light", &type, 1);
+    s.lightType = static_cast<scene::LightType>(type);
+    ImGui::SliderFloat("Pitch", &s.lightPitch, -10.0f, 90.0f, "%.1f deg");
+    ImGui::SliderFloat("Yaw", &s.lightYaw, -180.0f, 180.0f, "%.1f deg");
+    ImGui::SliderFloat("Intensity", &s.lightIntensity, 0.0f, 20.0f, "%.2f");
+    ImGui::ColorEdit3("Colour", &s.lightColor.x);
+    if (s.lightType == scene::LightType::Point) {
+      ImGui::DragFloat3("Position (x, height, z)", &s.pointLightPosition.x, 0.1f);
+      s.pointLightPosition = glm::clamp(s.pointLightPosition, glm::vec3(-1000, 0.2f, -1000), glm::vec3(1000, 100, 1000));
+    }
+    ImGui::SliderFloat("Ambient occlusion", &s.ambientOcclusion, 0.0f, 1.0f, "%.2f");
+    ImGui::ColorEdit3("Sky colour", &s.skyColor.x);
+  }
+  if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int blades = static_cast<int>(s.bladeCount);
+    if (ImGui::SliderInt("Blades", &blades, 0, static_cast<int>(scene::kMaxBlades), "%d",
+                         ImGuiSliderFlags_Logarithmic))
+      s.bladeCount = std::clamp<std::int64_t>(blades, 0, scene::kMaxBlades);
+    ImGui::SliderFloat("Wind direction", &s.windDirection, -180.0f, 180.0f, "%.0f deg");
+    ImGui::SliderFloat("Wind speed", &s.windSpeed, 0.0f, 20.0f, "%.1f m/s");
+    int seed = static_cast<int>(s.seed);
+    if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
+  }
+  if (ImGui::CollapsingHeader("Shadows and camera", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Checkbox("Shadow map", &s.shadows);
+    int size = static_cast<int>(s.shadowMapSize);
+    if (ImGui::SliderInt("Shadow map size", &size, 256, 4096)) s.shadowMapSize = std::clamp(size, 256, 4096);
+    ImGui::SliderFloat("Mouse sensitivity", &s.mouseSensitivity, 0.01f, 2.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  }
+  if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;
+  ImGui::TextDisabled("%s", view.renderer.c_str());
+  ImGui::End();
+  return action;
+}
+
+}  // namespace ui

@@ -1,0 +1,96 @@
+// Settings parsing and clamping: the one parser behind URL parameters, window.grass.set and --set.
+#include "scene/Settings.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace scene;
+
+TEST(Settings, AppliesValidValues) {
+  Settings s;
+  std::string w;
+  EXPECT_EQ(setSetting(s, "lightPitch", "45", &w), SetResult::Applied);
+  EXPECT_FLOAT_EQ(s.lightPitch, 45.0f);
+  EXPECT_EQ(setSetting(s, "bladeCount", "200000", &w), SetResult::Applied);
+  EXPECT_EQ(s.bladeCount, 200000);
+  EXPECT_EQ(setSetting(s, "shadows", "false", &w), SetResult::Applied);
+  EXPECT_FALSE(s.shadows);
+  EXPECT_EQ(setSetting(s, "lightColor", "#ff8000", &w), SetResult::Applied);
+  EXPECT_FLOAT_EQ(s.lightColor.r, 1.0f);
+  EXPECT_NEAR(s.lightColor.g, 128.0f / 255.0f, 1e-6);
+  EXPECT_FLOAT_EQ(s.lightColor.b, 0.0f);
+  EXPECT_EQ(setSetting(s, "lightType", "point", &w), SetResult::Applied);
+  EXPECT_EQ(s.lightType, LightType::Point);
+  EXPECT_EQ(setSetting(s, "pointLightPosition", "1,2,3", &w), SetResult::Applied);
+  EXPECT_EQ(s.pointLightPosition, glm::vec3(1, 2, 3));
+}
+
+TEST(Settings, ClampsOutOfRange) {
+  Settings s;
+  std::string w;
+  EXPECT_EQ(setSetting(s, "ambientOcclusion", "7", &w), SetResult::Clamped);
+  EXPECT_FLOAT_EQ(s.ambientOcclusion, 1.0f);
+  EXPECT_NE(w.find("ambientOcclusion"), std::string::npos);
+  EXPECT_EQ(setSetting(s, "bladeCount", "1e12", &w), SetResult::Clamped);
+  EXPECT_EQ(s.bladeCount, kMaxBlades);
+  EXPECT_EQ(setSetting(s, "bladeCount", "-5", &w), SetResult::Clamped);
+  EXPECT_EQ(s.bladeCount, 0);
+  EXPECT_EQ(setSetting(s, "lightPitch", "-1e300", &w), SetResult::Clamped);
+  EXPECT_FLOAT_EQ(s.lightPitch, -10.0f);
+}
+
+TEST(Settings, InvalidValuesLeaveTheSettingUnchanged) {
+  Settings s;
+  const Settings before = s;
+  std::string w;
+  for (const char* bad : {"", "abc", "NaN", "Infinity", "-inf", "1.5.2", "12px", "0x", " "}) {
+    EXPECT_EQ(setSetting(s, "lightIntensity", bad, &w), SetResult::Invalid) << bad;
+    EXPECT_FALSE(w.empty());
+  }
+  EXPECT_EQ(setSetting(s, "bladeCount", "2.5", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "shadows", "maybe", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "skyColor", "#12345", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "skyColor", "#gg0000", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "lightType", "laser", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "pointLightPosition", "1,2", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "seed", std::string(1000, '9'), &w), SetResult::Invalid);
+  EXPECT_EQ(s, before);
+}
+
+TEST(Settings, UnknownNamesAreReported) {
+  Settings s;
+  std::string w;
+  EXPECT_EQ(setSetting(s, "bladeCnt", "5", &w), SetResult::Unknown);
+  EXPECT_NE(w.find("bladeCnt"), std::string::npos);
+  EXPECT_EQ(s, Settings{});
+}
+
+TEST(Settings, AppliesUrlQueries) {
+  Settings s;
+  auto warnings = applySettings(s, "bladeCount=1000&skyColor=%23102030&shadows=off&nope=1", true);
+  EXPECT_EQ(s.bladeCount, 1000);
+  EXPECT_EQ(formatColor(s.skyColor), "#102030");
+  EXPECT_FALSE(s.shadows);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("nope"), std::string::npos);
+}
+
+TEST(Settings, JsonListsEverySettingAndRoundTrips) {
+  Settings s;
+  s.lightColor = glm::vec3(1.0f, 0.5f, 0.25f);
+  std::string json = toJson(s);
+  for (const auto& name : settingNames()) EXPECT_NE(json.find("\"" + name + "\":"), std::string::npos) << name;
+  EXPECT_NE(json.find("\"lightColor\":\"#ff8040\""), std::string::npos);
+  EXPECT_NE(json.find("\"shadows\":true"), std::string::npos);
+}
+
+TEST(Settings, ColorsParseWithOrWithoutHash) {
+  glm::vec3 c;
+  EXPECT_TRUE(parseColor("#a0b0c0", c));
+  EXPECT_EQ(formatColor(c), "#a0b0c0");
+  EXPECT_TRUE(parseColor("A0B0C0", c));
+  EXPECT_EQ(formatColor(c), "#a0b0c0");
+  EXPECT_FALSE(parseColor("#a0b0c", c));
+  EXPECT_FALSE(parseColor("red", c));
+}
