@@ -15,8 +15,8 @@ uniform sampler2D uDepth;
 
 uniform mat4 uInvViewProj;
 uniform vec3 uCameraPos;
-uniform vec3 uLightColor;      // colour * intensity
-uniform vec3 uSkyColor;
+uniform vec3 uLightColor;      // colour * intensity, linear
+uniform vec3 uSkyColor;        // linear
 uniform float uAmbient;        // the ambientOcclusion setting: strength of the indirect light
 uniform bool uShadows;
 
@@ -31,11 +31,13 @@ uniform vec3 uLightDir;        // towards the light
 uniform vec2 uShadowTexel;     // 1 / shadow map size
 #endif
 
+// The sky's radiance, scaled so that after tone mapping the sky straight up shows about the
+// chosen sky colour; the horizon is paler, as haze makes it.
 vec3 skyRadiance(vec3 dir) {
   float up = clamp(dir.y, -0.2, 1.0);
-  vec3 horizon = mix(uSkyColor, vec3(0.95, 0.93, 0.88), 0.45);
-  vec3 zenith = uSkyColor * 0.75;
-  vec3 sky = mix(horizon, zenith, pow(max(up, 0.0), 0.6));
+  vec3 zenith = uSkyColor * 1.6;
+  vec3 horizon = mix(uSkyColor * 1.6, vec3(1.35, 1.32, 1.25), 0.45);
+  vec3 sky = mix(horizon, zenith, pow(max(up, 0.0), 0.5));
 #ifndef POINT_LIGHT
   float s = max(dot(dir, uLightDir), 0.0);
   sky += uLightColor * (pow(s, 900.0) * 3.0 + pow(s, 12.0) * 0.08);

@@ -46,7 +46,8 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));
   p.set("uCameraPos", ctx.camera.position());
   p.set("uLightColor", ctx.light.radiance);
-  p.set("uSkyColor", ctx.settings.skyColor);
+  // Colours are picked in sRGB; shading happens in linear light.
+  p.set("uSkyColor", glm::pow(ctx.settings.skyColor, glm::vec3(2.2f)));
   p.set("uAmbient", ctx.settings.ambientOcclusion);
   p.set("uShadows", ctx.settings.shadows ? 1 : 0);
   if (point) {

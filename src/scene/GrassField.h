@@ -23,7 +23,7 @@ struct BladeInstance {
 static_assert(sizeof(BladeInstance) == 20, "BladeInstance must match the 20-byte instance format");
 
 inline constexpr float kBladeBaseHeight = 0.55f;  // metres, multiplied by BladeInstance::height
-inline constexpr float kBladeBaseWidth = 0.045f;  // metres at the root
+inline constexpr float kBladeBaseWidth = 0.06f;   // metres at the root
 
 struct GrassLayout {
   GrassLayout(std::int64_t bladeCount, float fieldSize, std::uint32_t seed);

@@ -31,7 +31,7 @@ inline Light makeLight(const Settings& s, const Terrain& terrain) {
   l.direction = directionFromAngles(s.lightYaw, s.lightPitch);
   const glm::vec3& p = s.pointLightPosition;
   l.position = glm::vec3(p.x, terrain.heightAt(p.x, p.z) + p.y, p.z);
-  l.radiance = s.lightColor * s.lightIntensity;
+  l.radiance = glm::pow(s.lightColor, glm::vec3(2.2f)) * s.lightIntensity;  // sRGB colour -> linear
   l.shadowResolution = static_cast<int>(s.lightType == LightType::Point ? s.shadowMapSize / 2 : s.shadowMapSize);
   return l;
 }

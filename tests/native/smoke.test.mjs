@@ -12,7 +12,8 @@ test('grass --frames 3 --screenshot writes a PNG that is not blank', async () =>
   assert.equal(r.image.width, 320);
   assert.equal(r.image.height, 180);
   assert.ok(lumaStdDev(r.image) > 10, 'the frame has structure');
-  assert.ok(greenFraction(r.image, { y0: 0.6 }) > 0.2, 'grass in the lower part of the frame');
+  // Right of the panel, near the camera: grass.
+  assert.ok(greenFraction(r.image, { x0: 0.5, y0: 0.7 }) > 0.15, 'grass in the lower right of the frame');
   assert.ok(r.stats.instancesDrawn > 0);
   assert.match(r.stats.renderer, /\S/);
   assert.equal(r.stderr.trim(), '', 'nothing on stderr');

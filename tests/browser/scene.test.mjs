@@ -1,0 +1,137 @@
+// Behaviour of the scene in the browser, checked on pixels: each setting changes the picture the
+// way it should. One page, 320x180, animation clock frozen.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { meanColor, greenFraction, compare } from '../lib/pixels.mjs';
+import { GOLDEN, HILL_SHADOW, cameraArg, query } from '../lib/scenes.mjs';
+
+let browser, server, p;
+const set = (s) => p.page.evaluate((x) => window.grass.set(x), s);
+const camera = (c) => p.page.evaluate((x) => window.grass.camera(x), c);
+const shot = () => capture(p.page);
+
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+  const url = `${server.url}?probe=false&${query(GOLDEN.settings)}&camera=${cameraArg(GOLDEN.camera)}&time=${GOLDEN.time}`;
+  p = await openPage(browser, url, { width: 320, height: 180 });
+});
+after(async () => {
+  await p?.close();
+  await browser?.close();
+  await server?.close();
+});
+
+test('bladeCount 0 shows bare ground where 200,000 blades cover it', async () => {
+  const near = { y0: 0.7, y1: 1.0 };
+  await set({ bladeCount: 0 });
+  const bare = greenFraction(await shot(), near);
+  await set({ bladeCount: 200000 });
+  const covered = greenFraction(await shot(), near);
+  assert.ok(bare < 0.03, `bare ground green fraction ${bare.toFixed(3)}`);
+  assert.ok(covered > 0.25, `grass green fraction ${covered.toFixed(3)}`);
+  const stats = await p.page.evaluate(() => window.grass.stats());
+  assert.equal(stats.bladeCount, 200000);
+});
+
+test('shadows darken the slope behind the hill that shadows-off leaves lit', async () => {
+  await set({ ...HILL_SHADOW.settings, bladeCount: 50000 });
+  await camera(HILL_SHADOW.camera);
+  await set({ shadows: false });
+  const lit = meanColor(await shot(), HILL_SHADOW.region).luma;
+  await set({ shadows: true });
+  const shadowed = meanColor(await shot(), HILL_SHADOW.region).luma;
+  // At a 7 degree sun the sky's indirect light is about as strong as the direct light on this
+  // slope, so losing the direct part takes off 10-20 %.
+  assert.ok(shadowed < lit * 0.92 && lit - shadowed > 4, `shadowed ${shadowed.toFixed(1)} vs lit ${lit.toFixed(1)}`);
+});
+
+test('ambientOcclusion 0 darkens the shaded areas', async () => {
+  // Same hill shadow: there only indirect light reaches the ground.
+  await set({ shadows: true, ambientOcclusion: 0.75 });
+  const withAo = meanColor(await shot(), HILL_SHADOW.region).luma;
+  await set({ ambientOcclusion: 0 });
+  const noAo = meanColor(await shot(), HILL_SHADOW.region).luma;
+  assert.ok(noAo < withAo * 0.8, `AO 0: ${noAo.toFixed(1)} vs AO 0.75: ${withAo.toFixed(1)}`);
+  await p.page.evaluate(() => window.grass.reset());
+});
+
+test('lightColor tints the lit ground', async () => {
+  await set({ ...GOLDEN.settings, bladeCount: 0 });
+  await camera(GOLDEN.camera);
+  const ground = { y0: 0.6, y1: 1.0 };
+  const white = meanColor(await shot(), ground);
+  await set({ lightColor: '#ff3020' });
+  const red = meanColor(await shot(), ground);
+  // The sky's bluish indirect light stays, so the tint is partial.
+  assert.ok(red.r / red.b > (white.r / white.b) * 1.15, `r/b ${(white.r / white.b).toFixed(2)} -> ${(red.r / red.b).toFixed(2)}`);
+  assert.ok(red.r / red.g > (white.r / white.g) * 1.15, `r/g ${(white.r / white.g).toFixed(2)} -> ${(red.r / red.g).toFixed(2)}`);
+  assert.ok(red.g < white.g, 'less green light');
+});
+
+test('skyColor changes the sky', async () => {
+  const skyRegion = { y0: 0.0, y1: 0.2 };
+  const before = meanColor(await shot(), skyRegion);
+  await set({ skyColor: '#ff8800' });
+  const after = meanColor(await shot(), skyRegion);
+  assert.ok(before.b > before.r, 'default sky is blue');
+  assert.ok(after.r > after.b + 40, `orange sky r=${after.r.toFixed(0)} b=${after.b.toFixed(0)}`);
+});
+
+test('reset restores the defaults', async () => {
+  await set({ lightPitch: 60, skyColor: '#000000', shadows: false, windSpeed: 11 });
+  const changed = await p.page.evaluate(() => window.grass.settings());
+  assert.equal(changed.lightPitch, 60);
+  const after = await p.page.evaluate(() => window.grass.reset());
+  const defaults = await p.page.evaluate(() => window.grass.defaults());
+  assert.deepEqual(after, defaults);
+  assert.deepEqual(await p.page.evaluate(() => window.grass.settings()), defaults);
+  await set({ ui: false });
+});
+
+test('set clamps, ignores what does not parse, and reports it', async () => {
+  const before = p.messages.length;
+  const s = await set({ ambientOcclusion: 5, lightIntensity: 'bright', bladeCount: 1e12 });
+  assert.equal(s.ambientOcclusion, 1);
+  assert.equal(s.lightIntensity, (await p.page.evaluate(() => window.grass.defaults())).lightIntensity);
+  assert.equal(s.bladeCount, 4000000);
+  const warnings = p.messages.slice(before);
+  assert.equal(warnings.length, 3, warnings.join('\n'));
+  assert.ok(warnings.some((w) => /lightIntensity/.test(w)));
+  p.messages.length = before;
+  await set({ bladeCount: 20000 });
+});
+
+test('W walks the camera forward and its height follows the terrain', async () => {
+  await camera({ x: 0, z: 0, yaw: 90, pitch: 0 });  // looking towards +X
+  const start = await camera();
+  await p.page.keyboard.down('KeyW');
+  await p.page.evaluate(() => window.grass.frames(20));
+  await p.page.keyboard.up('KeyW');
+  const end = await camera();
+  assert.ok(end.x - start.x > 0.3, `moved ${(end.x - start.x).toFixed(2)} m along +X`);
+  assert.ok(Math.abs(end.z - start.z) < 0.01, 'no sideways drift');
+  const ground = await p.page.evaluate(([x, z]) => window.grass.heightAt(x, z), [end.x, end.z]);
+  assert.ok(Math.abs(end.y - (ground + 1.65)) < 1e-3, `eye height ${end.y} over ground ${ground}`);
+  assert.notEqual(start.y, end.y, 'the height changed with the ground');
+});
+
+test('wind changes the picture over time and freeze stops it', async () => {
+  await set({ ...GOLDEN.settings, bladeCount: 100000, windSpeed: 6 });
+  await camera(GOLDEN.camera);
+  await p.page.evaluate(() => window.grass.freeze(1.0));
+  const a = await shot();
+  await p.page.evaluate(() => window.grass.freeze(2.0));
+  const b = await shot();
+  const c = await shot();
+  assert.ok(compare(a, b).meanAbs > 2, `wind moved the blades (mean diff ${compare(a, b).meanAbs.toFixed(2)})`);
+  assert.equal(compare(b, c).meanAbs, 0, 'frozen clock: identical frames');
+  // Without wind, time changes nothing.
+  await set({ windSpeed: 0 });
+  const d = await shot();
+  await p.page.evaluate(() => window.grass.freeze(5.0));
+  const e = await shot();
+  assert.ok(compare(d, e).meanAbs < 0.01, 'no wind: still');
+  assert.deepEqual(p.messages, []);
+});

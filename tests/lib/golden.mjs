@@ -1,0 +1,35 @@
+// Golden images: compare a capture against tests/goldens/NAME.png. A missing reference fails with
+// the command that makes it; references are only written when GRASS_UPDATE_GOLDENS=1 (the
+// `npm run goldens` script), never as a side effect of a normal run.
+import fs from 'node:fs';
+import path from 'node:path';
+import { ROOT } from './harness.mjs';
+import { readPng, writePng, compare } from './pixels.mjs';
+
+export const GOLDEN_DIR = path.join(ROOT, 'tests/goldens');
+
+// Tolerances. Both targets draw through Mesa's llvmpipe, which is deterministic on one machine,
+// but its code generation follows the CPU's vector width and the driver's version, which moves
+// thin, sub-pixel blade edges by a pixel here and there. So: the mean difference must stay small,
+// and only a few percent of pixels may differ clearly (largest channel difference > 40 of 255).
+export const TOLERANCE = { meanAbs: 4.0, threshold: 40, fractionOver: 0.04 };
+
+export function checkGolden(name, img, tolerance = TOLERANCE) {
+  const file = path.join(GOLDEN_DIR, name + '.png');
+  if (process.env.GRASS_UPDATE_GOLDENS === '1') {
+    fs.mkdirSync(GOLDEN_DIR, { recursive: true });
+    writePng(file, img);
+    return { updated: true };
+  }
+  if (!fs.existsSync(file)) throw new Error(`golden image ${file} is missing: run \`npm run goldens\` and review it`);
+  const ref = readPng(file);
+  const d = compare(img, ref, tolerance.threshold);
+  if (d.meanAbs > tolerance.meanAbs || d.fractionOver > tolerance.fractionOver) {
+    const out = path.join(ROOT, 'build/test-output');
+    fs.mkdirSync(out, { recursive: true });
+    writePng(path.join(out, name + '.actual.png'), img);
+    throw new Error(`${name}: differs from its golden (mean ${d.meanAbs.toFixed(2)} > ${tolerance.meanAbs} or ` +
+      `${(d.fractionOver * 100).toFixed(2)}% > ${tolerance.fractionOver * 100}% of pixels); actual saved in build/test-output/`);
+  }
+  return d;
+}

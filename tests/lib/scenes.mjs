@@ -1,0 +1,22 @@
+// Fixed views shared by the browser and native tests, so both targets are checked on the same
+// pictures. Poses are {x, y, z, yaw, pitch}; y is ignored (the camera stands on the ground).
+export const GOLDEN = {
+  width: 320,
+  height: 180,
+  time: 1.5,
+  camera: { x: -8, y: 0, z: 22, yaw: 20, pitch: -6 },
+  settings: { seed: 1337, ui: false },
+};
+
+// Looking at a slope that faces the low sun but lies in the shadow of a hill between it and the
+// sun (found by ray-marching the terrain of seed 1337 towards the sun at pitch 7, yaw -35).
+export const HILL_SHADOW = {
+  camera: { x: -36, y: 0, z: 27, yaw: 180, pitch: -14 },
+  settings: { seed: 1337, lightPitch: 7, lightYaw: -35, ui: false },
+  // The shadowed slope fills the lower half of the frame.
+  region: { x0: 0.0, y0: 0.5, x1: 1.0, y1: 1.0 },
+};
+
+export const cameraArg = (c) => `${c.x},${c.y},${c.z},${c.yaw},${c.pitch}`;
+export const setArgs = (s) => Object.entries(s).flatMap(([k, v]) => ['--set', `${k}=${v}`]);
+export const query = (s) => Object.entries(s).map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&');
