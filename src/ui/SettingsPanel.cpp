@@ -21,9 +21,18 @@ void SettingsPanel::applyStyle(float scale) {
 
 PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   PanelAction action = PanelAction::None;
+  // The panel never covers more than about half the window; small windows start with it folded.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float scale = ImGui::GetIO().FontGlobalScale;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Grass settings");
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(220.0f * scale, display.x), 0),
+                                      ImVec2(std::max(display.x * 0.5f, 220.0f * scale), display.y - 20));
+  ImGui::SetNextWindowSize(ImVec2(std::min(340.0f * scale, display.x * 0.5f), 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(display.x < 640.0f || display.y < 400.0f, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Grass settings")) {
+    ImGui::End();
+    return action;
+  }
 
   ImGui::Text("%.2f ms/frame (%.0f FPS)", view.frameMs, view.frameMs > 0 ? 1000.0f / view.frameMs : 0.0f);
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),

@@ -19,7 +19,7 @@ after(async () => {
 });
 
 test('page loads, gets WebGL2 and draws instanced grass with the panel', async () => {
-  const p = await openPage(browser, server.url + '?probe=false', { width: 480, height: 320 });
+  const p = await openPage(browser, server.url + '?probe=false', { width: 800, height: 450 });
   try {
     const hasGl2 = await p.page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
     assert.ok(hasGl2, 'WebGL2 context');
@@ -30,7 +30,7 @@ test('page loads, gets WebGL2 and draws instanced grass with the panel', async (
     assert.match(stats.renderer, /\S/);
 
     const scene = await capture(p.page, { ui: false });
-    assert.equal(scene.width, 480);
+    assert.equal(scene.width, 800);
     assert.ok(lumaStdDev(scene) > 10, 'the frame has structure (not blank)');
     const withUi = await capture(p.page, { ui: true });
     // The panel sits in the top-left corner: dark, semi-opaque, so that corner changes.
