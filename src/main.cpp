@@ -26,5 +26,6 @@ int main(int argc, char** argv) {
   for (const auto& s : cmd.sets) application->applySettings(s, false);
   if (cmd.camera) application->setCamera(*cmd.camera);
   if (cmd.time) application->freeze(*cmd.time);
+  application->setCameraPath(cmd.cameraPath);
   return platform::run(*application, cmd);
 }

@@ -26,7 +26,7 @@
   function hideStatus() { statusBox.hidden = true; }
 
   // Parameters that are not settings: they steer the page itself.
-  const PAGE_PARAMS = new Set(['camera', 'time', 'probe']);
+  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath']);
 
   function moduleArguments(search) {
     const params = new URLSearchParams(search);
@@ -35,6 +35,8 @@
     for (const [name, value] of params) {
       if (name === 'camera') args.push('--camera', value);
       else if (name === 'time') args.push('--time', value);
+      else if (name === 'benchmark' && value === 'true') args.push('--benchmark');
+      else if (name === 'cameraPath' && value === 'bench') args.push('--camera-path');
       else if (!PAGE_PARAMS.has(name)) settings.push(encodeURIComponent(name) + '=' + encodeURIComponent(value));
     }
     if (settings.length) args.push('--query', settings.join('&'));
@@ -79,6 +81,9 @@
       return new Promise((resolve) => frameWaiters.push({ target, resolve }));
     },
     stats() { return JSON.parse(call('grass_stats')); },
+    // Milliseconds between frame starts since the last call (each frame waits until drawn when the
+    // page was opened with benchmark=true).
+    frameTimes() { return JSON.parse(call('grass_frame_times')); },
     heightAt(x, z) { return mod.ccall('grass_height_at', 'number', ['number', 'number'], [x, z]); },
     async capture(options) {
       const withUi = !!(options && options.ui);

@@ -74,6 +74,7 @@ void App::frame(const FrameInput& in) {
   if (stats_.frame > 0) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
+    if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);
   }
   lastSeconds_ = in.seconds;
   time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
@@ -81,6 +82,7 @@ void App::frame(const FrameInput& in) {
   // Input: look and walk.
   if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
   camera_.walk(in.move, dt, *terrain_);
+  if (cameraPath_) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
 
   // The settings panel edits settings_ directly; what it changed is rebuilt below.
   renderer_.beginUiFrame();

@@ -59,6 +59,10 @@ class App {
   bool setCamera(const scene::CameraPose& pose);
   void freeze(std::optional<float> t);
   std::string statsJson() const;
+  // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
+  // as a JSON array; then forgets them.
+  std::string takeFrameTimesJson();
+  void setCameraPath(bool on) { cameraPath_ = on; }
   float heightAt(float x, float z) const { return terrain_->heightAt(x, z); }
   void requestCapture(bool withUi);
   const render::Capture& capture() const { return capture_; }
@@ -85,6 +89,9 @@ class App {
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;
   std::string grassError_;
+  bool cameraPath_ = false;
+  std::uint64_t pathFrame_ = 0;
+  std::vector<float> frameTimes_;
 };
 
 }  // namespace app

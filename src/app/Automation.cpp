@@ -54,6 +54,13 @@ void App::requestCapture(bool withUi) {
   capture_.ready = false;
 }
 
+std::string App::takeFrameTimesJson() {
+  std::string out = "[";
+  for (std::size_t i = 0; i < frameTimes_.size(); ++i) out += (i ? "," : "") + num(frameTimes_[i]);
+  frameTimes_.clear();
+  return out + "]";
+}
+
 std::string App::statsJson() const {
   const auto& c = stats_.counters;
   std::string gpu = "null";

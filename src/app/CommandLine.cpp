@@ -49,7 +49,8 @@ const char* usageText() {
          "  --width w --height h  window size in pixels (default 1280x720)\n"
          "  --screenshot out.png  save the last frame as PNG\n"
          "  --stats out.json      save the last frame's statistics as JSON\n"
-         "  --benchmark           no vsync; wait for the GPU after every frame\n"
+         "  --benchmark           no vsync; wait for the GPU after every frame; record frame times\n"
+         "  --camera-path         walk the benchmark's fixed camera path\n"
          "  --help                this text\n";
 }
 
@@ -67,6 +68,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     std::string v;
     if (a == "--help" || a == "-h") out.help = true;
     else if (a == "--benchmark") out.benchmark = true;
+    else if (a == "--camera-path") out.cameraPath = true;
     else if (a == "--set") {
       if (!value(v)) return false;
       if (v.find('=') == std::string::npos) {

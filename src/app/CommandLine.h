@@ -19,7 +19,8 @@ struct CommandLine {
   int width = 1280, height = 720;
   std::string screenshot;            // --screenshot out.png (the last frame)
   std::string statsPath;             // --stats out.json (after the last frame)
-  bool benchmark = false;            // --benchmark: no vsync, glFinish after each frame
+  bool benchmark = false;            // --benchmark: no vsync, wait for the GPU after each frame
+  bool cameraPath = false;           // --camera-path: follow the benchmark's camera path
   bool help = false;
 };
 

@@ -134,7 +134,9 @@ int run(app::App& app, const app::CommandLine& cmd) {
       }
       if (!cmd.statsPath.empty()) {
         std::ofstream out(cmd.statsPath);
-        out << app.statsJson() << "\n";
+        std::string stats = app.statsJson();
+        if (cmd.benchmark) stats.insert(stats.size() - 1, ",\"frameTimes\":" + app.takeFrameTimesJson());
+        out << stats << "\n";
         if (!out) {
           std::fprintf(stderr, "grass: could not write %s\n", cmd.statsPath.c_str());
           exitCode = 1;

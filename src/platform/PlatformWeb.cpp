@@ -5,6 +5,7 @@
 // web/app.js calls to implement window.grass.
 #include "platform/Platform.h"
 
+#include "gfx/Gl.h"
 #include "ui/SettingsPanel.h"
 
 #include <GLFW/glfw3.h>
@@ -34,6 +35,7 @@ struct WebState {
   bool locked = false;
   int width = 0, height = 0;
   std::uint64_t frame = 0;
+  bool benchmark = false;
 };
 WebState g;
 
@@ -123,6 +125,12 @@ void frame(void*) {
   g.lookDx = g.lookDy = 0;
 
   g.app->frame(in);
+  if (g.benchmark) {
+    // glFinish only flushes in browsers; reading a pixel back waits until the frame is drawn, so
+    // the next frame's start time measures this one.
+    std::uint8_t px[4];
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  }
   ++g.frame;
   EM_ASM({ if (Module.onFrame) Module.onFrame($0); }, static_cast<double>(g.frame));
 }
@@ -131,6 +139,7 @@ void frame(void*) {
 
 int run(app::App& app, const app::CommandLine& cmd) {
   g.app = &app;
+  g.benchmark = cmd.benchmark;
   if (!glfwInit()) {
     std::fprintf(stderr, "grass: GLFW could not initialise\n");
     return 1;
@@ -208,6 +217,7 @@ EMSCRIPTEN_KEEPALIVE void grass_freeze(int frozen, double t) {
   theApp().freeze(frozen ? std::optional<float>(static_cast<float>(t)) : std::nullopt);
 }
 EMSCRIPTEN_KEEPALIVE const char* grass_stats() { return out(theApp().statsJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_frame_times() { return out(theApp().takeFrameTimesJson()); }
 EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
   return theApp().heightAt(static_cast<float>(x), static_cast<float>(z));
 }

@@ -53,6 +53,19 @@ void Camera::settle(const Terrain& terrain) {
   pose.pitch = std::clamp(pose.pitch, -89.0f, 89.0f);
 }
 
+CameraPose benchmarkPose(std::uint64_t frame, const Terrain& terrain) {
+  const float radius = 18.0f;
+  const float angle = static_cast<float>(frame % 3600) * (6.28318530718f / 3600.0f);  // 1.4 m/s
+  Camera c;
+  c.pose.x = radius * std::sin(angle);
+  c.pose.z = radius * std::cos(angle);
+  // Walking counter-clockwise seen from above: the direction of travel is the tangent.
+  c.pose.yaw = 90.0f - glm::degrees(angle) + 180.0f;
+  c.pose.pitch = -8.0f;
+  c.settle(terrain);
+  return c.pose;
+}
+
 void frustumCorners(const glm::mat4& viewProj, glm::vec3 out[8]) {
   glm::mat4 inv = glm::inverse(viewProj);
   int n = 0;

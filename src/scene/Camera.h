@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+
 namespace scene {
 
 struct CameraPose {
@@ -45,6 +47,10 @@ class Camera {
   void settle(const Terrain& terrain);
   void setPose(const CameraPose& p) { pose = p; }
 };
+
+// The benchmark's fixed camera path: a slow walk around a circle of 18 m radius about the field's
+// centre, looking ahead along it and a little down, at `frame` frames of 1/60 s.
+CameraPose benchmarkPose(std::uint64_t frame, const Terrain& terrain);
 
 // The eight world-space corners of a view-projection's frustum (for light fitting and culling).
 void frustumCorners(const glm::mat4& viewProj, glm::vec3 out[8]);
