@@ -60,6 +60,8 @@ add_library(grass_scene STATIC
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
   src/scene/Materials.cpp
+  src/scene/Culling.cpp
+  src/scene/GrassLod.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
@@ -132,7 +134,8 @@ else()
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
-      tests/unit/MaterialsTest.cpp)
+      tests/unit/MaterialsTest.cpp
+      tests/unit/LodCullingTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -1,7 +1,11 @@
-// The benchmark: each scenario renders at 1280x720 along a fixed camera path over the default
+// The benchmark. Each scenario renders at 1280x720 along a fixed camera path over the default
 // terrain, discards warm-up frames, and times frames that each wait until they are drawn (a 1-pixel
 // readback in the browser, glFinish natively), so a software GPU cannot queue frames and fake the
 // timings. Browser: headless Chromium with ANGLE on GL/EGL, vsync and the frame cap lifted.
+//
+// The machine is shared and noisy, so the optimized and the reference mode of one scenario are
+// measured side by side: alternating blocks of frames (in one page in the browser, in alternating
+// processes natively), and each mode's figure is the median over its blocks' frames.
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -15,19 +19,57 @@ const target = opt('--target', 'both');
 const quick = args.includes('--quick');
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
-const WARMUP = quick ? 2 : 5;
-const MAX_FRAMES = quick ? 8 : 40;
-const MAX_SECONDS = quick ? 6 : 25;  // per scenario, after warm-up (at least 5 frames are timed)
+const WARMUP = quick ? 3 : 6;
+const ROUNDS = quick ? 1 : 2;
+const BLOCK_SECONDS = quick ? 4 : 12;   // aim per block; at least MIN_BLOCK frames, at most MAX_BLOCK
+const MIN_BLOCK = quick ? 4 : 10, MAX_BLOCK = quick ? 10 : 30;
 
-// The scenarios: blade counts with shadows on and off.
-const COUNTS = quick ? [0, 20000, 350000] : [0, 20000, 350000, 1000000];
-const scenarios = [];
-for (const shadows of [true, false]) for (const bladeCount of COUNTS) scenarios.push({ bladeCount, shadows });
+// Blade counts, shadows on; 4M and 16M on fields whose side grows so the density stays that of 1M on
+// 100 m. The reference mode (the report's renderer) runs up to 1,000,000.
+const FIELD = { 0: 100, 350000: 100, 1000000: 100, 4000000: 200, 16000000: 400 };
+const counts = quick ? [0, 350000, 1000000] : [0, 350000, 1000000, 4000000, 16000000];
+const scenarios = counts.map((bladeCount) => ({ bladeCount, terrainSize: FIELD[bladeCount], shadows: true,
+  modes: bladeCount <= 1000000 ? ['optimized', 'reference'] : ['optimized'] }));
+if (!quick) scenarios.push({ bladeCount: 1000000, terrainSize: 100, shadows: false, modes: ['optimized', 'reference'] });
+// The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
+const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
+const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
+  reference: mode === 'reference' });
 
-function summarize(times) {
-  const s = [...times].sort((a, b) => a - b);
-  const q = (p) => s[Math.min(s.length - 1, Math.floor(p * (s.length - 1) + 0.5))];
-  return { frameMsMedian: +q(0.5).toFixed(2), frameMsP95: +q(0.95).toFixed(2), frames: s.length };
+const median = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.floor((s.length - 1) / 2)] : NaN; };
+const p95 = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.ceil(0.95 * (s.length - 1)))]; };
+const blockFrames = (msPerFrame) => Math.max(MIN_BLOCK, Math.min(MAX_BLOCK, Math.floor((BLOCK_SECONDS * 1000) / Math.max(msPerFrame, 1))));
+
+function row(targetName, sc, mode, times, stats) {
+  return {
+    target: targetName, mode, bladeCount: sc.bladeCount, terrainSize: sc.terrainSize, shadows: sc.shadows,
+    frameMsMedian: +median(times).toFixed(2), frameMsP95: +p95(times).toFixed(2), frames: times.length,
+    gpuMs: stats.gpuMs ?? null, bladesDrawn: stats.bladesDrawn, instancesDrawn: stats.instancesDrawn,
+    verticesDrawn: stats.verticesDrawn, lodInstances: stats.lodInstances, drawCalls: stats.drawCalls,
+    bytesPerBlade: stats.bytesPerBlade, renderer: stats.renderer,
+  };
+}
+
+// --- browser ------------------------------------------------------------------------------------------
+async function openBenchPage(browser, server, settings) {
+  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  const q = 'probe=false&benchmark=true&cameraPath=bench&' + Object.entries(settings).map(([k, v]) => `${k}=${v}`).join('&');
+  await page.goto(`${server.url}?${q}`);
+  await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 300000 });
+  await page.evaluate(() => window.grass.ready);
+  return page;
+}
+
+// Sets the mode, lets two frames settle (the reference mode builds its buffer), times `n` frames.
+async function webBlock(page, mode, n) {
+  return page.evaluate(async ({ mode, n }) => {
+    const g = window.grass;
+    g.set({ reference: mode === 'reference' });
+    await g.frames(3);
+    g.frameTimes();
+    await g.frames(n);
+    return { times: g.frameTimes(), stats: g.stats() };
+  }, { mode, n });
 }
 
 async function benchWeb() {
@@ -36,24 +78,41 @@ async function benchWeb() {
   const results = [];
   try {
     for (const sc of scenarios) {
-      const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
-      const q = `probe=false&benchmark=true&cameraPath=bench&ui=false&bladeCount=${sc.bladeCount}&shadows=${sc.shadows}`;
-      await page.goto(`${server.url}?${q}`);
-      await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 120000 });
-      const r = await page.evaluate(async ({ warmup, maxFrames, maxSeconds }) => {
-        const g = window.grass;
-        await g.ready;
-        await g.frames(warmup);
-        g.frameTimes();  // forget the warm-up
-        const t0 = performance.now();
-        let n = 0;
-        while (n < maxFrames && (n < 5 || performance.now() - t0 < maxSeconds * 1000)) { await g.frames(1); ++n; }
-        return { times: g.frameTimes(), stats: g.stats() };
-      }, { warmup: WARMUP, maxFrames: MAX_FRAMES, maxSeconds: MAX_SECONDS });
+      const page = await openBenchPage(browser, server, settingsOf(sc, sc.modes[0]));
+      const times = {}, stats = {};
+      for (const m of sc.modes) {
+        times[m] = [];
+        // A short probe per mode sizes its blocks.
+        const probe = await webBlock(page, m, 2);
+        stats[m] = { n: blockFrames(median(probe.times)) };
+      }
+      await page.evaluate((w) => window.grass.frames(w), WARMUP);
+      for (let r = 0; r < ROUNDS; ++r)
+        for (const m of sc.modes) {
+          const b = await webBlock(page, m, stats[m].n);
+          times[m].push(...b.times);
+          stats[m].last = b.stats;
+        }
       await page.close();
-      results.push(row('web', sc, r.times, r.stats));
-      print(results[results.length - 1]);
+      for (const m of sc.modes) {
+        results.push(row('web', sc, m, times[m], stats[m].last));
+        print(results[results.length - 1]);
+      }
     }
+    // Count change: the longest of the two frames after it against the settled frames at the new count.
+    const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
+    const r = await page.evaluate(async ({ warmup, to }) => {
+      const g = window.grass;
+      await g.frames(warmup);
+      g.frameTimes();
+      await g.frames(8);
+      const before = g.frameTimes();
+      g.set({ bladeCount: to });
+      await g.frames(12);
+      return { before, after: g.frameTimes() };
+    }, { warmup: WARMUP, to: CHANGE.changeTo });
+    await page.close();
+    results.push(changeResult('web', r.before, r.after));
   } finally {
     await browser.close();
     await server.close();
@@ -61,16 +120,15 @@ async function benchWeb() {
   return results;
 }
 
-function runNative(sc) {
+// --- native -------------------------------------------------------------------------------------------
+function runNative(settings, frames, extra = []) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-bench-'));
   const stats = path.join(dir, 'stats.json');
-  // Native runs a fixed number of frames; pick it from a first short run's frame time.
+  const a = ['-a', '-s', `-screen 0 ${WIDTH}x${HEIGHT}x24`, path.join(ROOT, 'build/native/grass'), '--benchmark',
+    '--camera-path', '--width', String(WIDTH), '--height', String(HEIGHT), '--frames', String(frames), '--stats', stats,
+    ...Object.entries(settings).flatMap(([k, v]) => ['--set', `${k}=${v}`]), ...extra];
   return new Promise((resolve, reject) => {
-    const frames = sc.frames;
-    const a = ['-a', '-s', `-screen 0 ${WIDTH}x${HEIGHT}x24`, path.join(ROOT, 'build/native/grass'), '--benchmark',
-      '--camera-path', '--width', String(WIDTH), '--height', String(HEIGHT), '--frames', String(frames),
-      '--stats', stats, '--set', 'ui=false', '--set', `bladeCount=${sc.bladeCount}`, '--set', `shadows=${sc.shadows}`];
-    execFile('xvfb-run', a, { timeout: 600000 }, (err, stdout, stderr) => {
+    execFile('xvfb-run', a, { timeout: 900000 }, (err, stdout, stderr) => {
       if (err) return reject(new Error(`native benchmark failed: ${stderr || err.message}`));
       const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
       fs.rmSync(dir, { recursive: true, force: true });
@@ -82,34 +140,44 @@ function runNative(sc) {
 async function benchNative() {
   const results = [];
   for (const sc of scenarios) {
-    const probe = await runNative({ ...sc, frames: WARMUP + 3 });
-    const per = Math.max(...probe.frameTimes.slice(-2), 1);
-    const frames = Math.max(5, Math.min(MAX_FRAMES, Math.floor((MAX_SECONDS * 1000) / per)));
-    const s = await runNative({ ...sc, frames: WARMUP + frames });
-    const times = s.frameTimes.slice(WARMUP - 1);  // frame i's time is measured at frame i+1's start
-    results.push(row('native', sc, times, s));
-    print(results[results.length - 1]);
+    const times = {}, stats = {}, n = {};
+    for (const m of sc.modes) {
+      const probe = await runNative(settingsOf(sc, m), WARMUP + 2);
+      n[m] = blockFrames(median(probe.frameTimes.slice(-2)));
+      times[m] = [];
+    }
+    for (let r = 0; r < ROUNDS; ++r)
+      for (const m of sc.modes) {
+        const s = await runNative(settingsOf(sc, m), WARMUP + n[m]);
+        times[m].push(...s.frameTimes.slice(WARMUP - 1));  // interval i: frame i start to frame i+1 start
+        stats[m] = s;
+      }
+    for (const m of sc.modes) {
+      results.push(row('native', sc, m, times[m], stats[m]));
+      print(results[results.length - 1]);
+    }
   }
+  const at = WARMUP + 8;
+  const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
+  // frameTimes[i] spans frame i to i+1; frame `at` applies the change.
+  results.push(changeResult('native', s.frameTimes.slice(WARMUP, at), s.frameTimes.slice(at)));
   return results;
 }
 
-function row(targetName, sc, times, stats) {
-  return {
-    target: targetName,
-    mode: 'reference',
-    bladeCount: sc.bladeCount,
-    terrainSize: 100,
-    shadows: sc.shadows,
-    ...summarize(times),
-    gpuMs: stats.gpuMs ?? null,
-    bladesDrawn: stats.bladeCount,
-    instancesDrawn: stats.instancesDrawn,
-    verticesDrawn: stats.verticesDrawn,
-    bytesPerBlade: stats.bytesPerBlade,
-    renderer: stats.renderer,
-  };
+function changeResult(targetName, before, after) {
+  const settled = median(after.slice(4));
+  const longest = Math.max(...after.slice(0, 2));
+  const c = { target: targetName, kind: 'countChange', mode: 'optimized', from: CHANGE.bladeCount, to: CHANGE.changeTo,
+    terrainSize: CHANGE.terrainSize, frameMsMedianBefore: +median(before).toFixed(2),
+    frameMsMedianAfter: +settled.toFixed(2), longestFrameMsAfterChange: +longest.toFixed(2),
+    ratioToSettled: +(longest / settled).toFixed(2) };
+  console.log(`${c.target.padEnd(7)} bladeCount ${c.from} -> ${c.to}: median ${c.frameMsMedianBefore} ms before, ` +
+    `${c.frameMsMedianAfter} ms settled after; longest of the 2 frames after the change ${c.longestFrameMsAfterChange} ms ` +
+    `(${c.ratioToSettled}x a settled frame)`);
+  return c;
 }
 
+// --- output -------------------------------------------------------------------------------------------
 function fmtGpu(g) {
   if (!g) return '-';
   return Object.entries(g).map(([k, v]) => `${k} ${v === null ? '-' : v.toFixed(1)}`).join(', ');
@@ -118,18 +186,29 @@ function fmtGpu(g) {
 let headerShown = false;
 function print(r) {
   if (!headerShown) {
-    console.log('target  mode       blades     shadows  median ms  p95 ms  frames  instances   vertices     GPU ms by pass');
+    console.log('target  mode        blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
     headerShown = true;
   }
-  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(10)} ${String(r.bladeCount).padStart(9)}  ${String(r.shadows).padEnd(7)}` +
-    ` ${r.frameMsMedian.toFixed(1).padStart(9)} ${r.frameMsP95.toFixed(1).padStart(7)} ${String(r.frames).padStart(7)}` +
-    ` ${String(r.instancesDrawn).padStart(10)} ${String(r.verticesDrawn).padStart(10)}   ${fmtGpu(r.gpuMs)}`);
+  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(10)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
+    ` ${r.frameMsMedian.toFixed(1).padStart(9)} ${r.frameMsP95.toFixed(1).padStart(7)} ${String(r.frames).padStart(6)}` +
+    ` ${String(r.bladesDrawn).padStart(13)} ${String(r.verticesDrawn).padStart(10)} ${String(r.bytesPerBlade).padStart(7)}  ${fmtGpu(r.gpuMs)}`);
+}
+
+function ratios(results) {
+  for (const t of ['web', 'native']) {
+    const get = (mode, n, shadows = true) => results.find((r) => r.target === t && r.mode === mode && r.bladeCount === n && r.shadows === shadows);
+    const ref = get('reference', 1000000), optim = get('optimized', 1000000), big = get('optimized', 16000000);
+    if (ref && optim) console.log(`${t}: reference / optimized at 1,000,000 blades with shadows: ${(ref.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
+    if (big && optim) console.log(`${t}: optimized 16,000,000 (400 m) / 1,000,000 (100 m): ${(big.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
+  }
 }
 
 const results = [];
 console.log(`Benchmark at ${WIDTH}x${HEIGHT}; ${os.cpus().length} CPU cores (${os.cpus()[0]?.model ?? 'unknown CPU'})`);
 if (target === 'web' || target === 'both') results.push(...await benchWeb());
 if (target === 'native' || target === 'both') results.push(...await benchNative());
+console.log();
+ratios(results);
 fs.mkdirSync(path.dirname(outFile), { recursive: true });
 fs.writeFileSync(outFile, JSON.stringify(results, null, 2) + '\n');
-console.log(`\nwrote ${path.relative(ROOT, outFile)}`);
+console.log(`wrote ${path.relative(ROOT, outFile)}`);

@@ -1,15 +1,51 @@
-// Grass blades, instanced as the report does it: a 5-vertex blade (position + texture coordinate,
-// no normals), per-instance root, rotation about y and height multiplier with attribute divisor 1.
-// Each blade bends along a circular arc by its own lean plus the wind; the normal is the "up" vector
-// bent the same way (the report's upward grass normal), with the blade's face normal for the frag.
+// Grass blades. Two ways to know where a blade stands:
+//  - reference (the report's): per-instance attributes root, rotation about y and height multiplier,
+//    with attribute divisor 1;
+//  - GPU_PLACEMENT: nothing per blade. Blade k = gl_InstanceID of tile uTile stands at the k-th point
+//    of the tile's R2 sequence, its rotation and height from a hash, its root on the terrain read
+//    from the height texture: bit for bit what scene/GrassField.cpp computes on the CPU. Far blades
+//    thin out by rank and widen to keep coverage (scene/GrassLod.h).
+// Either way the blade bends along a circular arc by its own lean plus the wind; the normal is the
+// "up" vector bent the same way (the report's upward grass normal), with the face normal for the frag.
 #include "common.glsl"
 #include "wind.glsl"
+#ifndef WIDEN_CAP
+#define WIDEN_CAP 1.0
+#endif
 
 layout(location = LOC_POSITION) in vec3 aPosition;   // x across [-0.5, 0.5], y along [0, 1]
 layout(location = LOC_TEXCOORD) in vec2 aTexCoord;
+
+#ifdef GPU_PLACEMENT
+uniform vec2 uTileOrigin;
+uniform float uTileSize;
+uniform uint uTile;
+uniform uint uSeed;
+uniform float uTileBlades;     // blades in this tile at full density
+uniform int uSubCell;          // -1: instance = blade of the tile; else instance = blade of this sub-cell
+uniform highp sampler2D uHeightMap;  // R32F, (cells + 1)^2 terrain heights
+uniform vec2 uFieldMin;
+uniform float uCellSize;
+uniform int uCells;
+uniform vec3 uCameraPos;
+uniform vec3 uDensity;         // full-density distance, minimum density, fade band
+
+float gridHeight(int i, int j) { return texelFetch(uHeightMap, ivec2(clamp(i, 0, uCells), clamp(j, 0, uCells)), 0).r; }
+
+// The drawn terrain surface at p, interpolated on the same triangles as scene::Terrain::heightAt.
+float terrainHeight(vec2 p) {
+  vec2 g = clamp((p - uFieldMin) / uCellSize, vec2(0.0), vec2(float(uCells)));
+  ivec2 c = min(ivec2(g), ivec2(uCells - 1));
+  vec2 f = g - vec2(c);
+  float h00 = gridHeight(c.x, c.y), h10 = gridHeight(c.x + 1, c.y);
+  float h01 = gridHeight(c.x, c.y + 1), h11 = gridHeight(c.x + 1, c.y + 1);
+  return f.x >= f.y ? h00 + f.x * (h10 - h00) + f.y * (h11 - h10) : h00 + f.y * (h01 - h00) + f.x * (h11 - h01);
+}
+#else
 layout(location = LOC_INSTANCE_ROOT) in vec3 iRoot;
 layout(location = LOC_INSTANCE_ROTATION) in float iRotation;
 layout(location = LOC_INSTANCE_HEIGHT) in float iHeight;
+#endif
 
 uniform mat4 uViewProj;
 uniform float uBladeHeight;
@@ -22,15 +58,44 @@ out vec3 vWorld;
 out float vVariation;
 
 void main() {
-  float variation = positionHash(iRoot.xz);
-  float height = uBladeHeight * iHeight;
-  float width = uBladeWidth * (0.75 + 0.5 * variation);
+#ifdef GPU_PLACEMENT
+  uint k = uSubCell < 0 ? uint(gl_InstanceID) : uint(gl_InstanceID) * 16u + uint(uSubCell);
+  uint cell = k % 16u, j = k / 16u;
+  uint n = hash32((uTile * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;
+  vec2 r2 = vec2(float((n * 3242174889u) >> 8), float((n * 2447445414u) >> 8)) * (1.0 / 16777216.0);
+  float sub = uTileSize / 4.0;
+  vec2 p = uTileOrigin + vec2(float(cell % 4u), float(cell / 4u)) * sub + r2 * sub;
+  uint h = hash32(uTile * 65537u + k * 2654435761u + uSeed);
+  vec3 root = vec3(p.x, terrainHeight(p), p.y);
+  float rotation = unitFloat(h) * 6.28318530718;
+  float heightMul = 0.6 + 0.8 * unitFloat(hash32(h));
 
-  vec3 side = vec3(cos(iRotation), 0.0, -sin(iRotation));
-  vec2 facing = vec2(sin(iRotation), cos(iRotation));
+  // Thinning with distance: blades ranked past the density at their distance shrink away over the
+  // fade band; the survivors widen so the meadow keeps its coverage.
+  float dist = distance(root.xz, uCameraPos.xz);
+  float density = dist <= uDensity.x ? 1.0 : max(uDensity.x * uDensity.x / (dist * dist), uDensity.y);
+  float rank = (float(k) + 0.5) / uTileBlades;
+  float keep = clamp((density * (1.0 + uDensity.z) - rank) / (density * uDensity.z), 0.0, 1.0);
+  // Coverage needs width * count to stay: widen by 1 / density, up to 3.5 times (wider blades read
+  // as cards); the terrain takes on the grass's colour in the distance for the rest.
+  float widen = min(1.0 / density, WIDEN_CAP);
+#else
+  vec3 root = iRoot;
+  float rotation = iRotation;
+  float heightMul = iHeight;
+  float keep = 1.0;
+  float widen = 1.0;
+#endif
+
+  float variation = positionHash(root.xz);
+  float height = uBladeHeight * heightMul * keep;
+  float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep;
+
+  vec3 side = vec3(cos(rotation), 0.0, -sin(rotation));
+  vec2 facing = vec2(sin(rotation), cos(rotation));
 
   // Total bend: a static lean along the blade's facing plus the wind.
-  vec2 bend = facing * (0.15 + 0.35 * variation) + windBend(iRoot.xz, variation);
+  vec2 bend = facing * (0.15 + 0.35 * variation) + windBend(root.xz, variation);
   float phi = max(length(bend), 1e-4);
   vec2 dir = bend / phi;
 
@@ -39,7 +104,7 @@ void main() {
   float a = phi * t;
   float horizontal = height * (1.0 - cos(a)) / phi;
   float vertical = height * sin(a) / phi;
-  vec3 world = iRoot + side * (aPosition.x * width) + vec3(dir.x * horizontal, vertical, dir.y * horizontal);
+  vec3 world = root + side * (aPosition.x * width) + vec3(dir.x * horizontal, vertical, dir.y * horizontal);
 
   vec3 tangent = vec3(dir.x * sin(a), cos(a), dir.y * sin(a));
   vUp = tangent;

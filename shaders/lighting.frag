@@ -29,6 +29,7 @@ uniform sampler2DShadow uShadowMap;
 uniform mat4 uLightViewProj;
 uniform vec3 uLightDir;        // towards the light
 uniform vec2 uShadowTexel;     // 1 / shadow map size
+uniform float uShadowCover;    // metres from the camera the shadow map covers
 #endif
 
 // The sky's radiance, scaled so that after tone mapping the sky straight up shows about the
@@ -118,6 +119,8 @@ void main() {
   vec3 L = uLightDir;
   vec3 radiance = uLightColor;
   float shadow = uShadows ? sunShadow(world, N) : 1.0;
+  // Fade out before the edge of the area the shadow map covers, rather than cut.
+  shadow = mix(shadow, 1.0, smoothstep(0.85 * uShadowCover, uShadowCover, length(toCamera)));
 #endif
 
   vec3 direct = cookTorrance(N, V, L, albedo, roughness, radiance);

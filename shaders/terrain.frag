@@ -10,6 +10,8 @@ uniform sampler2D uAlbedoMap;
 uniform sampler2D uNormalMap;
 uniform sampler2D uRoughnessMap;
 uniform sampler2D uOcclusionMap;
+uniform vec3 uCameraPos;
+uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
 
 const float kTileMetres = 3.0;
 
@@ -27,6 +29,13 @@ void main() {
   vec3 b = normalize(cross(t, n));
   b = -b;  // v grows towards +z
   vec3 mapped = normalize(t * tn.x + b * tn.y + n * tn.z);
+
+  // Far away the thinned grass no longer hides the soil; tint the soil towards the meadow's mean
+  // colour there, so the hills stay green.
+  float far = smoothstep(14.0, 45.0, distance(vWorld.xz, uCameraPos.xz)) * uGrassTint;
+  albedo = mix(albedo, vec3(0.085, 0.16, 0.03), far);
+  rough = mix(rough, 0.6, far);
+  ao = mix(ao, 0.7, far);
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   outNormal = encodeNormal(mapped, 0.0);

@@ -19,7 +19,7 @@ double nowSeconds() {
 }  // namespace
 
 App::App() {
-  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), kFieldSize, kTerrainCells);
+  buildTerrain();
   // The starting view: on a slope looking across the meadow, the sun from the side.
   camera_.pose = {-8.0f, 0.0f, 22.0f, 20.0f, -6.0f};
   camera_.settle(*terrain_);
@@ -45,16 +45,30 @@ void App::releaseGraphics() {
   sceneBuilt_ = false;
 }
 
+void App::buildTerrain() {
+  const int tiles = scene::tilesForField(settings_.terrainSize);
+  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), settings_.terrainSize,
+                                              tiles * scene::kCellsPerTile);
+  layout_ = scene::GrassLayout(settings_.bladeCount, settings_.terrainSize, static_cast<std::uint32_t>(settings_.seed));
+  tileBounds_.clear();
+  for (int t = 0; t < layout_.tileCount(); ++t) tileBounds_.push_back(scene::tileBounds(layout_, *terrain_, t));
+}
+
 void App::syncScene() {
-  if (!sceneBuilt_ || settings_.seed != built_.seed) {
-    if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed))
-      terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), kFieldSize, kTerrainCells);
+  const bool terrainChanged = settings_.seed != built_.seed || settings_.terrainSize != built_.terrainSize;
+  if (!sceneBuilt_ || terrainChanged) {
+    if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed) ||
+        terrain_->size() != settings_.terrainSize)
+      buildTerrain();
     camera_.settle(*terrain_);
-    if (graphicsReady_) renderer_.setTerrain(*terrain_);
+    if (graphicsReady_) renderer_.setTerrain(*terrain_, layout_.tilesPerSide);
   }
-  if (graphicsReady_ && (!sceneBuilt_ || settings_.seed != built_.seed || settings_.bladeCount != built_.bladeCount)) {
-    scene::GrassLayout layout(settings_.bladeCount, kFieldSize, static_cast<std::uint32_t>(settings_.seed));
-    if (!renderer_.setGrass(layout, *terrain_)) {
+  // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
+  layout_.count = settings_.bladeCount;
+  const bool grassChanged = terrainChanged || settings_.bladeCount != built_.bladeCount ||
+                            settings_.reference != built_.reference;
+  if (graphicsReady_ && (!sceneBuilt_ || grassChanged)) {
+    if (!renderer_.setGrass(layout_, *terrain_, settings_.reference)) {
       grassError_ = renderer_.error();
       std::fprintf(stderr, "[grass] %s\n", grassError_.c_str());
     } else {
@@ -90,7 +104,7 @@ void App::frame(const FrameInput& in) {
   if (settings_.ui) {
     ui::PanelView view;
     view.frameMs = stats_.frameMs;
-    view.bladesDrawn = stats_.counters.instances;
+    view.bladesDrawn = stats_.bladesDrawn;
     view.verticesDrawn = stats_.counters.vertices;
     view.renderer = renderer_.rendererName();
     view.error = grassError_;
@@ -102,14 +116,15 @@ void App::frame(const FrameInput& in) {
   syncScene();
 
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
-  render::FrameContext ctx{settings_, camera_, *terrain_, scene::makeLight(settings_, *terrain_), {}, {}, {}, w, h,
-                           time_, {}};
+  render::FrameContext ctx{settings_, camera_, *terrain_, layout_, tileBounds_, scene::makeLight(settings_, *terrain_),
+                           {}, {}, {}, w, h, time_, {}};
   ctx.view = camera_.view();
   ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
   ctx.viewProj = ctx.projection * ctx.view;
   renderer_.render(ctx, w, h, &capture_);
 
   stats_.counters = ctx.counters;
+  stats_.bladesDrawn = ctx.bladesDrawn;
   stats_.frame += 1;
   float cpu = static_cast<float>((nowSeconds() - t0) * 1000.0);
   stats_.cpuMs = stats_.frame == 1 ? cpu : stats_.cpuMs * 0.9f + cpu * 0.1f;

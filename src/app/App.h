@@ -30,12 +30,11 @@ struct FrameStats {
   float frameMs = 0.0f;        // wall time between the last two frames (smoothed)
   float cpuMs = 0.0f;          // time spent in frame() (smoothed)
   render::DrawCounters counters;
+  std::uint64_t bladesDrawn = 0;  // in the camera's view (G-buffer pass)
 };
 
 class App {
  public:
-  static constexpr float kFieldSize = 100.0f;   // metres
-  static constexpr int kTerrainCells = 200;     // 0.5 m grid
 
   App();
   ~App();
@@ -74,10 +73,13 @@ class App {
 
  private:
   void syncScene();  // rebuilds what the changed settings invalidate
+  void buildTerrain();
 
   scene::Settings settings_;
   scene::Settings built_;  // the settings the GPU scene was built from
   std::unique_ptr<scene::Terrain> terrain_;
+  scene::GrassLayout layout_{0, 100.0f, 0};
+  std::vector<scene::Aabb> tileBounds_;
   scene::Camera camera_;
   render::Renderer renderer_;
   ui::SettingsPanel panel_;

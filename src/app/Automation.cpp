@@ -79,9 +79,12 @@ std::string App::statsJson() const {
   return "{\"frame\":" + std::to_string(stats_.frame) + ",\"frameMs\":" + num(stats_.frameMs) +
          ",\"cpuMs\":" + num(stats_.cpuMs) + ",\"instancesDrawn\":" + std::to_string(c.instances) +
          ",\"verticesDrawn\":" + std::to_string(c.vertices) + ",\"drawCalls\":" + std::to_string(c.drawCalls) +
-         ",\"bladeCount\":" + std::to_string(renderer_.grass().bladeCount()) +
-         ",\"bytesPerBlade\":" + std::to_string(renderer_.grass().bytesPerBlade()) +
-         ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
+         ",\"bladeCount\":" + std::to_string(layout_.count) + ",\"bladesDrawn\":" + std::to_string(stats_.bladesDrawn) +
+         ",\"mode\":\"" + (settings_.reference ? "reference" : "optimized") + "\"" +
+         ",\"terrainSize\":" + num(settings_.terrainSize) + ",\"tiles\":" + std::to_string(layout_.tileCount()) +
+         ",\"bytesPerBlade\":" + std::to_string(settings_.reference ? renderer_.grass().referenceBytesPerBlade() : 0) +
+         ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
+         std::to_string(c.lodInstances[2]) + "]" + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
          ",\"error\":" + (grassError_.empty() ? "null" : "\"" + grassError_ + "\"") + "}";
 }

@@ -51,6 +51,7 @@ const char* usageText() {
          "  --stats out.json      save the last frame's statistics as JSON\n"
          "  --benchmark           no vsync; wait for the GPU after every frame; record frame times\n"
          "  --camera-path         walk the benchmark's fixed camera path\n"
+         "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
          "  --help                this text\n";
 }
 
@@ -76,6 +77,18 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
         return false;
       }
       out.sets.push_back(v);
+    } else if (a == "--change-at") {
+      std::string at;
+      if (!value(at) || !value(v)) {
+        error = "--change-at expects a frame number and name=value";
+        return false;
+      }
+      int frame;
+      if (!parseInt(at, 0, 100000000, frame) || v.find('=') == std::string::npos) {
+        error = "--change-at expects a frame number and name=value, got '" + at + " " + v + "'";
+        return false;
+      }
+      out.changes.push_back({frame, v});
     } else if (a == "--query") {
       if (!value(v)) return false;
       out.query = v;

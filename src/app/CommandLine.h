@@ -21,6 +21,11 @@ struct CommandLine {
   std::string statsPath;             // --stats out.json (after the last frame)
   bool benchmark = false;            // --benchmark: no vsync, wait for the GPU after each frame
   bool cameraPath = false;           // --camera-path: follow the benchmark's camera path
+  struct TimedSet {
+    int frame;
+    std::string pair;  // name=value
+  };
+  std::vector<TimedSet> changes;     // --change-at n name=value: apply a setting before frame n
   bool help = false;
 };
 

@@ -1,5 +1,7 @@
 #include "gfx/GpuTimer.h"
 
+#include <algorithm>
+
 namespace gfx {
 
 #ifndef GL_TIME_ELAPSED_EXT
@@ -18,7 +20,8 @@ void GpuTimer::release() {
   queries_.clear();
   pending_.clear();
   next_.clear();
-  ms_.clear();
+  samples_.clear();
+  sampleNext_.clear();
   available_ = false;
   active_ = -1;
 }
@@ -27,7 +30,8 @@ void GpuTimer::init(const std::vector<std::string>& passNames) {
   release();
   names_ = passNames;
   available_ = hasExtension("EXT_disjoint_timer_query_webgl2") || hasExtension("EXT_disjoint_timer_query");
-  ms_.assign(names_.size(), -1.0f);
+  samples_.assign(names_.size(), {});
+  sampleNext_.assign(names_.size(), 0);
   if (!available_) return;
   queries_.resize(names_.size());
   pending_.resize(names_.size());
@@ -69,8 +73,18 @@ void GpuTimer::collect() {
       pending_[p][s] = false;
       if (disjoint) continue;
       float v = static_cast<float>(ns) * 1e-6f;
-      ms_[p] = ms_[p] < 0.0f ? v : ms_[p] * 0.8f + v * 0.2f;
+      auto& ring = samples_[p];
+      if (static_cast<int>(ring.size()) < kWindow) ring.push_back(v);
+      else ring[sampleNext_[p]] = v;
+      sampleNext_[p] = (sampleNext_[p] + 1) % kWindow;
     }
+}
+
+float GpuTimer::ms(int pass) const {
+  if (pass < 0 || pass >= static_cast<int>(samples_.size()) || samples_[pass].empty()) return -1.0f;
+  std::vector<float> v = samples_[pass];
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
 }  // namespace gfx

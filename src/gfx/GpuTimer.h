@@ -32,8 +32,10 @@ class GpuTimer {
   // Collects finished queries; call once per frame, outside any begin/end.
   void collect();
 
-  // Smoothed milliseconds per pass (negative until a result arrived).
-  float ms(int pass) const { return pass < static_cast<int>(ms_.size()) ? ms_[pass] : -1.0f; }
+  // Median milliseconds per pass over the last kWindow results (negative until one arrived): a
+  // median, because one frame's shader compilation or a busy machine must not skew it.
+  static constexpr int kWindow = 8;
+  float ms(int pass) const;
   const std::vector<std::string>& names() const { return names_; }
 
  private:
@@ -42,7 +44,8 @@ class GpuTimer {
   std::vector<std::array<GLuint, kLatency>> queries_;
   std::vector<std::array<bool, kLatency>> pending_;
   std::vector<int> next_;
-  std::vector<float> ms_;
+  std::vector<std::vector<float>> samples_;  // ring of the last kWindow results per pass
+  std::vector<int> sampleNext_;
   int active_ = -1;
 };
 

@@ -67,4 +67,23 @@ void Mesh::draw(std::size_t submesh, long instanceCount) const {
   VertexArray::unbind();
 }
 
+void Mesh::drawRange(std::size_t submesh, std::size_t first, std::size_t count) const {
+  const Submesh& s = submeshes_.at(submesh);
+  const std::size_t indexSize = s.indexType == GL_UNSIGNED_BYTE ? 1 : s.indexType == GL_UNSIGNED_SHORT ? 2 : 4;
+  s.vao.bind();
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), s.indexType, reinterpret_cast<const void*>(first * indexSize));
+  GL_CHECK("Mesh::drawRange");
+  VertexArray::unbind();
+}
+
+void Mesh::drawInstances(std::size_t submesh, std::size_t instances) const {
+  const Submesh& s = submeshes_.at(submesh);
+  if (instances == 0) return;
+  s.vao.bind();
+  glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(s.indexCount), s.indexType, nullptr,
+                          static_cast<GLsizei>(instances));
+  GL_CHECK("Mesh::drawInstances");
+  VertexArray::unbind();
+}
+
 }  // namespace gfx

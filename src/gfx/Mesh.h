@@ -42,6 +42,11 @@ class Mesh {
 
   // Draws a submesh; instanced ones draw `instanceCount` instances (-1: all of them).
   void draw(std::size_t submesh, long instanceCount = -1) const;
+  // Draws `count` indices from `first` of a plain submesh.
+  void drawRange(std::size_t submesh, std::size_t first, std::size_t count) const;
+  // Draws `instances` instances of any submesh (per-instance buffer or not): the GPU-placement path
+  // builds each instance from gl_InstanceID.
+  void drawInstances(std::size_t submesh, std::size_t instances) const;
 
   std::size_t submeshCount() const { return submeshes_.size(); }
   std::size_t indexCount(std::size_t submesh) const { return submeshes_.at(submesh).indexCount; }

@@ -34,6 +34,7 @@ class Program {
   GLint uniform(const char* name) const;
   void set(const char* name, int v) const { glUniform1i(uniform(name), v); }
   void set(const char* name, float v) const { glUniform1f(uniform(name), v); }
+  void setUint(const char* name, unsigned v) const { glUniform1ui(uniform(name), v); }
   void set(const char* name, const glm::vec2& v) const;
   void set(const char* name, const glm::vec3& v) const;
   void set(const char* name, const glm::vec4& v) const;

@@ -118,6 +118,8 @@ int run(app::App& app, const app::CommandLine& cmd) {
     lastY = y;
     in.cursorLocked = locked;
 
+    for (const auto& c : cmd.changes)
+      if (c.frame == frame) app.applySettings(c.pair, false);
     const bool last = cmd.frames > 0 && frame + 1 >= cmd.frames;
     if (last && !cmd.screenshot.empty()) app.requestCapture(app.settings().ui);
     app.frame(in);

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "scene/Camera.h"
+#include "scene/Culling.h"
+#include "scene/GrassField.h"
+#include "scene/GrassLod.h"
 #include "scene/Light.h"
 #include "scene/Settings.h"
 #include "scene/Terrain.h"
@@ -10,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace render {
 
@@ -17,6 +21,7 @@ struct DrawCounters {
   std::uint64_t instances = 0;
   std::uint64_t vertices = 0;
   std::uint64_t drawCalls = 0;
+  std::uint64_t lodInstances[scene::kLodCount] = {0, 0, 0};  // optimized grass, all passes
   void add(std::uint64_t inst, std::uint64_t verts) {
     instances += inst;
     vertices += verts;
@@ -28,11 +33,24 @@ struct FrameContext {
   const scene::Settings& settings;
   const scene::Camera& camera;
   const scene::Terrain& terrain;
+  const scene::GrassLayout& layout;
+  const std::vector<scene::Aabb>& tileBounds;
   scene::Light light;
   glm::mat4 view, projection, viewProj;
   int width = 1, height = 1;
   float time = 0.0f;
   DrawCounters counters;
+  std::uint64_t bladesDrawn = 0;  // blades in the camera's (G-buffer) pass
+
+  bool reference() const { return settings.reference; }
 };
+
+// Tiles whose box meets a frustum (terrain tiles: any distance, all of them cast and receive).
+inline std::vector<int> visibleTiles(const std::vector<scene::Aabb>& bounds, const scene::Frustum& f) {
+  std::vector<int> out;
+  for (int t = 0; t < static_cast<int>(bounds.size()); ++t)
+    if (f.intersects(bounds[t])) out.push_back(t);
+  return out;
+}
 
 }  // namespace render

@@ -1,13 +1,17 @@
 #include "render/GBufferPass.h"
 
+#include <algorithm>
+
 namespace render {
 
 bool GBufferPass::create(bool floatNormals, std::string& error) {
   std::vector<std::string> defines;
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
   terrain_ = gfx::Program("terrain.vert", "terrain.frag", defines);
-  grass_ = gfx::Program("grass.vert", "grass.frag", defines);
-  for (const gfx::Program* p : {&terrain_, &grass_})
+  grassReference_ = gfx::Program("grass.vert", "grass.frag", defines);
+  defines.push_back("GPU_PLACEMENT");
+  grassPlaced_ = gfx::Program("grass.vert", "grass.frag", defines);
+  for (const gfx::Program* p : {&terrain_, &grassReference_, &grassPlaced_})
     if (!*p) {
       error = p->error();
       return false;
@@ -17,7 +21,8 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
 
 void GBufferPass::release() {
   terrain_ = gfx::Program(gfx::NoCreate);
-  grass_ = gfx::Program(gfx::NoCreate);
+  grassReference_ = gfx::Program(gfx::NoCreate);
+  grassPlaced_ = gfx::Program(gfx::NoCreate);
 }
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& terrain,
@@ -34,6 +39,29 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+  const scene::Frustum frustum(ctx.viewProj);
+
+  // Grass first: it covers most of the near ground, so the terrain behind it fails the depth test.
+  glDisable(GL_CULL_FACE);  // blades are two-sided
+  const gfx::Program& g = ctx.reference() ? grassReference_ : grassPlaced_;
+  g.use();
+  g.set("uViewProj", ctx.viewProj);
+  g.set("uGrassAlbedo", 0);
+  g.set("uGrassMaterial", 1);
+  grass.setUniforms(g, ctx.settings, ctx.time);
+  grass.bindMaterials(0, 1);
+  if (ctx.reference()) {
+    ctx.bladesDrawn += grass.drawReference(ctx.counters);
+  } else {
+    g.set("uHeightMap", 2);
+    terrain.bindHeightMap(2);
+    grass.setPlacementUniforms(g, ctx.layout, ctx.terrain, ctx.camera.position());
+    auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), 1e30f, -1);
+    const std::uint64_t before = ctx.counters.instances;
+    grass.drawTiles(g, ctx.layout, tiles, ctx.counters);
+    ctx.bladesDrawn += ctx.counters.instances - before;
+  }
+
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   terrain_.use();
@@ -42,19 +70,19 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   terrain_.set("uNormalMap", 1);
   terrain_.set("uRoughnessMap", 2);
   terrain_.set("uOcclusionMap", 3);
+  terrain_.set("uCameraPos", ctx.camera.position());
+  // The tint grows with the meadow's density (about 30 blades per square metre hide the soil).
+  const float perSquareMetre = static_cast<float>(ctx.layout.count) / (ctx.layout.fieldSize * ctx.layout.fieldSize);
+  terrain_.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
   terrain.bindMaterials();
-  terrain.draw();
-  ctx.counters.add(1, terrain.vertexCount());
-
-  glDisable(GL_CULL_FACE);
-  grass_.use();
-  grass_.set("uViewProj", ctx.viewProj);
-  grass_.set("uGrassAlbedo", 0);
-  grass_.set("uGrassMaterial", 1);
-  grass.setUniforms(grass_, ctx.settings, ctx.time);
-  grass.bindMaterials(0, 1);
-  grass.draw();
-  if (grass.bladeCount() > 0) ctx.counters.add(grass.bladeCount(), grass.bladeCount() * GrassRenderer::kBladeVertices);
+  if (ctx.reference()) {
+    terrain.draw();
+    ctx.counters.add(1, terrain.vertexCount());
+  } else {
+    auto tiles = visibleTiles(ctx.tileBounds, frustum);
+    ctx.counters.drawCalls += static_cast<std::uint64_t>(terrain.drawTiles(tiles));
+    ctx.counters.vertices += tiles.size() * terrain.vertexCountPerTile();
+  }
 }
 
 }  // namespace render

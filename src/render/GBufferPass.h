@@ -1,4 +1,5 @@
-// The geometry pass: terrain and grass write albedo, normal and material into the G-buffer.
+// The geometry pass: grass, then terrain, write albedo, normal and material into the G-buffer.
+// Optimized mode draws only the tiles in the camera's frustum, grass at its level of detail.
 #pragma once
 
 #include "gfx/Program.h"
@@ -18,7 +19,7 @@ class GBufferPass {
   void render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& terrain, const GrassRenderer& grass);
 
  private:
-  gfx::Program terrain_{gfx::NoCreate}, grass_{gfx::NoCreate};
+  gfx::Program terrain_{gfx::NoCreate}, grassReference_{gfx::NoCreate}, grassPlaced_{gfx::NoCreate};
 };
 
 }  // namespace render

@@ -16,6 +16,7 @@ struct BladeVertex {
 }  // namespace
 
 void GrassRenderer::create() {
+  // The report's blade: 5 vertices, position + texture coordinate, 3 triangles.
   const std::vector<BladeVertex> vertices = {
       {{-0.5f, 0.0f, 0.0f}, {0.0f, 0.0f}},  {{0.5f, 0.0f, 0.0f}, {1.0f, 0.0f}},
       {{-0.36f, 0.55f, 0.0f}, {0.14f, 0.55f}}, {{0.36f, 0.55f, 0.0f}, {0.86f, 0.55f}},
@@ -29,8 +30,20 @@ void GrassRenderer::create() {
   instanceFormat.add<float>(3);  // position (root)
   instanceFormat.add<float>(1);  // rotation
   instanceFormat.add<float>(1);  // heightMultiplier
-  mesh_ = std::make_unique<gfx::Mesh>("grass");
-  mesh_->addSubmesh(vertexFormat, vertices, indices, instanceFormat, std::vector<scene::BladeInstance>{});
+  reference_ = std::make_unique<gfx::Mesh>("grass (reference)");
+  reference_->addSubmesh(vertexFormat, vertices, indices, instanceFormat, std::vector<scene::BladeInstance>{});
+
+  // The levels of detail: the same attributes, no instance stream.
+  lods_ = std::make_unique<gfx::Mesh>("grass LODs");
+  for (int lod = 0; lod < scene::kLodCount; ++lod) {
+    std::vector<scene::BladeVertex2D> v2;
+    std::vector<std::uint16_t> idx;
+    scene::makeBlade(scene::kLodSegments[lod], v2, idx);
+    std::vector<BladeVertex> v;
+    for (const auto& p : v2) v.push_back({{p.x, p.y, 0.0f}, {p.u, p.v}});
+    lods_->addSubmesh(vertexFormat, v, idx);
+    lodVertices_[lod] = static_cast<int>(v.size());
+  }
 
   scene::GrassMaterial m = scene::makeGrassMaterial(16, 64);
   gfx::TextureDesc d;
@@ -45,26 +58,31 @@ void GrassRenderer::create() {
 }
 
 void GrassRenderer::release() {
-  mesh_.reset();
+  reference_.reset();
+  lods_.reset();
   albedo_ = gfx::Texture(gfx::NoCreate);
   material_ = gfx::Texture(gfx::NoCreate);
-  bladeCount_ = 0;
+  referenceBlades_ = 0;
 }
 
-bool GrassRenderer::setBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain) {
+bool GrassRenderer::setReferenceBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain) {
   std::vector<scene::BladeInstance> blades = scene::generateBlades(layout, terrain);
   error_.clear();
-  if (!mesh_->setInstances(0, blades)) {
+  if (!reference_->setInstances(0, blades)) {
     error_ = "could not allocate " + std::to_string(blades.size() * sizeof(scene::BladeInstance) / (1024 * 1024)) +
-             " MiB for " + std::to_string(blades.size()) + " grass blades";
-    bladeCount_ = 0;
+             " MiB for " + std::to_string(blades.size()) + " reference grass blades";
+    referenceBlades_ = 0;
     return false;
   }
-  bladeCount_ = blades.size();
+  referenceBlades_ = blades.size();
   return true;
 }
 
-std::size_t GrassRenderer::bytesPerBlade() const { return sizeof(scene::BladeInstance); }
+void GrassRenderer::dropReferenceBlades() {
+  if (referenceBlades_ == 0) return;
+  reference_->setInstances(0, std::vector<scene::BladeInstance>{});
+  referenceBlades_ = 0;
+}
 
 void GrassRenderer::bindMaterials(int albedoUnit, int materialUnit) const {
   albedo_.bind(albedoUnit);
@@ -80,8 +98,39 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uBladeWidth", scene::kBladeBaseWidth);
 }
 
-void GrassRenderer::draw() const {
-  if (mesh_ && bladeCount_ > 0) mesh_->draw(0);
+void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,
+                                         const scene::Terrain& terrain, const glm::vec3& eye) const {
+  p.set("uTileSize", layout.tileSize);
+  p.setUint("uSeed", layout.seed);
+  p.set("uFieldMin", glm::vec2(-terrain.half()));
+  p.set("uCellSize", terrain.cellSize());
+  p.set("uCells", terrain.cells());
+  p.set("uCameraPos", eye);
+  p.set("uDensity", glm::vec3(scene::kFullDensityDistance, scene::kMinDensity, scene::kFadeBand));
+}
+
+std::size_t GrassRenderer::drawReference(DrawCounters& counters) const {
+  if (!reference_ || referenceBlades_ == 0) return 0;
+  reference_->draw(0);
+  counters.add(referenceBlades_, referenceBlades_ * kReferenceVertices);
+  return referenceBlades_;
+}
+
+void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& layout,
+                              const std::vector<scene::TileDraw>& tiles, DrawCounters& counters) const {
+  if (!lods_) return;
+  const GLint origin = p.uniform("uTileOrigin"), tile = p.uniform("uTile"), blades = p.uniform("uTileBlades");
+  const GLint subCell = p.uniform("uSubCell");
+  for (const auto& t : tiles) {
+    const glm::vec2 o = layout.tileOrigin(t.tile);
+    glUniform2f(origin, o.x, o.y);
+    glUniform1ui(tile, static_cast<GLuint>(t.tile));
+    glUniform1f(blades, static_cast<float>(layout.bladesInTile(t.tile)));
+    glUniform1i(subCell, t.subCell);
+    lods_->drawInstances(static_cast<std::size_t>(t.lod), static_cast<std::size_t>(t.count));
+    counters.add(static_cast<std::uint64_t>(t.count), static_cast<std::uint64_t>(t.count) * lodVertices_[t.lod]);
+    counters.lodInstances[t.lod] += static_cast<std::uint64_t>(t.count);
+  }
 }
 
 }  // namespace render

@@ -1,43 +1,61 @@
-// The grass on the GPU, as the report builds it: one 5-vertex blade (position + texture coordinate)
-// in an instanced submesh whose per-instance data (root, rotation, height multiplier; 20 bytes) is
-// generated on the CPU from scene::GrassField and drawn with glDrawElementsInstanced.
+// The grass on the GPU, in two modes.
+//  - Reference (the report's way, kept to measure against): one 5-vertex blade in an instanced
+//    submesh whose per-instance data (root, rotation, height multiplier; 20 bytes a blade) is
+//    generated on the CPU and drawn in full, every blade, in every pass.
+//  - Optimized (default): no per-blade data at all. A tile's blades come from gl_InstanceID, the
+//    tile's origin and a hash (see scene/GrassField.h), roots read from the terrain height texture;
+//    visible tiles only, each at its level of detail and density (scene/GrassLod.h). Changing the
+//    blade count changes uniforms, nothing else.
 #pragma once
 
 #include "gfx/Mesh.h"
 #include "gfx/Program.h"
 #include "gfx/Texture.h"
+#include "render/FrameContext.h"
 #include "scene/GrassField.h"
+#include "scene/GrassLod.h"
 #include "scene/Settings.h"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace render {
 
 class GrassRenderer {
  public:
-  static constexpr int kBladeVertices = 5;
+  static constexpr int kReferenceVertices = 5;
 
   void create();
   void release();
-  // Regenerates the instances for a layout. Returns false (count 0) with error() if the GPU buffer
-  // could not be allocated.
-  bool setBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain);
+  // Reference mode: regenerates the per-instance buffer. Returns false (0 blades) with error() if
+  // the GPU buffer could not be allocated.
+  bool setReferenceBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain);
+  void dropReferenceBlades();
 
   void bindMaterials(int albedoUnit, int materialUnit) const;
-  // Sets the blade and wind uniforms of a grass program.
+  // Blade and wind uniforms shared by both modes.
   void setUniforms(const gfx::Program& p, const scene::Settings& s, float time) const;
-  void draw() const;
+  // Optimized-mode uniforms that stay for the frame (layout, terrain, camera, heights on `unit`).
+  void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::Terrain& terrain,
+                            const glm::vec3& eye) const;
 
-  std::size_t bladeCount() const { return bladeCount_; }
-  std::size_t bytesPerBlade() const;
-  std::size_t indexCount() const { return mesh_ ? mesh_->indexCount(0) : 0; }
+  // Draws every reference blade; returns the instances drawn.
+  std::size_t drawReference(DrawCounters& counters) const;
+  // Draws the planned tiles with GPU placement.
+  void drawTiles(const gfx::Program& p, const scene::GrassLayout& layout, const std::vector<scene::TileDraw>& tiles,
+                 DrawCounters& counters) const;
+
+  std::size_t referenceBladeCount() const { return referenceBlades_; }
+  std::size_t referenceBytesPerBlade() const { return sizeof(scene::BladeInstance); }
   const std::string& error() const { return error_; }
 
  private:
-  std::unique_ptr<gfx::Mesh> mesh_;
+  std::unique_ptr<gfx::Mesh> reference_;
+  std::unique_ptr<gfx::Mesh> lods_;  // one plain submesh per level of detail
+  int lodVertices_[scene::kLodCount] = {};
   gfx::Texture albedo_{gfx::NoCreate}, material_{gfx::NoCreate};
-  std::size_t bladeCount_ = 0;
+  std::size_t referenceBlades_ = 0;
   std::string error_;
 };
 

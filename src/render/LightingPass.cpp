@@ -57,6 +57,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
     p.set("uLightViewProj", shadow.viewProj[0]);
     p.set("uLightDir", ctx.light.direction);
     p.set("uShadowTexel", glm::vec2(1.0f / static_cast<float>(std::max(shadow.resolution, 1))));
+    p.set("uShadowCover", std::min(shadow.coverDistance, 1e6f));
   }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);

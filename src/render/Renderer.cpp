@@ -38,10 +38,15 @@ void Renderer::release() {
   grass_.release();
 }
 
-void Renderer::setTerrain(const scene::Terrain& terrain) { terrain_.build(terrain); }
+void Renderer::setTerrain(const scene::Terrain& terrain, int tilesPerSide) { terrain_.build(terrain, tilesPerSide); }
 
-bool Renderer::setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain) {
-  bool ok = grass_.setBlades(layout, terrain);
+bool Renderer::setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference) {
+  error_.clear();
+  if (!reference) {
+    grass_.dropReferenceBlades();
+    return true;
+  }
+  bool ok = grass_.setReferenceBlades(layout, terrain);
   error_ = grass_.error();
   return ok;
 }

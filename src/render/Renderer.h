@@ -39,8 +39,9 @@ class Renderer {
   bool create(std::string& error);
   void release();
 
-  void setTerrain(const scene::Terrain& terrain);
-  bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain);
+  void setTerrain(const scene::Terrain& terrain, int tilesPerSide);
+  // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
+  bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference);
 
   // Call before ImGui::NewFrame() (the GL backend's per-frame setup).
   void beginUiFrame() { ui_.newFrame(); }

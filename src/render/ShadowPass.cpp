@@ -1,19 +1,23 @@
 #include "render/ShadowPass.h"
 
 #include "scene/GrassField.h"
+#include "scene/GrassLod.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace render {
 
 bool ShadowPass::create(std::string& error) {
   terrainSun_ = gfx::Program("terrain.vert", "shadow.frag");
-  grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag");
   terrainPoint_ = gfx::Program("terrain.vert", "shadow.frag", {"POINT_SHADOW"});
+  grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag");
   grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", {"POINT_SHADOW"});
-  for (const gfx::Program* p : {&terrainSun_, &grassSun_, &terrainPoint_, &grassPoint_})
+  grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT"});
+  grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT", "POINT_SHADOW"});
+  for (const gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_})
     if (!*p) {
       error = p->error();
       return false;
@@ -22,10 +26,8 @@ bool ShadowPass::create(std::string& error) {
 }
 
 void ShadowPass::release() {
-  terrainSun_ = gfx::Program(gfx::NoCreate);
-  grassSun_ = gfx::Program(gfx::NoCreate);
-  terrainPoint_ = gfx::Program(gfx::NoCreate);
-  grassPoint_ = gfx::Program(gfx::NoCreate);
+  for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_})
+    *p = gfx::Program(gfx::NoCreate);
   map_ = ShadowMap();
 }
 
@@ -57,22 +59,109 @@ bool ShadowPass::prepare(const scene::Light& light) {
   return ok;
 }
 
-glm::mat4 ShadowPass::fitSun(const glm::vec3& lightDir, const scene::Terrain& terrain) {
-  // The field's bounding box (with room for the tallest blades) in light view space.
+namespace {
+glm::mat4 lightView(const glm::vec3& lightDir, const glm::vec3& centre, float back) {
+  glm::vec3 up = std::abs(lightDir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  return glm::lookAt(centre + lightDir * back, centre, up);
+}
+
+// The depth range (in light view space) that holds the whole field, so every caster is in.
+void fieldDepthRange(const glm::mat4& view, const scene::Terrain& terrain, float& zNear, float& zFar, glm::vec3* lo,
+                     glm::vec3* hi) {
   const float h = terrain.half();
   const float top = terrain.maxHeight() + scene::kBladeBaseHeight * 1.5f;
-  const glm::vec3 centre(0.0f, (terrain.minHeight() + top) * 0.5f, 0.0f);
-  glm::vec3 up = std::abs(lightDir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-  glm::mat4 view = glm::lookAt(centre + lightDir * (terrain.size() * 2.0f), centre, up);
-  glm::vec3 lo(1e30f), hi(-1e30f);
+  glm::vec3 a(1e30f), b(-1e30f);
   for (int i = 0; i < 8; ++i) {
     glm::vec3 c((i & 1) ? h : -h, (i & 2) ? top : terrain.minHeight(), (i & 4) ? h : -h);
     glm::vec3 v = glm::vec3(view * glm::vec4(c, 1.0f));
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
+    a = glm::min(a, v);
+    b = glm::max(b, v);
   }
-  glm::mat4 proj = glm::ortho(lo.x, hi.x, lo.y, hi.y, -hi.z - 1.0f, -lo.z + 1.0f);
-  return proj * view;
+  zNear = -b.z - 1.0f;
+  zFar = -a.z + 1.0f;
+  if (lo) *lo = a;
+  if (hi) *hi = b;
+}
+}  // namespace
+
+glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::Terrain& terrain) {
+  const glm::vec3 centre(0.0f, (terrain.minHeight() + terrain.maxHeight()) * 0.5f, 0.0f);
+  glm::mat4 view = lightView(lightDir, centre, terrain.size() * 2.0f);
+  float zn, zf;
+  glm::vec3 lo, hi;
+  fieldDepthRange(view, terrain, zn, zf, &lo, &hi);
+  return glm::ortho(lo.x, hi.x, lo.y, hi.y, zn, zf) * view;
+}
+
+glm::mat4 ShadowPass::fitSunToView(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float distance,
+                                   const scene::Terrain& terrain, int resolution) {
+  // The bounding sphere of the view frustum cut at `distance`: its size does not change as the
+  // camera turns, so texel snapping keeps the shadow still.
+  const float tanY = std::tan(glm::radians(scene::Camera::kFovY) * 0.5f), tanX = tanY * aspect;
+  const float farDiag = distance * std::sqrt(1.0f + tanX * tanX + tanY * tanY);
+  // Centre on the view axis where the near and far corners are equally far (clamped to [0, far]).
+  const float c = std::clamp(0.5f * distance + 0.5f * (farDiag * farDiag - distance * distance) / distance, 0.0f, distance);
+  const glm::vec3 centre = camera.position() + camera.forward() * c;
+  const float radius = std::sqrt(std::max(farDiag * farDiag - 2.0f * c * distance + c * c, c * c));
+
+  const glm::vec3 origin(0.0f);
+  glm::mat4 view = lightView(lightDir, origin, terrain.size() * 2.0f);
+  glm::vec3 cv = glm::vec3(view * glm::vec4(centre, 1.0f));
+  // Snap the window's centre to whole texels in light space.
+  const float texel = 2.0f * radius / static_cast<float>(std::max(resolution, 1));
+  cv.x = std::floor(cv.x / texel) * texel;
+  cv.y = std::floor(cv.y / texel) * texel;
+  float zn, zf;
+  fieldDepthRange(view, terrain, zn, zf, nullptr, nullptr);
+  return glm::ortho(cv.x - radius, cv.x + radius, cv.y - radius, cv.y + radius, zn, zf) * view;
+}
+
+void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, const TerrainMesh& terrain,
+                             const GrassRenderer& grass) {
+  const scene::Light& light = ctx.light;
+  const bool reference = ctx.reference();
+  const scene::Frustum frustum(viewProj);
+
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  const gfx::Program& tp = point ? terrainPoint_ : terrainSun_;
+  tp.use();
+  tp.set("uViewProj", viewProj);
+  if (point) {
+    tp.set("uLightPos", light.position);
+    tp.set("uLightFar", light.range);
+  }
+  if (reference) {
+    terrain.draw();
+    ctx.counters.add(1, terrain.vertexCount());
+  } else {
+    auto tiles = visibleTiles(ctx.tileBounds, frustum);
+    ctx.counters.drawCalls += static_cast<std::uint64_t>(terrain.drawTiles(tiles));
+    ctx.counters.vertices += tiles.size() * terrain.vertexCountPerTile();
+  }
+
+  glDisable(GL_CULL_FACE);  // blades are two-sided
+  const gfx::Program& gp = reference ? (point ? grassPoint_ : grassSun_) : (point ? grassPointPlaced_ : grassSunPlaced_);
+  gp.use();
+  gp.set("uViewProj", viewProj);
+  gp.set("uGrassAlbedo", 0);
+  if (point) {
+    gp.set("uLightPos", light.position);
+    gp.set("uLightFar", light.range);
+  }
+  grass.setUniforms(gp, ctx.settings, ctx.time);
+  grass.bindMaterials(0, 1);
+  if (reference) {
+    grass.drawReference(ctx.counters);
+  } else {
+    gp.set("uHeightMap", 2);
+    terrain.bindHeightMap(2);
+    // Density follows the camera (what is thinned on screen is thinned in the shadow too).
+    grass.setPlacementUniforms(gp, ctx.layout, ctx.terrain, ctx.camera.position());
+    const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
+    auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), reach, scene::kLodCount - 1);
+    grass.drawTiles(gp, ctx.layout, tiles, ctx.counters);
+  }
 }
 
 void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const GrassRenderer& grass) {
@@ -98,39 +187,20 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const Gra
     glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, 0.05f, light.range);
     for (int f = 0; f < 6; ++f)
       map_.viewProj[f] = proj * glm::lookAt(light.position, light.position + kFaceDir[f], kFaceUp[f]);
+    map_.coverDistance = 1e30f;
+  } else if (ctx.reference()) {
+    map_.viewProj[0] = fitSunToField(light.direction, ctx.terrain);
+    map_.coverDistance = 1e30f;
   } else {
-    map_.viewProj[0] = fitSun(light.direction, ctx.terrain);
+    const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
+    map_.viewProj[0] = fitSunToView(light.direction, ctx.camera, aspect, kShadowDistance, ctx.terrain, map_.resolution);
+    map_.coverDistance = kShadowDistance;
   }
 
-  const gfx::Program& tp = point ? terrainPoint_ : terrainSun_;
-  const gfx::Program& gp = point ? grassPoint_ : grassSun_;
   for (int f = 0; f < faces; ++f) {
     map_.faces[f].bind();
     glClear(GL_DEPTH_BUFFER_BIT);
-
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    tp.use();
-    tp.set("uViewProj", map_.viewProj[f]);
-    if (point) {
-      tp.set("uLightPos", light.position);
-      tp.set("uLightFar", light.range);
-    }
-    terrain.draw();
-    ctx.counters.add(1, terrain.vertexCount());
-
-    glDisable(GL_CULL_FACE);  // blades are two-sided
-    gp.use();
-    gp.set("uViewProj", map_.viewProj[f]);
-    gp.set("uGrassAlbedo", 0);
-    if (point) {
-      gp.set("uLightPos", light.position);
-      gp.set("uLightFar", light.range);
-    }
-    grass.setUniforms(gp, ctx.settings, ctx.time);
-    grass.bindMaterials(0, 1);
-    grass.draw();
-    if (grass.bladeCount() > 0) ctx.counters.add(grass.bladeCount(), grass.bladeCount() * GrassRenderer::kBladeVertices);
+    drawCasters(ctx, map_.viewProj[f], point, terrain, grass);
   }
 
   glDisable(GL_POLYGON_OFFSET_FILL);

@@ -25,7 +25,7 @@ gfx::Texture upload(const scene::Image& img, GLenum internalFormat, const char* 
 }
 }  // namespace
 
-void TerrainMesh::build(const scene::Terrain& terrain) {
+void TerrainMesh::build(const scene::Terrain& terrain, int tilesPerSide) {
   const int n = terrain.cells() + 1;
   const float cell = terrain.cellSize();
   std::vector<TerrainVertex> vertices;
@@ -36,13 +36,25 @@ void TerrainMesh::build(const scene::Terrain& terrain) {
                           terrain.vertexNormal(i, j)});
   std::vector<std::uint32_t> indices;
   indices.reserve(static_cast<std::size_t>(terrain.cells()) * terrain.cells() * 6);
-  for (int j = 0; j < terrain.cells(); ++j)
-    for (int i = 0; i < terrain.cells(); ++i) {
-      std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
-      // Split along a-d, the diagonal scene::Terrain::heightAt interpolates on. Counter-clockwise
-      // seen from above.
-      indices.insert(indices.end(), {a, d, b, a, c, d});
-    }
+  const int perTile = terrain.cells() / tilesPerSide;
+  for (int tz = 0; tz < tilesPerSide; ++tz)
+    for (int tx = 0; tx < tilesPerSide; ++tx)
+      for (int j = tz * perTile; j < (tz + 1) * perTile; ++j)
+        for (int i = tx * perTile; i < (tx + 1) * perTile; ++i) {
+          std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+          // Split along a-d, the diagonal scene::Terrain::heightAt interpolates on.
+          // Counter-clockwise seen from above.
+          indices.insert(indices.end(), {a, d, b, a, c, d});
+        }
+  tileIndexCount_ = static_cast<std::size_t>(perTile) * perTile * 6;
+
+  gfx::TextureDesc hd;
+  hd.width = hd.height = n;
+  hd.internalFormat = GL_R32F;
+  hd.format = GL_RED;
+  hd.type = GL_FLOAT;
+  hd.minFilter = hd.magFilter = GL_NEAREST;  // read with texelFetch; float textures need not filter
+  heightMap_ = gfx::Texture(hd, "terrain heights", terrain.heights().data());
   gfx::VertexFormat format;
   format.add<float>(3).add<float>(3);  // position, normal
   mesh_ = std::make_unique<gfx::Mesh>("terrain");
@@ -60,6 +72,7 @@ void TerrainMesh::createMaterials() {
 
 void TerrainMesh::release() {
   mesh_.reset();
+  heightMap_ = gfx::Texture(gfx::NoCreate);
   albedo_ = gfx::Texture(gfx::NoCreate);
   normal_ = gfx::Texture(gfx::NoCreate);
   roughness_ = gfx::Texture(gfx::NoCreate);
@@ -75,6 +88,19 @@ void TerrainMesh::bindMaterials() const {
 
 void TerrainMesh::draw() const {
   if (mesh_) mesh_->draw(0);
+}
+
+int TerrainMesh::drawTiles(const std::vector<int>& tiles) const {
+  if (!mesh_) return 0;
+  int draws = 0;
+  for (std::size_t i = 0; i < tiles.size();) {
+    std::size_t j = i + 1;
+    while (j < tiles.size() && tiles[j] == tiles[j - 1] + 1) ++j;
+    mesh_->drawRange(0, static_cast<std::size_t>(tiles[i]) * tileIndexCount_, (j - i) * tileIndexCount_);
+    ++draws;
+    i = j;
+  }
+  return draws;
 }
 
 }  // namespace render

@@ -15,7 +15,8 @@ bool Settings::operator==(const Settings& o) const {
          lightColor == o.lightColor && ambientOcclusion == o.ambientOcclusion && bladeCount == o.bladeCount &&
          skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
-         pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui;
+         pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
+         terrainSize == o.terrainSize && reference == o.reference;
 }
 
 namespace {
@@ -185,6 +186,8 @@ const std::vector<Field>& fields() {
        }},
       intField("shadowMapSize", &Settings::shadowMapSize, 256, 4096),
       boolField("ui", &Settings::ui),
+      floatField("terrainSize", &Settings::terrainSize, kMinTerrainSize, kMaxTerrainSize),
+      boolField("reference", &Settings::reference),
   };
   return table;
 }

@@ -32,13 +32,18 @@ struct Settings {
   glm::vec3 pointLightPosition{0.0f, 2.5f, -6.0f};  // x, height above the ground, z (metres)
   std::int64_t shadowMapSize = 2048;             // texels per side of each shadow map (face)
   bool ui = true;                                // show the settings panel
+  // Scale.
+  float terrainSize = 100.0f;                    // side of the square field, metres
+  bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
 
 // Limits shared by the parser, the panel and the renderer.
-inline constexpr std::int64_t kMaxBlades = 4000000;
+inline constexpr std::int64_t kMaxBlades = 16777216;  // 2^24
+inline constexpr float kMinTerrainSize = 20.0f;
+inline constexpr float kMaxTerrainSize = 1000.0f;
 inline constexpr std::int64_t kMaxSeed = 2147483647;
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };

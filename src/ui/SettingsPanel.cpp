@@ -68,6 +68,10 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
       s.bladeCount = std::clamp<std::int64_t>(blades, 0, scene::kMaxBlades);
     ImGui::SliderFloat("Wind direction", &s.windDirection, -180.0f, 180.0f, "%.0f deg");
     ImGui::SliderFloat("Wind speed", &s.windSpeed, 0.0f, 20.0f, "%.1f m/s");
+    if (ImGui::SliderFloat("Field size", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",
+                           ImGuiSliderFlags_Logarithmic))
+      s.terrainSize = std::clamp(s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize);
+    ImGui::Checkbox("Reference mode (the report's renderer)", &s.reference);
     int seed = static_cast<int>(s.seed);
     if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
   }

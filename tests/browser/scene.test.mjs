@@ -95,7 +95,8 @@ test('set clamps, ignores what does not parse, and reports it', async () => {
   const s = await set({ ambientOcclusion: 5, lightIntensity: 'bright', bladeCount: 1e12 });
   assert.equal(s.ambientOcclusion, 1);
   assert.equal(s.lightIntensity, (await p.page.evaluate(() => window.grass.defaults())).lightIntensity);
-  assert.equal(s.bladeCount, 4000000);
+  assert.equal(s.bladeCount, 16777216);
+  await set({ bladeCount: 20000 });
   const warnings = p.messages.slice(before);
   assert.equal(warnings.length, 3, warnings.join('\n'));
   assert.ok(warnings.some((w) => /lightIntensity/.test(w)));

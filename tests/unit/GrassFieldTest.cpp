@@ -2,6 +2,9 @@
 // evenly spread, deterministic.
 #include "scene/GrassField.h"
 
+#include "scene/GrassLod.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,14 +68,44 @@ TEST(GrassField, BladesAreEvenlySpread) {
   EXPECT_LE(*hi, 50);
 }
 
-TEST(GrassField, PrefixesCoverTheTile) {
-  // The first 64 points of a tile's sequence already reach all four quadrants of the tile.
+TEST(GrassField, PrefixesCoverTheSubCell) {
+  // The first 64 points of a sub-cell's sequence already reach all four of its quadrants.
   for (std::uint32_t tile = 0; tile < 20; ++tile) {
     int quadrants[4] = {0, 0, 0, 0};
-    for (std::uint32_t k = 0; k < 64; ++k) {
-      glm::vec2 p = r2Point(tile, k, 9);
+    for (std::uint32_t j = 0; j < 64; ++j) {
+      glm::vec2 p = r2Point(tile, tile % 16, j, 9);
       quadrants[(p.x >= 0.5f) + 2 * (p.y >= 0.5f)]++;
     }
     for (int q : quadrants) EXPECT_GE(q, 10);
   }
+}
+
+TEST(GrassField, SubCellCountsAddUp) {
+  for (std::int64_t n : {0ll, 5ll, 16ll, 17ll, 10001ll}) {
+    std::int64_t total = 0;
+    for (int c = 0; c < kSubCells; ++c) total += bladesInSubCell(n, c);
+    EXPECT_EQ(total, n);
+  }
+}
+
+TEST(GrassField, NearTilesArePlannedBySubCellAndFarTilesWhole) {
+  Terrain terrain(1, 100.0f, 200);
+  GrassLayout layout(1000000, 100.0f, 1);
+  std::vector<Aabb> bounds;
+  for (int t = 0; t < layout.tileCount(); ++t) bounds.push_back(tileBounds(layout, terrain, t));
+  glm::mat4 everything = glm::ortho(-100.0f, 100.0f, -100.0f, 100.0f, -100.0f, 100.0f);
+  const glm::vec3 eye(0, terrain.heightAt(0, 0) + 1.65f, 0);
+  auto plan = planTiles(layout, bounds, Frustum(everything), eye, 1e30f, -1);
+  std::int64_t near = 0, far = 0, drawn = 0;
+  for (const auto& d : plan) {
+    (d.subCell >= 0 ? near : far)++;
+    drawn += d.count;
+    EXPECT_GE(d.lod, 0);
+    EXPECT_LT(d.lod, kLodCount);
+  }
+  EXPECT_GT(near, 16);
+  EXPECT_GT(far, 0);
+  // Thinning: far fewer blades than the field holds, but more than the full-density disc.
+  EXPECT_LT(drawn, 1000000 / 3);
+  EXPECT_GT(drawn, static_cast<std::int64_t>(100 * 3.14159 * kFullDensityDistance * kFullDensityDistance));
 }

@@ -1,0 +1,63 @@
+// Level of detail for the optimized grass path, chosen per tile from its distance to the camera.
+//
+// Why these choices:
+//  - Geometry: a blade is a strip of `segments` quads plus a tip triangle (2 * segments + 1
+//    vertices) bent along a circular arc. Near blades (LOD 0, 7 segments, 15 vertices) show the
+//    curve; at mid range 3 segments (7 vertices) are indistinguishable; far blades are single
+//    triangles (3 vertices), a few pixels tall, where only colour and coverage matter.
+//  - Density: the number of blades a pixel covers grows with the square of the distance, so beyond
+//    kFullDensityDistance the drawn fraction falls as (kFullDensityDistance / d)^2, down to
+//    kMinDensity. Blades stand on an R2 sequence, so drawing a tile's first n blades thins it
+//    evenly. Width grows by 1 / density (up to 3.5 times), so the covered area stays; beyond that
+//    the terrain under far grass takes on the grass's colour (terrain.frag), as the eye expects.
+//  - No popping: each blade compares its own rank in the tile (k / n) with the density at its own
+//    distance and shrinks to nothing over a band before it is dropped, so blades fade in and out
+//    smoothly while the camera moves; the per-tile instance count only trims blades that are
+//    already invisible.
+//  - Shadows: grass casts into the shadow map only within kGrassShadowDistance of the camera and
+//    with the cheapest blade (3 vertices); the terrain casts everywhere.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace scene {
+
+inline constexpr int kLodCount = 3;
+inline constexpr int kLodSegments[kLodCount] = {7, 2, 1};
+inline constexpr float kLodDistance[kLodCount - 1] = {9.0f, 24.0f};  // metres: LOD 0 below 9 m, ...
+inline constexpr float kFullDensityDistance = 10.0f;
+inline constexpr float kMinDensity = 0.03f;
+inline constexpr float kFadeBand = 0.25f;  // fraction of the density over which a blade shrinks away
+inline constexpr float kGrassShadowDistance = 35.0f;
+
+inline int lodForDistance(float d) {
+  int lod = 0;
+  while (lod < kLodCount - 1 && d >= kLodDistance[lod]) ++lod;
+  return lod;
+}
+
+inline float densityAt(float d) {
+  if (d <= kFullDensityDistance) return 1.0f;
+  float r = kFullDensityDistance / d;
+  float v = r * r;
+  return v < kMinDensity ? kMinDensity : v;
+}
+
+// Instances to draw from a tile of n blades whose nearest point is d metres away: all blades that
+// can be visible anywhere in the tile (those at the far side shrink themselves away).
+inline std::int64_t bladesToDraw(std::int64_t n, float nearestDistance) {
+  double want = static_cast<double>(n) * densityAt(nearestDistance) * (1.0 + kFadeBand);
+  std::int64_t c = static_cast<std::int64_t>(want + 0.999);
+  return c < n ? c : n;
+}
+
+struct BladeVertex2D {
+  float x, y;  // x across [-0.5, 0.5], y along [0, 1]
+  float u, v;  // texture coordinate
+};
+
+// A blade of `segments` quads and a tip (2 * segments + 1 vertices, 3 * (2 * segments - 1) indices).
+void makeBlade(int segments, std::vector<BladeVertex2D>& vertices, std::vector<std::uint16_t>& indices);
+
+}  // namespace scene

@@ -1,0 +1,56 @@
+// Scale in the browser: a blade-count change takes effect on the next frame with nothing rebuilt,
+// and moving slowly does not make blades pop (level of detail and thinning fade).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { compare } from '../lib/pixels.mjs';
+
+let browser, server, p;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+  p = await openPage(browser, `${server.url}?probe=false&ui=false&time=1&windSpeed=0&bladeCount=300000`, { width: 320, height: 180 });
+});
+after(async () => {
+  await p?.close();
+  await browser?.close();
+  await server?.close();
+});
+
+test('a blade-count change takes effect on the next frame', async () => {
+  const r = await p.page.evaluate(async () => {
+    const g = window.grass;
+    await g.frames(2);
+    const before = g.stats();
+    g.set({ bladeCount: 600000 });
+    await g.frames(1);
+    return { before, after: g.stats() };
+  });
+  assert.equal(r.before.bladeCount, 300000);
+  assert.equal(r.after.bladeCount, 600000);
+  assert.equal(r.after.bytesPerBlade, 0);
+  assert.ok(r.after.bladesDrawn > r.before.bladesDrawn * 1.5, `${r.before.bladesDrawn} -> ${r.after.bladesDrawn} blades drawn`);
+  assert.deepEqual(p.messages, []);
+});
+
+// Fraction of pixels that change a lot between consecutive frames of a slow walk (3 cm a frame, no
+// wind): blades popping in or out show up as such pixels.
+async function flicker(reference) {
+  await p.page.evaluate((r) => window.grass.set({ reference: r }), reference);
+  let prev = null, sum = 0, n = 0;
+  for (let i = 0; i < 8; ++i) {
+    await p.page.evaluate((z) => window.grass.camera({ x: -6, z, yaw: 10, pitch: -4 }), 20 - i * 0.03);
+    const img = await capture(p.page);
+    if (prev) { sum += compare(prev, img, 80).fractionOver; ++n; }
+    prev = img;
+  }
+  return sum / n;
+}
+
+test('a slow camera move does not make blades pop', async () => {
+  const optimized = await flicker(false);
+  const reference = await flicker(true);  // no LOD and no thinning: only real parallax changes
+  assert.ok(optimized <= reference * 1.5 + 0.002,
+    `optimized ${(optimized * 100).toFixed(3)} % vs reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
+  await p.page.evaluate(() => window.grass.set({ reference: false }));
+});
