@@ -17,12 +17,18 @@ layout(location = LOC_POSITION) in vec3 aPosition;   // x across [-0.5, 0.5], y 
 layout(location = LOC_TEXCOORD) in vec2 aTexCoord;
 
 #ifdef GPU_PLACEMENT
+#ifdef MULTI_DRAW
+// One multi-draw call covers up to MULTI_DRAW draws; each reads its tile from this table by
+// gl_DrawID: (origin x, origin z, blades in the tile, tile * 17 + sub-cell + 1).
+uniform vec4 uDraws[MULTI_DRAW];
+#else
 uniform vec2 uTileOrigin;
-uniform float uTileSize;
 uniform uint uTile;
-uniform uint uSeed;
 uniform float uTileBlades;     // blades in this tile at full density
 uniform int uSubCell;          // -1: instance = blade of the tile; else instance = blade of this sub-cell
+#endif
+uniform float uTileSize;
+uniform uint uSeed;
 uniform highp sampler2D uHeightMap;  // R32F, (cells + 1)^2 terrain heights
 uniform vec2 uFieldMin;
 uniform float uCellSize;
@@ -59,6 +65,14 @@ out float vVariation;
 
 void main() {
 #ifdef GPU_PLACEMENT
+#ifdef MULTI_DRAW
+  vec4 draw = uDraws[gl_DrawID];
+  vec2 uTileOrigin = draw.xy;
+  float uTileBlades = draw.z;
+  uint packed = uint(draw.w);
+  uint uTile = packed / 17u;
+  int uSubCell = int(packed % 17u) - 1;
+#endif
   uint k = uSubCell < 0 ? uint(gl_InstanceID) : uint(gl_InstanceID) * 16u + uint(uSubCell);
   uint cell = k % 16u, j = k / 16u;
   uint n = hash32((uTile * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;

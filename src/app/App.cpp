@@ -125,6 +125,7 @@ void App::frame(const FrameInput& in) {
 
   stats_.counters = ctx.counters;
   stats_.bladesDrawn = ctx.bladesDrawn;
+  stats_.multiDraw = ctx.multiDraw;
   stats_.frame += 1;
   float cpu = static_cast<float>((nowSeconds() - t0) * 1000.0);
   stats_.cpuMs = stats_.frame == 1 ? cpu : stats_.cpuMs * 0.9f + cpu * 0.1f;

@@ -31,6 +31,7 @@ struct FrameStats {
   float cpuMs = 0.0f;          // time spent in frame() (smoothed)
   render::DrawCounters counters;
   std::uint64_t bladesDrawn = 0;  // in the camera's view (G-buffer pass)
+  bool multiDraw = false;
 };
 
 class App {

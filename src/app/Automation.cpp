@@ -84,7 +84,8 @@ std::string App::statsJson() const {
          ",\"terrainSize\":" + num(settings_.terrainSize) + ",\"tiles\":" + std::to_string(layout_.tileCount()) +
          ",\"bytesPerBlade\":" + std::to_string(settings_.reference ? renderer_.grass().referenceBytesPerBlade() : 0) +
          ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
-         std::to_string(c.lodInstances[2]) + "]" + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
+         std::to_string(c.lodInstances[2]) + "]" +
+         ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
          ",\"error\":" + (grassError_.empty() ? "null" : "\"" + grassError_ + "\"") + "}";
 }

@@ -72,4 +72,29 @@ bool hasExtension(const char* name) {
   return false;
 }
 
+bool multiDrawAvailable() {
+#ifdef __EMSCRIPTEN__
+  return hasExtension("WEBGL_multi_draw");
+#else
+  return false;
+#endif
+}
+
+bool multiDrawElementsInstanced(GLenum type, GLsizei indexCount, const GLsizei* instanceCounts, GLsizei drawCount) {
+#ifdef __EMSCRIPTEN__
+  static std::vector<GLsizei> counts;
+  static std::vector<const GLvoid*> offsets;
+  counts.assign(static_cast<std::size_t>(drawCount), indexCount);
+  offsets.assign(static_cast<std::size_t>(drawCount), nullptr);
+  glMultiDrawElementsInstancedWEBGL(GL_TRIANGLES, counts.data(), type, offsets.data(), instanceCounts, drawCount);
+  return true;
+#else
+  (void)type;
+  (void)indexCount;
+  (void)instanceCounts;
+  (void)drawCount;
+  return false;
+#endif
+}
+
 }  // namespace gfx

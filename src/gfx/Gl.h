@@ -8,7 +8,21 @@
 
 #include <string>
 
+#ifdef __EMSCRIPTEN__
+// WEBGL_multi_draw, implemented by Emscripten's WebGL library (webgl/webgl1_ext.h declares it too,
+// but that header clashes with GLES2/gl2ext.h).
+extern "C" void glMultiDrawElementsInstancedWEBGL(GLenum mode, const GLsizei* counts, GLenum type,
+                                                  const GLvoid* const* offsets, const GLsizei* instanceCounts,
+                                                  GLsizei drawCount);
+#endif
+
 namespace gfx {
+
+// Many instanced draws of one index buffer in one call (WEBGL_multi_draw, which gives the shader
+// gl_DrawID). Available in browsers that have the extension; natively (GLES 3.0) never, and
+// callers draw one by one. Returns false when it could not draw.
+bool multiDrawAvailable();
+bool multiDrawElementsInstanced(GLenum type, GLsizei indexCount, const GLsizei* instanceCounts, GLsizei drawCount);
 
 // Reports (once per site and code) a GL error left by the call named `what`. Compiled to nothing in
 // release and on the web.

@@ -48,6 +48,10 @@ class Mesh {
   // builds each instance from gl_InstanceID.
   void drawInstances(std::size_t submesh, std::size_t instances) const;
 
+  // For callers that issue their own draws (multi-draw): bind a submesh's vertex array.
+  void bind(std::size_t submesh) const { submeshes_.at(submesh).vao.bind(); }
+  GLenum indexType(std::size_t submesh) const { return submeshes_.at(submesh).indexType; }
+
   std::size_t submeshCount() const { return submeshes_.size(); }
   std::size_t indexCount(std::size_t submesh) const { return submeshes_.at(submesh).indexCount; }
   std::size_t instanceCount(std::size_t submesh) const { return submeshes_.at(submesh).instanceCount; }

@@ -71,9 +71,14 @@ GLuint compile(GLenum stage, const std::string& file, const std::string& text, s
 }  // namespace
 
 std::string Program::preprocess(const std::string& file, const std::vector<std::string>& defines, std::string* error) {
-  std::string out = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2DShadow;\n"
-                    "precision highp samplerCubeShadow;\n";
-  for (const auto& d : defines) out += "#define " + d + "\n";
+  // "#extension ..." entries must come straight after #version; the rest become #defines.
+  std::string out = "#version 300 es\n";
+  for (const auto& d : defines)
+    if (d.rfind("#extension", 0) == 0) out += d + "\n";
+  out += "precision highp float;\nprecision highp int;\nprecision highp sampler2DShadow;\n"
+         "precision highp samplerCubeShadow;\n";
+  for (const auto& d : defines)
+    if (d.rfind("#extension", 0) != 0) out += "#define " + d + "\n";
   out += "#line 1\n";
   if (!expandIncludes(file, out, error, 0)) return {};
   return out;

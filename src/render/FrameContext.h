@@ -41,6 +41,7 @@ struct FrameContext {
   float time = 0.0f;
   DrawCounters counters;
   std::uint64_t bladesDrawn = 0;  // blades in the camera's (G-buffer) pass
+  bool multiDraw = false;         // grass went through WEBGL_multi_draw this frame
 
   bool reference() const { return settings.reference; }
 };

@@ -11,6 +11,15 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
   grassReference_ = gfx::Program("grass.vert", "grass.frag", defines);
   defines.push_back("GPU_PLACEMENT");
   grassPlaced_ = gfx::Program("grass.vert", "grass.frag", defines);
+  if (gfx::multiDrawAvailable()) {
+    auto multi = defines;
+    for (const auto& d : GrassRenderer::multiDrawDefines()) multi.push_back(d);
+    grassMulti_ = gfx::Program("grass.vert", "grass.frag", multi);
+    if (!grassMulti_) {
+      error = grassMulti_.error();
+      return false;
+    }
+  }
   for (const gfx::Program* p : {&terrain_, &grassReference_, &grassPlaced_})
     if (!*p) {
       error = p->error();
@@ -23,6 +32,7 @@ void GBufferPass::release() {
   terrain_ = gfx::Program(gfx::NoCreate);
   grassReference_ = gfx::Program(gfx::NoCreate);
   grassPlaced_ = gfx::Program(gfx::NoCreate);
+  grassMulti_ = gfx::Program(gfx::NoCreate);
 }
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& terrain,
@@ -43,7 +53,9 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
 
   // Grass first: it covers most of the near ground, so the terrain behind it fails the depth test.
   glDisable(GL_CULL_FACE);  // blades are two-sided
-  const gfx::Program& g = ctx.reference() ? grassReference_ : grassPlaced_;
+  const bool multi = !ctx.reference() && ctx.settings.multiDraw && grassMulti_;
+  const gfx::Program& g = ctx.reference() ? grassReference_ : multi ? grassMulti_ : grassPlaced_;
+  ctx.multiDraw = multi;
   g.use();
   g.set("uViewProj", ctx.viewProj);
   g.set("uGrassAlbedo", 0);
@@ -58,7 +70,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     grass.setPlacementUniforms(g, ctx.layout, ctx.terrain, ctx.camera.position());
     auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), 1e30f, -1);
     const std::uint64_t before = ctx.counters.instances;
-    grass.drawTiles(g, ctx.layout, tiles, ctx.counters);
+    grass.drawTiles(g, ctx.layout, tiles, ctx.counters, multi);
     ctx.bladesDrawn += ctx.counters.instances - before;
   }
 

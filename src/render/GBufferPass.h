@@ -20,6 +20,7 @@ class GBufferPass {
 
  private:
   gfx::Program terrain_{gfx::NoCreate}, grassReference_{gfx::NoCreate}, grassPlaced_{gfx::NoCreate};
+  gfx::Program grassMulti_{gfx::NoCreate};  // GPU placement with WEBGL_multi_draw, where available
 };
 
 }  // namespace render

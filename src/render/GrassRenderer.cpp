@@ -116,9 +116,45 @@ std::size_t GrassRenderer::drawReference(DrawCounters& counters) const {
   return referenceBlades_;
 }
 
+std::vector<std::string> GrassRenderer::multiDrawDefines() {
+  return {"#extension GL_ANGLE_multi_draw : require", "MULTI_DRAW " + std::to_string(kMultiDrawBatch)};
+}
+
 void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& layout,
-                              const std::vector<scene::TileDraw>& tiles, DrawCounters& counters) const {
+                              const std::vector<scene::TileDraw>& tiles, DrawCounters& counters, bool multi) const {
   if (!lods_) return;
+  if (multi) {
+    const GLint table = p.uniform("uDraws");
+    std::vector<glm::vec4> draws;
+    std::vector<GLsizei> instances;
+    for (int lod = 0; lod < scene::kLodCount; ++lod) {
+      auto flush = [&] {
+        if (draws.empty()) return;
+        glUniform4fv(table, static_cast<GLsizei>(draws.size()), &draws[0].x);
+        lods_->bind(static_cast<std::size_t>(lod));
+        gfx::multiDrawElementsInstanced(lods_->indexType(static_cast<std::size_t>(lod)),
+                                        static_cast<GLsizei>(lods_->indexCount(static_cast<std::size_t>(lod))),
+                                        instances.data(), static_cast<GLsizei>(draws.size()));
+        counters.drawCalls += 1;
+        draws.clear();
+        instances.clear();
+      };
+      for (const auto& t : tiles) {
+        if (t.lod != lod) continue;
+        const glm::vec2 o = layout.tileOrigin(t.tile);
+        draws.emplace_back(o.x, o.y, static_cast<float>(layout.bladesInTile(t.tile)),
+                           static_cast<float>(t.tile * 17 + t.subCell + 1));
+        instances.push_back(static_cast<GLsizei>(t.count));
+        counters.instances += static_cast<std::uint64_t>(t.count);
+        counters.vertices += static_cast<std::uint64_t>(t.count) * lodVertices_[lod];
+        counters.lodInstances[lod] += static_cast<std::uint64_t>(t.count);
+        if (static_cast<int>(draws.size()) == kMultiDrawBatch) flush();
+      }
+      flush();
+    }
+    gfx::VertexArray::unbind();
+    return;
+  }
   const GLint origin = p.uniform("uTileOrigin"), tile = p.uniform("uTile"), blades = p.uniform("uTileBlades");
   const GLint subCell = p.uniform("uSubCell");
   for (const auto& t : tiles) {

@@ -42,9 +42,13 @@ class GrassRenderer {
 
   // Draws every reference blade; returns the instances drawn.
   std::size_t drawReference(DrawCounters& counters) const;
-  // Draws the planned tiles with GPU placement.
+  // Draws the planned tiles with GPU placement: one draw per tile, or with `multi` (a program
+  // built with MULTI_DRAW) one WEBGL_multi_draw call per level of detail and kMultiDrawBatch tiles.
+  static constexpr int kMultiDrawBatch = 128;
   void drawTiles(const gfx::Program& p, const scene::GrassLayout& layout, const std::vector<scene::TileDraw>& tiles,
-                 DrawCounters& counters) const;
+                 DrawCounters& counters, bool multi = false) const;
+  // The defines of a MULTI_DRAW program variant.
+  static std::vector<std::string> multiDrawDefines();
 
   std::size_t referenceBladeCount() const { return referenceBlades_; }
   std::size_t referenceBytesPerBlade() const { return sizeof(scene::BladeInstance); }

@@ -17,6 +17,20 @@ bool ShadowPass::create(std::string& error) {
   grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", {"POINT_SHADOW"});
   grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT"});
   grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT", "POINT_SHADOW"});
+  if (gfx::multiDrawAvailable()) {
+    std::vector<std::string> sun = {"GPU_PLACEMENT"}, point = {"GPU_PLACEMENT", "POINT_SHADOW"};
+    for (const auto& d : GrassRenderer::multiDrawDefines()) {
+      sun.push_back(d);
+      point.push_back(d);
+    }
+    grassSunMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", sun);
+    grassPointMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", point);
+    for (const gfx::Program* p : {&grassSunMulti_, &grassPointMulti_})
+      if (!*p) {
+        error = p->error();
+        return false;
+      }
+  }
   for (const gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_})
     if (!*p) {
       error = p->error();
@@ -26,7 +40,8 @@ bool ShadowPass::create(std::string& error) {
 }
 
 void ShadowPass::release() {
-  for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_})
+  for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_,
+                          &grassSunMulti_, &grassPointMulti_})
     *p = gfx::Program(gfx::NoCreate);
   map_ = ShadowMap();
 }
@@ -141,7 +156,10 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   }
 
   glDisable(GL_CULL_FACE);  // blades are two-sided
-  const gfx::Program& gp = reference ? (point ? grassPoint_ : grassSun_) : (point ? grassPointPlaced_ : grassSunPlaced_);
+  const bool multi = !reference && ctx.settings.multiDraw && grassSunMulti_;
+  const gfx::Program& gp = reference ? (point ? grassPoint_ : grassSun_)
+                           : multi   ? (point ? grassPointMulti_ : grassSunMulti_)
+                                     : (point ? grassPointPlaced_ : grassSunPlaced_);
   gp.use();
   gp.set("uViewProj", viewProj);
   gp.set("uGrassAlbedo", 0);
@@ -160,7 +178,7 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     grass.setPlacementUniforms(gp, ctx.layout, ctx.terrain, ctx.camera.position());
     const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
     auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), reach, scene::kLodCount - 1);
-    grass.drawTiles(gp, ctx.layout, tiles, ctx.counters);
+    grass.drawTiles(gp, ctx.layout, tiles, ctx.counters, multi);
   }
 }
 

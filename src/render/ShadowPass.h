@@ -59,6 +59,7 @@ class ShadowPass {
   gfx::Program terrainSun_{gfx::NoCreate}, terrainPoint_{gfx::NoCreate};
   gfx::Program grassSun_{gfx::NoCreate}, grassPoint_{gfx::NoCreate};              // reference
   gfx::Program grassSunPlaced_{gfx::NoCreate}, grassPointPlaced_{gfx::NoCreate};  // optimized
+  gfx::Program grassSunMulti_{gfx::NoCreate}, grassPointMulti_{gfx::NoCreate};    // ... with multi-draw
   ShadowMap map_;
 };
 

@@ -16,7 +16,7 @@ bool Settings::operator==(const Settings& o) const {
          skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
-         terrainSize == o.terrainSize && reference == o.reference;
+         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw;
 }
 
 namespace {
@@ -188,6 +188,7 @@ const std::vector<Field>& fields() {
       boolField("ui", &Settings::ui),
       floatField("terrainSize", &Settings::terrainSize, kMinTerrainSize, kMaxTerrainSize),
       boolField("reference", &Settings::reference),
+      boolField("multiDraw", &Settings::multiDraw),
   };
   return table;
 }

@@ -35,6 +35,7 @@ struct Settings {
   // Scale.
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
+  bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }

@@ -54,3 +54,19 @@ test('a slow camera move does not make blades pop', async () => {
     `optimized ${(optimized * 100).toFixed(3)} % vs reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
   await p.page.evaluate(() => window.grass.set({ reference: false }));
 });
+
+test('WEBGL_multi_draw batches the tile draws and draws the same picture', async () => {
+  await p.page.evaluate(() => window.grass.camera({ x: -8, z: 22, yaw: 20, pitch: -6 }));
+  await p.page.evaluate(() => window.grass.set({ multiDraw: false }));
+  const single = await capture(p.page);
+  const singleStats = await p.page.evaluate(() => window.grass.stats());
+  await p.page.evaluate(() => window.grass.set({ multiDraw: true }));
+  const multi = await capture(p.page);
+  const multiStats = await p.page.evaluate(() => window.grass.stats());
+  assert.equal(singleStats.multiDraw, false);
+  assert.equal(multiStats.multiDraw, true, 'Chromium on ANGLE offers WEBGL_multi_draw');
+  assert.equal(multiStats.instancesDrawn, singleStats.instancesDrawn);
+  assert.ok(multiStats.drawCalls * 4 < singleStats.drawCalls, `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
+  assert.ok(compare(single, multi).meanAbs < 0.05, 'the same picture');
+  assert.deepEqual(p.messages, []);
+});
