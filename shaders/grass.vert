@@ -29,22 +29,20 @@ uniform int uSubCell;          // -1: instance = blade of the tile; else instanc
 #endif
 uniform float uTileSize;
 uniform uint uSeed;
-uniform highp sampler2D uHeightMap;  // R32F, (cells + 1)^2 terrain heights
+uniform highp sampler2D uHeightMap;  // RGBA32F, cells^2: each cell's corner heights h00, h10, h01, h11
 uniform vec2 uFieldMin;
 uniform float uCellSize;
 uniform int uCells;
 uniform vec3 uCameraPos;
 uniform vec3 uDensity;         // full-density distance, minimum density, fade band
 
-float gridHeight(int i, int j) { return texelFetch(uHeightMap, ivec2(clamp(i, 0, uCells), clamp(j, 0, uCells)), 0).r; }
-
 // The drawn terrain surface at p, interpolated on the same triangles as scene::Terrain::heightAt.
 float terrainHeight(vec2 p) {
   vec2 g = clamp((p - uFieldMin) / uCellSize, vec2(0.0), vec2(float(uCells)));
   ivec2 c = min(ivec2(g), ivec2(uCells - 1));
   vec2 f = g - vec2(c);
-  float h00 = gridHeight(c.x, c.y), h10 = gridHeight(c.x + 1, c.y);
-  float h01 = gridHeight(c.x, c.y + 1), h11 = gridHeight(c.x + 1, c.y + 1);
+  vec4 h = texelFetch(uHeightMap, c, 0);
+  float h00 = h.x, h10 = h.y, h01 = h.z, h11 = h.w;
   return f.x >= f.y ? h00 + f.x * (h10 - h00) + f.y * (h11 - h10) : h00 + f.y * (h01 - h00) + f.x * (h11 - h01);
 }
 #else

@@ -48,13 +48,24 @@ void TerrainMesh::build(const scene::Terrain& terrain, int tilesPerSide) {
         }
   tileIndexCount_ = static_cast<std::size_t>(perTile) * perTile * 6;
 
+  // Per cell, the heights of its four corners (h00, h10, h01, h11): one texelFetch gives a blade
+  // everything it needs to interpolate the cell's triangles exactly.
+  std::vector<float> corners(static_cast<std::size_t>(terrain.cells()) * terrain.cells() * 4);
+  for (int j = 0; j < terrain.cells(); ++j)
+    for (int i = 0; i < terrain.cells(); ++i) {
+      float* c = &corners[(static_cast<std::size_t>(j) * terrain.cells() + i) * 4];
+      c[0] = terrain.gridHeight(i, j);
+      c[1] = terrain.gridHeight(i + 1, j);
+      c[2] = terrain.gridHeight(i, j + 1);
+      c[3] = terrain.gridHeight(i + 1, j + 1);
+    }
   gfx::TextureDesc hd;
-  hd.width = hd.height = n;
-  hd.internalFormat = GL_R32F;
-  hd.format = GL_RED;
+  hd.width = hd.height = terrain.cells();
+  hd.internalFormat = GL_RGBA32F;
+  hd.format = GL_RGBA;
   hd.type = GL_FLOAT;
   hd.minFilter = hd.magFilter = GL_NEAREST;  // read with texelFetch; float textures need not filter
-  heightMap_ = gfx::Texture(hd, "terrain heights", terrain.heights().data());
+  heightMap_ = gfx::Texture(hd, "terrain cell corner heights", corners.data());
   gfx::VertexFormat format;
   format.add<float>(3).add<float>(3);  // position, normal
   mesh_ = std::make_unique<gfx::Mesh>("terrain");

@@ -1,6 +1,6 @@
 // The terrain on the GPU: the heightfield grid as one indexed mesh (position, normal) whose
 // triangles are grouped tile by tile, so the visible tiles draw as index ranges; the generated
-// ground material maps (albedo, normal, roughness, AO); and the heights as an R32F texture, from
+// ground material maps (albedo, normal, roughness, AO); and each cell's corner heights as an RGBA32F texel, from
 // which the optimized grass path puts blade roots on the surface.
 #pragma once
 
