@@ -87,14 +87,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   const float perSquareMetre = static_cast<float>(ctx.layout.count) / (ctx.layout.fieldSize * ctx.layout.fieldSize);
   terrain_.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
   terrain.bindMaterials();
-  if (ctx.reference()) {
-    terrain.draw();
-    ctx.counters.add(1, terrain.vertexCount());
-  } else {
-    auto tiles = visibleTiles(ctx.tileBounds, frustum);
-    ctx.counters.drawCalls += static_cast<std::uint64_t>(terrain.drawTiles(tiles));
-    ctx.counters.vertices += tiles.size() * terrain.vertexCountPerTile();
-  }
+  terrain.drawVisible(ctx.reference(), ctx.tileBounds, frustum, ctx.counters);
 }
 
 }  // namespace render

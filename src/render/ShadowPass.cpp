@@ -146,14 +146,7 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     tp.set("uLightPos", light.position);
     tp.set("uLightFar", light.range);
   }
-  if (reference) {
-    terrain.draw();
-    ctx.counters.add(1, terrain.vertexCount());
-  } else {
-    auto tiles = visibleTiles(ctx.tileBounds, frustum);
-    ctx.counters.drawCalls += static_cast<std::uint64_t>(terrain.drawTiles(tiles));
-    ctx.counters.vertices += tiles.size() * terrain.vertexCountPerTile();
-  }
+  terrain.drawVisible(reference, ctx.tileBounds, frustum, ctx.counters);
 
   glDisable(GL_CULL_FACE);  // blades are two-sided
   const bool multi = !reference && ctx.settings.multiDraw && grassSunMulti_;

@@ -101,6 +101,18 @@ void TerrainMesh::draw() const {
   if (mesh_) mesh_->draw(0);
 }
 
+void TerrainMesh::drawVisible(bool everything, const std::vector<scene::Aabb>& bounds, const scene::Frustum& frustum,
+                              DrawCounters& counters) const {
+  if (everything) {
+    draw();
+    counters.add(1, vertexCount());
+    return;
+  }
+  auto tiles = visibleTiles(bounds, frustum);
+  counters.drawCalls += static_cast<std::uint64_t>(drawTiles(tiles));
+  counters.vertices += tiles.size() * vertexCountPerTile();
+}
+
 int TerrainMesh::drawTiles(const std::vector<int>& tiles) const {
   if (!mesh_) return 0;
   int draws = 0;

@@ -6,6 +6,8 @@
 
 #include "gfx/Mesh.h"
 #include "gfx/Texture.h"
+#include "render/FrameContext.h"
+#include "scene/Culling.h"
 #include "scene/Terrain.h"
 
 #include <memory>
@@ -23,6 +25,9 @@ class TerrainMesh {
   void draw() const;
   // Draws the given tiles (ascending order merges neighbours into one draw); returns the draw count.
   int drawTiles(const std::vector<int>& tiles) const;
+  // Reference mode: the whole mesh; otherwise the tiles whose box meets `frustum`. Adds to `counters`.
+  void drawVisible(bool everything, const std::vector<scene::Aabb>& bounds, const scene::Frustum& frustum,
+                   DrawCounters& counters) const;
   void bindHeightMap(int unit) const { heightMap_.bind(unit); }
   std::size_t vertexCount() const { return vertexCount_; }
   std::size_t vertexCountPerTile() const { return tileIndexCount_ * 2 / 3; }
