@@ -1,7 +1,9 @@
-// The page's glue: checks for WebGL2, starts the WebAssembly module with the URL's settings,
-// shows loading and error states, and exposes window.grass, the automation interface used by the
-// tests and the benchmark:
+// The page's glue: checks for WebGL2, starts the WebAssembly module with the stored and the URL's
+// settings, shows loading, error and context-loss states, the controls overlay, the toolbar
+// (copy link, screenshot), keeps settings in localStorage, tunes the starting blade count with a
+// short probe, and exposes window.grass, the automation interface used by the tests and the bench:
 //   ready            Promise, resolved after the first frame was drawn
+//   probed           Promise of the start-up probe's result {ran, reason, medianMs, bladeCount}
 //   settings()       current settings (object)          defaults()   the fixed defaults
 //   set(partial)     apply settings, returns the applied (clamped) settings
 //   reset()          restore the defaults
@@ -9,54 +11,157 @@
 //   freeze(t|null)   fix the animation clock at t seconds, or let it run
 //   frames(n)        Promise resolved after n more frames
 //   stats()          {frame, frameMs, instancesDrawn, verticesDrawn, drawCalls, renderer, ...}
+//   frameTimes()     milliseconds between frame starts since the last call
 //   heightAt(x, z)   terrain height in metres
 //   capture({ui})    Promise of {width, height, data: Uint8Array RGBA, rows top first}
+//   link()           a URL with every changed setting and the camera
+//   screenshot()     Promise of a PNG Blob of the scene without the panel
+//   glErrors()       GL errors raised since the last call (names)
+//   memory()         {heapBytes, usedBytes} of the WebAssembly heap
+//   timing()         {firstFrameMs}: milliseconds from navigation to the first frame
 'use strict';
 
 (function () {
-  const statusBox = document.getElementById('status');
-  const statusText = document.getElementById('status-text');
-  const canvas = document.getElementById('canvas');
+  const STORAGE_KEY = 'grass-renderer.settings';
+  const STORAGE_VERSION = 1;
+  // Settings that describe how the page is driven rather than the meadow: not stored.
+  const NOT_STORED = new Set(['ui']);
+  // Parameters that are not settings: they steer the page itself.
+  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath']);
+  const MAX_PARAM_LENGTH = 2048;
 
-  function showStatus(text, isError) {
+  const $ = (id) => document.getElementById(id);
+  const statusBox = $('status');
+  const statusText = $('status-text');
+  const canvas = $('canvas');
+  const controls = $('controls');
+  const toolbar = $('toolbar');
+  const notice = $('notice');
+  const linkBox = $('link-box');
+  const linkField = $('link-field');
+
+  function showStatus(text, kind) {
     statusText.textContent = text;
-    statusBox.classList.toggle('error', !!isError);
+    statusBox.classList.toggle('error', kind === 'error');
     statusBox.hidden = false;
   }
   function hideStatus() { statusBox.hidden = true; }
 
-  // Parameters that are not settings: they steer the page itself.
-  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath']);
+  let noticeTimer = 0;
+  let noticeSticky = false;
+  // A short message at the bottom; `sticky` ones (errors) stay until replaced or cleared.
+  function showNotice(text, { sticky = false, error = false } = {}) {
+    clearTimeout(noticeTimer);
+    notice.textContent = text;
+    notice.classList.toggle('error', error);
+    notice.hidden = !text;
+    noticeSticky = sticky;
+    if (!sticky && text) noticeTimer = setTimeout(() => { notice.hidden = true; }, 3500);
+  }
 
-  function moduleArguments(search) {
-    const params = new URLSearchParams(search);
-    const args = [];
-    const settings = [];
-    for (const [name, value] of params) {
-      if (name === 'camera') args.push('--camera', value);
-      else if (name === 'time') args.push('--time', value);
-      else if (name === 'benchmark' && value === 'true') args.push('--benchmark');
-      else if (name === 'cameraPath' && value === 'bench') args.push('--camera-path');
-      else if (!PAGE_PARAMS.has(name)) settings.push(encodeURIComponent(name) + '=' + encodeURIComponent(value));
+  // --- settings from localStorage and the URL -----------------------------------------------------
+
+  function isPlainObject(v) { return v !== null && typeof v === 'object' && !Array.isArray(v); }
+
+  // The stored record {version, settings: {name: value}}; anything else is discarded with a warning.
+  function loadStored() {
+    let text = null;
+    try { text = window.localStorage.getItem(STORAGE_KEY); } catch (e) { return {}; }  // storage disabled
+    if (text === null) return {};
+    let record = null;
+    try { record = JSON.parse(text); } catch (e) { record = null; }
+    const ok = isPlainObject(record) && record.version === STORAGE_VERSION && isPlainObject(record.settings);
+    if (!ok) {
+      console.warn('grass: discarded the stored settings: not a version ' + STORAGE_VERSION + ' settings record');
+      try { window.localStorage.removeItem(STORAGE_KEY); } catch (e) { /* nothing to do */ }
+      return {};
     }
-    if (settings.length) args.push('--query', settings.join('&'));
+    const out = {};
+    for (const [name, value] of Object.entries(record.settings)) {
+      if (NOT_STORED.has(name)) continue;
+      // Numbers, booleans and strings only; the module's parser judges the rest (one warning each).
+      out[name] = (value !== null && typeof value === 'object') ? JSON.stringify(value) : String(value);
+    }
+    return out;
+  }
+
+  function saveStored(changed) {
+    try {
+      window.localStorage.setItem(STORAGE_KEY, JSON.stringify({ version: STORAGE_VERSION, settings: changed }));
+    } catch (e) { /* storage full or disabled: the page works without it */ }
+  }
+
+  const clip = (v) => (v.length > MAX_PARAM_LENGTH ? v.slice(0, MAX_PARAM_LENGTH) : v);
+
+  function parseCamera(text) {
+    const parts = String(text).split(',');
+    if (parts.length !== 5 || parts.some((p) => p.trim() === '' || !Number.isFinite(Number(p)))) return null;
+    return parts.map(Number);
+  }
+
+  // Module arguments: stored settings first, then the URL's, so the URL wins.
+  function moduleArguments(params, stored) {
+    const args = [];
+    const pairs = [];
+    for (const [name, value] of Object.entries(stored)) pairs.push([name, value]);
+    for (const [name, value] of params) {
+      if (name === 'camera') {
+        const c = parseCamera(value);
+        if (c) args.push('--camera', c.join(','));
+        else console.warn("grass: ignored camera '" + clip(value).slice(0, 40) + "': expected x,y,z,yaw,pitch (five numbers)");
+      } else if (name === 'time') {
+        const t = Number(value);
+        if (value.trim() !== '' && Number.isFinite(t)) args.push('--time', String(t));
+        else console.warn("grass: ignored time '" + clip(value).slice(0, 40) + "': expected a number of seconds");
+      } else if (name === 'benchmark') {
+        if (value === 'true') args.push('--benchmark');
+      } else if (name === 'cameraPath') {
+        if (value === 'bench') args.push('--camera-path');
+      } else if (!PAGE_PARAMS.has(name)) {
+        pairs.push([clip(name), clip(value)]);
+      }
+    }
+    if (pairs.length)
+      args.push('--query', pairs.map(([n, v]) => encodeURIComponent(n) + '=' + encodeURIComponent(v)).join('&'));
     return args;
   }
 
-  let resolveReady, rejectReady;
+  // --- window.grass -------------------------------------------------------------------------------
+
+  let resolveReady, rejectReady, resolveProbed;
   const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
   ready.catch(() => {});  // failures are shown in the page; callers that await still see them
+  const probed = new Promise((res) => { resolveProbed = res; });
   const frameWaiters = [];
   let frameCount = 0;
+  let firstFrameMs = null;
   let mod = null;
+
+  function call(name, types, args) {
+    if (!mod) throw new Error('grass: the module is not loaded yet (await grass.ready)');
+    return mod.ccall(name, 'string', types || [], args || []);
+  }
+
+  // Settings whose value differs from the defaults, as strings (URL and storage form).
+  function changedSettings() {
+    const cur = grass.settings();
+    const def = grass.defaults();
+    const out = {};
+    for (const [name, value] of Object.entries(cur))
+      if (JSON.stringify(value) !== JSON.stringify(def[name])) out[name] = String(value);
+    return out;
+  }
+
+  const round = (v, d) => Number(Number(v).toFixed(d));
 
   const grass = {
     ready,
+    probed,
     settings() { return JSON.parse(call('grass_settings')); },
     defaults() { return JSON.parse(call('grass_defaults')); },
     set(partial) {
-      if (partial === null || typeof partial !== 'object' || Array.isArray(partial)) {
-        console.warn('grass.set: expected an object of settings, got ' + typeof partial);
+      if (!isPlainObject(partial)) {
+        console.warn('grass.set: expected an object of settings, got ' + (partial === null ? 'null' : typeof partial));
         return grass.settings();
       }
       const lines = Object.entries(partial).map(([k, v]) =>
@@ -67,10 +172,9 @@
     camera(pose) {
       if (pose === undefined) return JSON.parse(call('grass_camera_get'));
       const cur = JSON.parse(call('grass_camera_get'));
-      const p = Object.assign({}, cur, pose || {});
-      const num = (v, d) => (typeof v === 'number' ? v : Number(v));
+      const p = Object.assign({}, cur, isPlainObject(pose) ? pose : {});
       return JSON.parse(call('grass_camera_set', ['number', 'number', 'number', 'number', 'number'],
-        [num(p.x), num(p.y), num(p.z), num(p.yaw), num(p.pitch)]));
+        [Number(p.x), Number(p.y), Number(p.z), Number(p.yaw), Number(p.pitch)]));
     },
     freeze(t) {
       if (t === null || t === undefined) mod.ccall('grass_freeze', null, ['number', 'number'], [0, 0]);
@@ -95,24 +199,44 @@
       if (!ptr) throw new Error('grass.capture: no frame was captured');
       return { width, height, data: mod.HEAPU8.slice(ptr, ptr + width * height * 4) };
     },
+    link() {
+      const params = new URLSearchParams();
+      for (const [name, value] of Object.entries(changedSettings())) params.set(name, value);
+      const c = grass.camera();
+      params.set('camera', [round(c.x, 2), round(c.y, 2), round(c.z, 2), round(c.yaw, 1), round(c.pitch, 1)].join(','));
+      return window.location.origin + window.location.pathname + '?' + params.toString();
+    },
+    async screenshot() {
+      const shot = await grass.capture({ ui: false });
+      const c = document.createElement('canvas');
+      c.width = shot.width;
+      c.height = shot.height;
+      const ctx2d = c.getContext('2d');
+      ctx2d.putImageData(new ImageData(new Uint8ClampedArray(shot.data.buffer), shot.width, shot.height), 0, 0);
+      return new Promise((resolve, reject) =>
+        c.toBlob((b) => (b ? resolve(b) : reject(new Error('grass.screenshot: PNG encoding failed'))), 'image/png'));
+    },
+    glErrors() { return JSON.parse(call('grass_gl_errors')); },
+    memory() { return JSON.parse(call('grass_memory')); },
+    timing() { return { firstFrameMs }; },
   };
   window.grass = grass;
 
-  function call(name, types, args) {
-    if (!mod) throw new Error('grass: the module is not loaded yet (await grass.ready)');
-    return mod.ccall(name, 'string', types || [], args || []);
+  function fail(message) {
+    showStatus(message, 'error');
+    controls.hidden = true;
+    toolbar.hidden = true;
+    rejectReady(new Error(message));
+    resolveProbed({ ran: false, reason: 'failed' });
   }
 
-  function fail(message) {
-    showStatus(message, true);
-    rejectReady(new Error(message));
-  }
+  // --- start-up --------------------------------------------------------------------------------------
 
   // WebGL2 first: a clear message instead of a blank canvas.
-  const probe = document.createElement('canvas').getContext('webgl2');
-  if (!probe) {
-    fail('This browser cannot run the meadow: it has no WebGL2. Try a current Firefox, Chrome, Edge or Safari, ' +
-         'and check that hardware acceleration is enabled.');
+  const webgl2 = document.createElement('canvas').getContext('webgl2');
+  if (!webgl2) {
+    fail('This browser cannot draw the meadow: it has no WebGL2. Try a current Firefox, Chrome, Edge or Safari, ' +
+         'and check that hardware acceleration is enabled in its settings.');
     return;
   }
   if (typeof createGrassModule !== 'function') {
@@ -120,23 +244,115 @@
     return;
   }
 
+  const params = new URLSearchParams(window.location.search);
+  const stored = loadStored();
+  const automation = params.get('probe') === 'false' || params.get('benchmark') === 'true';
+  let probeReason = null;
+  if (automation) probeReason = 'automation';
+  else if (params.has('bladeCount')) probeReason = 'url';
+  else if ('bladeCount' in stored) probeReason = 'stored';
+  let probedCount = null;  // the count the probe chose: not stored as the visitor's choice
+  let lastSaved = null;
+  let lastError = null;
+
+  function persist() {
+    if (!mod || params.get('benchmark') === 'true') return;
+    const changed = changedSettings();
+    for (const name of NOT_STORED) delete changed[name];
+    if (probedCount !== null && changed.bladeCount === String(probedCount)) delete changed.bladeCount;
+    const text = JSON.stringify(changed);
+    if (text !== lastSaved) {
+      saveStored(changed);
+      lastSaved = text;
+    }
+  }
+
+  function checkError() {
+    const err = grass.stats().error;
+    if (err !== lastError) {
+      lastError = err;
+      if (err) showNotice(err, { sticky: true, error: true });
+      else if (noticeSticky) showNotice('');
+    }
+  }
+
+  // Tunes the blade count: ~20 frames drawn and waited for, then a count that fits a 60 Hz frame
+  // with headroom. Skipped when the visitor chose a count, or for automation (probe=false).
+  async function runProbe() {
+    if (probeReason) return { ran: false, reason: probeReason };
+    if (document.hidden) return { ran: false, reason: 'hidden' };
+    await grass.frames(3);  // shaders compiled, buffers uploaded
+    call('grass_probe', ['number'], [1]);
+    const start = performance.now();
+    const first = frameCount;
+    // About 20 frames; on a slow machine at least 3, within a few seconds at most.
+    const enough = () => {
+      const n = frameCount - first, t = performance.now() - start;
+      return n >= 20 || (n >= 3 && t > 1500) || t > 6000;
+    };
+    while (!enough()) await grass.frames(1);
+    const times = JSON.parse(call('grass_probe', ['number'], [0])).filter(Number.isFinite).sort((a, b) => a - b);
+    if (times.length < 2) return { ran: false, reason: 'too few frames' };
+    const medianMs = times[Math.floor(times.length / 2)];
+    const current = grass.settings().bladeCount;
+    const budgetMs = 12;  // of a 16.7 ms frame: the rest for the browser and the compositor
+    const factor = Math.min(Math.max(budgetMs / Math.max(medianMs, 0.1), 1 / 8), 8);
+    let bladeCount = current;
+    if (factor > 1.25 || factor < 0.8) {
+      const raw = Math.min(Math.max(current * factor, 20000), 2000000);
+      const magnitude = Math.pow(10, Math.floor(Math.log10(raw)) - 1);
+      bladeCount = Math.round(raw / magnitude) * magnitude;  // two significant digits
+      if (grass.settings().bladeCount === current) {  // unless the visitor changed it meanwhile
+        grass.set({ bladeCount });
+        probedCount = bladeCount;
+      }
+    }
+    return { ran: true, medianMs, frames: times.length, bladeCount };
+  }
+
+  function onPointerLock(locked) {
+    controls.hidden = locked || !mod;
+    canvas.classList.toggle('locked', !!locked);
+  }
+
   showStatus('Loading the meadow\u2026');
   const config = {
     canvas,
-    arguments: moduleArguments(window.location.search),
+    arguments: moduleArguments(params, stored),
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
     onFrame(n) {
       frameCount = n;
       if (n === 1) {
+        firstFrameMs = performance.now();
         hideStatus();
+        controls.hidden = !!document.pointerLockElement;
+        toolbar.hidden = false;
         resolveReady(grass);
+        runProbe().then(resolveProbed, (e) => resolveProbed({ ran: false, reason: String(e) }));
+      }
+      if (n % 30 === 0) {
+        checkError();
+        persist();
       }
       for (let i = frameWaiters.length - 1; i >= 0; --i) {
         if (frameWaiters[i].target <= n) {
           frameWaiters[i].resolve(n);
           frameWaiters.splice(i, 1);
         }
+      }
+    },
+    onPointerLock,
+    onContext(state, message) {
+      if (state === 0) {
+        showStatus('The graphics context was lost. Restoring the meadow\u2026');
+        statusBox.classList.add('restoring');
+      } else if (state === 1) {
+        hideStatus();
+        statusBox.classList.remove('restoring');
+        showNotice('The meadow was restored.');
+      } else {
+        fail('The graphics context came back but the meadow could not be rebuilt: ' + message);
       }
     },
     onFatal(message) { fail(message); },
@@ -147,4 +363,47 @@
   createGrassModule(config).catch((err) => fail('The renderer failed to start: ' + err));
 
   canvas.addEventListener('webglcontextlost', (e) => e.preventDefault());
+  window.addEventListener('pagehide', persist);
+  document.addEventListener('visibilitychange', () => { if (document.hidden) persist(); });
+
+  // --- controls overlay and toolbar -----------------------------------------------------------------
+
+  controls.addEventListener('click', () => {
+    canvas.focus();
+    if (canvas.requestPointerLock) canvas.requestPointerLock();
+  });
+
+  $('copy-link').addEventListener('click', async () => {
+    if (!mod) return;
+    const url = grass.link();
+    try {
+      await navigator.clipboard.writeText(url);
+      linkBox.hidden = true;
+      showNotice('Link copied: it opens this view with these settings.');
+    } catch (e) {
+      // No clipboard (an insecure origin, or permission refused): show the link to copy by hand.
+      linkField.value = url;
+      linkBox.hidden = false;
+      linkField.focus();
+      linkField.select();
+    }
+  });
+  $('link-close').addEventListener('click', () => { linkBox.hidden = true; });
+
+  $('screenshot').addEventListener('click', async () => {
+    if (!mod) return;
+    try {
+      const blob = await grass.screenshot();
+      const a = document.createElement('a');
+      const stamp = new Date().toISOString().replace(/[:T]/g, '-').slice(0, 19);
+      a.href = URL.createObjectURL(blob);
+      a.download = 'meadow-' + stamp + '.png';
+      document.body.appendChild(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+    } catch (e) {
+      showNotice('The screenshot failed: ' + e.message, { error: true });
+    }
+  });
 })();

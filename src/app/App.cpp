@@ -45,6 +45,20 @@ void App::releaseGraphics() {
   sceneBuilt_ = false;
 }
 
+void App::loseGraphics() {
+  // Deleting objects of a lost WebGL context is a no-op; this forgets them so that nothing of the
+  // old context is used again.
+  releaseGraphics();
+}
+
+void App::setUiScale(float scale) {
+  scale = std::clamp(scale, 0.5f, 4.0f);
+  if (scale == uiScale_) return;
+  uiScale_ = scale;
+  ui::SettingsPanel::applyStyle(scale);
+  renderer_.uiFontsChanged();
+}
+
 void App::buildTerrain() {
   const int tiles = scene::tilesForField(settings_.terrainSize);
   terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), settings_.terrainSize,
@@ -89,9 +103,13 @@ void App::frame(const FrameInput& in) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
     if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);
+    history_[historyNext_] = ms;
+    historyNext_ = (historyNext_ + 1) % kHistory;
   }
   lastSeconds_ = in.seconds;
   time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
+
+  if (!graphicsReady_) return;  // the context is lost: nothing to draw with until it is restored
 
   // Input: look and walk.
   if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
@@ -109,6 +127,9 @@ void App::frame(const FrameInput& in) {
     view.renderer = renderer_.rendererName();
     view.error = grassError_;
     view.cursorLocked = in.cursorLocked;
+    view.history = history_;
+    view.historyCount = kHistory;
+    view.historyOffset = historyNext_;
     for (int p = 0; p < render::kPassCount; ++p) view.gpuMs[p] = renderer_.timer().ms(p);
     view.gpuTimers = renderer_.timer().available();
     if (panel_.draw(settings_, view) == ui::PanelAction::Reset) resetSettings();

@@ -43,7 +43,13 @@ class App {
   // After the GL context exists (and again after it was lost and restored).
   bool initGraphics(std::string& error);
   void releaseGraphics();
+  // The context is gone (WebGL context loss): drops every GL object; frame() draws nothing until
+  // initGraphics() succeeds on the restored context.
+  void loseGraphics();
   bool graphicsReady() const { return graphicsReady_; }
+  // Interface scale (device pixel ratio): style sizes and the font atlas follow it.
+  void setUiScale(float scale);
+  int maxFramebufferSize() const { return renderer_.maxFramebufferSize(); }
 
   void frame(const FrameInput& in);
 
@@ -95,6 +101,11 @@ class App {
   bool cameraPath_ = false;
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;
+  // The panel's frame-time graph: the last kHistory frame times, oldest at historyNext_.
+  static constexpr int kHistory = 120;
+  float history_[kHistory] = {};
+  int historyNext_ = 0;
+  float uiScale_ = 0.0f;
 };
 
 }  // namespace app

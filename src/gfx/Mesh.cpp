@@ -51,6 +51,17 @@ bool Mesh::setInstancesRaw(std::size_t submesh, const void* data, std::size_t by
   return true;
 }
 
+bool Mesh::reserveInstances(std::size_t submesh, std::size_t bytes, std::size_t count) {
+  return setInstancesRaw(submesh, nullptr, bytes, count);
+}
+
+void Mesh::writeInstances(std::size_t submesh, std::size_t offset, const void* data, std::size_t bytes) {
+  Submesh& s = submeshes_.at(submesh);
+  if (offset + bytes > s.instances.size())
+    throw std::logic_error("mesh '" + label_ + "': instance write past the end of the buffer");
+  s.instances.setSubData(offset, data, bytes);
+}
+
 std::size_t Mesh::instanceBytes(std::size_t submesh) const { return submeshes_.at(submesh).instances.size(); }
 
 void Mesh::draw(std::size_t submesh, long instanceCount) const {

@@ -40,6 +40,11 @@ class Mesh {
     return setInstancesRaw(submesh, instances.data(), instances.size() * sizeof(Inst), instances.size());
   }
 
+  // Sizes an instanced submesh's per-instance buffer for `count` instances of `bytes` in all, its
+  // contents undefined until written with writeInstances. Returns false if the GPU refused.
+  bool reserveInstances(std::size_t submesh, std::size_t bytes, std::size_t count);
+  void writeInstances(std::size_t submesh, std::size_t offset, const void* data, std::size_t bytes);
+
   // Draws a submesh; instanced ones draw `instanceCount` instances (-1: all of them).
   void draw(std::size_t submesh, long instanceCount = -1) const;
   // Draws `count` indices from `first` of a plain submesh.

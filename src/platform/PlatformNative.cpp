@@ -64,7 +64,9 @@ int run(app::App& app, const app::CommandLine& cmd) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
-  ui::SettingsPanel::applyStyle(1.0f);
+  float scaleX = 1.0f, scaleY = 1.0f;
+  glfwGetWindowContentScale(window, &scaleX, &scaleY);
+  app.setUiScale(std::max(scaleX, 1.0f));
   ImGui_ImplGlfw_InitForOpenGL(window, true);
 
   std::string error;

@@ -10,6 +10,7 @@
 
 #include <GLFW/glfw3.h>
 #include <emscripten/emscripten.h>
+#include <emscripten/heap.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -18,8 +19,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <malloc.h>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace platform {
 
@@ -33,9 +36,13 @@ struct WebState {
   std::set<std::string> keys;  // KeyboardEvent.code of keys held down
   float lookDx = 0, lookDy = 0;
   bool locked = false;
+  bool dragging = false;  // left button held on the scene: look without pointer lock
   int width = 0, height = 0;
   std::uint64_t frame = 0;
   bool benchmark = false;
+  bool contextLost = false;
+  bool probing = false;        // start-up probe: wait for each frame and record its cost
+  std::vector<float> busyMs;   // per probed frame: frame() plus the wait until the GPU finished
 };
 WebState g;
 
@@ -68,11 +75,14 @@ EM_BOOL onKey(int type, const EmscriptenKeyboardEvent* e, void*) {
 
 EM_BOOL onBlur(int, const EmscriptenFocusEvent*, void*) {
   g.keys.clear();
+  g.dragging = false;
   return EM_FALSE;
 }
 
 EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
-  if (g.locked) {
+  // Under pointer lock, or dragging where the browser refuses the lock (embedded frames, some
+  // kiosks and headless browsers).
+  if (g.locked || g.dragging) {
     g.lookDx += static_cast<float>(e->movementX);
     g.lookDy += static_cast<float>(e->movementY);
   }
@@ -80,26 +90,61 @@ EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
 }
 
 EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
-  if (!g.locked && e->button == 0 && !(ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse))
+  if (!g.locked && e->button == 0 && !(ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) {
+    g.dragging = true;
     emscripten_request_pointerlock("#canvas", 1);
+  }
+  return EM_FALSE;
+}
+
+EM_BOOL onMouseUp(int, const EmscriptenMouseEvent* e, void*) {
+  if (e->button == 0) g.dragging = false;
   return EM_FALSE;
 }
 
 EM_BOOL onPointerLock(int, const EmscriptenPointerlockChangeEvent* e, void*) {
   g.locked = e->isActive;
+  g.dragging = false;
   g.lookDx = g.lookDy = 0;
   EM_ASM({ if (Module.onPointerLock) Module.onPointerLock($0); }, e->isActive ? 1 : 0);
   return EM_FALSE;
 }
 
+EM_BOOL onContextLost(int, const void*, void*) {
+  g.contextLost = true;
+  g.app->loseGraphics();
+  EM_ASM({ if (Module.onContext) Module.onContext(0, ""); });
+  return EM_TRUE;  // preventDefault: asks the browser to restore the context
+}
+
+EM_BOOL onContextRestored(int, const void*, void*) {
+  // Extensions are disabled on a restored context until asked for again.
+  EM_ASM({
+    var c = GL.currentContext;
+    if (c) { c.initExtensionsDone = false; GL.initExtensions(c); }
+  });
+  std::string error;
+  g.contextLost = false;
+  const bool ok = g.app->initGraphics(error);
+  if (!ok) std::fprintf(stderr, "grass: the restored WebGL context failed: %s\n", error.c_str());
+  EM_ASM({ if (Module.onContext) Module.onContext($0, UTF8ToString($1)); }, ok ? 1 : -1, error.c_str());
+  return EM_TRUE;
+}
+
+float pixelRatio() { return std::min<float>(static_cast<float>(emscripten_get_device_pixel_ratio()), kMaxPixelRatio); }
+
 void frame(void*) {
+  if (g.contextLost) return;
+  const double start = emscripten_get_now();
   // Follow the canvas's CSS size at the device pixel ratio (capped: huge backbuffers cost more
-  // than they show).
+  // than they show), within what the GPU can render.
   double cssW = 0, cssH = 0;
   emscripten_get_element_css_size("#canvas", &cssW, &cssH);
-  const double ratio = std::min<double>(emscripten_get_device_pixel_ratio(), kMaxPixelRatio);
-  int w = std::clamp(static_cast<int>(std::lround(cssW * ratio)), 1, 8192);
-  int h = std::clamp(static_cast<int>(std::lround(cssH * ratio)), 1, 8192);
+  const float ratio = pixelRatio();
+  g.app->setUiScale(std::max(ratio, 1.0f));  // follows the window onto another screen
+  const int maxSize = g.app->maxFramebufferSize();
+  int w = std::clamp(static_cast<int>(std::lround(cssW * ratio)), 1, maxSize);
+  int h = std::clamp(static_cast<int>(std::lround(cssH * ratio)), 1, maxSize);
   if (w != g.width || h != g.height) {
     // Not glfwSetWindowSize: Emscripten's GLFW turns a window the size of the screen into a
     // fullscreen request. This sets the canvas and tells GLFW through its resize listener.
@@ -121,15 +166,17 @@ void frame(void*) {
   in.move.fast = held("ShiftLeft", "ShiftRight");
   in.lookDx = g.lookDx;
   in.lookDy = g.lookDy;
-  in.cursorLocked = g.locked;
+  in.cursorLocked = g.locked || g.dragging;
   g.lookDx = g.lookDy = 0;
 
   g.app->frame(in);
-  if (g.benchmark) {
+  if (g.benchmark || g.probing) {
     // glFinish only flushes in browsers; reading a pixel back waits until the frame is drawn, so
     // the next frame's start time measures this one.
     std::uint8_t px[4];
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    // The browser's frame pacing (vsync) hides how long a frame really takes; this does not.
+    if (g.probing && g.busyMs.size() < 1024) g.busyMs.push_back(static_cast<float>(emscripten_get_now() - start));
   }
   ++g.frame;
   EM_ASM({ if (Module.onFrame) Module.onFrame($0); }, static_cast<double>(g.frame));
@@ -156,8 +203,10 @@ int run(app::App& app, const app::CommandLine& cmd) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no file system to keep imgui.ini in
-  const float ratio = std::min<float>(static_cast<float>(emscripten_get_device_pixel_ratio()), kMaxPixelRatio);
-  ui::SettingsPanel::applyStyle(std::max(ratio, 1.0f));
+  // ImGui's GLFW backend would set GLFW_CURSOR_NORMAL every frame to show its cursor shapes, and
+  // Emscripten's GLFW answers that with exitPointerLock(): walking would end after one frame.
+  ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
+  app.setUiScale(std::max(pixelRatio(), 1.0f));
   ImGui_ImplGlfw_InitForOpenGL(g.window, true);
 
   std::string error;
@@ -172,7 +221,10 @@ int run(app::App& app, const app::CommandLine& cmd) {
   emscripten_set_blur_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onBlur);
   emscripten_set_mousemove_callback("#canvas", nullptr, EM_TRUE, onMouseMove);
   emscripten_set_mousedown_callback("#canvas", nullptr, EM_TRUE, onMouseDown);
+  emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onMouseUp);
   emscripten_set_pointerlockchange_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, EM_TRUE, onPointerLock);
+  emscripten_set_webglcontextlost_callback("#canvas", nullptr, EM_TRUE, onContextLost);
+  emscripten_set_webglcontextrestored_callback("#canvas", nullptr, EM_TRUE, onContextRestored);
 
   emscripten_set_main_loop_arg(frame, nullptr, 0, 1);
   return 0;
@@ -228,5 +280,37 @@ EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {
 }
 EMSCRIPTEN_KEEPALIVE int grass_capture_width() { return theApp().capture().width; }
 EMSCRIPTEN_KEEPALIVE int grass_capture_height() { return theApp().capture().height; }
+
+// The start-up probe: on = 1 starts recording what each frame costs (drawing it and waiting for
+// the GPU); on = 0 stops and returns the milliseconds recorded, as a JSON array.
+EMSCRIPTEN_KEEPALIVE const char* grass_probe(int on) {
+  std::string list = "[";
+  if (!on) {
+    for (std::size_t i = 0; i < platform::g.busyMs.size(); ++i)
+      list += (i ? "," : "") + std::to_string(platform::g.busyMs[i]);
+  }
+  platform::g.busyMs.clear();
+  platform::g.probing = on != 0;
+  return out(list + "]");
+}
+
+// The GL errors raised since the last call (each distinct code once), as a JSON array of names.
+EMSCRIPTEN_KEEPALIVE const char* grass_gl_errors() {
+  std::string list = "[";
+  for (int i = 0; i < 16; ++i) {
+    GLenum e = glGetError();
+    if (e == GL_NO_ERROR || e == 0x9242 /* CONTEXT_LOST_WEBGL */) break;
+    if (list.size() > 1) list += ",";
+    list += "\"" + std::string(gfx::glEnumName(e)) + "\"";
+  }
+  return out(list + "]");
+}
+
+// The wasm heap: its size and the bytes malloc has handed out (for leak checks).
+EMSCRIPTEN_KEEPALIVE const char* grass_memory() {
+  struct mallinfo m = mallinfo();
+  return out("{\"heapBytes\":" + std::to_string(emscripten_get_heap_size()) +
+             ",\"usedBytes\":" + std::to_string(static_cast<unsigned>(m.uordblks)) + "}");
+}
 
 }  // extern "C"

@@ -66,15 +66,36 @@ void GrassRenderer::release() {
 }
 
 bool GrassRenderer::setReferenceBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain) {
-  std::vector<scene::BladeInstance> blades = scene::generateBlades(layout, terrain);
   error_.clear();
-  if (!reference_->setInstances(0, blades)) {
-    error_ = "could not allocate " + std::to_string(blades.size() * sizeof(scene::BladeInstance) / (1024 * 1024)) +
-             " MiB for " + std::to_string(blades.size()) + " reference grass blades";
-    referenceBlades_ = 0;
+  referenceBlades_ = 0;
+  constexpr std::uint64_t kBladeBytes = sizeof(scene::BladeInstance);
+  std::uint64_t bytes = 0;
+  if (!scene::checkedBytes(layout.count, kBladeBytes, scene::kMaxReferenceBytes, bytes)) {
+    const std::uint64_t maxBlades = scene::kMaxReferenceBytes / kBladeBytes;
+    error_ = "reference mode holds at most " + std::to_string(maxBlades) + " blades (" +
+             std::to_string(scene::kMaxReferenceBytes >> 20) + " MiB); " + std::to_string(layout.count) +
+             " asked for: no grass drawn. Lower the blade count or leave reference mode.";
+    reference_->setInstances(0, std::vector<scene::BladeInstance>{});
     return false;
   }
-  referenceBlades_ = blades.size();
+  if (!reference_->reserveInstances(0, static_cast<std::size_t>(bytes), static_cast<std::size_t>(layout.count))) {
+    error_ = "the GPU could not allocate " + std::to_string(bytes >> 20) + " MiB for " +
+             std::to_string(layout.count) + " reference grass blades: no grass drawn";
+    return false;
+  }
+  // A few tiles at a time: the CPU copy stays small however many blades there are.
+  std::vector<scene::BladeInstance> chunk;
+  std::size_t offset = 0;
+  constexpr int kTilesPerUpload = 16;
+  for (int t = 0; t < layout.tileCount(); t += kTilesPerUpload) {
+    chunk.clear();
+    scene::appendTileBlades(layout, terrain, t, t + kTilesPerUpload, chunk);
+    const std::size_t n = chunk.size() * sizeof(scene::BladeInstance);
+    if (offset + n > bytes) break;  // never past the buffer, whatever the layout says
+    if (n) reference_->writeInstances(0, offset, chunk.data(), n);
+    offset += n;
+  }
+  referenceBlades_ = offset / sizeof(scene::BladeInstance);
   return true;
 }
 

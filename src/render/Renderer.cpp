@@ -10,6 +10,11 @@ bool Renderer::create(std::string& error) {
   gfx::resetExtensionCache();
   const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   rendererName_ = name ? name : "unknown";
+  GLint maxTexture = 0, maxRenderbuffer = 0, maxViewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  maxFramebufferSize_ = std::max(1, std::min({maxTexture, maxRenderbuffer, maxViewport[0], maxViewport[1]}));
   // RGBA16F normals need float colour rendering; without it the G-buffer stores 8-bit normals.
   floatNormals_ = gfx::hasExtension("EXT_color_buffer_float");
   if (!floatNormals_)

@@ -45,6 +45,9 @@ class Renderer {
 
   // Call before ImGui::NewFrame() (the GL backend's per-frame setup).
   void beginUiFrame() { ui_.newFrame(); }
+  void uiFontsChanged() { ui_.fontsChanged(); }
+  // Largest framebuffer side this context renders (min of texture, renderbuffer, viewport limits).
+  int maxFramebufferSize() const { return maxFramebufferSize_; }
   void render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture);
 
   const gfx::GpuTimer& timer() const { return timer_; }
@@ -57,6 +60,7 @@ class Renderer {
   void readBack(Capture& c, int w, int h) const;
 
   bool floatNormals_ = true;
+  int maxFramebufferSize_ = 4096;
   std::string rendererName_;
   std::string error_;
   GBuffer gbuffer_;

@@ -17,6 +17,11 @@ void UiPass::release() {
   created_ = false;
 }
 
+void UiPass::fontsChanged() {
+  // The backend rebuilds its device objects, the font texture among them, at the next frame.
+  if (created_) ImGui_ImplOpenGL3_DestroyDeviceObjects();
+}
+
 void UiPass::newFrame() {
   if (created_) ImGui_ImplOpenGL3_NewFrame();
 }

@@ -9,6 +9,7 @@ class UiPass {
   bool create();
   void release();
   void newFrame();
+  void fontsChanged();  // the font atlas was rebuilt: upload it again
   void render();  // ImGui::Render() and draw into the bound (default) framebuffer
 
  private:

@@ -1,5 +1,8 @@
 #include "scene/GrassField.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "scene/GrassLod.h"
 #include "scene/Hash.h"
 
@@ -111,14 +114,27 @@ BladeInstance bladeAt(const GrassLayout& layout, const Terrain& terrain, int til
   return b;
 }
 
+void appendTileBlades(const GrassLayout& layout, const Terrain& terrain, int firstTile, int endTile,
+                      std::vector<BladeInstance>& out) {
+  for (int t = std::max(firstTile, 0); t < std::min(endTile, layout.tileCount()); ++t) {
+    const std::int64_t n = layout.bladesInTile(t);
+    for (std::int64_t k = 0; k < n; ++k) out.push_back(bladeAt(layout, terrain, t, static_cast<std::uint32_t>(k)));
+  }
+}
+
 std::vector<BladeInstance> generateBlades(const GrassLayout& layout, const Terrain& terrain) {
   std::vector<BladeInstance> blades;
-  blades.reserve(static_cast<std::size_t>(layout.count));
-  for (int t = 0; t < layout.tileCount(); ++t) {
-    const std::int64_t n = layout.bladesInTile(t);
-    for (std::int64_t k = 0; k < n; ++k) blades.push_back(bladeAt(layout, terrain, t, static_cast<std::uint32_t>(k)));
-  }
+  blades.reserve(static_cast<std::size_t>(std::max<std::int64_t>(layout.count, 0)));
+  appendTileBlades(layout, terrain, 0, layout.tileCount(), blades);
   return blades;
+}
+
+bool checkedBytes(std::int64_t count, std::uint64_t elementSize, std::uint64_t limit, std::uint64_t& bytes) {
+  if (count < 0) return false;
+  const auto n = static_cast<std::uint64_t>(count);
+  if (elementSize != 0 && n > std::numeric_limits<std::uint64_t>::max() / elementSize) return false;
+  bytes = n * elementSize;
+  return bytes <= limit;
 }
 
 }  // namespace scene

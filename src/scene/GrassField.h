@@ -80,5 +80,16 @@ std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<Aab
 
 // Every blade of the layout, tile by tile.
 std::vector<BladeInstance> generateBlades(const GrassLayout& layout, const Terrain& terrain);
+// Appends the blades of tiles [firstTile, endTile) to `out`: the reference renderer uploads its
+// buffer a few tiles at a time, so the CPU never holds the whole field.
+void appendTileBlades(const GrassLayout& layout, const Terrain& terrain, int firstTile, int endTile,
+                      std::vector<BladeInstance>& out);
+
+// The most GPU memory the reference renderer's per-blade buffer may take (its 20 bytes a blade make
+// 16.7 M blades 320 MiB, more than a browser tab reliably gets).
+inline constexpr std::uint64_t kMaxReferenceBytes = 256ull << 20;
+// Bytes of `count` elements of `elementSize`, computed in 64 bits. False when count is negative,
+// the product overflows, or it exceeds `limit`.
+bool checkedBytes(std::int64_t count, std::uint64_t elementSize, std::uint64_t limit, std::uint64_t& bytes);
 
 }  // namespace scene

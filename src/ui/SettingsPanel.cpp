@@ -3,27 +3,44 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace ui {
 
+namespace {
+float g_scale = 1.0f;
+}  // namespace
+
 void SettingsPanel::applyStyle(float scale) {
-  ImGui::StyleColorsDark();
-  ImGuiStyle& st = ImGui::GetStyle();
+  g_scale = scale;
+  ImGuiStyle st;
+  ImGui::StyleColorsDark(&st);
   st.WindowRounding = 6.0f;
   st.FrameRounding = 4.0f;
   st.GrabRounding = 4.0f;
   st.WindowBorderSize = 0.0f;
   st.Colors[ImGuiCol_WindowBg].w = 0.82f;
   st.ScaleAllSizes(scale);
-  ImGui::GetIO().FontGlobalScale = scale;
+  ImGui::GetStyle() = st;
+  // The built-in font rasterised at the scaled size: sharp text rather than a magnified atlas.
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig font;
+  font.SizePixels = std::round(13.0f * scale);
+  font.OversampleH = font.OversampleV = 1;
+  font.PixelSnapH = true;
+  io.Fonts->AddFontDefault(&font);
+  io.FontGlobalScale = 1.0f;
 }
+
+float SettingsPanel::scale() { return g_scale; }
 
 PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   PanelAction action = PanelAction::None;
   // The panel never covers more than about half the window; small windows start with it folded.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float scale = ImGui::GetIO().FontGlobalScale;
+  const float scale = SettingsPanel::scale();
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(220.0f * scale, display.x), 0),
                                       ImVec2(std::max(display.x * 0.5f, 220.0f * scale), display.y - 20));
@@ -35,10 +52,19 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   }
 
   ImGui::Text("%.2f ms/frame (%.0f FPS)", view.frameMs, view.frameMs > 0 ? 1000.0f / view.frameMs : 0.0f);
+  if (view.history && view.historyCount > 0) {
+    float top = 0.0f;
+    for (int i = 0; i < view.historyCount; ++i) top = std::max(top, view.history[i]);
+    top = std::max(33.4f, std::ceil(top / 16.7f) * 16.7f);  // whole 60 Hz frames
+    char label[48];
+    std::snprintf(label, sizeof label, "0..%.0f ms", top);
+    ImGui::PlotLines("##frametimes", view.history, view.historyCount, view.historyOffset, label, 0.0f, top,
+                     ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * scale));
+  }
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
               static_cast<unsigned long long>(view.verticesDrawn));
   if (view.gpuTimers)
-    ImGui::Text("GPU ms: shadow %.2f  gbuffer %.2f  light %.2f  ui %.2f", std::max(view.gpuMs[0], 0.0f),
+    ImGui::Text("GPU ms: shadow %.2f  G-buffer %.2f\n        lighting %.2f  UI %.2f", std::max(view.gpuMs[0], 0.0f),
                 std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f), std::max(view.gpuMs[3], 0.0f));
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
   ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"

@@ -16,6 +16,9 @@ struct PanelView {
   float gpuMs[4] = {-1, -1, -1, -1};
   bool gpuTimers = false;
   bool cursorLocked = false;
+  const float* history = nullptr;  // frame times (ms), a ring of historyCount
+  int historyCount = 0;
+  int historyOffset = 0;           // index of the oldest entry
   std::string renderer;
   std::string error;
 };
@@ -24,7 +27,11 @@ enum class PanelAction { None, Reset };
 
 class SettingsPanel {
  public:
+  // Style sizes and the default font at `scale` (the device pixel ratio); starts from the base style
+  // each time, so it can follow a window moving between screens. The font atlas must be rebuilt
+  // on the GPU afterwards (render::UiPass::fontsChanged).
   static void applyStyle(float scale);
+  static float scale();  // the scale applyStyle was last given
   PanelAction draw(scene::Settings& s, const PanelView& view);
 };
 

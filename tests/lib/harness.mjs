@@ -33,18 +33,26 @@ export async function launchBrowser(extraArgs = []) {
 }
 
 // Opens the page and waits for window.grass.ready. `messages` collects console warnings/errors and
-// page errors, so each test can assert there were none.
-export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000 } = {}) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1 });
+// page errors, so each test can assert there were none. The start-up probe is off (probe=false)
+// unless `probe` is true; `init` is a script run in the page before its own (addInitScript).
+export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
+  init = null, initArg = undefined, deviceScaleFactor = 1, wait = true } = {}) {
+  const u = new URL(url);
+  if (!probe && !u.searchParams.has('probe')) u.searchParams.set('probe', 'false');
+  url = u.toString();
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
   const page = await context.newPage();
+  if (init) await page.addInitScript(init, initArg);
   const messages = [];
   page.on('console', (m) => {
     if (m.type() === 'warning' || m.type() === 'error') messages.push(`${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
   await page.goto(url);
-  await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout });
-  await page.evaluate(() => window.grass.ready);
+  if (wait) {
+    await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout });
+    await page.evaluate(() => window.grass.ready);
+  }
   return { page, context, messages, close: () => context.close() };
 }
 

@@ -1,0 +1,335 @@
+// What a visitor meets: the controls overlay (and walking with physical keys), the toolbar (copy
+// link, screenshot), settings kept across reloads, the start-up probe, the device pixel ratio, the
+// message where WebGL2 is missing, and the Content-Security-Policy the page runs under.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { PNG } from 'pngjs';
+import { launchBrowser, startServer, openPage, capture, WEB_DIR } from '../lib/harness.mjs';
+import { compare, lumaStdDev } from '../lib/pixels.mjs';
+
+let browser, server;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+// Headless Chromium refuses pointer lock, so this stands in for the browser's side of it: the
+// page's own code (click -> requestPointerLock -> pointerlockchange -> the module's handler ->
+// overlay) runs unchanged.
+function fakePointerLock() {
+  let locked = null;
+  Object.defineProperty(Document.prototype, 'pointerLockElement', { get: () => locked, configurable: true });
+  HTMLCanvasElement.prototype.requestPointerLock = function () {
+    locked = this;
+    setTimeout(() => document.dispatchEvent(new Event('pointerlockchange')), 0);
+  };
+  Document.prototype.exitPointerLock = function () {
+    locked = null;
+    setTimeout(() => document.dispatchEvent(new Event('pointerlockchange')), 0);
+  };
+}
+
+const visible = (page, id) => page.evaluate((i) => !document.getElementById(i).hidden, id);
+
+test('the controls overlay lists the controls, starts walking on click and comes back when the lock is released', async () => {
+  const p = await openPage(browser, server.url + '?time=1', { width: 640, height: 400, init: fakePointerLock });
+  try {
+    const { page } = p;
+    assert.ok(await visible(page, 'controls'), 'overlay shown before walking');
+    const text = await page.textContent('#controls');
+    for (const word of ['Click to walk', 'W', 'A', 'S', 'D', 'arrows', 'mouse', 'Shift', 'Esc'])
+      assert.ok(text.includes(word), `overlay mentions ${word}: ${text}`);
+    await page.click('#controls');
+    await page.waitForFunction(() => document.getElementById('controls').hidden, null, { timeout: 10000 });
+    // ...and stays locked over the next frames (nothing in the page releases it).
+    await page.evaluate(() => window.grass.frames(3));
+    assert.ok(await page.evaluate(() => !!document.pointerLockElement && document.getElementById('controls').hidden),
+      'the lock holds while walking');
+    // Under the lock the mouse looks around.
+    const yaw0 = (await page.evaluate(() => window.grass.camera())).yaw;
+    await page.evaluate(() => document.getElementById('canvas').dispatchEvent(
+      new MouseEvent('mousemove', { movementX: 100, movementY: 0, bubbles: true })));
+    await page.evaluate(() => window.grass.frames(2));
+    const yaw1 = (await page.evaluate(() => window.grass.camera())).yaw;
+    assert.ok(Math.abs(yaw1 - yaw0) > 5, `mouse look turned the camera: ${yaw0} -> ${yaw1}`);
+    // Esc (the browser) or F releases the lock: the overlay is back.
+    await page.evaluate(() => document.exitPointerLock());
+    await page.waitForFunction(() => !document.getElementById('controls').hidden, null, { timeout: 10000 });
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+async function walk(page, init) {
+  const before = await page.evaluate(() => window.grass.camera());
+  await page.evaluate(init);
+  await page.evaluate(() => window.grass.frames(4));
+  await page.evaluate(() => {
+    for (const code of ['KeyW', 'ArrowUp']) window.dispatchEvent(new KeyboardEvent('keyup', { code, key: '' }));
+  });
+  const after = await page.evaluate(() => window.grass.camera());
+  return Math.hypot(after.x - before.x, after.z - before.z);
+}
+
+test('arrow keys walk, and movement follows physical keys (AZERTY Z is KeyW)', async () => {
+  const p = await openPage(browser, server.url + '?time=1&ui=false', { width: 320, height: 180 });
+  try {
+    const { page } = p;
+    const arrows = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'ArrowUp', key: 'ArrowUp' })));
+    assert.ok(arrows > 0.05, `ArrowUp walked ${arrows} m`);
+    // On an AZERTY keyboard the key at W's place types 'z' but reports code KeyW.
+    const azerty = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'KeyW', key: 'z' })));
+    assert.ok(azerty > 0.05, `AZERTY Z walked ${azerty} m`);
+    // A key that only types 'w' somewhere else (code KeyZ) does not walk.
+    const other = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'KeyZ', key: 'w' })));
+    assert.ok(other < 1e-3, `code KeyZ did not walk (${other} m)`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('settings are kept in localStorage, restored on reload, and the URL wins over them', async () => {
+  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  try {
+    const { page } = p;
+    await page.evaluate(() => window.grass.set({ lightPitch: 50, skyColor: '#336699', shadows: false }));
+    await page.reload();  // pagehide stores the settings
+    await page.waitForFunction(() => window.grass && window.grass.ready);
+    await page.evaluate(() => window.grass.ready);
+    let s = await page.evaluate(() => window.grass.settings());
+    assert.equal(s.lightPitch, 50);
+    assert.equal(s.skyColor, '#336699');
+    assert.equal(s.shadows, false);
+    const record = JSON.parse(await page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    assert.equal(record.version, 1);
+    assert.equal(record.settings.lightPitch, '50');
+    assert.ok(!('bladeCount' in record.settings), 'unchanged settings are not stored');
+
+    await page.goto(server.url + '?probe=false&time=1&lightPitch=20');
+    await page.waitForFunction(() => window.grass && window.grass.ready);
+    await page.evaluate(() => window.grass.ready);
+    s = await page.evaluate(() => window.grass.settings());
+    assert.equal(s.lightPitch, 20, 'URL parameter wins');
+    assert.equal(s.skyColor, '#336699', 'stored setting still applies');
+    // Reset forgets them: the next visit starts from the defaults.
+    await page.evaluate(() => window.grass.reset());
+    await page.reload();
+    await page.waitForFunction(() => window.grass && window.grass.ready);
+    await page.evaluate(() => window.grass.ready);
+    s = await page.evaluate(() => window.grass.settings());
+    assert.equal(s.skyColor, (await page.evaluate(() => window.grass.defaults())).skyColor);
+    assert.equal(s.lightPitch, 20, 'the URL still says 20');
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('Copy link puts the changed settings and the camera in a URL that opens the same view', async () => {
+  const context = await browser.newContext({ viewport: { width: 320, height: 180 }, deviceScaleFactor: 1 });
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(server.url).origin });
+  const page = await context.newPage();
+  const messages = [];
+  page.on('console', (m) => { if (m.type() === 'warning' || m.type() === 'error') messages.push(m.text()); });
+  try {
+    await page.goto(server.url + '?probe=false&time=2');
+    await page.waitForFunction(() => window.grass && window.grass.ready);
+    await page.evaluate(() => window.grass.ready);
+    await page.evaluate(() => {
+      window.grass.set({ windSpeed: 0, lightYaw: 70, lightColor: '#ffd0a0', bladeCount: 120000, ui: false });
+      window.grass.camera({ x: 12.5, z: -7.25, yaw: 135, pitch: -12 });
+    });
+    await page.click('#copy-link');
+    await page.waitForFunction(() => !document.getElementById('notice').hidden, null, { timeout: 10000 });
+    const link = await page.evaluate(() => navigator.clipboard.readText());
+    const url = new URL(link);
+    assert.equal(url.searchParams.get('windSpeed'), '0');
+    assert.equal(url.searchParams.get('lightColor'), '#ffd0a0');
+    assert.equal(url.searchParams.get('bladeCount'), '120000');
+    assert.ok(!url.searchParams.has('seed'), 'unchanged settings stay out of the link');
+    assert.match(url.searchParams.get('camera'), /^12\.5,[-\d.]+,-7\.25,135,-12$/);
+    const original = await capture(page);
+    const cameraA = await page.evaluate(() => window.grass.camera());
+
+    const page2 = await context.newPage();
+    await page2.goto(link + '&probe=false&time=2');  // time: the same instant of the (still) clock
+    await page2.waitForFunction(() => window.grass && window.grass.ready);
+    await page2.evaluate(() => window.grass.ready);
+    const cameraB = await page2.evaluate(() => window.grass.camera());
+    for (const k of ['x', 'y', 'z', 'yaw', 'pitch']) assert.ok(Math.abs(cameraA[k] - cameraB[k]) < 0.01, `camera ${k}`);
+    const s = await page2.evaluate(() => window.grass.settings());
+    assert.equal(s.lightYaw, 70);
+    const reopened = await capture(page2);
+    const d = compare(original, reopened);
+    assert.ok(d.meanAbs < 1.5, `the link shows the same view: mean difference ${d.meanAbs.toFixed(2)}`);
+    assert.deepEqual(messages, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('the screenshot button downloads a PNG of the scene without the panel', async () => {
+  const p = await openPage(browser, server.url + '?time=1', { width: 640, height: 360 });
+  try {
+    const { page } = p;
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#screenshot')]);
+    assert.match(download.suggestedFilename(), /^meadow-[\d-]+\.png$/);
+    const file = await download.path();
+    const png = PNG.sync.read(fs.readFileSync(file));
+    assert.equal(png.width, 640);
+    assert.equal(png.height, 360);
+    const shot = { width: png.width, height: png.height, data: png.data };
+    assert.ok(lumaStdDev(shot) > 10, 'not blank');
+    const scene = await capture(page, { ui: false });
+    const withUi = await capture(page, { ui: true });
+    const toScene = compare(shot, scene);
+    const toUi = compare(shot, withUi);
+    assert.ok(toScene.meanAbs < 2, `matches the scene (mean diff ${toScene.meanAbs.toFixed(2)})`);
+    assert.ok(toUi.meanAbs > toScene.meanAbs + 2, `and not the picture with the panel (${toUi.meanAbs.toFixed(2)})`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('the start-up probe tunes the blade count, unless the URL or stored settings set it', async () => {
+  let p = await openPage(browser, server.url, { width: 320, height: 180, probe: true });
+  try {
+    const r = await p.page.evaluate(() => window.grass.probed);
+    assert.equal(r.ran, true, JSON.stringify(r));
+    assert.ok(r.frames >= 3 && r.medianMs > 0, JSON.stringify(r));
+    const s = await p.page.evaluate(() => window.grass.settings());
+    const d = await p.page.evaluate(() => window.grass.defaults());
+    assert.equal(s.bladeCount, r.bladeCount, 'the probe set the count it reports');
+    // The rule: about 12 ms of a frame; factors within 0.8..1.25 keep the default.
+    const factor = 12 / r.medianMs;
+    if (factor < 0.8) assert.ok(r.bladeCount < d.bladeCount, `slow frames (${r.medianMs} ms) lower the count`);
+    else if (factor > 1.25) assert.ok(r.bladeCount > d.bladeCount, `fast frames (${r.medianMs} ms) raise the count`);
+    else assert.equal(r.bladeCount, d.bladeCount);
+    assert.equal(d.bladeCount, 250000, 'defaults() stays fixed');
+    // The probe's choice is not stored as if the visitor had made it.
+    await p.page.evaluate(() => window.grass.set({ lightPitch: 40 }));
+    await p.page.reload();
+    await p.page.waitForFunction(() => window.grass && window.grass.ready);
+    const stored = JSON.parse(await p.page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    assert.ok(!('bladeCount' in stored.settings), JSON.stringify(stored));
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+  p = await openPage(browser, server.url + '?bladeCount=90000', { width: 320, height: 180, probe: true });
+  try {
+    const r = await p.page.evaluate(() => window.grass.probed);
+    assert.deepEqual(r, { ran: false, reason: 'url' });
+    assert.equal((await p.page.evaluate(() => window.grass.settings())).bladeCount, 90000);
+  } finally {
+    await p.close();
+  }
+  p = await openPage(browser, server.url, {
+    width: 320, height: 180, probe: true,
+    init: () => localStorage.setItem('grass-renderer.settings', JSON.stringify({ version: 1, settings: { bladeCount: 70000 } })),
+  });
+  try {
+    const r = await p.page.evaluate(() => window.grass.probed);
+    assert.deepEqual(r, { ran: false, reason: 'stored' });
+    assert.equal((await p.page.evaluate(() => window.grass.settings())).bladeCount, 70000);
+  } finally {
+    await p.close();
+  }
+});
+
+// The width of the panel in a capture: columns of the top rows that change when the panel is drawn.
+function panelWidth(scene, withUi) {
+  let right = 0;
+  for (let y = 2; y < Math.min(40, scene.height); ++y)
+    for (let x = 0; x < scene.width; ++x) {
+      const i = (y * scene.width + x) * 4;
+      if (Math.abs(scene.data[i] - withUi.data[i]) + Math.abs(scene.data[i + 1] - withUi.data[i + 1]) > 30) right = Math.max(right, x);
+    }
+  return right;
+}
+
+test('the canvas follows the device pixel ratio, and the panel scales with it', async () => {
+  const widths = {};
+  for (const dpr of [1, 2]) {
+    const p = await openPage(browser, server.url + '?time=1', { width: 800, height: 450, deviceScaleFactor: dpr });
+    try {
+      await p.page.evaluate(() => window.grass.frames(2));
+      const size = await p.page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+      assert.deepEqual(size, [800 * dpr, 450 * dpr]);
+      const scene = await capture(p.page, { ui: false });
+      const withUi = await capture(p.page, { ui: true });
+      assert.equal(scene.width, 800 * dpr);
+      widths[dpr] = panelWidth(scene, withUi);
+      assert.deepEqual(p.messages, []);
+    } finally {
+      await p.close();
+    }
+  }
+  const ratio = widths[2] / widths[1];
+  assert.ok(ratio > 1.8 && ratio < 2.2, `panel ${widths[1]} px at DPR 1, ${widths[2]} px at DPR 2 (x${ratio.toFixed(2)})`);
+});
+
+test('without WebGL2 the page says so instead of showing a blank canvas', async () => {
+  const p = await openPage(browser, server.url, {
+    wait: false,
+    init: () => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' ? null : get.call(this, type, ...rest);
+      };
+    },
+  });
+  try {
+    await p.page.waitForFunction(() => !document.getElementById('status').hidden &&
+      document.getElementById('status').classList.contains('error'));
+    const text = await p.page.textContent('#status-text');
+    assert.match(text, /WebGL2/);
+    assert.match(text, /Firefox|Chrome/);
+    const rejected = await p.page.evaluate(() => window.grass.ready.then(() => 'resolved', (e) => e.message));
+    assert.match(rejected, /WebGL2/);
+  } finally {
+    await p.close();
+  }
+});
+
+test('the page runs under its Content-Security-Policy, with no inline script and nothing from another origin', async () => {
+  const html = fs.readFileSync(path.join(WEB_DIR, 'index.html'), 'utf8');
+  const csp = html.match(/http-equiv="Content-Security-Policy"\s+content="([^"]+)"/);
+  assert.ok(csp, 'CSP meta tag');
+  assert.match(csp[1], /script-src 'self' 'wasm-unsafe-eval'(;|$)/);
+  assert.doesNotMatch(csp[1], /'unsafe-inline'|'unsafe-eval'|\*/);
+  for (const tag of html.match(/<script\b[^>]*>/g)) assert.match(tag, /\bsrc="[^"/:]+"/, `external, relative script: ${tag}`);
+  assert.doesNotMatch(html, /<script\b[^>]*>\s*[^<\s]/, 'no inline script body');
+  assert.doesNotMatch(html, /\son[a-z]+="/i, 'no inline event handlers');
+  assert.doesNotMatch(html, /style="/, 'no inline styles');
+
+  const p = await openPage(browser, server.url + '?time=1', {
+    init: () => {
+      window.__violations = [];
+      document.addEventListener('securitypolicyviolation', (e) => window.__violations.push(e.violatedDirective + ' ' + e.blockedURI));
+    },
+  });
+  try {
+    await p.page.click('#screenshot');  // exercises blob: and the 2D canvas under the policy
+    await p.page.evaluate(() => window.grass.frames(2));
+    assert.deepEqual(await p.page.evaluate(() => window.__violations), []);
+    const stats = await p.page.evaluate(() => window.grass.stats());
+    assert.ok(stats.instancesDrawn > 0, 'renders under the policy');
+    const origins = new Set(await p.page.evaluate(() =>
+      [location.href, ...performance.getEntriesByType('resource').map((e) => e.name)].map((u) => new URL(u).origin)));
+    assert.ok(origins.size >= 1);
+    for (const o of origins) assert.ok(o === new URL(server.url).origin || o === 'null', `request to ${o}`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
