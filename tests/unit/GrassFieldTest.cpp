@@ -3,6 +3,7 @@
 #include "scene/GrassField.h"
 
 #include "scene/GrassLod.h"
+#include "scene/Settings.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -108,4 +109,26 @@ TEST(GrassField, NearTilesArePlannedBySubCellAndFarTilesWhole) {
   // Thinning: far fewer blades than the field holds, but more than the full-density disc.
   EXPECT_LT(drawn, 1000000 / 3);
   EXPECT_GT(drawn, static_cast<std::int64_t>(100 * 3.14159 * kFullDensityDistance * kFullDensityDistance));
+}
+
+TEST(GrassField, CheckedBytesRejectsNegativeOverflowAndOverBudget) {
+  std::uint64_t bytes = 0;
+  EXPECT_TRUE(checkedBytes(1000, 20, kMaxReferenceBytes, bytes));
+  EXPECT_EQ(bytes, 20000u);
+  EXPECT_FALSE(checkedBytes(-1, 20, kMaxReferenceBytes, bytes));
+  // 2^62 blades of 20 bytes overflow 64 bits; the product must not wrap into a small "valid" size.
+  EXPECT_FALSE(checkedBytes(std::int64_t{1} << 62, 20, ~std::uint64_t{0}, bytes));
+  EXPECT_FALSE(checkedBytes(kMaxBlades, 20, kMaxReferenceBytes, bytes));  // 320 MiB > 256 MiB
+  EXPECT_TRUE(checkedBytes(static_cast<std::int64_t>(kMaxReferenceBytes / 20), 20, kMaxReferenceBytes, bytes));
+}
+
+TEST(GrassField, TileChunksConcatenateToTheWholeField) {
+  Terrain terrain(7, 100.0f, 200);
+  GrassLayout layout(30000, 100.0f, 7);
+  auto whole = generateBlades(layout, terrain);
+  std::vector<BladeInstance> chunks;
+  for (int t = 0; t < layout.tileCount(); t += 16) appendTileBlades(layout, terrain, t, t + 16, chunks);
+  ASSERT_EQ(chunks.size(), whole.size());
+  EXPECT_EQ(whole.size(), 30000u);
+  for (std::size_t i = 0; i < whole.size(); i += 997) EXPECT_EQ(chunks[i].root, whole[i].root);
 }
