@@ -18,7 +18,8 @@
 //   screenshot()     Promise of a PNG Blob of the scene without the panel
 //   glErrors()       GL errors raised since the last call (names)
 //   memory()         {heapBytes, usedBytes} of the WebAssembly heap
-//   timing()         {firstFrameMs}: milliseconds from navigation to the first frame
+//   timing()         {runtimeMs, firstFrameMs}: milliseconds from navigation to the module's
+//                    runtime being up, and to the first frame drawn
 'use strict';
 
 (function () {
@@ -135,6 +136,7 @@
   const frameWaiters = [];
   let frameCount = 0;
   let firstFrameMs = null;
+  let runtimeMs = null;   // the module compiled and its runtime up
   let mod = null;
 
   function call(name, types, args) {
@@ -218,7 +220,7 @@
     },
     glErrors() { return JSON.parse(call('grass_gl_errors')); },
     memory() { return JSON.parse(call('grass_memory')); },
-    timing() { return { firstFrameMs }; },
+    timing() { return { runtimeMs, firstFrameMs }; },
   };
   window.grass = grass;
 
@@ -358,7 +360,7 @@
     onFatal(message) { fail(message); },
     // The module object is this config object, extended; it is usable once the runtime is up,
     // which is before the first frame.
-    onRuntimeInitialized() { mod = config; },
+    onRuntimeInitialized() { mod = config; runtimeMs = performance.now(); },
   };
   createGrassModule(config).catch((err) => fail('The renderer failed to start: ' + err));
 
