@@ -36,9 +36,17 @@ if(NOT EXISTS "${THIRD_PARTY_INC}/stb")
   file(CREATE_LINK "/usr/include/stb" "${THIRD_PARTY_INC}/stb" SYMBOLIC)
 endif()
 
+# Sanitizer build (preset native-asan): every target below (grass, grass_scene, imgui, unit_tests) is
+# compiled and linked with the same flags. float-cast-overflow is UB in C++ but not part of GCC's
+# -fsanitize=undefined, so it is named on its own; no-recover makes every UB report fatal.
 if(GRASS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  if(EMSCRIPTEN)
+    message(FATAL_ERROR "GRASS_SANITIZE is for the native build only")
+  endif()
+  set(GRASS_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow
+      -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_compile_options(${GRASS_SANITIZE_FLAGS})
+  add_link_options(${GRASS_SANITIZE_FLAGS})
 endif()
 
 # --- shaders: files under shaders/, embedded into the binary (no runtime file loading on the web) ----
