@@ -13,6 +13,13 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
 
 namespace platform {
 
@@ -32,6 +39,33 @@ GLFWwindow* openWindow(int width, int height) {
     w = glfwCreateWindow(width, height, "Grass", nullptr, nullptr);
   }
   return w;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer checks at exit, after glfwTerminate has unloaded the GL driver (Mesa's swrast_dri.so
+// with its libLLVM). Memory the driver still reaches from its own globals then has no root left and
+// is reported as leaked from "<unknown module>", which no suppression can name. Sanitizer builds
+// therefore keep every library loaded so far resident: the leak check still scans the driver's
+// globals, and whatever it reports comes with a module name.
+void keepLibrariesResident() {
+  std::vector<std::string> names;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        if (info->dlpi_name && *info->dlpi_name) static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+        return 0;
+      },
+      &names);
+  // Reopening with RTLD_NOLOAD loads nothing new; RTLD_NODELETE pins the object already there.
+  for (const std::string& name : names) dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+#else
+void keepLibrariesResident() {}
+#endif
+
+// glfwTerminate, with the driver kept resident in sanitizer builds (see keepLibrariesResident).
+void terminateGlfw() {
+  keepLibrariesResident();
+  glfwTerminate();
 }
 
 struct KeyEdge {
@@ -55,7 +89,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   GLFWwindow* window = openWindow(cmd.width, cmd.height);
   if (!window) {
     std::fprintf(stderr, "grass: could not create an OpenGL ES 3.0 window (install libgles-dev / Mesa)\n");
-    glfwTerminate();
+    terminateGlfw();
     return 1;
   }
   glfwMakeContextCurrent(window);
@@ -73,7 +107,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(window);
-    glfwTerminate();
+    terminateGlfw();
     return 1;
   }
 
@@ -152,7 +186,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);
-  glfwTerminate();
+  terminateGlfw();
   return exitCode;
 }
 
