@@ -97,6 +97,7 @@ set(APP_SOURCES
   src/render/ShadowPass.cpp
   src/render/GBufferPass.cpp
   src/render/LightingPass.cpp
+  src/render/PostPass.cpp
   src/render/UiPass.cpp
   src/ui/SettingsPanel.cpp
   "${EMBEDDED_SHADERS}")
@@ -135,7 +136,8 @@ else()
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
       tests/unit/MaterialsTest.cpp
-      tests/unit/LodCullingTest.cpp)
+      tests/unit/LodCullingTest.cpp
+      tests/unit/JitterTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -1,6 +1,10 @@
 // Grass G-buffer: albedo along the blade with per-blade tint, its own roughness, AO (dark roots) and
 // translucency; the normal mostly "up" (bent with the blade) and a little of the face, so lit blades
 // read as round; indirect specular is switched off for grass (normal.w = 1), as the report explains.
+// Soft edges without blending or sorting (uDither, the bladeTransparency setting): the pixel's
+// coverage (the outline's alpha and the side edges, each as a ramp about a pixel wide, times the
+// far blades' coverage from grass.vert) is compared with an ordered-dither threshold, and the
+// fragment is kept or discarded: screen-door transparency, which FXAA smooths and TAA averages.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 
@@ -9,13 +13,30 @@ in vec3 vUp;
 in vec3 vFace;
 in vec3 vWorld;
 in float vVariation;
+in float vCoverage;
+in float vAcross;
 
 uniform sampler2D uGrassAlbedo;
 uniform sampler2D uGrassMaterial;
+uniform bool uDither;
+uniform float uDitherOffset;  // moves the dither pattern each frame under TAA (0 otherwise)
+
+// 4x4 Bayer matrix: thresholds in (0, 1) spread evenly over every 2x2 and 4x4 block.
+float bayer4(ivec2 p) {
+  const float m[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0, 3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
+  return (m[(p.y & 3) * 4 + (p.x & 3)] + 0.5) / 16.0;
+}
 
 void main() {
   vec4 albedo = texture(uGrassAlbedo, vUV);
-  if (albedo.a < 0.5) discard;  // the tapered tip
+  if (uDither) {
+    float outline = clamp((albedo.a - 0.5) / max(fwidth(albedo.a), 1e-3) + 0.5, 0.0, 1.0);
+    float edge = clamp((1.0 - abs(vAcross)) / max(fwidth(vAcross), 1e-4) + 0.5, 0.0, 1.0);
+    float coverage = outline * edge * vCoverage;
+    if (coverage <= fract(bayer4(ivec2(gl_FragCoord.xy)) + uDitherOffset)) discard;
+  } else if (albedo.a < 0.5) {
+    discard;  // the tapered tip
+  }
   vec3 m = texture(uGrassMaterial, vUV).rgb;
   vec3 tint = mix(vec3(0.85, 1.0, 0.75), vec3(1.15, 1.02, 0.8), vVariation);
   vec3 face = gl_FrontFacing ? vFace : -vFace;

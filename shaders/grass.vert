@@ -12,6 +12,9 @@
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
+// Geometric anti-aliasing: the narrowest a blade's base may be on screen, in pixels (a tapering
+// blade then covers about a pixel on average).
+#define MIN_BLADE_PIXELS 1.5
 
 layout(location = LOC_POSITION) in vec3 aPosition;   // x across [-0.5, 0.5], y along [0, 1]
 layout(location = LOC_TEXCOORD) in vec2 aTexCoord;
@@ -54,12 +57,15 @@ layout(location = LOC_INSTANCE_HEIGHT) in float iHeight;
 uniform mat4 uViewProj;
 uniform float uBladeHeight;
 uniform float uBladeWidth;
+uniform float uPixelScale;     // metres per pixel at 1 m of view depth; 0: no minimum width (shadow maps)
 
 out vec2 vUV;
 out vec3 vUp;
 out vec3 vFace;
 out vec3 vWorld;
 out float vVariation;
+out float vCoverage;           // < 1 where the blade was widened to the minimum width
+out float vAcross;             // -1 / +1 on the blade's side edges, 0 at the tip vertex
 
 void main() {
 #ifdef GPU_PLACEMENT
@@ -102,6 +108,14 @@ void main() {
   float variation = positionHash(root.xz);
   float height = uBladeHeight * heightMul * keep;
   float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep;
+  // Below the minimum width on screen the blade keeps that width and fades its coverage instead
+  // (dithered in grass.frag), so thin far blades neither shimmer nor vanish between pixels.
+  float coverage = 1.0;
+  float minWidth = uPixelScale * MIN_BLADE_PIXELS * (uViewProj * vec4(root, 1.0)).w;
+  if (width < minWidth) {
+    coverage = width / minWidth;
+    width = minWidth;
+  }
 
   vec3 side = vec3(cos(rotation), 0.0, -sin(rotation));
   vec2 facing = vec2(sin(rotation), cos(rotation));
@@ -124,5 +138,7 @@ void main() {
   vUV = aTexCoord;
   vWorld = world;
   vVariation = variation;
+  vCoverage = coverage;
+  vAcross = sign(aPosition.x);
   gl_Position = uViewProj * vec4(world, 1.0);
 }

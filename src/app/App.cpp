@@ -1,5 +1,6 @@
 #include "app/App.h"
 
+#include "scene/Jitter.h"
 #include "scene/Light.h"
 
 #include <imgui.h>
@@ -116,16 +117,28 @@ void App::frame(const FrameInput& in) {
   syncScene();
 
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
+  // The scene resolution: the output size x renderScale, within what a texture may be.
+  const float scale = std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+  const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, renderer_.maxTargetSize());
+  const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxTargetSize());
   render::FrameContext ctx{settings_, camera_, *terrain_, layout_, tileBounds_, scene::makeLight(settings_, *terrain_),
-                           {}, {}, {}, w, h, time_, {}};
+                           {}, {}, {}, sw, sh, time_, {}};
   ctx.view = camera_.view();
   ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
+  ctx.unjitteredViewProj = ctx.projection * ctx.view;
+  ctx.frameIndex = stats_.frame;
+  if (settings_.antiAliasing == scene::AntiAliasing::Taa)
+    ctx.projection = scene::jitteredProjection(ctx.projection, scene::jitterPixels(stats_.frame), sw, sh);
   ctx.viewProj = ctx.projection * ctx.view;
+  sceneWidth_ = sw;
+  sceneHeight_ = sh;
   renderer_.render(ctx, w, h, &capture_);
 
   stats_.counters = ctx.counters;
   stats_.bladesDrawn = ctx.bladesDrawn;
   stats_.multiDraw = ctx.multiDraw;
+  stats_.width = w;
+  stats_.height = h;
   stats_.frame += 1;
   float cpu = static_cast<float>((nowSeconds() - t0) * 1000.0);
   stats_.cpuMs = stats_.frame == 1 ? cpu : stats_.cpuMs * 0.9f + cpu * 0.1f;

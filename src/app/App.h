@@ -26,6 +26,7 @@ struct FrameInput {
 };
 
 struct FrameStats {
+  int width = 0, height = 0;  // the output (window) size of the last frame
   std::uint64_t frame = 0;
   float frameMs = 0.0f;        // wall time between the last two frames (smoothed)
   float cpuMs = 0.0f;          // time spent in frame() (smoothed)
@@ -93,6 +94,7 @@ class App {
   float time_ = 0.0f;
   std::string grassError_;
   bool cameraPath_ = false;
+  int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;
 };

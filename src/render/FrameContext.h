@@ -42,6 +42,10 @@ struct FrameContext {
   DrawCounters counters;
   std::uint64_t bladesDrawn = 0;  // blades in the camera's (G-buffer) pass
   bool multiDraw = false;         // grass went through WEBGL_multi_draw this frame
+  // With TAA, `projection` (and viewProj) carry a sub-pixel jitter; the TAA resolve reprojects with
+  // the unjittered view-projection. width x height is the scene resolution (output x renderScale).
+  glm::mat4 unjitteredViewProj{1.0f};
+  std::uint64_t frameIndex = 0;
 
   bool reference() const { return settings.reference; }
 };

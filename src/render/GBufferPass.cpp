@@ -1,6 +1,7 @@
 #include "render/GBufferPass.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace render {
 
@@ -61,6 +62,14 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   g.set("uGrassAlbedo", 0);
   g.set("uGrassMaterial", 1);
   grass.setUniforms(g, ctx.settings, ctx.time);
+  // bladeTransparency: dithered coverage (soft edges and tips) and, for thin far blades, a width of
+  // at least about a pixel whose coverage fades instead (geometric anti-aliasing, grass.vert).
+  const bool soft = ctx.settings.bladeTransparency;
+  g.set("uDither", soft ? 1 : 0);
+  g.set("uPixelScale", soft ? 2.0f / (ctx.projection[1][1] * static_cast<float>(ctx.height)) : 0.0f);
+  // With TAA the dither pattern moves every frame, so the history averages it into smooth coverage.
+  const bool taa = ctx.settings.antiAliasing == scene::AntiAliasing::Taa;
+  g.set("uDitherOffset", taa ? static_cast<float>(std::fmod(static_cast<double>(ctx.frameIndex) * 0.6180339887, 1.0)) : 0.0f);
   grass.bindMaterials(0, 1);
   if (ctx.reference()) {
     ctx.bladesDrawn += grass.drawReference(ctx.counters);

@@ -23,10 +23,10 @@ void LightingPass::release() {
   point_ = gfx::Program(gfx::NoCreate);
 }
 
-void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, int outWidth,
-                          int outHeight) {
-  gfx::Framebuffer::bindDefault();
-  glViewport(0, 0, outWidth, outHeight);
+void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow,
+                          const gfx::Framebuffer& target, int width, int height) {
+  target.bind();
+  glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);

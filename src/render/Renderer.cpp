@@ -15,7 +15,8 @@ bool Renderer::create(std::string& error) {
   if (!floatNormals_)
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals fall back to RGBA8\n");
 
-  if (!shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) || !lighting_.create(floatNormals_, error))
+  if (!shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) || !lighting_.create(floatNormals_, error) ||
+      !post_.create(error))
     return false;
   terrain_.createMaterials();
   grass_.create();
@@ -23,7 +24,10 @@ bool Renderer::create(std::string& error) {
     error = "Dear ImGui's OpenGL ES 3 backend failed to initialise";
     return false;
   }
-  timer_.init({"shadow", "gbuffer", "lighting", "ui"});
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  maxTargetSize_ = maxSize > 0 ? static_cast<int>(maxSize) : 4096;
+  timer_.init({"shadow", "gbuffer", "lighting", "ui", "post"});
   return true;
 }
 
@@ -33,6 +37,7 @@ void Renderer::release() {
   shadow_.release();
   gbufferPass_.release();
   lighting_.release();
+  post_.release();
   gbuffer_.release();
   terrain_.release();
   grass_.release();
@@ -74,6 +79,7 @@ void Renderer::readBack(Capture& c, int w, int h) const {
 void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture) {
   timer_.collect();
   if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
+  if (!post_.resize(ctx.width, ctx.height)) error_ = post_.error();
   shadow_.prepare(ctx.light);
 
   // 1. Shadow map(s) of the light.
@@ -88,13 +94,18 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   gbufferPass_.render(ctx, gbuffer_, terrain_, grass_);
   timer_.end(kPassGBuffer);
 
-  // 3. Deferred lighting into the default framebuffer.
+  // 3. Deferred lighting into the scene target.
   timer_.begin(kPassLighting);
-  lighting_.render(ctx, gbuffer_, shadow_.map(), outWidth, outHeight);
+  lighting_.render(ctx, gbuffer_, shadow_.map(), post_.sceneTarget(), ctx.width, ctx.height);
   timer_.end(kPassLighting);
+
+  // 4. Anti-aliasing, then the present into the default framebuffer at the output size.
+  timer_.begin(kPassPost);
+  post_.render(ctx, gbuffer_, outWidth, outHeight);
+  timer_.end(kPassPost);
   if (capture && capture->requested && !capture->withUi) readBack(*capture, outWidth, outHeight);
 
-  // 4. The settings panel.
+  // 5. The settings panel.
   timer_.begin(kPassUi);
   ui_.render();
   timer_.end(kPassUi);

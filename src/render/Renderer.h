@@ -1,10 +1,13 @@
 // The frame, as a list of passes. This is the only place that knows their order:
 //   1. shadow    depth from the light, into the light's shadow map(s)
-//   2. gbuffer   terrain and grass into albedo / normal / material / depth
-//   3. lighting  full-screen deferred shading, sky and fog into the default framebuffer
-//   4. ui        the ImGui panel on top
-// A capture (for screenshots and tests) reads the default framebuffer back after pass 3 (scene
-// only) or pass 4 (with the panel), in the same frame, as WebGL requires.
+//   2. gbuffer   terrain and grass into albedo / normal / material / depth, at the scene
+//                resolution (output size x renderScale)
+//   3. lighting  full-screen deferred shading, sky and fog into the offscreen scene target
+//   4. post      anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
+//                present into the default framebuffer at the output size (PostPass.h)
+//   5. ui        the ImGui panel on top, at the output size
+// A capture (for screenshots and tests) reads the default framebuffer back after pass 4 (scene
+// only) or pass 5 (with the panel), in the same frame, as WebGL requires.
 #pragma once
 
 #include "gfx/GpuTimer.h"
@@ -13,6 +16,7 @@
 #include "render/GBufferPass.h"
 #include "render/GrassRenderer.h"
 #include "render/LightingPass.h"
+#include "render/PostPass.h"
 #include "render/ShadowPass.h"
 #include "render/TerrainMesh.h"
 #include "render/UiPass.h"
@@ -31,7 +35,7 @@ struct Capture {
   std::vector<std::uint8_t> rgba;  // row 0 at the top
 };
 
-enum Pass { kPassShadow = 0, kPassGBuffer, kPassLighting, kPassUi, kPassCount };
+enum Pass { kPassShadow = 0, kPassGBuffer, kPassLighting, kPassUi, kPassPost, kPassCount };
 
 class Renderer {
  public:
@@ -52,11 +56,14 @@ class Renderer {
   bool floatNormals() const { return floatNormals_; }
   const std::string& rendererName() const { return rendererName_; }
   const std::string& error() const { return error_; }
+  // The largest scene target side the GL allows (the render scale is limited by it).
+  int maxTargetSize() const { return maxTargetSize_; }
 
  private:
   void readBack(Capture& c, int w, int h) const;
 
   bool floatNormals_ = true;
+  int maxTargetSize_ = 4096;
   std::string rendererName_;
   std::string error_;
   GBuffer gbuffer_;
@@ -65,6 +72,7 @@ class Renderer {
   ShadowPass shadow_;
   GBufferPass gbufferPass_;
   LightingPass lighting_;
+  PostPass post_;
   UiPass ui_;
   gfx::GpuTimer timer_;
 };

@@ -16,7 +16,8 @@ bool Settings::operator==(const Settings& o) const {
          skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
-         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw;
+         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
+         antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale;
 }
 
 namespace {
@@ -189,6 +190,21 @@ const std::vector<Field>& fields() {
       floatField("terrainSize", &Settings::terrainSize, kMinTerrainSize, kMaxTerrainSize),
       boolField("reference", &Settings::reference),
       boolField("multiDraw", &Settings::multiDraw),
+      {"antiAliasing",
+       [](Settings& s, const std::string& v, std::string& why) {
+         std::string t = trim(v);
+         if (t == "off" || t == "none") s.antiAliasing = AntiAliasing::Off;
+         else if (t == "fxaa") s.antiAliasing = AntiAliasing::Fxaa;
+         else if (t == "taa") s.antiAliasing = AntiAliasing::Taa;
+         else {
+           why = "expected off, fxaa or taa";
+           return SetResult::Invalid;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(antiAliasingName(s.antiAliasing)); }},
+      boolField("bladeTransparency", &Settings::bladeTransparency),
+      floatField("renderScale", &Settings::renderScale, kMinRenderScale, kMaxRenderScale),
   };
   return table;
 }
@@ -213,6 +229,10 @@ std::string urlDecode(const std::string& s) {
 }
 
 }  // namespace
+
+const char* antiAliasingName(AntiAliasing a) {
+  return a == AntiAliasing::Taa ? "taa" : a == AntiAliasing::Fxaa ? "fxaa" : "off";
+}
 
 bool parseColor(const std::string& text, glm::vec3& out) {
   std::string t = trim(text);

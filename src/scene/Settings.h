@@ -12,6 +12,8 @@
 namespace scene {
 
 enum class LightType : int { Sun = 0, Point = 1 };
+// Post-process anti-aliasing of the lit picture (WebGL2 cannot sample multisampled targets).
+enum class AntiAliasing : int { Off = 0, Fxaa = 1, Taa = 2 };
 
 struct Settings {
   // Light (the report's menu).
@@ -36,6 +38,10 @@ struct Settings {
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
   bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
+  // Image quality.
+  AntiAliasing antiAliasing = AntiAliasing::Fxaa;
+  bool bladeTransparency = true;                 // dithered (screen-door) soft blade edges, tips and far fades
+  float renderScale = 1.0f;                      // scene resolution / output resolution
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }
@@ -46,6 +52,8 @@ inline constexpr std::int64_t kMaxBlades = 16777216;  // 2^24
 inline constexpr float kMinTerrainSize = 20.0f;
 inline constexpr float kMaxTerrainSize = 1000.0f;
 inline constexpr std::int64_t kMaxSeed = 2147483647;
+inline constexpr float kMinRenderScale = 0.25f;
+inline constexpr float kMaxRenderScale = 2.0f;
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };
 
@@ -63,6 +71,9 @@ std::string toJson(const Settings& s);
 
 // The names, in panel order (for the URL builder and tests).
 std::vector<std::string> settingNames();
+
+// "off" / "fxaa" / "taa": the names the parser accepts and toJson writes.
+const char* antiAliasingName(AntiAliasing a);
 
 // "#rrggbb" <-> colour. parseColor returns false (and leaves `out`) for anything else.
 bool parseColor(const std::string& text, glm::vec3& out);

@@ -38,8 +38,9 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
               static_cast<unsigned long long>(view.verticesDrawn));
   if (view.gpuTimers)
-    ImGui::Text("GPU ms: shadow %.2f  gbuffer %.2f  light %.2f  ui %.2f", std::max(view.gpuMs[0], 0.0f),
-                std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f), std::max(view.gpuMs[3], 0.0f));
+    ImGui::Text("GPU ms: shadow %.2f  gbuffer %.2f  light %.2f  post %.2f  ui %.2f", std::max(view.gpuMs[0], 0.0f),
+                std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f), std::max(view.gpuMs[4], 0.0f),
+                std::max(view.gpuMs[3], 0.0f));
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
   ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
                                         : "Click the scene (or press F) to walk and look");
@@ -80,6 +81,14 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     int size = static_cast<int>(s.shadowMapSize);
     if (ImGui::SliderInt("Shadow map size", &size, 256, 4096)) s.shadowMapSize = std::clamp(size, 256, 4096);
     ImGui::SliderFloat("Mouse sensitivity", &s.mouseSensitivity, 0.01f, 2.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  }
+  if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int aa = static_cast<int>(s.antiAliasing);
+    ImGui::Combo("Anti-aliasing", &aa, "off\0FXAA\0TAA\0");
+    s.antiAliasing = static_cast<scene::AntiAliasing>(std::clamp(aa, 0, 2));
+    ImGui::Checkbox("Soft blade edges (dithered)", &s.bladeTransparency);
+    if (ImGui::SliderFloat("Render scale", &s.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale, "%.2f"))
+      s.renderScale = std::clamp(s.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
   }
   if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;
   ImGui::TextDisabled("%s", view.renderer.c_str());

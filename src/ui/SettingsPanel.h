@@ -13,7 +13,7 @@ struct PanelView {
   float frameMs = 0.0f;
   std::uint64_t bladesDrawn = 0;
   std::uint64_t verticesDrawn = 0;
-  float gpuMs[4] = {-1, -1, -1, -1};
+  float gpuMs[5] = {-1, -1, -1, -1, -1};  // shadow, gbuffer, lighting, ui, post
   bool gpuTimers = false;
   bool cursorLocked = false;
   std::string renderer;

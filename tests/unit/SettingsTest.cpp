@@ -94,3 +94,41 @@ TEST(Settings, ColorsParseWithOrWithoutHash) {
   EXPECT_FALSE(parseColor("#a0b0c", c));
   EXPECT_FALSE(parseColor("red", c));
 }
+
+TEST(Settings, ImageQualitySettings) {
+  Settings s;
+  std::string w;
+  EXPECT_EQ(s.antiAliasing, AntiAliasing::Fxaa);
+  EXPECT_TRUE(s.bladeTransparency);
+  EXPECT_FLOAT_EQ(s.renderScale, 1.0f);
+  EXPECT_EQ(setSetting(s, "antiAliasing", "taa", &w), SetResult::Applied);
+  EXPECT_EQ(s.antiAliasing, AntiAliasing::Taa);
+  EXPECT_EQ(setSetting(s, "antiAliasing", "off", &w), SetResult::Applied);
+  EXPECT_EQ(s.antiAliasing, AntiAliasing::Off);
+  EXPECT_EQ(setSetting(s, "antiAliasing", "msaa", &w), SetResult::Invalid);
+  EXPECT_NE(w.find("antiAliasing"), std::string::npos);
+  EXPECT_EQ(s.antiAliasing, AntiAliasing::Off);
+  EXPECT_EQ(setSetting(s, "bladeTransparency", "off", &w), SetResult::Applied);
+  EXPECT_FALSE(s.bladeTransparency);
+  EXPECT_EQ(setSetting(s, "bladeTransparency", "half", &w), SetResult::Invalid);
+  EXPECT_EQ(setSetting(s, "renderScale", "0.5", &w), SetResult::Applied);
+  EXPECT_FLOAT_EQ(s.renderScale, 0.5f);
+  EXPECT_EQ(setSetting(s, "renderScale", "0.1", &w), SetResult::Clamped);
+  EXPECT_FLOAT_EQ(s.renderScale, kMinRenderScale);
+  EXPECT_EQ(setSetting(s, "renderScale", "3", &w), SetResult::Clamped);
+  EXPECT_FLOAT_EQ(s.renderScale, kMaxRenderScale);
+  EXPECT_NE(w.find("renderScale"), std::string::npos);
+  EXPECT_EQ(setSetting(s, "renderScale", "big", &w), SetResult::Invalid);
+  EXPECT_FLOAT_EQ(s.renderScale, kMaxRenderScale);
+  // Through the query parser (URL, window.grass.set and --set all use it), one warning per bad value.
+  Settings q;
+  auto warnings = applySettings(q, "antiAliasing=taa&bladeTransparency=false&renderScale=9", true);
+  EXPECT_EQ(q.antiAliasing, AntiAliasing::Taa);
+  EXPECT_FALSE(q.bladeTransparency);
+  EXPECT_FLOAT_EQ(q.renderScale, kMaxRenderScale);
+  ASSERT_EQ(warnings.size(), 1u);
+  std::string json = toJson(q);
+  EXPECT_NE(json.find("\"antiAliasing\":\"taa\""), std::string::npos);
+  EXPECT_NE(json.find("\"bladeTransparency\":false"), std::string::npos);
+  EXPECT_NE(json.find("\"renderScale\":2"), std::string::npos);
+}

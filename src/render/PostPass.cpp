@@ -1,0 +1,136 @@
+#include "render/PostPass.h"
+
+#include <cmath>
+
+namespace render {
+
+namespace {
+// The settings that change the picture: all but the panel's visibility and the mouse.
+scene::Settings pictureSettings(scene::Settings s) {
+  s.ui = false;
+  s.mouseSensitivity = 0.0f;
+  return s;
+}
+}  // namespace
+
+bool PostPass::create(std::string& error) {
+  fxaa_ = gfx::Program("fullscreen.vert", "fxaa.frag");
+  taa_ = gfx::Program("fullscreen.vert", "taa.frag");
+  present_ = gfx::Program("fullscreen.vert", "present.frag");
+  for (const gfx::Program* p : {&fxaa_, &taa_, &present_})
+    if (!*p) {
+      error = p->error();
+      return false;
+    }
+  return true;
+}
+
+void PostPass::release() {
+  fxaa_ = gfx::Program(gfx::NoCreate);
+  taa_ = gfx::Program(gfx::NoCreate);
+  present_ = gfx::Program(gfx::NoCreate);
+  sceneFbo_ = gfx::Framebuffer(gfx::NoCreate);
+  postFbo_ = gfx::Framebuffer(gfx::NoCreate);
+  scene_ = gfx::Texture(gfx::NoCreate);
+  post_ = gfx::Texture(gfx::NoCreate);
+  for (int i = 0; i < 2; ++i) {
+    historyFbo_[i] = gfx::Framebuffer(gfx::NoCreate);
+    history_[i] = gfx::Texture(gfx::NoCreate);
+  }
+  width_ = height_ = 0;
+  historyValid_ = false;
+}
+
+bool PostPass::resize(int width, int height) {
+  if (width == width_ && height == height_ && sceneFbo_.id()) return error_.empty();
+  width_ = width;
+  height_ = height;
+  historyValid_ = false;
+  error_.clear();
+
+  // Linear filtering: FXAA samples between texels, TAA reads the history at reprojected positions,
+  // and the present pass scales to the output size.
+  gfx::TextureDesc d;
+  d.width = width;
+  d.height = height;
+  d.minFilter = d.magFilter = GL_LINEAR;
+  auto target = [&](gfx::Texture& tex, gfx::Framebuffer& fbo, const char* label) {
+    tex = gfx::Texture(d, label);
+    fbo = gfx::Framebuffer(label);
+    fbo.attachColor(0, tex);
+    fbo.setDrawBuffers(1);
+    if (!fbo.check() && error_.empty()) error_ = fbo.error();
+  };
+  target(scene_, sceneFbo_, "scene colour");
+  target(post_, postFbo_, "post colour (FXAA)");
+  target(history_[0], historyFbo_[0], "TAA history 0");
+  target(history_[1], historyFbo_[1], "TAA history 1");
+  gfx::Framebuffer::bindDefault();
+  return error_.empty();
+}
+
+void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, int outHeight) {
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+
+  const scene::AntiAliasing aa = ctx.settings.antiAliasing;
+  if (aa != scene::AntiAliasing::Taa) historyValid_ = false;
+  const gfx::Texture* image = &scene_;
+  if (aa == scene::AntiAliasing::Fxaa) {
+    postFbo_.bind();
+    glViewport(0, 0, width_, height_);
+    fxaa_.use();
+    scene_.bind(0);
+    fxaa_.set("uImage", 0);
+    fxaa_.set("uTexel", glm::vec2(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_)));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ctx.counters.add(0, 3);
+    image = &post_;
+  } else if (aa == scene::AntiAliasing::Taa) {
+    image = &resolveTaa(ctx, gbuffer);
+  }
+  present(*image, outWidth, outHeight);
+  ctx.counters.add(0, 3);
+  glDepthMask(GL_TRUE);
+}
+
+const gfx::Texture& PostPass::resolveTaa(FrameContext& ctx, const GBuffer& gbuffer) {
+  // A new size (resize() cleared it), other settings or the first TAA frame: start the history over.
+  const scene::Settings now = pictureSettings(ctx.settings);
+  if (historyValid_ && now != historySettings_) historyValid_ = false;
+  const int next = 1 - current_;
+  historyFbo_[next].bind();
+  glViewport(0, 0, width_, height_);
+  taa_.use();
+  scene_.bind(0);
+  history_[current_].bind(1);
+  gbuffer.bindTextures(2);  // albedo, normal, material, depth on 2..5
+  taa_.set("uCurrent", 0);
+  taa_.set("uHistory", 1);
+  taa_.set("uDepth", 5);
+  // Current pixel (unjittered) and depth -> world -> where the previous frame's camera saw it.
+  taa_.set("uReproject", previousViewProj_ * glm::inverse(ctx.unjitteredViewProj));
+  taa_.set("uBlend", historyValid_ ? kTaaBlend : 1.0f);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ctx.counters.add(0, 3);
+
+  current_ = next;
+  historyValid_ = true;
+  historySettings_ = now;
+  previousViewProj_ = ctx.unjitteredViewProj;
+  return history_[current_];
+}
+
+void PostPass::present(const gfx::Texture& image, int outWidth, int outHeight) {
+  gfx::Framebuffer::bindDefault();
+  glViewport(0, 0, outWidth, outHeight);
+  present_.use();
+  image.bind(0);
+  present_.set("uImage", 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+}  // namespace render

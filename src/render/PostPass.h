@@ -1,0 +1,61 @@
+// The post chain, after lighting: the lit scene is drawn into an offscreen RGBA8 target at the
+// scene resolution (output size x renderScale), anti-aliased there, then presented (scaled with
+// linear filtering) into the default framebuffer at the output size, under the UI.
+//   off   scene target -> present
+//   fxaa  scene target -> FXAA (fxaa.frag) -> post target -> present
+//   taa   scene target + history (reprojected by depth, clamped to the 3x3 neighbourhood)
+//         -> resolve (taa.frag) into the other history target -> present; the two history
+//         targets swap every frame (ping-pong)
+// WebGL2 cannot sample multisampled textures, so anti-aliasing is a post process.
+#pragma once
+
+#include "gfx/Framebuffer.h"
+#include "gfx/Program.h"
+#include "gfx/Texture.h"
+#include "render/FrameContext.h"
+#include "render/GBuffer.h"
+#include "scene/Settings.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace render {
+
+class PostPass {
+ public:
+  // Weight of the newest frame in the TAA history (an exponential average of about 10 frames).
+  static constexpr float kTaaBlend = 0.1f;
+
+  bool create(std::string& error);
+  void release();
+  // (Re)allocates the targets for a scene resolution; returns false with error() set on failure.
+  bool resize(int width, int height);
+  // Where the lighting pass draws: the scene target, width() x height().
+  const gfx::Framebuffer& sceneTarget() const { return sceneFbo_; }
+  // Anti-aliases the scene target and presents it into the default framebuffer at the output size.
+  void render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, int outHeight);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool historyValid() const { return historyValid_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  void present(const gfx::Texture& image, int outWidth, int outHeight);
+  const gfx::Texture& resolveTaa(FrameContext& ctx, const GBuffer& gbuffer);
+
+  int width_ = 0, height_ = 0;
+  gfx::Program fxaa_{gfx::NoCreate}, taa_{gfx::NoCreate}, present_{gfx::NoCreate};
+  gfx::Texture scene_{gfx::NoCreate}, post_{gfx::NoCreate}, history_[2] = {gfx::Texture(gfx::NoCreate), gfx::Texture(gfx::NoCreate)};
+  gfx::Framebuffer sceneFbo_{gfx::NoCreate}, postFbo_{gfx::NoCreate};
+  gfx::Framebuffer historyFbo_[2] = {gfx::Framebuffer(gfx::NoCreate), gfx::Framebuffer(gfx::NoCreate)};
+  // TAA state: which history target holds the last resolve, and what it was rendered with.
+  int current_ = 0;
+  bool historyValid_ = false;
+  glm::mat4 previousViewProj_{1.0f};  // unjittered
+  scene::Settings historySettings_;
+  std::string error_;
+};
+
+}  // namespace render
