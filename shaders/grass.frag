@@ -1,10 +1,12 @@
 // Grass G-buffer: albedo along the blade with per-blade tint, its own roughness, AO (dark roots) and
 // translucency; the normal mostly "up" (bent with the blade) and a little of the face, so lit blades
 // read as round; indirect specular is switched off for grass (normal.w = 1), as the report explains.
-// Soft edges without blending or sorting (uDither, the bladeTransparency setting): the pixel's
-// coverage (the outline's alpha and the side edges, each as a ramp about a pixel wide, times the
-// far blades' coverage from grass.vert) is compared with an ordered-dither threshold, and the
-// fragment is kept or discarded: screen-door transparency, which FXAA smooths and TAA averages.
+// Soft edges without blending or sorting (uDither, the bladeTransparency setting): each pixel's
+// coverage is estimated (its distance to the blade's edge and tapering tip, from a strip that
+// grass.vert drew half a pixel wider, and the outline's alpha, each as a ramp one pixel wide
+// centred on the edge; times the far blades' coverage from grass.vert) and compared with an
+// ordered-dither threshold: the fragment is kept or discarded, screen-door transparency, which
+// FXAA smooths and TAA averages.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 
@@ -15,6 +17,8 @@ in vec3 vWorld;
 in float vVariation;
 in float vCoverage;
 in float vAcross;
+in float vHalfWidth;
+in float vPixel;
 
 uniform sampler2D uGrassAlbedo;
 uniform sampler2D uGrassMaterial;
@@ -31,7 +35,8 @@ void main() {
   vec4 albedo = texture(uGrassAlbedo, vUV);
   if (uDither) {
     float outline = clamp((albedo.a - 0.5) / max(fwidth(albedo.a), 1e-3) + 0.5, 0.0, 1.0);
-    float edge = clamp((1.0 - abs(vAcross)) / max(fwidth(vAcross), 1e-4) + 0.5, 0.0, 1.0);
+    float inside = (vHalfWidth - abs(vAcross) * (vHalfWidth + 0.5 * vPixel)) / max(vPixel, 1e-6);  // pixels
+    float edge = clamp(inside + 0.5, 0.0, 1.0);
     float coverage = outline * edge * vCoverage;
     if (coverage <= fract(bayer4(ivec2(gl_FragCoord.xy)) + uDitherOffset)) discard;
   } else if (albedo.a < 0.5) {

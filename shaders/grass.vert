@@ -65,7 +65,9 @@ out vec3 vFace;
 out vec3 vWorld;
 out float vVariation;
 out float vCoverage;           // < 1 where the blade was widened to the minimum width
-out float vAcross;             // -1 / +1 on the blade's side edges, 0 at the tip vertex
+out float vAcross;             // -1 / +1 on the drawn side edges, 0 on the midrib and at the tip
+out float vHalfWidth;          // the blade's own half width here, metres
+out float vPixel;              // metres per pixel at the blade (0: no soft edges)
 
 void main() {
 #ifdef GPU_PLACEMENT
@@ -110,11 +112,11 @@ void main() {
   float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep;
   // Below the minimum width on screen the blade keeps that width and fades its coverage instead
   // (dithered in grass.frag), so thin far blades neither shimmer nor vanish between pixels.
+  float pixel = uPixelScale * (uViewProj * vec4(root, 1.0)).w;
   float coverage = 1.0;
-  float minWidth = uPixelScale * MIN_BLADE_PIXELS * (uViewProj * vec4(root, 1.0)).w;
-  if (width < minWidth) {
-    coverage = width / minWidth;
-    width = minWidth;
+  if (width < MIN_BLADE_PIXELS * pixel) {
+    coverage = width / (MIN_BLADE_PIXELS * pixel);
+    width = MIN_BLADE_PIXELS * pixel;
   }
 
   vec3 side = vec3(cos(rotation), 0.0, -sin(rotation));
@@ -130,7 +132,10 @@ void main() {
   float a = phi * t;
   float horizontal = height * (1.0 - cos(a)) / phi;
   float vertical = height * sin(a) / phi;
-  vec3 world = root + side * (aPosition.x * width) + vec3(dir.x * horizontal, vertical, dir.y * horizontal);
+  // Soft edges: the strip is drawn half a pixel wider on each side, and grass.frag turns each
+  // pixel's distance to the blade's own edge into coverage (so the blade keeps its width on average).
+  float across = aPosition.x * width + sign(aPosition.x) * 0.5 * pixel;
+  vec3 world = root + side * across + vec3(dir.x * horizontal, vertical, dir.y * horizontal);
 
   vec3 tangent = vec3(dir.x * sin(a), cos(a), dir.y * sin(a));
   vUp = tangent;
@@ -140,5 +145,7 @@ void main() {
   vVariation = variation;
   vCoverage = coverage;
   vAcross = sign(aPosition.x);
+  vHalfWidth = abs(aPosition.x) * width;
+  vPixel = pixel;
   gl_Position = uViewProj * vec4(world, 1.0);
 }

@@ -71,3 +71,53 @@ export function compare(a, b, threshold = 24) {
   }
   return { meanAbs: sum / (n * 3), fractionOver: over / n };
 }
+
+// High-frequency energy of luma in a region: the mean |4 L(x,y) - L of the 4 neighbours| (a
+// discrete Laplacian). Aliased edges, stair steps and dither noise raise it; anti-aliasing lowers it.
+export function laplacianEnergy(img, { x0 = 0, y0 = 0, x1 = 1, y1 = 1 } = {}) {
+  const L = (x, y) => {
+    const i = (y * img.width + x) * 4;
+    return 0.2126 * img.data[i] + 0.7152 * img.data[i + 1] + 0.0722 * img.data[i + 2];
+  };
+  let s = 0, n = 0;
+  for (let y = Math.max(1, Math.floor(y0 * img.height)); y < Math.min(img.height - 1, Math.ceil(y1 * img.height)); ++y)
+    for (let x = Math.max(1, Math.floor(x0 * img.width)); x < Math.min(img.width - 1, Math.ceil(x1 * img.width)); ++x) {
+      s += Math.abs(4 * L(x, y) - L(x - 1, y) - L(x + 1, y) - L(x, y - 1) - L(x, y + 1));
+      ++n;
+    }
+  return s / n;
+}
+
+// The image averaged over blocks of `block` x `block` pixels: what is left at low frequencies.
+export function blockAverage(img, block) {
+  const w = Math.floor(img.width / block), h = Math.floor(img.height / block);
+  const data = Buffer.alloc(w * h * 4);
+  for (let by = 0; by < h; ++by)
+    for (let bx = 0; bx < w; ++bx)
+      for (let c = 0; c < 4; ++c) {
+        let s = 0;
+        for (let y = 0; y < block; ++y)
+          for (let x = 0; x < block; ++x) s += img.data[((by * block + y) * img.width + bx * block + x) * 4 + c];
+        data[(by * w + bx) * 4 + c] = Math.round(s / (block * block));
+      }
+  return { width: w, height: h, data };
+}
+
+// Fraction of a region's pixels that are a partial blend of two colours `a` and `b` ({r, g, b}):
+// the pixel lies within `tolerance` of the segment between them, at a mix of 20..80 %.
+export function blendFraction(img, a, b, region = {}, tolerance = 12) {
+  const { x0 = 0, y0 = 0, x1 = 1, y1 = 1 } = region;
+  const d = [b.r - a.r, b.g - a.g, b.b - a.b];
+  const dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  let hits = 0, n = 0;
+  for (let y = Math.floor(y0 * img.height); y < Math.ceil(y1 * img.height); ++y)
+    for (let x = Math.floor(x0 * img.width); x < Math.ceil(x1 * img.width); ++x) {
+      const i = (y * img.width + x) * 4;
+      const p = [img.data[i] - a.r, img.data[i + 1] - a.g, img.data[i + 2] - a.b];
+      const t = (p[0] * d[0] + p[1] * d[1] + p[2] * d[2]) / dd;
+      const off = Math.hypot(p[0] - t * d[0], p[1] - t * d[1], p[2] - t * d[2]);
+      if (t > 0.2 && t < 0.8 && off < tolerance) ++hits;
+      ++n;
+    }
+  return hits / n;
+}

@@ -20,3 +20,16 @@ export const HILL_SHADOW = {
 export const cameraArg = (c) => `${c.x},${c.y},${c.z},${c.yaw},${c.pitch}`;
 export const setArgs = (s) => Object.entries(s).flatMap(([k, v]) => ['--set', `${k}=${v}`]);
 export const query = (s) => Object.entries(s).map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&');
+
+// Far blades: the band of the default view between the hills' outline and the near meadow, where
+// blades are a pixel or two wide at 320x180.
+export const FAR_BLADES = { x0: 0.0, y0: 0.42, x1: 1.0, y1: 0.6 };
+
+// Blade tips against the sky: at the field's east edge, looking down past the last blades over
+// the edge of the terrain, the near blades stand against the sky (seed 1337).
+export const SKYLINE = {
+  camera: { x: 48.6, y: 0, z: -8, yaw: 90, pitch: -30 },
+  settings: { seed: 1337, ui: false },
+  region: { x0: 0.0, y0: 0.35, x1: 1.0, y1: 0.7 },  // blade tips over the sky
+  sky: { x0: 0.0, y0: 0.05, x1: 1.0, y1: 0.2 },
+};
