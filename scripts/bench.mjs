@@ -6,7 +6,9 @@
 // The machine is shared and noisy, so the optimized and the reference mode of one scenario are
 // measured side by side: alternating blocks of frames (in one page in the browser, in alternating
 // processes natively), and each mode's figure is the median over its blocks' frames.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--out build/bench/bench.json]
+// The image-quality scenario compares the post chain's settings the same way: anti-aliasing off /
+// fxaa / taa, dithered blade transparency off, and renderScale 0.5 (each against the defaults).
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image] [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -17,6 +19,7 @@ const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
+const only = opt('--only', null);  // 'image': only the image-quality scenario
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
 const WARMUP = quick ? 3 : 6;
@@ -31,10 +34,26 @@ const counts = quick ? [0, 350000, 1000000] : [0, 350000, 1000000, 4000000, 1600
 const scenarios = counts.map((bladeCount) => ({ bladeCount, terrainSize: FIELD[bladeCount], shadows: true,
   modes: bladeCount <= 1000000 ? ['optimized', 'reference'] : ['optimized'] }));
 if (!quick) scenarios.push({ bladeCount: 1000000, terrainSize: 100, shadows: false, modes: ['optimized', 'reference'] });
+// Each mode is a set of settings applied on top of the scenario's. The image modes change one of the
+// image settings from its default (fxaa, dithered transparency, scale 1) and keep the others.
+const IMAGE_DEFAULTS = { antiAliasing: 'fxaa', bladeTransparency: true, renderScale: 1 };
+const MODES = {
+  optimized: { reference: false },
+  reference: { reference: true },
+  'aa=off': { ...IMAGE_DEFAULTS, antiAliasing: 'off' },
+  'aa=fxaa': { ...IMAGE_DEFAULTS },
+  'aa=taa': { ...IMAGE_DEFAULTS, antiAliasing: 'taa' },
+  'dither=off': { ...IMAGE_DEFAULTS, bladeTransparency: false },
+  'scale=0.5': { ...IMAGE_DEFAULTS, renderScale: 0.5 },
+};
+const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
+  modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
+if (only === 'image') scenarios.length = 0;
+scenarios.push(IMAGE);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
-  reference: mode === 'reference' });
+  reference: false, ...MODES[mode] });
 
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.floor((s.length - 1) / 2)] : NaN; };
 const p95 = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.ceil(0.95 * (s.length - 1)))]; };
@@ -62,14 +81,14 @@ async function openBenchPage(browser, server, settings) {
 
 // Sets the mode, lets two frames settle (the reference mode builds its buffer), times `n` frames.
 async function webBlock(page, mode, n) {
-  return page.evaluate(async ({ mode, n }) => {
+  return page.evaluate(async ({ settings, n }) => {
     const g = window.grass;
-    g.set({ reference: mode === 'reference' });
+    g.set(settings);
     await g.frames(3);
     g.frameTimes();
     await g.frames(n);
     return { times: g.frameTimes(), stats: g.stats() };
-  }, { mode, n });
+  }, { settings: MODES[mode], n });
 }
 
 async function benchWeb() {
@@ -100,6 +119,7 @@ async function benchWeb() {
       }
     }
     // Count change: the longest of the two frames after it against the settled frames at the new count.
+    if (only === 'image') return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
     const r = await page.evaluate(async ({ warmup, to }) => {
       const g = window.grass;
@@ -157,6 +177,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
+  if (only === 'image') return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
   // frameTimes[i] spans frame i to i+1; frame `at` applies the change.
@@ -186,10 +207,10 @@ function fmtGpu(g) {
 let headerShown = false;
 function print(r) {
   if (!headerShown) {
-    console.log('target  mode        blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
+    console.log('target  mode         blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
     headerShown = true;
   }
-  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(10)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
+  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(11)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
     ` ${r.frameMsMedian.toFixed(1).padStart(9)} ${r.frameMsP95.toFixed(1).padStart(7)} ${String(r.frames).padStart(6)}` +
     ` ${String(r.bladesDrawn).padStart(13)} ${String(r.verticesDrawn).padStart(10)} ${String(r.bytesPerBlade).padStart(7)}  ${fmtGpu(r.gpuMs)}`);
 }
@@ -200,6 +221,11 @@ function ratios(results) {
     const ref = get('reference', 1000000), optim = get('optimized', 1000000), big = get('optimized', 16000000);
     if (ref && optim) console.log(`${t}: reference / optimized at 1,000,000 blades with shadows: ${(ref.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
     if (big && optim) console.log(`${t}: optimized 16,000,000 (400 m) / 1,000,000 (100 m): ${(big.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
+    const image = (m) => results.find((r) => r.target === t && r.mode === m && r.bladeCount === IMAGE.bladeCount);
+    const base = image('aa=off');
+    if (base)
+      console.log(`${t}: image modes at ${IMAGE.bladeCount} blades, median frame / aa=off: ` +
+        IMAGE.modes.filter(image).map((m) => `${m} ${(image(m).frameMsMedian / base.frameMsMedian).toFixed(2)}x`).join(', '));
   }
 }
 
