@@ -14,12 +14,13 @@ import os from 'node:os';
 import path from 'node:path';
 import { execFile } from 'node:child_process';
 import { launchBrowser, startServer, ROOT } from '../tests/lib/harness.mjs';
+import { measureStartup } from './bench-startup.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
-const only = opt('--only', null);  // 'image': only the image-quality scenario
+const only = opt('--only', null);  // 'image': only the image-quality scenario; 'startup': only the start-up time
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
 const WARMUP = quick ? 3 : 6;
@@ -48,8 +49,8 @@ const MODES = {
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
-if (only === 'image') scenarios.length = 0;
-scenarios.push(IMAGE);
+if (only === 'image' || only === 'startup') scenarios.length = 0;
+if (only !== 'startup') scenarios.push(IMAGE);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -119,7 +120,7 @@ async function benchWeb() {
       }
     }
     // Count change: the longest of the two frames after it against the settled frames at the new count.
-    if (only === 'image') return results;
+    if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
     const r = await page.evaluate(async ({ warmup, to }) => {
       const g = window.grass;
@@ -177,7 +178,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
-  if (only === 'image') return results;
+  if (only) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
   // frameTimes[i] spans frame i to i+1; frame `at` applies the change.
@@ -233,6 +234,13 @@ const results = [];
 console.log(`Benchmark at ${WIDTH}x${HEIGHT}; ${os.cpus().length} CPU cores (${os.cpus()[0]?.model ?? 'unknown CPU'})`);
 if (target === 'web' || target === 'both') results.push(...await benchWeb());
 if (target === 'native' || target === 'both') results.push(...await benchNative());
+if ((target === 'web' || target === 'both') && (only === null || only === 'startup')) {
+  // Time to first frame: fresh contexts, default settings, the start-up probe on.
+  const s = await measureStartup({ runs: quick ? 3 : 5, width: WIDTH, height: HEIGHT });
+  console.log(`web start-up: runtime up ${s.runtimeMsMedian} ms, first frame ${s.firstFrameMsMedian} ms ` +
+    `(runs: ${s.firstFrameMs.join(', ')}), probe done ${s.probedMsMedian} ms; grass.wasm ${s.wasmBytes} bytes`);
+  results.push(s);
+}
 console.log();
 ratios(results);
 fs.mkdirSync(path.dirname(outFile), { recursive: true });
