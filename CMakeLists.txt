@@ -62,6 +62,7 @@ add_library(grass_scene STATIC
   src/scene/Materials.cpp
   src/scene/Culling.cpp
   src/scene/GrassLod.cpp
+  src/scene/Cascades.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
@@ -135,7 +136,8 @@ else()
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
       tests/unit/MaterialsTest.cpp
-      tests/unit/LodCullingTest.cpp)
+      tests/unit/LodCullingTest.cpp
+      tests/unit/CascadesTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

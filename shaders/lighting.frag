@@ -1,6 +1,6 @@
 // Deferred lighting: reads the G-buffer, reconstructs the world position from depth, and shades one
 // light (the sun, or a point light when POINT_LIGHT is defined) with Cook-Torrance, shadowed by its
-// shadow map with PCF. Indirect light (sky ambient and, except on grass, sky specular) is scaled by
+// shadow map with PCF (the sun's cascades, cross-faded at their borders). Indirect light (sky ambient and, except on grass, sky specular) is scaled by
 // ambient occlusion and is never shadowed. Sky, aerial fog, ACES tone mapping and gamma end it.
 #include "common.glsl"
 #include "pbr.glsl"
@@ -25,8 +25,13 @@ uniform samplerCubeShadow uShadowCube;
 uniform vec3 uLightPos;
 uniform float uLightFar;
 #else
-uniform sampler2DShadow uShadowMap;
-uniform mat4 uLightViewProj;
+uniform highp sampler2DArrayShadow uShadowMap;  // one layer per cascade
+uniform mat4 uLightViewProj[4];
+uniform int uCascadeCount;     // 1..4
+uniform vec4 uCascadeEnd;      // far end of each cascade along the view axis (metres)
+uniform vec4 uCascadeBand;     // cross-fade band after each cascade's end (metres)
+uniform vec3 uCameraForward;
+uniform bool uShadowDebug;     // tint each cascade
 uniform vec3 uLightDir;        // towards the light
 uniform vec2 uShadowTexel;     // 1 / shadow map size
 uniform float uShadowCover;    // metres from the camera the shadow map covers
@@ -47,11 +52,8 @@ vec3 skyRadiance(vec3 dir) {
 }
 
 #ifndef POINT_LIGHT
-float sunShadow(vec3 world, vec3 n) {
-  float NdotL = clamp(dot(n, uLightDir), 0.0, 1.0);
-  // Normal offset grows at grazing angles; the shadow pass also applies slope-scaled polygon offset.
-  vec3 p = world + n * (0.03 + 0.06 * (1.0 - NdotL));
-  vec4 ls = uLightViewProj * vec4(p, 1.0);
+float cascadeShadow(vec3 p, int cascade) {
+  vec4 ls = uLightViewProj[cascade] * vec4(p, 1.0);
   vec3 c = ls.xyz / ls.w * 0.5 + 0.5;
   if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
   float bias = 0.0004;
@@ -59,8 +61,32 @@ float sunShadow(vec3 world, vec3 n) {
   // 3x3 PCF over hardware-filtered (bilinear) comparisons: a soft 4x4-texel footprint.
   for (int y = -1; y <= 1; ++y)
     for (int x = -1; x <= 1; ++x)
-      sum += texture(uShadowMap, vec3(c.xy + vec2(x, y) * uShadowTexel * 1.25, c.z - bias));
+      sum += texture(uShadowMap, vec4(c.xy + vec2(x, y) * uShadowTexel * 1.25, float(cascade), c.z - bias));
   return sum / 9.0;
+}
+
+// The cascade that holds a point `viewDepth` metres along the view axis (uCascadeCount past the last).
+int cascadeAt(float viewDepth) {
+  int i = 0;
+  for (int k = 0; k < 3; ++k)
+    if (k + 1 < uCascadeCount && viewDepth >= uCascadeEnd[k]) i = k + 1;
+  return viewDepth >= uCascadeEnd[uCascadeCount - 1] ? uCascadeCount : i;
+}
+
+float sunShadow(vec3 world, vec3 n, float viewDepth) {
+  float NdotL = clamp(dot(n, uLightDir), 0.0, 1.0);
+  // Normal offset grows at grazing angles; the shadow pass also applies slope-scaled polygon offset.
+  vec3 p = world + n * (0.03 + 0.06 * (1.0 - NdotL));
+  int i = min(cascadeAt(viewDepth), uCascadeCount - 1);
+  float s = cascadeShadow(p, i);
+  // Just past a cascade's end the previous cascade still holds the point (the shadow pass fits each
+  // cascade over the band): cross-fade from it, so the change of resolution shows no seam.
+  if (i > 0) {
+    float into = viewDepth - uCascadeEnd[i - 1];
+    float band = uCascadeBand[i - 1];
+    if (into < band) s = mix(cascadeShadow(p, i - 1), s, clamp(into / band, 0.0, 1.0));
+  }
+  return s;
 }
 #else
 float pointShadow(vec3 world, vec3 n, vec3 L) {
@@ -118,7 +144,8 @@ void main() {
 #else
   vec3 L = uLightDir;
   vec3 radiance = uLightColor;
-  float shadow = uShadows ? sunShadow(world, N) : 1.0;
+  float viewDepth = dot(world - uCameraPos, uCameraForward);
+  float shadow = uShadows ? sunShadow(world, N, viewDepth) : 1.0;
   // Fade out before the edge of the area the shadow map covers, rather than cut.
   shadow = mix(shadow, 1.0, smoothstep(0.85 * uShadowCover, uShadowCover, length(toCamera)));
 #endif
@@ -145,4 +172,12 @@ void main() {
   float fog = 1.0 - exp(-length(toCamera) * 0.0045);
   color = mix(color, skyRadiance(normalize(vec3(-V.x, 0.02, -V.z))), fog);
   outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
+#ifndef POINT_LIGHT
+  if (uShadowDebug) {
+    int i = cascadeAt(viewDepth);
+    vec3 tint = i == 0 ? vec3(1.0, 0.15, 0.1) : i == 1 ? vec3(0.1, 1.0, 0.15) : i == 2 ? vec3(0.15, 0.3, 1.0)
+              : i == 3 ? vec3(1.0, 0.9, 0.05) : outColor.rgb;
+    outColor.rgb = mix(outColor.rgb, tint, 0.45);
+  }
+#endif
 }

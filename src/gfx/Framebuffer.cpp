@@ -34,6 +34,11 @@ void Framebuffer::attachDepth(const Texture& tex, GLenum faceTarget) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, faceTarget, tex.id(), 0);
 }
 
+void Framebuffer::attachDepthLayer(const Texture& tex, int layer) {
+  glBindFramebuffer(GL_FRAMEBUFFER, id_);
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, tex.id(), 0, layer);
+}
+
 void Framebuffer::setDrawBuffers(int colorCount) {
   glBindFramebuffer(GL_FRAMEBUFFER, id_);
   GLenum bufs[8];

@@ -24,6 +24,8 @@ class Framebuffer {
   // Attach a 2D texture (or one face of a cube map: faceTarget = GL_TEXTURE_CUBE_MAP_POSITIVE_X + i).
   void attachColor(int index, const Texture& tex, GLenum faceTarget = GL_TEXTURE_2D);
   void attachDepth(const Texture& tex, GLenum faceTarget = GL_TEXTURE_2D);
+  // Attach one layer of a 2D array texture as the depth target.
+  void attachDepthLayer(const Texture& tex, int layer);
   // Sets glDrawBuffers to the attached colour targets (GL_NONE for depth-only).
   void setDrawBuffers(int colorCount);
   // True when complete; otherwise prints "framebuffer '<label>' incomplete: <status>" and stores it.

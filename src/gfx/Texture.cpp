@@ -12,6 +12,8 @@ Texture::Texture(const TextureDesc& d, std::string label, const void* pixels) : 
     for (int face = 0; face < 6; ++face)
       glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, d.internalFormat, d.width, d.height, 0, d.format, d.type,
                    nullptr);
+  } else if (d.target == GL_TEXTURE_2D_ARRAY) {
+    glTexImage3D(d.target, 0, d.internalFormat, d.width, d.height, d.layers, 0, d.format, d.type, pixels);
   } else {
     glTexImage2D(d.target, 0, d.internalFormat, d.width, d.height, 0, d.format, d.type, pixels);
   }

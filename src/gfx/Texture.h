@@ -1,4 +1,4 @@
-// A GL texture (2D or cube map): move-only RAII, labelled. Depth textures can be set up for
+// A GL texture (2D, 2D array or cube map): move-only RAII, labelled. Depth textures can be set up for
 // hardware shadow comparison (sampler2DShadow / samplerCubeShadow, which give bilinear PCF).
 #pragma once
 
@@ -10,8 +10,9 @@
 namespace gfx {
 
 struct TextureDesc {
-  GLenum target = GL_TEXTURE_2D;      // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
+  GLenum target = GL_TEXTURE_2D;      // GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY or GL_TEXTURE_CUBE_MAP
   int width = 1, height = 1;
+  int layers = 1;                     // GL_TEXTURE_2D_ARRAY only
   GLenum internalFormat = GL_RGBA8;
   GLenum format = GL_RGBA;
   GLenum type = GL_UNSIGNED_BYTE;

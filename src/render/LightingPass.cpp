@@ -54,7 +54,18 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
     p.set("uLightPos", ctx.light.position);
     p.set("uLightFar", ctx.light.range);
   } else {
-    p.set("uLightViewProj", shadow.viewProj[0]);
+    const int cascades = std::clamp(shadow.layers, 1, scene::kMaxCascades);
+    p.setArray("uLightViewProj", shadow.viewProj, cascades);
+    p.set("uCascadeCount", cascades);
+    glm::vec4 end(1e30f), band(1.0f);
+    for (int c = 0; c < cascades; ++c) {
+      end[c] = std::min(shadow.splits[c + 1], 1e6f);
+      if (c + 1 < cascades) band[c] = scene::cascadeBlendBand(shadow.splits[c], shadow.splits[c + 1]);
+    }
+    p.set("uCascadeEnd", end);
+    p.set("uCascadeBand", band);
+    p.set("uCameraForward", ctx.camera.forward());
+    p.set("uShadowDebug", ctx.settings.shadowDebug ? 1 : 0);
     p.set("uLightDir", ctx.light.direction);
     p.set("uShadowTexel", glm::vec2(1.0f / static_cast<float>(std::max(shadow.resolution, 1))));
     p.set("uShadowCover", std::min(shadow.coverDistance, 1e6f));

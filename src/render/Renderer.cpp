@@ -74,7 +74,7 @@ void Renderer::readBack(Capture& c, int w, int h) const {
 void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture) {
   timer_.collect();
   if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
-  shadow_.prepare(ctx.light);
+  shadow_.prepare(ctx.light, ShadowPass::cascadeCount(ctx.settings));
 
   // 1. Shadow map(s) of the light.
   if (ctx.settings.shadows) {

@@ -46,27 +46,36 @@ void ShadowPass::release() {
   map_ = ShadowMap();
 }
 
-bool ShadowPass::prepare(const scene::Light& light) {
+int ShadowPass::cascadeCount(const scene::Settings& s) {
+  if (s.reference || s.lightType == scene::LightType::Point) return 1;
+  return static_cast<int>(std::clamp<std::int64_t>(s.shadowCascades, 1, scene::kMaxCascades));
+}
+
+bool ShadowPass::prepare(const scene::Light& light, int cascades) {
   const scene::LightType type = light.type;
   const int resolution = light.shadowResolution;
-  if (map_.depth && map_.type == type && map_.resolution == resolution) return true;
+  const int layers = type == scene::LightType::Point ? 1 : std::clamp(cascades, 1, scene::kMaxCascades);
+  if (map_.depth && map_.type == type && map_.resolution == resolution && map_.layers == layers) return true;
   map_ = ShadowMap();
   map_.type = type;
   map_.resolution = resolution;
+  map_.layers = layers;
   gfx::TextureDesc d;
-  d.target = type == scene::LightType::Point ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+  d.target = type == scene::LightType::Point ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D_ARRAY;
   d.width = d.height = resolution;
+  d.layers = layers;
   d.internalFormat = GL_DEPTH_COMPONENT24;
   d.format = GL_DEPTH_COMPONENT;
   d.type = GL_UNSIGNED_INT;
   d.shadowCompare = true;  // sampler*Shadow: the hardware compares and filters bilinearly
   map_.depth = gfx::Texture(d, type == scene::LightType::Point ? "point light shadow cube" : "sun shadow map");
-  const int faces = type == scene::LightType::Point ? 6 : 1;
+  const bool point = type == scene::LightType::Point;
+  const int faces = point ? 6 : layers;
   bool ok = true;
   for (int f = 0; f < faces; ++f) {
-    map_.faces[f] = gfx::Framebuffer(std::string(map_.depth.label()) + " face " + std::to_string(f));
-    map_.faces[f].attachDepth(map_.depth, type == scene::LightType::Point ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + f
-                                                                          : GL_TEXTURE_2D);
+    map_.faces[f] = gfx::Framebuffer(std::string(map_.depth.label()) + (point ? " face " : " cascade ") + std::to_string(f));
+    if (point) map_.faces[f].attachDepth(map_.depth, GL_TEXTURE_CUBE_MAP_POSITIVE_X + f);
+    else map_.faces[f].attachDepthLayer(map_.depth, f);
     map_.faces[f].setDrawBuffers(0);
     ok = map_.faces[f].check() && ok;
   }
@@ -110,29 +119,20 @@ glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::Terr
 
 glm::mat4 ShadowPass::fitSunToView(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float distance,
                                    const scene::Terrain& terrain, int resolution) {
-  // The bounding sphere of the view frustum cut at `distance`: its size does not change as the
-  // camera turns, so texel snapping keeps the shadow still.
-  const float tanY = std::tan(glm::radians(scene::Camera::kFovY) * 0.5f), tanX = tanY * aspect;
-  const float farDiag = distance * std::sqrt(1.0f + tanX * tanX + tanY * tanY);
-  // Centre on the view axis where the near and far corners are equally far (clamped to [0, far]).
-  const float c = std::clamp(0.5f * distance + 0.5f * (farDiag * farDiag - distance * distance) / distance, 0.0f, distance);
-  const glm::vec3 centre = camera.position() + camera.forward() * c;
-  const float radius = std::sqrt(std::max(farDiag * farDiag - 2.0f * c * distance + c * c, c * c));
-
-  const glm::vec3 origin(0.0f);
-  glm::mat4 view = lightView(lightDir, origin, terrain.size() * 2.0f);
-  glm::vec3 cv = glm::vec3(view * glm::vec4(centre, 1.0f));
-  // Snap the window's centre to whole texels in light space.
-  const float texel = 2.0f * radius / static_cast<float>(std::max(resolution, 1));
-  cv.x = std::floor(cv.x / texel) * texel;
-  cv.y = std::floor(cv.y / texel) * texel;
-  float zn, zf;
-  fieldDepthRange(view, terrain, zn, zf, nullptr, nullptr);
-  return glm::ortho(cv.x - radius, cv.x + radius, cv.y - radius, cv.y + radius, zn, zf) * view;
+  return fitSunToSlice(lightDir, camera, aspect, 0.0f, distance, terrain, resolution);
 }
 
-void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, const TerrainMesh& terrain,
-                             const GrassRenderer& grass) {
+glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
+                                    float farDist, const scene::Terrain& terrain, int resolution) {
+  const float tanY = std::tan(glm::radians(scene::Camera::kFovY) * 0.5f), tanX = tanY * aspect;
+  const float h = terrain.half();
+  const scene::Aabb field{{-h, terrain.minHeight(), -h}, {h, terrain.maxHeight() + scene::kBladeBaseHeight * 1.5f, h}};
+  return scene::fitSunToSlice(lightDir, camera.position(), camera.forward(), tanX, tanY, nearDist, farDist, field,
+                              resolution);
+}
+
+void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass,
+                             const TerrainMesh& terrain, const GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
   const bool reference = ctx.reference();
   const scene::Frustum frustum(viewProj);
@@ -147,6 +147,7 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     tp.set("uLightFar", light.range);
   }
   terrain.drawVisible(reference, ctx.tileBounds, frustum, ctx.counters);
+  if (!withGrass) return;
 
   glDisable(GL_CULL_FACE);  // blades are two-sided
   const bool multi = !reference && ctx.settings.multiDraw && grassSunMulti_;
@@ -177,7 +178,7 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
 
 void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
-  if (!prepare(light)) return;
+  if (!prepare(light, cascadeCount(ctx.settings))) return;
   const bool point = light.type == scene::LightType::Point;
 
   glEnable(GL_DEPTH_TEST);
@@ -193,7 +194,8 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const Gra
   static const glm::vec3 kFaceDir[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   static const glm::vec3 kFaceUp[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
 
-  const int faces = point ? 6 : 1;
+  const int faces = point ? 6 : map_.layers;
+  bool grassIn[6] = {true, true, true, true, true, true};
   if (point) {
     glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, 0.05f, light.range);
     for (int f = 0; f < 6; ++f)
@@ -202,16 +204,34 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const Gra
   } else if (ctx.reference()) {
     map_.viewProj[0] = fitSunToField(light.direction, ctx.terrain);
     map_.coverDistance = 1e30f;
-  } else {
+    map_.splits[0] = 0.0f;
+    map_.splits[1] = map_.coverDistance;
+  } else if (map_.layers == 1) {
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
     map_.viewProj[0] = fitSunToView(light.direction, ctx.camera, aspect, kShadowDistance, ctx.terrain, map_.resolution);
     map_.coverDistance = kShadowDistance;
+    map_.splits[0] = 0.0f;
+    map_.splits[1] = kShadowDistance;
+  } else {
+    const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
+    const std::vector<float> splits =
+        scene::cascadeSplits(scene::Camera::kNear, scene::cascadeFar(ctx.terrain.size()), map_.layers);
+    for (int c = 0; c <= map_.layers; ++c) map_.splits[c] = splits[static_cast<std::size_t>(c)];
+    for (int c = 0; c < map_.layers; ++c) {
+      // Each slice reaches over the blend band into the next cascade, so both hold the band.
+      const float band = c + 1 < map_.layers ? scene::cascadeBlendBand(splits[c], splits[c + 1]) : 0.0f;
+      const float farEnd = splits[c + 1] + band;
+      map_.viewProj[c] =
+          fitSunToSlice(light.direction, ctx.camera, aspect, splits[c], farEnd, ctx.terrain, map_.resolution);
+      grassIn[c] = splits[c] < scene::kGrassShadowDistance;
+    }
+    map_.coverDistance = splits.back();
   }
 
   for (int f = 0; f < faces; ++f) {
     map_.faces[f].bind();
     glClear(GL_DEPTH_BUFFER_BIT);
-    drawCasters(ctx, map_.viewProj[f], point, terrain, grass);
+    drawCasters(ctx, map_.viewProj[f], point, grassIn[f], terrain, grass);
   }
 
   glDisable(GL_POLYGON_OFFSET_FILL);

@@ -16,7 +16,8 @@ bool Settings::operator==(const Settings& o) const {
          skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
-         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw;
+         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
+         shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling;
 }
 
 namespace {
@@ -189,6 +190,9 @@ const std::vector<Field>& fields() {
       floatField("terrainSize", &Settings::terrainSize, kMinTerrainSize, kMaxTerrainSize),
       boolField("reference", &Settings::reference),
       boolField("multiDraw", &Settings::multiDraw),
+      intField("shadowCascades", &Settings::shadowCascades, 1, 4),
+      boolField("shadowDebug", &Settings::shadowDebug),
+      boolField("trampling", &Settings::trampling),
   };
   return table;
 }

@@ -36,6 +36,10 @@ struct Settings {
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
   bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
+  // Sun shadow cascades and grass that reacts to the walker.
+  std::int64_t shadowCascades = 3;               // 1..4 sun shadow maps along the view (1 = one map)
+  bool shadowDebug = false;                      // tint each cascade in the lit picture
+  bool trampling = true;                         // blades near the camera's feet bend away, spring back
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }

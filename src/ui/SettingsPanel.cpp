@@ -71,6 +71,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     if (ImGui::SliderFloat("Field size", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",
                            ImGuiSliderFlags_Logarithmic))
       s.terrainSize = std::clamp(s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize);
+    ImGui::Checkbox("Trampling (blades bend away from your feet)", &s.trampling);
     ImGui::Checkbox("Reference mode (the report's renderer)", &s.reference);
     int seed = static_cast<int>(s.seed);
     if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
@@ -79,6 +80,9 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::Checkbox("Shadow map", &s.shadows);
     int size = static_cast<int>(s.shadowMapSize);
     if (ImGui::SliderInt("Shadow map size", &size, 256, 4096)) s.shadowMapSize = std::clamp(size, 256, 4096);
+    int cascades = static_cast<int>(s.shadowCascades);
+    if (ImGui::SliderInt("Sun shadow cascades", &cascades, 1, 4)) s.shadowCascades = std::clamp(cascades, 1, 4);
+    ImGui::Checkbox("Tint cascades", &s.shadowDebug);
     ImGui::SliderFloat("Mouse sensitivity", &s.mouseSensitivity, 0.01f, 2.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
   }
   if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;

@@ -17,6 +17,13 @@ export const HILL_SHADOW = {
   region: { x0: 0.0, y0: 0.5, x1: 1.0, y1: 1.0 },
 };
 
+// Looking down at sparse blades on a small field under a high sun: their thin shadows on the ground
+// 2-4 m away need fine shadow texels (the first cascade) to show as more than a faint blur.
+export const CRISP_SHADOW = {
+  camera: { x: 0, y: 0, z: 0, yaw: 0, pitch: -60 },
+  settings: { seed: 1337, ui: false, bladeCount: 6000, terrainSize: 20, windSpeed: 0, lightPitch: 55, lightYaw: 90 },
+};
+
 export const cameraArg = (c) => `${c.x},${c.y},${c.z},${c.yaw},${c.pitch}`;
 export const setArgs = (s) => Object.entries(s).flatMap(([k, v]) => ['--set', `${k}=${v}`]);
 export const query = (s) => Object.entries(s).map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&');

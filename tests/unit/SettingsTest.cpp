@@ -94,3 +94,34 @@ TEST(Settings, ColorsParseWithOrWithoutHash) {
   EXPECT_FALSE(parseColor("#a0b0c", c));
   EXPECT_FALSE(parseColor("red", c));
 }
+
+TEST(Settings, CascadesDebugAndTrampling) {
+  Settings s;
+  std::string w;
+  EXPECT_GE(s.shadowCascades, 1);
+  EXPECT_LE(s.shadowCascades, 4);
+  EXPECT_FALSE(s.shadowDebug);
+  EXPECT_TRUE(s.trampling);
+  EXPECT_EQ(setSetting(s, "shadowCascades", "1", &w), SetResult::Applied);
+  EXPECT_EQ(s.shadowCascades, 1);
+  EXPECT_EQ(setSetting(s, "shadowCascades", "9", &w), SetResult::Clamped);
+  EXPECT_EQ(s.shadowCascades, 4);
+  EXPECT_NE(w.find("shadowCascades"), std::string::npos);
+  EXPECT_EQ(setSetting(s, "shadowCascades", "0", &w), SetResult::Clamped);
+  EXPECT_EQ(s.shadowCascades, 1);
+  EXPECT_EQ(setSetting(s, "shadowCascades", "2.5", &w), SetResult::Invalid);
+  EXPECT_EQ(s.shadowCascades, 1);
+  EXPECT_EQ(setSetting(s, "shadowDebug", "on", &w), SetResult::Applied);
+  EXPECT_TRUE(s.shadowDebug);
+  EXPECT_EQ(setSetting(s, "trampling", "false", &w), SetResult::Applied);
+  EXPECT_FALSE(s.trampling);
+  EXPECT_EQ(setSetting(s, "trampling", "sometimes", &w), SetResult::Invalid);
+  EXPECT_FALSE(s.trampling);
+  Settings d;
+  EXPECT_NE(s, d);
+  auto warnings = applySettings(d, "shadowCascades=3&shadowDebug=true&trampling=off", true);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(d.shadowCascades, 3);
+  EXPECT_TRUE(d.shadowDebug);
+  EXPECT_FALSE(d.trampling);
+}

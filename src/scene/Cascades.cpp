@@ -1,0 +1,72 @@
+#include "scene/Cascades.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scene {
+
+std::vector<float> cascadeSplits(float nearDist, float farDist, int count, float lambda) {
+  count = std::clamp(count, 1, kMaxCascades);
+  nearDist = std::max(nearDist, 1e-3f);
+  farDist = std::max(farDist, nearDist * 1.001f);
+  lambda = std::clamp(lambda, 0.0f, 1.0f);
+  std::vector<float> s(static_cast<std::size_t>(count) + 1);
+  for (int i = 0; i <= count; ++i) {
+    const float f = static_cast<float>(i) / static_cast<float>(count);
+    const float logSplit = nearDist * std::pow(farDist / nearDist, f);
+    const float uniSplit = nearDist + (farDist - nearDist) * f;
+    s[static_cast<std::size_t>(i)] = lambda * logSplit + (1.0f - lambda) * uniSplit;
+  }
+  s.front() = nearDist;  // exact ends, whatever pow() rounds to
+  s.back() = farDist;
+  return s;
+}
+
+float cascadeFar(float terrainSize) { return std::clamp(terrainSize * 1.4142f, 70.0f, 300.0f); }
+
+SliceSphere sliceSphere(float n, float f, float tanX, float tanY) {
+  // A corner at distance d along the axis is sqrt((d - c)^2 + d^2 k) from a centre c on the axis;
+  // the near and far corners are equally far at c = (n + f)(1 + k) / 2.
+  const float k = tanX * tanX + tanY * tanY;
+  const float c = std::min(0.5f * (n + f) * (1.0f + k), f);
+  const float rFar = std::sqrt((f - c) * (f - c) + f * f * k);
+  const float rNear = std::sqrt((c - n) * (c - n) + n * n * k);
+  return {c, std::max(rFar, rNear)};
+}
+
+glm::vec2 snapToTexel(const glm::vec2& centre, float texel) {
+  if (!(texel > 0.0f)) return centre;
+  return {std::floor(centre.x / texel) * texel, std::floor(centre.y / texel) * texel};
+}
+
+glm::mat4 sunView(const glm::vec3& lightDir, float back) {
+  const glm::vec3 up = std::abs(lightDir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  return glm::lookAt(lightDir * back, glm::vec3(0.0f), up);
+}
+
+glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const glm::vec3& forward, float tanX, float tanY,
+                        float nearDist, float farDist, const Aabb& field, int resolution) {
+  // The slice's bounding sphere: its size does not change as the camera turns, so snapping keeps
+  // the shadow still.
+  const SliceSphere sphere = sliceSphere(nearDist, farDist, tanX, tanY);
+  const glm::vec3 centre = eye + forward * sphere.centre;
+  const float radius = sphere.radius;
+  const float back = 2.0f * std::max(field.hi.x - field.lo.x, field.hi.z - field.lo.z);
+  const glm::mat4 view = sunView(lightDir, back);
+  const glm::vec3 cv = glm::vec3(view * glm::vec4(centre, 1.0f));
+  const float texel = 2.0f * radius / static_cast<float>(std::max(resolution, 1));
+  const glm::vec2 c = snapToTexel(glm::vec2(cv), texel);
+  // Depth: the whole field, so casters between the sun and the slice are in.
+  float zMin = 1e30f, zMax = -1e30f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? field.hi.x : field.lo.x, (i & 2) ? field.hi.y : field.lo.y, (i & 4) ? field.hi.z : field.lo.z);
+    const float z = (view * glm::vec4(p, 1.0f)).z;
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  return glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, -zMax - 1.0f, -zMin + 1.0f) * view;
+}
+
+}  // namespace scene

@@ -1,0 +1,53 @@
+// Cascaded shadow maps for the sun, the pure part: where the view frustum is split, the bounding
+// sphere of each slice (its size does not depend on where the camera looks, so the light's window
+// keeps its size as the camera turns) and the snapping of that window to whole shadow-map texels
+// (so a texel always covers the same patch of ground and shadow edges do not swim as the camera
+// moves). The renderer (render/ShadowPass.cpp) builds the light matrices from these. No GL in here.
+#pragma once
+
+#include "scene/Culling.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace scene {
+
+inline constexpr int kMaxCascades = 4;
+inline constexpr float kCascadeLambda = 0.7f;  // 0 = uniform splits, 1 = logarithmic
+
+// The practical split scheme (Zhang et al.): split i of `count` lies at
+// lambda * near * (far / near)^(i / count) + (1 - lambda) * (near + (far - near) * i / count).
+// Returns count + 1 distances along the view axis: near, the count - 1 inner splits, far.
+std::vector<float> cascadeSplits(float nearDist, float farDist, int count, float lambda = kCascadeLambda);
+
+// How far the sun's cascades reach: the whole field's diagonal, but at least 70 m (the single
+// map's reach) and at most 300 m (beyond it aerial fog hides most of the shadow).
+float cascadeFar(float terrainSize);
+
+// The smallest sphere around the slice [nearDist, farDist] of a symmetric perspective frustum with
+// half-angle tangents tanX, tanY: its centre lies on the view axis at `centre` from the eye.
+struct SliceSphere {
+  float centre = 0.0f;
+  float radius = 0.0f;
+};
+SliceSphere sliceSphere(float nearDist, float farDist, float tanX, float tanY);
+
+// Snaps a light-space window centre (x, y) down to a multiple of `texel`: moving the eye then moves
+// the window by whole texels only.
+glm::vec2 snapToTexel(const glm::vec2& centre, float texel);
+
+// The sun's view: looks along -lightDir at the world's origin from `back` metres away. It turns with
+// the sun only, never with the camera, so texel snapping in it is stable.
+glm::mat4 sunView(const glm::vec3& lightDir, float back);
+
+// The sun's light-space matrix for the slice [nearDist, farDist] of a camera at `eye` looking along
+// `forward` (half-angle tangents tanX, tanY): an orthographic window around the slice's sphere,
+// its centre snapped to whole texels of a `resolution` map, deep enough for everything in `field`.
+glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const glm::vec3& forward, float tanX, float tanY,
+                        float nearDist, float farDist, const Aabb& field, int resolution);
+
+// The width of the cross-fade band at the far end of a cascade [nearDist, farDist] (metres).
+inline float cascadeBlendBand(float nearDist, float farDist) { return 0.12f * (farDist - nearDist); }
+
+}  // namespace scene
