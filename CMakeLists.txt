@@ -96,6 +96,7 @@ set(APP_SOURCES
   src/render/TerrainMesh.cpp
   src/render/GrassRenderer.cpp
   src/render/ShadowPass.cpp
+  src/render/TrailPass.cpp
   src/render/GBufferPass.cpp
   src/render/LightingPass.cpp
   src/render/UiPass.cpp
@@ -137,7 +138,8 @@ else()
       tests/unit/CameraTest.cpp
       tests/unit/MaterialsTest.cpp
       tests/unit/LodCullingTest.cpp
-      tests/unit/CascadesTest.cpp)
+      tests/unit/CascadesTest.cpp
+      tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

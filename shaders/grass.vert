@@ -9,6 +9,7 @@
 // "up" vector bent the same way (the report's upward grass normal), with the face normal for the frag.
 #include "common.glsl"
 #include "wind.glsl"
+#include "trample.glsl"
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
@@ -106,10 +107,10 @@ void main() {
   vec3 side = vec3(cos(rotation), 0.0, -sin(rotation));
   vec2 facing = vec2(sin(rotation), cos(rotation));
 
-  // Total bend: a static lean along the blade's facing plus the wind.
-  vec2 bend = facing * (0.15 + 0.35 * variation) + windBend(root.xz, variation);
-  float phi = max(length(bend), 1e-4);
-  vec2 dir = bend / phi;
+  // Total bend: a static lean along the blade's facing plus the wind, plus the walker's push.
+  vec2 bend = facing * (0.15 + 0.35 * variation) + windBend(root.xz, variation) + trampleBend(root.xz);
+  float phi = clamp(length(bend), 1e-4, 1.5);
+  vec2 dir = bend / max(length(bend), 1e-4);
 
   // Point at fraction t of an arc of length `height` bending by phi in direction dir.
   float t = aPosition.y;

@@ -1,6 +1,7 @@
 #include "app/App.h"
 
 #include "scene/Light.h"
+#include "scene/Trail.h"
 
 #include <imgui.h>
 
@@ -118,6 +119,7 @@ void App::frame(const FrameInput& in) {
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
   render::FrameContext ctx{settings_, camera_, *terrain_, layout_, tileBounds_, scene::makeLight(settings_, *terrain_),
                            {}, {}, {}, w, h, time_, {}};
+  ctx.dt = std::min(dt, scene::kTrailMaxDt);
   ctx.view = camera_.view();
   ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
   ctx.viewProj = ctx.projection * ctx.view;

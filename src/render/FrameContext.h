@@ -38,10 +38,11 @@ struct FrameContext {
   scene::Light light;
   glm::mat4 view, projection, viewProj;
   int width = 1, height = 1;
-  float time = 0.0f;
+  float time = 0.0f;  // the animation clock (wind); frozen by freeze()
   DrawCounters counters;
   std::uint64_t bladesDrawn = 0;  // blades in the camera's (G-buffer) pass
   bool multiDraw = false;         // grass went through WEBGL_multi_draw this frame
+  float dt = 0.0f;                // wall-clock seconds since the last frame (trampling springs back on it)
 
   bool reference() const { return settings.reference; }
 };

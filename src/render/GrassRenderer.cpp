@@ -1,6 +1,7 @@
 #include "render/GrassRenderer.h"
 
 #include "scene/Materials.h"
+#include "scene/Trail.h"
 
 #include <cmath>
 #include <cstdint>
@@ -96,6 +97,10 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uWindSpeed", s.windSpeed);
   p.set("uBladeHeight", scene::kBladeBaseHeight);
   p.set("uBladeWidth", scene::kBladeBaseWidth);
+  p.set("uTrail", kTrailUnit);
+  p.set("uTrample", trail_ && s.trampling ? scene::kTrailMaxBend : 0.0f);
+  p.set("uTrailArea", glm::vec3(trailOrigin_, scene::kTrailSize));
+  if (trail_) trail_->bind(kTrailUnit);
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,

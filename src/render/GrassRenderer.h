@@ -34,8 +34,14 @@ class GrassRenderer {
   void dropReferenceBlades();
 
   void bindMaterials(int albedoUnit, int materialUnit) const;
-  // Blade and wind uniforms shared by both modes.
+  // Blade, wind and trampling uniforms shared by both modes (the trail on texture unit kTrailUnit).
   void setUniforms(const gfx::Program& p, const scene::Settings& s, float time) const;
+  // The trampling trail the blades read this frame (nullptr: none) and its corner on the ground.
+  static constexpr int kTrailUnit = 5;
+  void setTrail(const gfx::Texture* trail, const glm::vec2& origin) {
+    trail_ = trail;
+    trailOrigin_ = origin;
+  }
   // Optimized-mode uniforms that stay for the frame (layout, terrain, camera, heights on `unit`).
   void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::Terrain& terrain,
                             const glm::vec3& eye) const;
@@ -60,6 +66,8 @@ class GrassRenderer {
   int lodVertices_[scene::kLodCount] = {};
   gfx::Texture albedo_{gfx::NoCreate}, material_{gfx::NoCreate};
   std::size_t referenceBlades_ = 0;
+  const gfx::Texture* trail_ = nullptr;
+  glm::vec2 trailOrigin_{0.0f};
   std::string error_;
 };
 

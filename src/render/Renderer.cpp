@@ -15,7 +15,7 @@ bool Renderer::create(std::string& error) {
   if (!floatNormals_)
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals fall back to RGBA8\n");
 
-  if (!shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) || !lighting_.create(floatNormals_, error))
+  if (!trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) || !lighting_.create(floatNormals_, error))
     return false;
   terrain_.createMaterials();
   grass_.create();
@@ -30,6 +30,7 @@ bool Renderer::create(std::string& error) {
 void Renderer::release() {
   timer_.release();
   ui_.release();
+  trail_.release();
   shadow_.release();
   gbufferPass_.release();
   lighting_.release();
@@ -75,6 +76,10 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   timer_.collect();
   if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
   shadow_.prepare(ctx.light, ShadowPass::cascadeCount(ctx.settings));
+
+  // 0. The trampling trail, read by the grass in every pass below.
+  trail_.render(ctx);
+  grass_.setTrail(trail_.current(), trail_.origin());
 
   // 1. Shadow map(s) of the light.
   if (ctx.settings.shadows) {

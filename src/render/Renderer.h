@@ -1,4 +1,5 @@
 // The frame, as a list of passes. This is the only place that knows their order:
+//   0. trail     the trampling trail around the camera (one small full-screen pass, untimed)
 //   1. shadow    depth from the light, into the light's shadow map(s)
 //   2. gbuffer   terrain and grass into albedo / normal / material / depth
 //   3. lighting  full-screen deferred shading, sky and fog into the default framebuffer
@@ -14,6 +15,7 @@
 #include "render/GrassRenderer.h"
 #include "render/LightingPass.h"
 #include "render/ShadowPass.h"
+#include "render/TrailPass.h"
 #include "render/TerrainMesh.h"
 #include "render/UiPass.h"
 
@@ -62,6 +64,7 @@ class Renderer {
   GBuffer gbuffer_;
   TerrainMesh terrain_;
   GrassRenderer grass_;
+  TrailPass trail_;
   ShadowPass shadow_;
   GBufferPass gbufferPass_;
   LightingPass lighting_;

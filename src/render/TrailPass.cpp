@@ -1,0 +1,94 @@
+#include "render/TrailPass.h"
+
+#include "scene/Trail.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace render {
+
+bool TrailPass::create(bool floatTargets, std::string& error) {
+  release();
+  if (!floatTargets) {
+    std::printf("[renderer] EXT_color_buffer_float missing: no trampling trail\n");
+    return true;
+  }
+  program_ = gfx::Program("fullscreen.vert", "trail.frag");
+  if (!program_) {
+    error = program_.error();
+    return false;
+  }
+  gfx::TextureDesc d;
+  d.width = d.height = scene::kTrailTexels;
+  d.internalFormat = GL_RGBA16F;
+  d.format = GL_RGBA;
+  d.type = GL_HALF_FLOAT;
+  for (int i = 0; i < 2; ++i) {
+    textures_[i] = gfx::Texture(d, "trampling trail " + std::to_string(i));
+    targets_[i] = gfx::Framebuffer("trampling trail " + std::to_string(i));
+    targets_[i].attachColor(0, textures_[i]);
+    targets_[i].setDrawBuffers(1);
+    if (!targets_[i].check()) {
+      error = targets_[i].error();
+      return false;
+    }
+  }
+  gfx::Framebuffer::bindDefault();
+  return true;
+}
+
+void TrailPass::release() {
+  program_ = gfx::Program(gfx::NoCreate);
+  for (int i = 0; i < 2; ++i) {
+    targets_[i] = gfx::Framebuffer(gfx::NoCreate);
+    textures_[i] = gfx::Texture(gfx::NoCreate);
+  }
+  active_ = false;
+}
+
+void TrailPass::render(FrameContext& ctx) {
+  if (!ctx.settings.trampling || !program_) {
+    active_ = false;
+    return;
+  }
+  const glm::vec3 eye = ctx.camera.position();
+  const glm::vec2 foot(eye.x, eye.z);
+  const glm::vec2 origin = scene::trailOrigin(eye);
+  const bool fresh = !active_;
+  // The window moved by whole texels; a jump (teleport) stamps only where the feet are now.
+  const glm::ivec2 shift = glm::ivec2(glm::round((origin - origin_) / scene::kTrailTexel));
+  const glm::vec2 from = fresh || glm::distance(foot, foot_) > scene::kTrailTeleport ? foot : foot_;
+
+  const int next = 1 - current_;
+  targets_[next].bind();
+  glViewport(0, 0, scene::kTrailTexels, scene::kTrailTexels);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  program_.use();
+  textures_[current_].bind(0);
+  program_.set("uPrevious", 0);
+  // A fresh trail reads nothing: the shift puts every source texel outside the texture.
+  const glm::ivec2 s = fresh ? glm::ivec2(scene::kTrailTexels * 2) : shift;
+  glUniform2i(program_.uniform("uShift"), s.x, s.y);
+  program_.set("uDecay", scene::trailDecay(ctx.dt));
+  program_.set("uOrigin", origin);
+  program_.set("uTexel", scene::kTrailTexel);
+  program_.set("uFootFrom", from);
+  program_.set("uFootTo", foot);
+  program_.set("uRadius", scene::kTrailRadius);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ctx.counters.add(0, 3);
+  glDepthMask(GL_TRUE);
+  gfx::Framebuffer::bindDefault();
+
+  current_ = next;
+  origin_ = origin;
+  foot_ = foot;
+  active_ = true;
+}
+
+}  // namespace render

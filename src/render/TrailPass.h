@@ -1,0 +1,37 @@
+// The trampling trail on the GPU (scene/Trail.h): two RGBA16F textures, kTrailTexels square,
+// ping-ponged (each frame reads one and writes the other, never the same texture), updated by one
+// small full-screen pass before the shadow pass. The grass vertex shader reads the written one
+// (GrassRenderer::setTrailUniforms) and bends the blades there away from the feet.
+#pragma once
+
+#include "gfx/Framebuffer.h"
+#include "gfx/Program.h"
+#include "gfx/Texture.h"
+#include "render/FrameContext.h"
+
+#include <string>
+
+namespace render {
+
+class TrailPass {
+ public:
+  // Needs float colour rendering (EXT_color_buffer_float); without it trampling stays off.
+  bool create(bool floatTargets, std::string& error);
+  void release();
+  // Updates the trail for this frame's camera and wall-clock dt; forgets it when trampling is off.
+  void render(FrameContext& ctx);
+  // The trail this frame's grass reads, or nullptr when there is none.
+  const gfx::Texture* current() const { return active_ ? &textures_[current_] : nullptr; }
+  glm::vec2 origin() const { return origin_; }
+
+ private:
+  gfx::Program program_{gfx::NoCreate};
+  gfx::Texture textures_[2] = {gfx::Texture(gfx::NoCreate), gfx::Texture(gfx::NoCreate)};
+  gfx::Framebuffer targets_[2] = {gfx::Framebuffer(gfx::NoCreate), gfx::Framebuffer(gfx::NoCreate)};
+  int current_ = 0;
+  bool active_ = false;      // the current texture holds a trail
+  glm::vec2 origin_{0.0f};   // of the current texture
+  glm::vec2 foot_{0.0f};     // the feet at the last update
+};
+
+}  // namespace render
