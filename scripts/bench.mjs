@@ -6,7 +6,8 @@
 // The machine is shared and noisy, so the optimized and the reference mode of one scenario are
 // measured side by side: alternating blocks of frames (in one page in the browser, in alternating
 // processes natively), and each mode's figure is the median over its blocks' frames.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--out build/bench/bench.json]
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--features] [--out build/bench/bench.json]
+// --features runs only the feature pairs (cascades, trampling) and skips the count change.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -17,6 +18,7 @@ const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
+const featuresOnly = args.includes('--features');
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
 const WARMUP = quick ? 3 : 6;
@@ -31,10 +33,21 @@ const counts = quick ? [0, 350000, 1000000] : [0, 350000, 1000000, 4000000, 1600
 const scenarios = counts.map((bladeCount) => ({ bladeCount, terrainSize: FIELD[bladeCount], shadows: true,
   modes: bladeCount <= 1000000 ? ['optimized', 'reference'] : ['optimized'] }));
 if (!quick) scenarios.push({ bladeCount: 1000000, terrainSize: 100, shadows: false, modes: ['optimized', 'reference'] });
+// Feature costs, optimized at 350,000 blades: the sun's cascades (1 = one map, the default, against
+// 3) and trampling (off against on, the default), each pair side by side like the modes above.
+const COMPARED_CASCADES = 3;  // the count compared with one map
+const VARIANTS = {
+  optimized: { reference: false }, reference: { reference: true },
+  'cascades=1': { shadowCascades: 1 }, [`cascades=${COMPARED_CASCADES}`]: { shadowCascades: COMPARED_CASCADES },
+  'trampling=off': { trampling: false }, 'trampling=on': { trampling: true },
+};
+if (featuresOnly) scenarios.length = 0;
+scenarios.push({ bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['cascades=1', `cascades=${COMPARED_CASCADES}`] });
+scenarios.push({ bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] });
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
-  reference: mode === 'reference' });
+  reference: mode === 'reference', ...VARIANTS[mode] });
 
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.floor((s.length - 1) / 2)] : NaN; };
 const p95 = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.ceil(0.95 * (s.length - 1)))]; };
@@ -62,14 +75,14 @@ async function openBenchPage(browser, server, settings) {
 
 // Sets the mode, lets two frames settle (the reference mode builds its buffer), times `n` frames.
 async function webBlock(page, mode, n) {
-  return page.evaluate(async ({ mode, n }) => {
+  return page.evaluate(async ({ variant, n }) => {
     const g = window.grass;
-    g.set({ reference: mode === 'reference' });
+    g.set(variant);
     await g.frames(3);
     g.frameTimes();
     await g.frames(n);
     return { times: g.frameTimes(), stats: g.stats() };
-  }, { mode, n });
+  }, { variant: VARIANTS[mode], n });
 }
 
 async function benchWeb() {
@@ -100,6 +113,7 @@ async function benchWeb() {
       }
     }
     // Count change: the longest of the two frames after it against the settled frames at the new count.
+    if (featuresOnly) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
     const r = await page.evaluate(async ({ warmup, to }) => {
       const g = window.grass;
@@ -157,6 +171,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
+  if (featuresOnly) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
   // frameTimes[i] spans frame i to i+1; frame `at` applies the change.
@@ -186,10 +201,10 @@ function fmtGpu(g) {
 let headerShown = false;
 function print(r) {
   if (!headerShown) {
-    console.log('target  mode        blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
+    console.log('target  mode           blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
     headerShown = true;
   }
-  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(10)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
+  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(13)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
     ` ${r.frameMsMedian.toFixed(1).padStart(9)} ${r.frameMsP95.toFixed(1).padStart(7)} ${String(r.frames).padStart(6)}` +
     ` ${String(r.bladesDrawn).padStart(13)} ${String(r.verticesDrawn).padStart(10)} ${String(r.bytesPerBlade).padStart(7)}  ${fmtGpu(r.gpuMs)}`);
 }
@@ -200,6 +215,11 @@ function ratios(results) {
     const ref = get('reference', 1000000), optim = get('optimized', 1000000), big = get('optimized', 16000000);
     if (ref && optim) console.log(`${t}: reference / optimized at 1,000,000 blades with shadows: ${(ref.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
     if (big && optim) console.log(`${t}: optimized 16,000,000 (400 m) / 1,000,000 (100 m): ${(big.frameMsMedian / optim.frameMsMedian).toFixed(2)}x`);
+    for (const [a, b] of [['cascades=1', `cascades=${COMPARED_CASCADES}`], ['trampling=off', 'trampling=on']]) {
+      const ra = get(a, 350000), rb = get(b, 350000);
+      if (ra && rb) console.log(`${t}: ${b} / ${a} at 350,000 blades: ${(rb.frameMsMedian / ra.frameMsMedian).toFixed(2)}x` +
+        ` (shadow pass ${fmtGpu({ [a]: ra.gpuMs?.shadow ?? null, [b]: rb.gpuMs?.shadow ?? null })} ms)`);
+    }
   }
 }
 

@@ -37,7 +37,8 @@ struct Settings {
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
   bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
   // Sun shadow cascades and grass that reacts to the walker.
-  std::int64_t shadowCascades = 3;               // 1..4 sun shadow maps along the view (1 = one map)
+  std::int64_t shadowCascades = 1;               // 1..4 sun shadow maps along the view (1 = one map; see
+                                                 // docs/BENCHMARKS.md for why one is the default on llvmpipe)
   bool shadowDebug = false;                      // tint each cascade in the lit picture
   bool trampling = true;                         // blades near the camera's feet bend away, spring back
 
