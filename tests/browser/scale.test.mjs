@@ -9,7 +9,9 @@ let browser, server, p;
 before(async () => {
   browser = await launchBrowser();
   server = await startServer('/');
-  p = await openPage(browser, `${server.url}?probe=false&ui=false&time=1&windSpeed=0&bladeCount=300000`, { width: 320, height: 180 });
+  // No trampling: its trail springs back on the wall clock, so frames a moment apart would differ
+  // where the camera walked; these tests compare draw paths and levels of detail only.
+  p = await openPage(browser, `${server.url}?probe=false&ui=false&time=1&windSpeed=0&bladeCount=300000&trampling=false`, { width: 320, height: 180 });
 });
 after(async () => {
   await p?.close();
