@@ -70,6 +70,7 @@ add_library(grass_scene STATIC
   src/scene/Materials.cpp
   src/scene/Culling.cpp
   src/scene/GrassLod.cpp
+  src/scene/Cascades.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
@@ -103,6 +104,7 @@ set(APP_SOURCES
   src/render/TerrainMesh.cpp
   src/render/GrassRenderer.cpp
   src/render/ShadowPass.cpp
+  src/render/TrailPass.cpp
   src/render/GBufferPass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp
@@ -145,7 +147,10 @@ else()
       tests/unit/CameraTest.cpp
       tests/unit/MaterialsTest.cpp
       tests/unit/LodCullingTest.cpp
-      tests/unit/JitterTest.cpp)
+      tests/unit/JitterTest.cpp
+
+      tests/unit/CascadesTest.cpp
+      tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -8,7 +8,10 @@
 // processes natively), and each mode's figure is the median over its blocks' frames.
 // The image-quality scenario compares the post chain's settings the same way: anti-aliasing off /
 // fxaa / taa, dithered blade transparency off, and renderScale 0.5 (each against the defaults).
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image] [--out build/bench/bench.json]
+// The feature scenarios compare the sun's cascades (1 = one map, the default, against 3) and
+// trampling (off against on, the default) at 350,000 blades.
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup]
+//                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -20,7 +23,8 @@ const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
-const only = opt('--only', null);  // 'image': only the image-quality scenario; 'startup': only the start-up time
+// --only image / features / startup: just that scenario (no count change).
+const only = opt('--only', null);
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
 const WARMUP = quick ? 3 : 6;
@@ -46,11 +50,20 @@ const MODES = {
   'aa=taa': { ...IMAGE_DEFAULTS, antiAliasing: 'taa' },
   'dither=off': { ...IMAGE_DEFAULTS, bladeTransparency: false },
   'scale=0.5': { ...IMAGE_DEFAULTS, renderScale: 0.5 },
+  'cascades=1': { shadowCascades: 1 },
+  'cascades=3': { shadowCascades: 3 },
+  'trampling=off': { trampling: false },
+  'trampling=on': { trampling: true },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
-if (only === 'image' || only === 'startup') scenarios.length = 0;
-if (only !== 'startup') scenarios.push(IMAGE);
+const FEATURES = [
+  { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['cascades=1', 'cascades=3'] },
+  { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] },
+];
+if (only) scenarios.length = 0;
+if (!only || only === 'image') scenarios.push(IMAGE);
+if (!only || only === 'features') scenarios.push(...FEATURES);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -208,10 +221,10 @@ function fmtGpu(g) {
 let headerShown = false;
 function print(r) {
   if (!headerShown) {
-    console.log('target  mode         blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
+    console.log('target  mode           blades  field shadows  median ms  p95 ms frames  blades drawn   vertices B/blade  GPU ms by pass');
     headerShown = true;
   }
-  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(11)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
+  console.log(`${r.target.padEnd(7)} ${r.mode.padEnd(13)} ${String(r.bladeCount).padStart(8)} ${String(r.terrainSize).padStart(5)} ${String(r.shadows).padEnd(7)}` +
     ` ${r.frameMsMedian.toFixed(1).padStart(9)} ${r.frameMsP95.toFixed(1).padStart(7)} ${String(r.frames).padStart(6)}` +
     ` ${String(r.bladesDrawn).padStart(13)} ${String(r.verticesDrawn).padStart(10)} ${String(r.bytesPerBlade).padStart(7)}  ${fmtGpu(r.gpuMs)}`);
 }
@@ -227,6 +240,11 @@ function ratios(results) {
     if (base)
       console.log(`${t}: image modes at ${IMAGE.bladeCount} blades, median frame / aa=off: ` +
         IMAGE.modes.filter(image).map((m) => `${m} ${(image(m).frameMsMedian / base.frameMsMedian).toFixed(2)}x`).join(', '));
+    for (const [a, b] of [['cascades=1', 'cascades=3'], ['trampling=off', 'trampling=on']]) {
+      const ra = get(a, 350000), rb = get(b, 350000);
+      if (ra && rb) console.log(`${t}: ${b} / ${a} at 350,000 blades: ${(rb.frameMsMedian / ra.frameMsMedian).toFixed(2)}x` +
+        ` (shadow pass ${ra.gpuMs?.shadow ?? '-'} -> ${rb.gpuMs?.shadow ?? '-'} ms)`);
+    }
   }
 }
 

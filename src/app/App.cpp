@@ -2,6 +2,7 @@
 
 #include "scene/Jitter.h"
 #include "scene/Light.h"
+#include "scene/Trail.h"
 
 #include <imgui.h>
 
@@ -144,6 +145,7 @@ void App::frame(const FrameInput& in) {
   const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxFramebufferSize());
   render::FrameContext ctx{settings_, camera_, *terrain_, layout_, tileBounds_, scene::makeLight(settings_, *terrain_),
                            {}, {}, {}, sw, sh, time_, {}};
+  ctx.dt = std::min(dt, scene::kTrailMaxDt);
   ctx.view = camera_.view();
   ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
   ctx.unjitteredViewProj = ctx.projection * ctx.view;

@@ -17,7 +17,8 @@ bool Settings::operator==(const Settings& o) const {
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
          terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
-         antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale;
+         antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
+         shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling;
 }
 
 namespace {
@@ -205,6 +206,9 @@ const std::vector<Field>& fields() {
        [](const Settings& s) { return quote(antiAliasingName(s.antiAliasing)); }},
       boolField("bladeTransparency", &Settings::bladeTransparency),
       floatField("renderScale", &Settings::renderScale, kMinRenderScale, kMaxRenderScale),
+      intField("shadowCascades", &Settings::shadowCascades, 1, 4),
+      boolField("shadowDebug", &Settings::shadowDebug),
+      boolField("trampling", &Settings::trampling),
   };
   return table;
 }

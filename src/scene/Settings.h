@@ -42,6 +42,11 @@ struct Settings {
   AntiAliasing antiAliasing = AntiAliasing::Fxaa;
   bool bladeTransparency = true;                 // dithered (screen-door) soft blade edges, tips and far fades
   float renderScale = 1.0f;                      // scene resolution / output resolution
+  // Sun shadow cascades and grass that reacts to the walker.
+  std::int64_t shadowCascades = 1;               // 1..4 sun shadow maps along the view (1 = one map; see
+                                                 // docs/BENCHMARKS.md for why one is the default on llvmpipe)
+  bool shadowDebug = false;                      // tint each cascade in the lit picture
+  bool trampling = true;                         // blades near the camera's feet bend away, spring back
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }
