@@ -44,7 +44,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(220.0f * scale, display.x), 0),
                                       ImVec2(std::max(display.x * 0.5f, 220.0f * scale), display.y - 20));
-  ImGui::SetNextWindowSize(ImVec2(std::min(340.0f * scale, display.x * 0.5f), 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::min(380.0f * scale, display.x * 0.5f), 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(display.x < 640.0f || display.y < 400.0f, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Grass settings")) {
     ImGui::End();
@@ -64,7 +64,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
               static_cast<unsigned long long>(view.verticesDrawn));
   if (view.gpuTimers)
-    ImGui::Text("GPU ms: shadow %.2f  G-buffer %.2f  lighting %.2f\n        post %.2f  UI %.2f",
+    ImGui::Text("GPU ms: shadow %.1f  G-buffer %.1f\n        lighting %.1f  post %.1f  UI %.1f",
                 std::max(view.gpuMs[0], 0.0f), std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f),
                 std::max(view.gpuMs[4], 0.0f), std::max(view.gpuMs[3], 0.0f));
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
