@@ -2,9 +2,12 @@
 # Installs what the build and tests need, and only what is missing. Idempotent: a second run on a
 # ready machine checks and prints one line. Called by `npm start`, `npm test` and `npm run bench`.
 #
-#   system packages  Debian's apt (Emscripten, GLM, GLFW, GLES/EGL, stb, GoogleTest, Chromium, Xvfb)
+#   system packages  Debian's apt (Emscripten, GLM, GLFW, GLES/EGL, stb, GoogleTest, Xvfb, and the
+#                    three browser engines the tests run in: Chromium, Firefox ESR, WebKitGTK with
+#                    its WebDriver; WebKitGTK's MiniBrowser ships in libwebkit2gtk-4.1-0)
 #   Dear ImGui 1.86  Debian's *source* package `imgui`, unpacked into build/deps/imgui (never committed)
-#   playwright-core  npm (drives the system Chromium; no browser download)
+#   npm clients      playwright-core (Chromium), puppeteer-core (Firefox over WebDriver BiDi),
+#                    selenium-webdriver (WebKit over WebDriver); none downloads a browser
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -23,6 +26,9 @@ declare -A probe=(
   [libstb-dev]=/usr/include/stb/stb_image_write.h
   [libgtest-dev]=/usr/include/gtest/gtest.h
   [chromium]=/usr/bin/chromium
+  [firefox-esr]=/usr/bin/firefox-esr
+  [webkit2gtk-driver]=/usr/bin/WebKitWebDriver
+  [libwebkit2gtk-4.1-0]=/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser
   [xvfb]=/usr/bin/Xvfb
   [xauth]=/usr/bin/xauth
   [cmake]=/usr/bin/cmake
@@ -79,10 +85,15 @@ if [ ! -f "$imgui_dir/imgui.cpp" ] || [ ! -f "$imgui_dir/backends/imgui_impl_ope
 fi
 
 # --- 3. npm dependencies ----------------------------------------------------------------------------
-if [ ! -f node_modules/playwright-core/package.json ]; then
-  say "installing npm dependencies (playwright-core)"
+# Every devDependency of package.json, at the version package-lock.json pins (npm ci).
+npm_missing=$(node -e '
+  const fs = require("fs");
+  const deps = Object.keys(require("./package.json").devDependencies || {});
+  console.log(deps.filter((d) => !fs.existsSync("node_modules/" + d + "/package.json")).join(" "));')
+if [ -n "$npm_missing" ]; then
+  say "installing npm dependencies ($npm_missing)"
   if [ -f package-lock.json ]; then npm ci --no-audit --no-fund --silent; else npm install --no-audit --no-fund --silent; fi \
-    || die "npm install failed (playwright-core)"
+    || die "npm install failed ($npm_missing)"
 fi
 
-say "ok: toolchain, ImGui 1.86 and playwright-core are present"
+say "ok: toolchain, browsers (Chromium, Firefox ESR, WebKitGTK), ImGui 1.86 and the npm clients are present"
