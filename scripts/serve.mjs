@@ -1,6 +1,7 @@
 // A small static file server for build/web/ (or any folder): correct MIME types (application/wasm
 // for streaming compilation), no directory listing, nothing outside the root. Used by `npm start`
-// and by the browser tests (which mount the site under a sub-folder too).
+// and by the browser tests (which mount the site under a sub-folder too, and in engines without
+// init scripts have a same-origin <script> added to the page: the `inject` option).
 //   node scripts/serve.mjs [root] [--port N] [--prefix /sub/folder/]
 import http from 'node:http';
 import fs from 'node:fs';
@@ -20,10 +21,18 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-export function createServer(root, { prefix = '/' } = {}) {
+export function createServer(root, options = {}) {
+  return http.createServer(createHandler(root, options));
+}
+
+// The request handler alone, for servers that answer some paths themselves first.
+// inject(req): HTML to add right after <head> of an HTML page for this request, or '' (the page's
+// Content-Security-Policy allows only same-origin scripts, so this is how a test runs its code
+// before the page's own where the browser has no init scripts).
+export function createHandler(root, { prefix = '/', inject = null } = {}) {
   const base = path.resolve(root);
   if (!prefix.endsWith('/')) prefix += '/';
-  return http.createServer((req, res) => {
+  return (req, res) => {
     let url;
     try {
       url = new URL(req.url, 'http://localhost');
@@ -58,16 +67,28 @@ export function createServer(root, { prefix = '/' } = {}) {
         res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
         return;
       }
-      res.writeHead(200, {
-        'Content-Type': TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream',
+      const ext = path.extname(file).toLowerCase();
+      const headers = {
+        'Content-Type': TYPES[ext] || 'application/octet-stream',
         'Content-Length': st.size,
         'Cache-Control': 'no-cache',
         'X-Content-Type-Options': 'nosniff',
-      });
+      };
+      const extra = inject && ext === '.html' ? inject(req) : '';
+      if (extra) {
+        fs.readFile(file, 'utf8', (e, html) => {
+          if (e) { res.writeHead(500).end('read error'); return; }
+          const body = Buffer.from(html.replace(/<head\b[^>]*>/i, (m) => m + extra));
+          res.writeHead(200, { ...headers, 'Content-Length': body.length });
+          res.end(req.method === 'HEAD' ? undefined : body);
+        });
+        return;
+      }
+      res.writeHead(200, headers);
       if (req.method === 'HEAD') res.end();
       else fs.createReadStream(file).pipe(res);
     });
-  });
+  };
 }
 
 const isMain = process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url);

@@ -19,9 +19,9 @@ after(async () => {
   await server?.close();
 });
 
-// Headless Chromium refuses pointer lock, so this stands in for the browser's side of it: the
-// page's own code (click -> requestPointerLock -> pointerlockchange -> the module's handler ->
-// overlay) runs unchanged.
+// Headless Chromium refuses pointer lock, so this stands in for the browser's side of it, in every
+// engine alike: the page's own code (click -> requestPointerLock -> pointerlockchange -> the
+// module's handler -> overlay) runs unchanged.
 function fakePointerLock() {
   let locked = null;
   Object.defineProperty(Document.prototype, 'pointerLockElement', { get: () => locked, configurable: true });
@@ -134,21 +134,18 @@ test('settings are kept in localStorage, restored on reload, and the URL wins ov
 });
 
 test('Copy link puts the changed settings and the camera in a URL that opens the same view', async () => {
-  const context = await browser.newContext({ viewport: { width: 320, height: 180 }, deviceScaleFactor: 1 });
-  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(server.url).origin });
-  const page = await context.newPage();
-  const messages = [];
-  page.on('console', (m) => { if (m.type() === 'warning' || m.type() === 'error') messages.push(m.text()); });
+  // Every engine's driver lets the page use the clipboard (tests/lib/drivers/).
+  const p = await openPage(browser, server.url + '?probe=false&time=2', { width: 320, height: 180 });
+  let p2 = null;
   try {
-    await page.goto(server.url + '?probe=false&time=2');
-    await page.waitForFunction(() => window.grass && window.grass.ready);
-    await page.evaluate(() => window.grass.ready);
+    const { page } = p;
     await page.evaluate(() => {
       window.grass.set({ windSpeed: 0, lightYaw: 70, lightColor: '#ffd0a0', bladeCount: 120000, ui: false });
       window.grass.camera({ x: 12.5, z: -7.25, yaw: 135, pitch: -12 });
     });
     await page.click('#copy-link');
     await page.waitForFunction(() => !document.getElementById('notice').hidden, null, { timeout: 10000 });
+    assert.match(await page.textContent('#notice'), /Link copied/);
     const link = await page.evaluate(() => navigator.clipboard.readText());
     const url = new URL(link);
     assert.equal(url.searchParams.get('windSpeed'), '0');
@@ -159,20 +156,20 @@ test('Copy link puts the changed settings and the camera in a URL that opens the
     const original = await capture(page);
     const cameraA = await page.evaluate(() => window.grass.camera());
 
-    const page2 = await context.newPage();
-    await page2.goto(link + '&probe=false&time=2');  // time: the same instant of the (still) clock
-    await page2.waitForFunction(() => window.grass && window.grass.ready);
-    await page2.evaluate(() => window.grass.ready);
-    const cameraB = await page2.evaluate(() => window.grass.camera());
+    // Opened by another visitor (a page with its own storage).
+    p2 = await openPage(browser, link + '&probe=false&time=2', { width: 320, height: 180 });  // time: the same instant of the (still) clock
+    const cameraB = await p2.page.evaluate(() => window.grass.camera());
     for (const k of ['x', 'y', 'z', 'yaw', 'pitch']) assert.ok(Math.abs(cameraA[k] - cameraB[k]) < 0.01, `camera ${k}`);
-    const s = await page2.evaluate(() => window.grass.settings());
+    const s = await p2.page.evaluate(() => window.grass.settings());
     assert.equal(s.lightYaw, 70);
-    const reopened = await capture(page2);
+    const reopened = await capture(p2.page);
     const d = compare(original, reopened);
     assert.ok(d.meanAbs < 1.5, `the link shows the same view: mean difference ${d.meanAbs.toFixed(2)}`);
-    assert.deepEqual(messages, []);
+    assert.deepEqual(p.messages, []);
+    assert.deepEqual(p2.messages, []);
   } finally {
-    await context.close();
+    await p2?.close();
+    await p.close();
   }
 });
 
@@ -180,10 +177,9 @@ test('the screenshot button downloads a PNG of the scene without the panel', asy
   const p = await openPage(browser, server.url + '?time=1', { width: 640, height: 360 });
   try {
     const { page } = p;
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#screenshot')]);
-    assert.match(download.suggestedFilename(), /^meadow-[\d-]+\.png$/);
-    const file = await download.path();
-    const png = PNG.sync.read(fs.readFileSync(file));
+    const download = await p.download(() => page.click('#screenshot'));
+    assert.match(download.name, /^meadow-[\d-]+\.png$/);
+    const png = PNG.sync.read(download.data);
     assert.equal(png.width, 640);
     assert.equal(png.height, 360);
     const shot = { width: png.width, height: png.height, data: png.data };

@@ -3,7 +3,7 @@
 // and settings changed every frame without the heap growing.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { launchBrowser, startServer, openPage, capture, caps } from '../lib/harness.mjs';
 import { compare, lumaStdDev, greenFraction } from '../lib/pixels.mjs';
 
 let browser, server;
@@ -212,7 +212,7 @@ test('a lost WebGL context is restored and draws the same scene again', async ()
   }
 });
 
-test('tiny, huge and odd window sizes, and a frozen tab: no GL error, no console error', async () => {
+test('tiny, huge and odd window sizes: no GL error, no console error', async () => {
   const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
@@ -224,16 +224,31 @@ test('tiny, huge and odd window sizes, and a frozen tab: no GL error, no console
       assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), [], `GL errors at ${w}x${h}`);
     }
     assert.ok(lumaStdDev(await capture(page)) > 10);
-    // Hidden or frozen tabs get no frames; coming back must not jump or break anything.
-    const cdp = await p.context.newCDPSession(page);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a hidden or frozen tab gets no frames; coming back does not jump or break anything', {
+  skip: !caps.background && 'this engine\'s driver cannot hide or freeze a page (classic WebDriver has no such command, and minimising a window needs a window manager)',
+}, async () => {
+  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  try {
+    const { page } = p;
+    await page.evaluate(() => window.grass.frames(2));
     const cam0 = await page.evaluate(() => window.grass.camera());
-    await cdp.send('Page.setWebLifecycleState', { state: 'frozen' });
-    await new Promise((r) => setTimeout(r, 1500));
-    await cdp.send('Page.setWebLifecycleState', { state: 'active' });
+    const frame0 = (await page.evaluate(() => window.grass.stats())).frame;
+    await p.background(1500);
+    // A page in sight draws dozens of frames in 1.5 s; out of sight at most the one under way and
+    // a few as it comes back (before this call reads the count).
+    const frame1 = (await page.evaluate(() => window.grass.stats())).frame;
+    assert.ok(frame1 - frame0 <= 4, `${frame1 - frame0} frames while out of sight`);
     await page.evaluate(() => window.grass.frames(3));
     const cam1 = await page.evaluate(() => window.grass.camera());
     assert.ok(Math.hypot(cam1.x - cam0.x, cam1.z - cam0.z) < 1e-3, 'the camera did not move');
     assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), []);
+    assert.ok(lumaStdDev(await capture(page)) > 10);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

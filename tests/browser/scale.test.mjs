@@ -57,7 +57,10 @@ test('a slow camera move does not make blades pop', async () => {
   await p.page.evaluate(() => window.grass.set({ reference: false }));
 });
 
-test('WEBGL_multi_draw batches the tile draws and draws the same picture', async () => {
+test('WEBGL_multi_draw batches the tile draws and draws the same picture; without it the page draws tile by tile', async (t) => {
+  // Chromium (ANGLE) and WebKit offer the extension; Firefox on llvmpipe does not.
+  const offered = await p.page.evaluate(() => !!document.createElement('canvas').getContext('webgl2').getExtension('WEBGL_multi_draw'));
+  t.diagnostic(offered ? 'WEBGL_multi_draw offered: batched draws' : 'no WEBGL_multi_draw: the per-tile fallback');
   await p.page.evaluate(() => window.grass.camera({ x: -8, z: 22, yaw: 20, pitch: -6 }));
   await p.page.evaluate(() => window.grass.set({ multiDraw: false }));
   const single = await capture(p.page);
@@ -66,9 +69,10 @@ test('WEBGL_multi_draw batches the tile draws and draws the same picture', async
   const multi = await capture(p.page);
   const multiStats = await p.page.evaluate(() => window.grass.stats());
   assert.equal(singleStats.multiDraw, false);
-  assert.equal(multiStats.multiDraw, true, 'Chromium on ANGLE offers WEBGL_multi_draw');
+  assert.equal(multiStats.multiDraw, offered, 'multiDraw is used exactly where the browser offers the extension');
   assert.equal(multiStats.instancesDrawn, singleStats.instancesDrawn);
-  assert.ok(multiStats.drawCalls * 4 < singleStats.drawCalls, `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
+  if (offered) assert.ok(multiStats.drawCalls * 4 < singleStats.drawCalls, `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
+  else assert.equal(multiStats.drawCalls, singleStats.drawCalls, 'without the extension: the same per-tile draws');
   assert.ok(compare(single, multi).meanAbs < 0.05, 'the same picture');
   assert.deepEqual(p.messages, []);
 });

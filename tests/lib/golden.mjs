@@ -1,9 +1,12 @@
 // Golden images: compare a capture against tests/goldens/NAME.png. A missing reference fails with
 // the command that makes it; references are only written when GRASS_UPDATE_GOLDENS=1 (the
-// `npm run goldens` script), never as a side effect of a normal run.
+// `npm run goldens` script, which runs every engine), never as a side effect of a normal run.
+// Browser goldens are per engine: each engine's WebGL and GLSL compiler rasterise thin blades a
+// little differently, so the name web-NAME is web-NAME.png in Chromium and web-ENGINE-NAME.png in
+// the others (web-firefox-default.png), all held to the same tolerance.
 import fs from 'node:fs';
 import path from 'node:path';
-import { ROOT } from './harness.mjs';
+import { ROOT, engine } from './harness.mjs';
 import { readPng, writePng, compare } from './pixels.mjs';
 
 export const GOLDEN_DIR = path.join(ROOT, 'tests/goldens');
@@ -14,7 +17,13 @@ export const GOLDEN_DIR = path.join(ROOT, 'tests/goldens');
 // and only a few percent of pixels may differ clearly (largest channel difference > 40 of 255).
 export const TOLERANCE = { meanAbs: 4.0, threshold: 40, fractionOver: 0.04 };
 
+// The file name of a golden in the engine the tests run in.
+export function goldenName(name) {
+  return engine !== 'chromium' && name.startsWith('web-') ? `web-${engine}-${name.slice(4)}` : name;
+}
+
 export function checkGolden(name, img, tolerance = TOLERANCE) {
+  name = goldenName(name);
   const file = path.join(GOLDEN_DIR, name + '.png');
   if (process.env.GRASS_UPDATE_GOLDENS === '1') {
     fs.mkdirSync(GOLDEN_DIR, { recursive: true });

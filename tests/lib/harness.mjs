@@ -1,59 +1,60 @@
-// Shared by the browser tests: one static server on a free loopback port, one headless Chromium,
-// pages that record console messages, and pixel helpers.
-import { chromium } from 'playwright-core';
-import { createServer } from '../../scripts/serve.mjs';
+// Shared by the browser tests: one static server on a free loopback port, one browser of the engine
+// chosen by GRASS_ENGINE (tests/lib/driver.mjs: chromium, firefox or webkit), pages that record
+// console messages, and pixel capture. The calls are the same in every engine.
+import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { createHandler } from '../../scripts/serve.mjs';
+import * as driver from './driver.mjs';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const WEB_DIR = path.join(ROOT, 'build/web');
 
-// gl-egl: ANGLE on Mesa llvmpipe (fast here). GRASS_BROWSER_GL=swiftshader selects SwiftShader.
-export function chromiumArgs(extra = []) {
-  const gl = process.env.GRASS_BROWSER_GL === 'swiftshader'
-    ? ['--use-angle=swiftshader', '--enable-unsafe-swiftshader']
-    : ['--use-angle=gl-egl', '--ignore-gpu-blocklist'];
-  return ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    '--no-first-run', '--disable-dev-shm-usage', ...gl, ...extra];
-}
+// The engine the tests run in, and what its driver can do (tests/lib/driver.mjs).
+export const engine = driver.engine;
+export const caps = driver.caps;
+
+// Chromium's command line (Chromium only; the benchmark scripts add to it).
+export const chromiumArgs = driver.chromiumArgs;
 
 export async function startServer(prefix = '/') {
-  const server = createServer(WEB_DIR, { prefix });
+  const hooks = driver.serverHooks;
+  const handler = createHandler(WEB_DIR, { prefix, inject: hooks && hooks.inject });
+  const server = http.createServer((req, res) => { if (!(hooks && hooks.route(req, res))) handler(req, res); });
   await new Promise((res, rej) => server.listen(0, '127.0.0.1', res).on('error', rej));
   const { port } = server.address();
   return { server, url: `http://127.0.0.1:${port}${prefix}`, close: () => new Promise((r) => server.close(r)) };
 }
 
+// extraArgs: Chromium command-line flags; the other engines take none. In Chromium this is
+// playwright's Browser.
 export async function launchBrowser(extraArgs = []) {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-    headless: true,
-    args: chromiumArgs(extraArgs),
-  });
+  if (extraArgs.length && engine !== 'chromium') throw new Error(`launchBrowser: browser flags are for Chromium, not ${engine}`);
+  return driver.launch(extraArgs);
 }
 
 // Opens the page and waits for window.grass.ready. `messages` collects console warnings/errors and
-// page errors, so each test can assert there were none. The start-up probe is off (probe=false)
-// unless `probe` is true; `init` is a script run in the page before its own (addInitScript).
+// page errors ('warning: ...', 'error: ...', 'pageerror: ...'), so each test can assert there were
+// none. The start-up probe is off (probe=false) unless `probe` is true; `init` is a function run in
+// the page before its own scripts, on every load (addInitScript), called with `initArg`.
+// Each page has its own storage. Resolves {page, messages, close, download, background} (driver.mjs).
 export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
   init = null, initArg = undefined, deviceScaleFactor = 1, wait = true } = {}) {
   const u = new URL(url);
   if (!probe && !u.searchParams.has('probe')) u.searchParams.set('probe', 'false');
   url = u.toString();
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
-  const page = await context.newPage();
-  if (init) await page.addInitScript(init, initArg);
-  const messages = [];
-  page.on('console', (m) => {
-    if (m.type() === 'warning' || m.type() === 'error') messages.push(`${m.type()}: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
-  await page.goto(url);
-  if (wait) {
-    await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout });
-    await page.evaluate(() => window.grass.ready);
+  const p = await driver.newPage(browser, { url, width, height, deviceScaleFactor, init, initArg });
+  try {
+    await p.page.goto(url);
+    if (wait) {
+      await p.page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout });
+      await p.page.evaluate(() => window.grass.ready);
+    }
+  } catch (e) {
+    await p.close();
+    throw e;
   }
-  return { page, context, messages, close: () => context.close() };
+  return p;
 }
 
 // RGBA capture of the scene (or with the panel) as {width, height, data: Buffer}.

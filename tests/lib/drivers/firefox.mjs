@@ -1,0 +1,108 @@
+// Firefox through puppeteer-core over WebDriver BiDi: Debian's firefox-esr, no browser download.
+// It runs with a window (headless: false) because headless Firefox offers no WebGL2 here; under
+// Xvfb (scripts/browser-tests.sh runs it under xvfb-run) it gets WebGL2 on Mesa llvmpipe.
+// Each page gets its own BiDi user context (fresh storage and cookies), like a playwright context.
+// The page object offers the portable subset listed in tests/lib/driver.mjs, in playwright's
+// signatures, mapped onto puppeteer's; init scripts are BiDi preload scripts (run before the
+// page's own, whatever its Content-Security-Policy says), console messages come from BiDi's log.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+import { waitForDownload } from './common.mjs';
+
+export const caps = {
+  background: true,   // another tab in front hides the page (document.hidden, no frames)
+};
+
+export async function launch() {
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-firefox-downloads-'));
+  const browser = await puppeteer.launch({
+    browser: 'firefox',
+    executablePath: process.env.FIREFOX_PATH || '/usr/bin/firefox-esr',
+    headless: false,
+    timeout: 120000,
+    protocolTimeout: 30 * 60000,  // a test's evaluate may run for minutes on a software GPU
+    extraPrefsFirefox: {
+      'webgl.force-enabled': true,               // llvmpipe is on Firefox's blocklist
+      'dom.events.testing.asyncClipboard': true, // clipboard.readText without the paste pop-up
+      // Downloads go to a folder of their own, without asking.
+      'browser.download.dir': downloads,
+      'browser.download.folderList': 2,
+      'browser.download.useDownloadDir': true,
+      'browser.download.always_ask_before_handling_new_types': false,
+      'browser.download.start_downloads_in_tmp_dir': false,
+    },
+  });
+  return {
+    engine: 'firefox',
+    puppeteer: browser,
+    downloads,
+    async close() {
+      await browser.close();
+      fs.rmSync(downloads, { recursive: true, force: true });
+    },
+  };
+}
+
+// puppeteer's Page behind playwright's signatures.
+function wrapPage(p, state) {
+  return {
+    evaluate: (fn, arg) => p.evaluate(fn, arg),
+    async waitForFunction(fn, arg, { timeout = 30000 } = {}) {
+      const handle = await p.waitForFunction(fn, { timeout, polling: 20 }, arg);
+      await handle.dispose();
+      return true;
+    },
+    click: (selector) => p.click(selector),
+    textContent: (selector) => p.$eval(selector, (e) => e.textContent),
+    async reload() { await p.reload(); },
+    async goto(url) { await p.goto(url); },
+    async setViewportSize({ width, height }) {
+      await p.setViewport({ width, height, deviceScaleFactor: state.deviceScaleFactor });
+    },
+    keyboard: {
+      down: (key) => p.keyboard.down(key),
+      up: (key) => p.keyboard.up(key),
+      press: (key) => p.keyboard.press(key),
+      type: (text) => p.keyboard.type(text),
+    },
+    mouse: {
+      move: (x, y, opts) => p.mouse.move(x, y, opts),
+      down: (opts) => p.mouse.down(opts),
+      up: (opts) => p.mouse.up(opts),
+      click: (x, y, opts) => p.mouse.click(x, y, opts),
+      wheel: (deltaX, deltaY) => p.mouse.wheel({ deltaX, deltaY }),
+    },
+  };
+}
+
+export async function newPage(browser, { width, height, deviceScaleFactor, init, initArg }) {
+  const context = await browser.puppeteer.createBrowserContext();
+  const p = await context.newPage();
+  await p.setViewport({ width, height, deviceScaleFactor });
+  if (init) await p.evaluateOnNewDocument(init, initArg);
+  const messages = [];
+  p.on('console', (m) => {
+    // BiDi names console.warn 'warn'; the tests use playwright's names.
+    const type = { warn: 'warning', warning: 'warning', error: 'error' }[m.type()];
+    if (type) messages.push(`${type}: ${m.text()}`);
+  });
+  // BiDi gives the error's text with its name ('Error: boom'); playwright gives the message alone.
+  p.on('pageerror', (e) => messages.push(`pageerror: ${String(e.message).replace(/^\w*Error: /, '')}`));
+  return {
+    page: wrapPage(p, { deviceScaleFactor }),
+    messages,
+    close: () => context.close(),
+    async background(ms) {
+      const other = await context.newPage();
+      await other.bringToFront();
+      await new Promise((r) => setTimeout(r, ms));
+      await other.close();
+      await p.bringToFront();
+    },
+    async download(trigger) {
+      return waitForDownload(browser.downloads, trigger);
+    },
+  };
+}
