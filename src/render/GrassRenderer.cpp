@@ -121,7 +121,15 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uTrail", kTrailUnit);
   p.set("uTrample", trail_ && s.trampling ? scene::kTrailMaxBend : 0.0f);
   p.set("uTrailArea", glm::vec3(trailOrigin_, scene::kTrailSize));
-  if (trail_) trail_->bind(kTrailUnit);
+  // The unit holds the trail or nothing, never what a pass before left there: after TAA it held the
+  // G-buffer's depth, which the G-buffer pass draws into, a feedback loop that WebGL rejects
+  // (INVALID_OPERATION: no grass) in every browser when trampling was off.
+  if (trail_) {
+    trail_->bind(kTrailUnit);
+  } else {
+    glActiveTexture(GL_TEXTURE0 + kTrailUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,
