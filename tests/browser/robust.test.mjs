@@ -266,6 +266,9 @@ test('settings changed every frame for 300 frames: no GL error, and the heap doe
         g.set({
           lightPitch: 10 + (i % 70), lightColor: i % 2 ? '#ffeedd' : '#ddeeff', shadows: i % 5 !== 0,
           bladeCount: 5000 + (i % 7) * 1000, windSpeed: i % 10, reference: i % 50 < 5, lightType: i % 40 < 3 ? 'point' : 'sun',
+          // The passes that came later, in orders no single test takes: each must bind what it reads.
+          antiAliasing: ['off', 'fxaa', 'taa'][i % 3], trampling: i % 4 !== 0, bladeTransparency: i % 6 < 3,
+          shadowCascades: 1 + (i % 4), renderScale: i % 8 === 0 ? 0.5 : 1,
         });
         g.camera({ yaw: i * 3 });
         await g.frames(1);

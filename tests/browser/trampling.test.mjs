@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
-import { compare } from '../lib/pixels.mjs';
+import { compare, greenFraction } from '../lib/pixels.mjs';
 import { query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -79,3 +79,23 @@ for (const reference of [false, true]) {
     assert.deepEqual(p.messages, []);
   });
 }
+
+// With trampling off the trail's texture unit is not the trail's: it must not keep what a pass
+// before left there. After TAA that was the G-buffer's depth, which the G-buffer pass draws into:
+// WebGL rejects such a feedback loop (INVALID_OPERATION), and the grass was gone in every browser.
+test('trampling off after TAA still draws the grass, with no GL error', async () => {
+  await set({ reference: false, trampling: true, antiAliasing: 'fxaa' });
+  await camera(VIEW);
+  await frames(2);
+  await p.page.evaluate(() => window.grass.glErrors());
+  const grass = greenFraction(await shot());
+  await set({ antiAliasing: 'taa' });
+  await frames(2);
+  await set({ trampling: false });
+  await frames(2);
+  const after = greenFraction(await shot());
+  assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
+  assert.ok(grass > 0.2 && after > grass * 0.8, `grass-green pixels ${(grass * 100).toFixed(1)} % -> ${(after * 100).toFixed(1)} %`);
+  await set({ antiAliasing: 'fxaa' });
+  assert.deepEqual(p.messages, []);
+});
