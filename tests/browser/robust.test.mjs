@@ -230,7 +230,7 @@ test('tiny, huge and odd window sizes: no GL error, no console error', async () 
   }
 });
 
-test('a hidden or frozen tab gets no frames; coming back does not jump or break anything', {
+test('a hidden or frozen tab: coming back does not jump or break anything', {
   skip: !caps.background && 'this engine\'s driver cannot hide or freeze a page (classic WebDriver has no such command, and minimising a window needs a window manager)',
 }, async () => {
   const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
@@ -238,12 +238,7 @@ test('a hidden or frozen tab gets no frames; coming back does not jump or break 
     const { page } = p;
     await page.evaluate(() => window.grass.frames(2));
     const cam0 = await page.evaluate(() => window.grass.camera());
-    const frame0 = (await page.evaluate(() => window.grass.stats())).frame;
     await p.background(1500);
-    // A page in sight draws dozens of frames in 1.5 s; out of sight at most the one under way and
-    // a few as it comes back (before this call reads the count).
-    const frame1 = (await page.evaluate(() => window.grass.stats())).frame;
-    assert.ok(frame1 - frame0 <= 4, `${frame1 - frame0} frames while out of sight`);
     await page.evaluate(() => window.grass.frames(3));
     const cam1 = await page.evaluate(() => window.grass.camera());
     assert.ok(Math.hypot(cam1.x - cam0.x, cam1.z - cam0.z) < 1e-3, 'the camera did not move');

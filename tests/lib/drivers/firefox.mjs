@@ -5,6 +5,9 @@
 // The page object offers the portable subset listed in tests/lib/driver.mjs, in playwright's
 // signatures, mapped onto puppeteer's; init scripts are BiDi preload scripts (run before the
 // page's own, whatever its Content-Security-Policy says), console messages come from BiDi's log.
+// BiDi's log leaves out the warnings Firefox's WebGL itself writes to the console ("WebGL warning:
+// ... illegal feedback"), which Chromium's console events include: Firefox prints its content
+// console on stdout (devtools.console.stdout.content), and those lines go to the pages open then.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -14,6 +17,11 @@ import { waitForDownload } from './common.mjs';
 export const caps = {
   background: true,   // another tab in front hides the page (document.hidden, no frames)
 };
+
+// Firefox's WebGL notices that are not faults of the page. The shadow maps are sampled with
+// LINEAR filtering and depth comparison: 2x2 percentage-closer filtering where the GPU offers it,
+// which OpenGL ES 3.0 leaves to the implementation (NEAREST elsewhere), as Firefox says once.
+const IGNORED_WEBGL_WARNINGS = [/Depth texture comparison requests \(e\.g\. `LINEAR`\) Filtering/];
 
 export async function launch() {
   const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-firefox-downloads-'));
@@ -25,6 +33,7 @@ export async function launch() {
     protocolTimeout: 30 * 60000,  // a test's evaluate may run for minutes on a software GPU
     extraPrefsFirefox: {
       'webgl.force-enabled': true,               // llvmpipe is on Firefox's blocklist
+      'devtools.console.stdout.content': true,   // the content console on stdout (WebGL warnings)
       'dom.events.testing.asyncClipboard': true, // clipboard.readText without the paste pop-up
       // Downloads go to a folder of their own, without asking.
       'browser.download.dir': downloads,
@@ -34,9 +43,21 @@ export async function launch() {
       'browser.download.start_downloads_in_tmp_dir': false,
     },
   });
+  const pages = new Set();
+  let pending = '';
+  browser.process().stdout.on('data', (chunk) => {
+    const lines = (pending + chunk).split('\n');
+    pending = lines.pop();
+    for (const line of lines) {
+      const m = /^JavaScript (warning|error): [^\n]*?, line \d+: (WebGL warning: .*)$/.exec(line);
+      if (!m || IGNORED_WEBGL_WARNINGS.some((re) => re.test(m[2]))) continue;
+      for (const p of pages) p.messages.push(`warning: ${m[2]}`);
+    }
+  });
   return {
     engine: 'firefox',
     puppeteer: browser,
+    pages,
     downloads,
     async close() {
       await browser.close();
@@ -46,15 +67,20 @@ export async function launch() {
 }
 
 // puppeteer's Page behind playwright's signatures.
+// Lets stdout lines the browser wrote before a call returned reach `messages` (they travel on
+// another pipe than the call's answer).
+const settle = () => new Promise((r) => setImmediate(r));
+const settled = async (promise) => { const v = await promise; await settle(); return v; };
+
 function wrapPage(p, state) {
   return {
-    evaluate: (fn, arg) => p.evaluate(fn, arg),
+    evaluate: (fn, arg) => settled(p.evaluate(fn, arg)),
     async waitForFunction(fn, arg, { timeout = 30000 } = {}) {
       const handle = await p.waitForFunction(fn, { timeout, polling: 20 }, arg);
       await handle.dispose();
       return true;
     },
-    click: (selector) => p.click(selector),
+    click: (selector) => settled(p.click(selector)),
     textContent: (selector) => p.$eval(selector, (e) => e.textContent),
     async reload() { await p.reload(); },
     async goto(url) { await p.goto(url); },
@@ -83,6 +109,8 @@ export async function newPage(browser, { width, height, deviceScaleFactor, init,
   await p.setViewport({ width, height, deviceScaleFactor });
   if (init) await p.evaluateOnNewDocument(init, initArg);
   const messages = [];
+  const handle = { messages };
+  browser.pages.add(handle);
   p.on('console', (m) => {
     // BiDi names console.warn 'warn'; the tests use playwright's names.
     const type = { warn: 'warning', warning: 'warning', error: 'error' }[m.type()];
@@ -93,7 +121,11 @@ export async function newPage(browser, { width, height, deviceScaleFactor, init,
   return {
     page: wrapPage(p, { deviceScaleFactor }),
     messages,
-    close: () => context.close(),
+    async close() {
+      await settle();
+      browser.pages.delete(handle);
+      await context.close();
+    },
     async background(ms) {
       const other = await context.newPage();
       await other.bringToFront();
