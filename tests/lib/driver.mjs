@@ -16,8 +16,10 @@
 //   page.mouse.move(x, y), down(), up(), click(x, y), wheel(dx, dy)
 // and openPage's result, besides {page, messages, close}:
 //   download(trigger)  runs trigger() and resolves {name, data: Buffer} of the file the browser saved
-//   background(ms)     the page out of sight for ms milliseconds (no frames), then back: where
-//                      caps.background is true
+//   background(ms)     the page out of sight (hidden or frozen) for ms milliseconds, then back:
+//                      where caps.background is true (Chromium, Firefox)
+//   cpuThrottle(rate)  the page's CPU slowed down rate times (1: off): where caps.cpuThrottle is
+//                      true (Chromium)
 // In Chromium `page` is playwright's Page itself and the result also has `context`; a test that
 // uses more than the list above runs in Chromium only.
 export const ENGINES = ['chromium', 'firefox', 'webkit'];

@@ -7,6 +7,7 @@ import { chromium } from 'playwright-core';
 
 export const caps = {
   background: true,   // Page.setWebLifecycleState over CDP freezes the page
+  cpuThrottle: true,  // Emulation.setCPUThrottlingRate over CDP
 };
 
 // gl-egl: ANGLE on Mesa llvmpipe (fast here). GRASS_BROWSER_GL=swiftshader selects SwiftShader.
@@ -38,6 +39,7 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     if (m.type() === 'warning' || m.type() === 'error') messages.push(`${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
+  let cdp = null;
   return {
     page,
     context,  // playwright's BrowserContext: Chromium only
@@ -49,6 +51,11 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
       await new Promise((r) => setTimeout(r, ms));
       await cdp.send('Page.setWebLifecycleState', { state: 'active' });
       await cdp.detach();
+    },
+    async cpuThrottle(rate) {
+      // Emulation lasts as long as the CDP session that set it: kept until the page closes.
+      cdp ??= await context.newCDPSession(page);
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate });
     },
     async download(trigger) {
       const [d] = await Promise.all([page.waitForEvent('download'), trigger()]);

@@ -15,7 +15,8 @@ import puppeteer from 'puppeteer-core';
 import { waitForDownload } from './common.mjs';
 
 export const caps = {
-  background: true,   // another tab in front hides the page (document.hidden, no frames)
+  background: true,    // another tab in front hides the page (document.hidden)
+  cpuThrottle: false,  // no such command in WebDriver BiDi
 };
 
 // Firefox's WebGL notices that are not faults of the page. The shadow maps are sampled with
@@ -61,7 +62,7 @@ export async function launch() {
     downloads,
     async close() {
       await browser.close();
-      fs.rmSync(downloads, { recursive: true, force: true });
+      fs.rmSync(downloads, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
     },
   };
 }
@@ -133,6 +134,7 @@ export async function newPage(browser, { width, height, deviceScaleFactor, init,
       await other.close();
       await p.bringToFront();
     },
+    async cpuThrottle() { throw new Error('firefox driver: no CPU throttling (caps.cpuThrottle is false)'); },
     async download(trigger) {
       return waitForDownload(browser.downloads, trigger);
     },

@@ -47,7 +47,8 @@ const CAPABILITIES = {
 const SCRIPT_TIMEOUT_MS = 30 * 60000;  // a test's evaluate may run for minutes on a software GPU
 
 export const caps = {
-  background: false,  // no command hides or freezes a page (minimising needs a window manager)
+  background: false,   // no command hides or freezes a page (minimising needs a window manager)
+  cpuThrottle: false,  // no such command in classic WebDriver
 };
 
 // --- the tests' server: host page, preload scripts, injection ------------------------------------
@@ -201,8 +202,12 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
   if (!Number.isInteger(deviceScaleFactor) || deviceScaleFactor < 1)
     throw new Error(`webkit driver: deviceScaleFactor ${deviceScaleFactor}: WebKitGTK scales by whole numbers (GDK_SCALE)`);
   const home = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-webkit-'));
+  // Mesa's shader cache stays the user's, as for the other engines (llvmpipe compiles are slow).
+  const mesaCache = process.env.MESA_SHADER_CACHE_DIR ||
+    path.join(process.env.XDG_CACHE_HOME || path.join(os.homedir(), '.cache'), 'mesa_shader_cache');
   const env = { ...process.env, HOME: home, XDG_CONFIG_HOME: path.join(home, '.config'),
-    XDG_CACHE_HOME: path.join(home, '.cache'), XDG_DATA_HOME: path.join(home, '.local/share'), GDK_SCALE: String(deviceScaleFactor) };
+    XDG_CACHE_HOME: path.join(home, '.cache'), XDG_DATA_HOME: path.join(home, '.local/share'),
+    MESA_SHADER_CACHE_DIR: mesaCache, GDK_SCALE: String(deviceScaleFactor) };
   const server = await startDriver(env);
   let driver;
   try {
@@ -324,9 +329,13 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
       await driver.quit().catch(() => {});
       server.proc.kill();
       await server.exited;
-      fs.rmSync(home, { recursive: true, force: true });
+      // The browser's helper processes may still be writing there for a moment.
+      try { fs.rmSync(home, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 }); } catch (e) {
+        process.emitWarning(`webkit driver: could not remove ${home}: ${e.message}`);
+      }
     },
     async background() { throw new Error('webkit driver: cannot hide a page (caps.background is false)'); },
+    async cpuThrottle() { throw new Error('webkit driver: no CPU throttling (caps.cpuThrottle is false)'); },
     // MiniBrowser saves downloads into HOME without asking.
     download: (trigger) => waitForDownload(home, trigger),
   };
