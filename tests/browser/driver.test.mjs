@@ -68,6 +68,15 @@ test('messages: console warnings and errors, uncaught errors; not console.log', 
   p.messages.length = before;
 });
 
+test('messages: the browser\'s own WebGL warnings', { skip: !caps.webglWarnings && 'this engine\'s driver sees only what scripts log' }, async () => {
+  const before = p.messages.length;
+  await p.page.evaluate(() => document.createElement('canvas').getContext('webgl2').bindBuffer(0x1234, null));
+  await p.page.waitForFunction(() => new Promise((r) => setTimeout(() => r(true), 200)));
+  const added = p.messages.slice(before);
+  assert.ok(added.length >= 1 && added.every((m) => /^warning: .*bindBuffer/.test(m)), added.join('\n'));
+  p.messages.length = before;
+});
+
 test('the viewport is the size asked for, and follows setViewportSize', async () => {
   const size = () => p.page.evaluate(() => [innerWidth, innerHeight, document.getElementById('canvas').width]);
   assert.deepEqual(await size(), [240, 136, 240]);

@@ -8,6 +8,7 @@ import { chromium } from 'playwright-core';
 export const caps = {
   background: true,   // Page.setWebLifecycleState over CDP freezes the page
   cpuThrottle: true,  // Emulation.setCPUThrottlingRate over CDP
+  webglWarnings: true,      // WebGL's own warnings are console messages
 };
 
 // gl-egl: ANGLE on Mesa llvmpipe (fast here). GRASS_BROWSER_GL=swiftshader selects SwiftShader.

@@ -17,6 +17,7 @@ import { waitForDownload } from './common.mjs';
 export const caps = {
   background: true,    // another tab in front hides the page (document.hidden)
   cpuThrottle: false,  // no such command in WebDriver BiDi
+  webglWarnings: true,      // read from Firefox's stdout (the banner)
 };
 
 // Firefox's WebGL notices that are not faults of the page. The shadow maps are sampled with

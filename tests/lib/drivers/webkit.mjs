@@ -49,6 +49,7 @@ const SCRIPT_TIMEOUT_MS = 30 * 60000;  // a test's evaluate may run for minutes 
 export const caps = {
   background: false,   // no command hides or freezes a page (minimising needs a window manager)
   cpuThrottle: false,  // no such command in classic WebDriver
+  webglWarnings: false,     // only what scripts log is collected (the banner)
 };
 
 // --- the tests' server: host page, preload scripts, injection ------------------------------------
@@ -221,14 +222,35 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
 
   const id = crypto.randomUUID();
   preloads.set(id, `(${collector.toString()})();\n` + (init ? `(${init.toString()})(${JSON.stringify(initArg)});\n` : ''));
-  const origin = new URL(url).origin;
-  await driver.get(origin + HOST_PATH);
-  await driver.executeScript('document.cookie = arguments[0];', `${COOKIE}=${id}; path=/`);
-  // The window's toolbar and frame: measured once, so that the window can hold the frame.
-  await driver.manage().window().setRect({ x: 0, y: 0, width: 1024, height: 768 });
-  const inner = await driver.executeScript('return [window.innerWidth, window.innerHeight];');
-  const rect = await driver.manage().window().getRect();
-  const chrome = { w: rect.width - inner[0], h: rect.height - inner[1] };
+  let closed = false;
+  let handle = null;
+  async function close() {
+    if (closed) return;
+    closed = true;
+    browser.pages.delete(handle);
+    preloads.delete(id);
+    await driver.quit().catch(() => {});
+    server.proc.kill();
+    await server.exited;
+    // The browser's helper processes may still be writing there for a moment.
+    try { fs.rmSync(home, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 }); } catch (e) {
+      process.emitWarning(`webkit driver: could not remove ${home}: ${e.message}`);
+    }
+  }
+  let chrome;
+  try {
+    const origin = new URL(url).origin;
+    await driver.get(origin + HOST_PATH);
+    await driver.executeScript('document.cookie = arguments[0];', `${COOKIE}=${id}; path=/`);
+    // The window's toolbar and frame: measured once, so that the window can hold the frame.
+    await driver.manage().window().setRect({ x: 0, y: 0, width: 1024, height: 768 });
+    const inner = await driver.executeScript('return [window.innerWidth, window.innerHeight];');
+    const rect = await driver.manage().window().getRect();
+    chrome = { w: rect.width - inner[0], h: rect.height - inner[1] };
+  } catch (e) {
+    await close();
+    throw e;
+  }
 
   const messages = [];
   let inFrame = false;
@@ -316,29 +338,21 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     },
   };
 
-  await resize(width, height);
-  let closed = false;
-  const handle = {
+  handle = {
     page,
     messages,
-    async close() {
-      if (closed) return;
-      closed = true;
-      browser.pages.delete(handle);
-      preloads.delete(id);
-      await driver.quit().catch(() => {});
-      server.proc.kill();
-      await server.exited;
-      // The browser's helper processes may still be writing there for a moment.
-      try { fs.rmSync(home, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 }); } catch (e) {
-        process.emitWarning(`webkit driver: could not remove ${home}: ${e.message}`);
-      }
-    },
+    close,
     async background() { throw new Error('webkit driver: cannot hide a page (caps.background is false)'); },
     async cpuThrottle() { throw new Error('webkit driver: no CPU throttling (caps.cpuThrottle is false)'); },
     // MiniBrowser saves downloads into HOME without asking.
     download: (trigger) => waitForDownload(home, trigger),
   };
   browser.pages.add(handle);
+  try {
+    await resize(width, height);
+  } catch (e) {
+    await close();
+    throw e;
+  }
   return handle;
 }
