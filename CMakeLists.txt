@@ -71,6 +71,8 @@ add_library(grass_scene STATIC
   src/scene/Culling.cpp
   src/scene/GrassLod.cpp
   src/scene/Cascades.cpp
+  src/scene/Clipmap.cpp
+  src/scene/Meadow.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
@@ -102,6 +104,7 @@ set(APP_SOURCES
   src/render/Renderer.cpp
   src/render/GBuffer.cpp
   src/render/TerrainMesh.cpp
+  src/render/ClipmapTerrain.cpp
   src/render/GrassRenderer.cpp
   src/render/ShadowPass.cpp
   src/render/TrailPass.cpp
@@ -150,6 +153,7 @@ else()
       tests/unit/JitterTest.cpp
 
       tests/unit/CascadesTest.cpp
+      tests/unit/ClipmapTest.cpp
       tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)

@@ -1,15 +1,20 @@
 // Grass blades. Two ways to know where a blade stands:
 //  - reference (the report's): per-instance attributes root, rotation about y and height multiplier,
 //    with attribute divisor 1;
-//  - GPU_PLACEMENT: nothing per blade. Blade k = gl_InstanceID of tile uTile stands at the k-th point
-//    of the tile's R2 sequence, its rotation and height from a hash, its root on the terrain read
-//    from the height texture: bit for bit what scene/GrassField.cpp computes on the CPU. Far blades
-//    thin out by rank and widen to keep coverage (scene/GrassLod.h).
+//  - GPU_PLACEMENT: nothing per blade. Blade k = gl_InstanceID of a tile stands at the k-th point of
+//    the tile's R2 sequence seeded by the tile's hash, its rotation and height from a hash, its root
+//    on the terrain read from the clipmap's heights: bit for bit what scene/GrassField.cpp computes
+//    on the CPU. Positions are relative to the render origin (scene/WorldOrigin.h), so blades stand
+//    as still at 100 km as at the start. Far blades thin out by rank and widen to keep coverage, and
+//    fade out before the grass distance (scene/GrassLod.h).
 // Either way the blade bends along a circular arc by its own lean plus the wind; the normal is the
 // "up" vector bent the same way (the report's upward grass normal), with the face normal for the frag.
 #include "common.glsl"
 #include "wind.glsl"
 #include "trample.glsl"
+#ifdef GPU_PLACEMENT
+#include "clipmap.glsl"
+#endif
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
@@ -23,32 +28,19 @@ layout(location = LOC_TEXCOORD) in vec2 aTexCoord;
 #ifdef GPU_PLACEMENT
 #ifdef MULTI_DRAW
 // One multi-draw call covers up to MULTI_DRAW draws; each reads its tile from this table by
-// gl_DrawID: (origin x, origin z, blades in the tile, tile * 17 + sub-cell + 1).
-uniform vec4 uDraws[MULTI_DRAW];
+// gl_DrawID: (corner x, corner z as float bits, the tile's hash, blades in the tile * 32 + sub-cell + 1).
+uniform highp uvec4 uDraws[MULTI_DRAW];
 #else
-uniform vec2 uTileOrigin;
-uniform uint uTile;
+uniform vec2 uTileOrigin;      // the tile's corner, render space
+uniform uint uTileHash;
 uniform float uTileBlades;     // blades in this tile at full density
 uniform int uSubCell;          // -1: instance = blade of the tile; else instance = blade of this sub-cell
 #endif
-uniform float uTileSize;
 uniform uint uSeed;
-uniform highp sampler2D uHeightMap;  // RGBA32F, cells^2: each cell's corner heights h00, h10, h01, h11
-uniform vec2 uFieldMin;
-uniform float uCellSize;
-uniform int uCells;
 uniform vec3 uCameraPos;
-uniform vec3 uDensity;         // full-density distance, minimum density, fade band
-
-// The drawn terrain surface at p, interpolated on the same triangles as scene::Terrain::heightAt.
-float terrainHeight(vec2 p) {
-  vec2 g = clamp((p - uFieldMin) / uCellSize, vec2(0.0), vec2(float(uCells)));
-  ivec2 c = min(ivec2(g), ivec2(uCells - 1));
-  vec2 f = g - vec2(c);
-  vec4 h = texelFetch(uHeightMap, c, 0);
-  float h00 = h.x, h10 = h.y, h01 = h.z, h11 = h.w;
-  return f.x >= f.y ? h00 + f.x * (h10 - h00) + f.y * (h11 - h10) : h00 + f.y * (h01 - h00) + f.x * (h11 - h01);
-}
+uniform vec4 uDensity;         // full-density distance, minimum density, fade band, grass distance
+uniform float uGrassFade;      // metres over which blades shrink away before the grass distance
+const float kSubCell = 2.5;    // scene::kSubCellSize
 #else
 layout(location = LOC_INSTANCE_ROOT) in vec3 iRoot;
 layout(location = LOC_INSTANCE_ROTATION) in float iRotation;
@@ -73,21 +65,19 @@ out float vPixel;              // metres per pixel at the blade (0: no soft edge
 void main() {
 #ifdef GPU_PLACEMENT
 #ifdef MULTI_DRAW
-  vec4 draw = uDraws[gl_DrawID];
-  vec2 uTileOrigin = draw.xy;
-  float uTileBlades = draw.z;
-  uint packed = uint(draw.w);
-  uint uTile = packed / 17u;
-  int uSubCell = int(packed % 17u) - 1;
+  uvec4 draw = uDraws[gl_DrawID];
+  vec2 uTileOrigin = uintBitsToFloat(draw.xy);
+  uint uTileHash = draw.z;
+  float uTileBlades = float(draw.w >> 5u);
+  int uSubCell = int(draw.w & 31u) - 1;
 #endif
   uint k = uSubCell < 0 ? uint(gl_InstanceID) : uint(gl_InstanceID) * 16u + uint(uSubCell);
   uint cell = k % 16u, j = k / 16u;
-  uint n = hash32((uTile * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;
+  uint n = hash32((uTileHash * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;
   vec2 r2 = vec2(float((n * 3242174889u) >> 8), float((n * 2447445414u) >> 8)) * (1.0 / 16777216.0);
-  float sub = uTileSize / 4.0;
-  vec2 p = uTileOrigin + vec2(float(cell % 4u), float(cell / 4u)) * sub + r2 * sub;
-  uint h = hash32(uTile * 65537u + k * 2654435761u + uSeed);
-  vec3 root = vec3(p.x, terrainHeight(p), p.y);
+  vec2 p = uTileOrigin + (vec2(float(cell % 4u), float(cell / 4u)) * kSubCell + r2 * kSubCell);
+  uint h = hash32(uTileHash * 65537u + k * 2654435761u + uSeed);
+  vec3 root = vec3(p.x, terrainHeightAt(p, uCameraPos, 2), p.y);
   float rotation = unitFloat(h) * 6.28318530718;
   float heightMul = 0.6 + 0.8 * unitFloat(hash32(h));
 
@@ -100,6 +90,8 @@ void main() {
   // Coverage needs width * count to stay: widen by 1 / density, up to 3.5 times (wider blades read
   // as cards); the terrain takes on the grass's colour in the distance for the rest.
   float widen = min(1.0 / density, WIDEN_CAP);
+  // Before the grass distance every blade shrinks away; the ground beyond wears the meadow's colour.
+  keep *= clamp((uDensity.w - dist) / uGrassFade, 0.0, 1.0);
 #else
   vec3 root = iRoot;
   float rotation = iRotation;
@@ -108,7 +100,9 @@ void main() {
   float widen = 1.0;
 #endif
 
-  float variation = positionHash(root.xz);
+  // Per-blade variation from the bits of the rotation's hash the rotation hardly uses (the same in
+  // both modes, wherever the render origin is).
+  float variation = fract(rotation * 5.09295818);
   float height = uBladeHeight * heightMul * keep;
   float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep;
   // Below the minimum width on screen the blade keeps that width and fades its coverage instead

@@ -1,5 +1,9 @@
 // Terrain G-buffer: tiling PBR maps (albedo, normal, roughness, AO), normal mapped in a tangent frame
-// built from the heightfield normal; a second, larger-scale sample breaks up visible tiling.
+// built from the heightfield normal; a second, larger-scale sample breaks up visible tiling. With
+// distance the ground takes on the meadow's look: its colour where thinned grass no longer hides it,
+// and past the grass distance also the grass's normal, roughness and translucency, so the meadow
+// seems to go on to the horizon. Positions are in render space; uTexOrigin carries the origin's
+// phase in each map's repeat, so the maps stay put in the world.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 
@@ -12,12 +16,14 @@ uniform sampler2D uRoughnessMap;
 uniform sampler2D uOcclusionMap;
 uniform vec3 uCameraPos;
 uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
+uniform float uGrassDistance;  // metres: where the last blades are drawn
+uniform vec4 uTexOrigin;   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
 
 const float kTileMetres = 3.0;
 
 void main() {
-  vec2 uv = vWorld.xz / kTileMetres;
-  vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + 0.31;
+  vec2 uv = vWorld.xz / kTileMetres + uTexOrigin.xy;
+  vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + uTexOrigin.zw + 0.31;
   vec3 albedo = mix(texture(uAlbedoMap, uv).rgb, texture(uAlbedoMap, uvLarge).rgb, 0.4);
   vec3 tn = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
   float rough = texture(uRoughnessMap, uv).r;
@@ -32,12 +38,17 @@ void main() {
 
   // Far away the thinned grass no longer hides the soil; tint the soil towards the meadow's mean
   // colour there, so the hills stay green.
-  float far = smoothstep(14.0, 45.0, distance(vWorld.xz, uCameraPos.xz)) * uGrassTint;
+  float d = distance(vWorld.xz, uCameraPos.xz);
+  float far = smoothstep(14.0, 45.0, d) * uGrassTint;
   albedo = mix(albedo, vec3(0.085, 0.16, 0.03), far);
   rough = mix(rough, 0.6, far);
   ao = mix(ao, 0.7, far);
+  // Past the blades: the meadow's canopy as a surface (normals leaning up like the blades', no
+  // indirect specular, the blades' translucency).
+  float canopy = smoothstep(uGrassDistance - 25.0, uGrassDistance, d) * uGrassTint;
+  mapped = normalize(mix(mapped, normalize(n + vec3(0.0, 1.5, 0.0)), canopy));
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
-  outNormal = encodeNormal(mapped, 0.0);
-  outMaterial = vec4(rough, ao, 0.0, 1.0);
+  outNormal = encodeNormal(mapped, step(0.5, canopy));
+  outMaterial = vec4(rough, ao, 0.35 * canopy, 1.0);
 }

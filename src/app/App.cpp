@@ -3,6 +3,7 @@
 #include "scene/Jitter.h"
 #include "scene/Light.h"
 #include "scene/Trail.h"
+#include "scene/WorldOrigin.h"
 
 #include <imgui.h>
 
@@ -21,10 +22,16 @@ double nowSeconds() {
 }  // namespace
 
 App::App() {
-  buildTerrain();
+  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed));
   // The starting view: on a slope looking across the meadow, the sun from the side.
-  camera_.pose = {-8.0f, 0.0f, 22.0f, 20.0f, -6.0f};
-  camera_.settle(*terrain_);
+  camera_.pose = {-8.0, 0.0, 22.0, 20.0f, -6.0f};
+  camera_.settle(*terrain_, walkArea());
+}
+
+scene::WalkArea App::walkArea() const {
+  if (!settings_.reference) return {};
+  // The field's border, less half a metre.
+  return {layout_.fieldMin() + 0.5, layout_.fieldMin() + layout_.fieldSide() - 0.5};
 }
 
 App::~App() { releaseGraphics(); }
@@ -61,28 +68,30 @@ void App::setUiScale(float scale) {
   renderer_.uiFontsChanged();
 }
 
-void App::buildTerrain() {
-  const int tiles = scene::tilesForField(settings_.terrainSize);
-  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed), settings_.terrainSize,
-                                              tiles * scene::kCellsPerTile);
-  layout_ = scene::GrassLayout(settings_.bladeCount, settings_.terrainSize, static_cast<std::uint32_t>(settings_.seed));
-  tileBounds_.clear();
-  for (int t = 0; t < layout_.tileCount(); ++t) tileBounds_.push_back(scene::tileBounds(layout_, *terrain_, t));
-}
-
 void App::syncScene() {
-  const bool terrainChanged = settings_.seed != built_.seed || settings_.terrainSize != built_.terrainSize;
-  if (!sceneBuilt_ || terrainChanged) {
-    if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed) ||
-        terrain_->size() != settings_.terrainSize)
-      buildTerrain();
-    camera_.settle(*terrain_);
-    if (graphicsReady_) renderer_.setTerrain(*terrain_, layout_.tilesPerSide);
-  }
-  // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
-  layout_.count = settings_.bladeCount;
-  const bool grassChanged = terrainChanged || settings_.bladeCount != built_.bladeCount ||
+  const bool seedChanged = settings_.seed != built_.seed;
+  const bool fieldChanged = seedChanged || settings_.terrainSize != built_.terrainSize ||
                             settings_.reference != built_.reference;
+  if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed)) {
+    terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed));
+    meadow_.reset();
+    clipmap_ = scene::Clipmap();  // every level refilled on the next frame
+  }
+  layout_ = scene::GrassLayout(settings_.bladeCount, settings_.terrainSize, static_cast<std::uint32_t>(settings_.seed));
+  if (!sceneBuilt_ || fieldChanged) {
+    if (settings_.reference) {
+      field_ = std::make_unique<scene::HeightGrid>(*terrain_, layout_.fieldMin(), layout_.fieldSide());
+      fieldTiles_ = scene::fieldTiles(layout_, *field_);
+    } else {
+      field_.reset();
+      fieldTiles_.clear();
+    }
+    camera_.settle(*terrain_, walkArea());
+    if (graphicsReady_) renderer_.setField(field_.get());
+  }
+  if (!sceneBuilt_) clipmap_ = scene::Clipmap();  // new GL objects: refill the heights
+  // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
+  const bool grassChanged = fieldChanged || settings_.bladeCount != built_.bladeCount;
   if (graphicsReady_ && (!sceneBuilt_ || grassChanged)) {
     if (!renderer_.setGrass(layout_, *terrain_, settings_.reference)) {
       grassError_ = renderer_.error();
@@ -115,7 +124,7 @@ void App::frame(const FrameInput& in) {
 
   // Input: look and walk.
   if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
-  camera_.walk(in.move, dt, *terrain_);
+  camera_.walk(in.move, dt, *terrain_, walkArea());
   if (cameraPath_) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
 
   // The settings panel edits settings_ directly; what it changed is rebuilt below.
@@ -143,11 +152,24 @@ void App::frame(const FrameInput& in) {
   const float scale = std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
   const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, renderer_.maxFramebufferSize());
   const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxFramebufferSize());
-  render::FrameContext ctx{settings_, camera_, *terrain_, layout_, tileBounds_, scene::makeLight(settings_, *terrain_),
-                           {}, {}, {}, sw, sh, time_, {}};
+  // Render space: the world relative to an origin near the walker (the finite field keeps the
+  // world's origin). The endless terrain and the meadow follow the walker.
+  const glm::dvec3 eye = camera_.worldPosition();
+  origin_ = settings_.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
+  const std::vector<scene::MeadowTile>* tiles = &fieldTiles_;
+  if (!settings_.reference) {
+    dirty_.clear();
+    clipmap_.update(eye.x, eye.z, dirty_);
+    renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
+    tiles = &meadow_.around(*terrain_, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin_);
+  }
+  tileCount_ = tiles->size();
+  const scene::Camera view = camera_.relativeTo(origin_);
+  render::FrameContext ctx{settings_, view, *terrain_, layout_, *tiles, clipmap_, origin_,
+                           scene::makeLight(settings_, *terrain_, origin_), {}, {}, {}, sw, sh, time_, {}};
   ctx.dt = std::min(dt, scene::kTrailMaxDt);
-  ctx.view = camera_.view();
-  ctx.projection = camera_.projection(static_cast<float>(w) / static_cast<float>(h));
+  ctx.view = view.view();
+  ctx.projection = view.projection(static_cast<float>(w) / static_cast<float>(h));
   ctx.unjitteredViewProj = ctx.projection * ctx.view;
   ctx.frameIndex = stats_.frame;
   if (settings_.antiAliasing == scene::AntiAliasing::Taa)

@@ -5,7 +5,9 @@
 
 #include "render/Renderer.h"
 #include "scene/Camera.h"
+#include "scene/Clipmap.h"
 #include "scene/GrassField.h"
+#include "scene/Meadow.h"
 #include "scene/Settings.h"
 #include "scene/Terrain.h"
 #include "ui/SettingsPanel.h"
@@ -70,7 +72,9 @@ class App {
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();
   void setCameraPath(bool on) { cameraPath_ = on; }
-  float heightAt(float x, float z) const { return terrain_->heightAt(x, z); }
+  float heightAt(double x, double z) const { return terrain_->heightAt(x, z); }
+  // Where the walker may go: the reference field, or the whole world.
+  scene::WalkArea walkArea() const;
   void requestCapture(bool withUi);
   const render::Capture& capture() const { return capture_; }
 
@@ -81,13 +85,20 @@ class App {
 
  private:
   void syncScene();  // rebuilds what the changed settings invalidate
-  void buildTerrain();
 
   scene::Settings settings_;
   scene::Settings built_;  // the settings the GPU scene was built from
   std::unique_ptr<scene::Terrain> terrain_;
   scene::GrassLayout layout_{0, 100.0f, 0};
-  std::vector<scene::Aabb> tileBounds_;
+  // Reference mode: the report's finite field and its tiles; optimized mode: the meadow's tiles
+  // around the walker and the endless terrain's clipmap.
+  std::unique_ptr<scene::HeightGrid> field_;
+  std::vector<scene::MeadowTile> fieldTiles_;
+  scene::Meadow meadow_;
+  scene::Clipmap clipmap_;
+  std::vector<scene::SampleRect> dirty_;
+  glm::dvec3 origin_{0.0};
+  std::size_t tileCount_ = 0;  // grass tiles within reach this frame
   scene::Camera camera_;
   render::Renderer renderer_;
   ui::SettingsPanel panel_;

@@ -13,6 +13,12 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
   return buf;
 }
+// Positions: centimetres anywhere in the +-1,000,000 m world.
+std::string coord(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.10g", std::isfinite(v) ? v : 0.0);
+  return buf;
+}
 }  // namespace
 
 std::vector<std::string> App::applySettings(const std::string& pairs, bool urlDecode) {
@@ -25,7 +31,7 @@ void App::resetSettings() { settings_ = scene::Settings{}; }
 
 std::string App::cameraJson() const {
   const auto& p = camera_.pose;
-  return "{\"x\":" + num(p.x) + ",\"y\":" + num(p.y) + ",\"z\":" + num(p.z) + ",\"yaw\":" + num(p.yaw) +
+  return "{\"x\":" + coord(p.x) + ",\"y\":" + coord(p.y) + ",\"z\":" + coord(p.z) + ",\"yaw\":" + num(p.yaw) +
          ",\"pitch\":" + num(p.pitch) + "}";
 }
 
@@ -35,7 +41,7 @@ bool App::setCamera(const scene::CameraPose& pose) {
     return false;
   }
   camera_.setPose(pose);
-  camera_.settle(*terrain_);
+  camera_.settle(*terrain_, walkArea());
   return true;
 }
 
@@ -81,7 +87,7 @@ std::string App::statsJson() const {
          ",\"verticesDrawn\":" + std::to_string(c.vertices) + ",\"drawCalls\":" + std::to_string(c.drawCalls) +
          ",\"bladeCount\":" + std::to_string(layout_.count) + ",\"bladesDrawn\":" + std::to_string(stats_.bladesDrawn) +
          ",\"mode\":\"" + (settings_.reference ? "reference" : "optimized") + "\"" +
-         ",\"terrainSize\":" + num(settings_.terrainSize) + ",\"tiles\":" + std::to_string(layout_.tileCount()) +
+         ",\"terrainSize\":" + num(settings_.terrainSize) + ",\"tiles\":" + std::to_string(tileCount_) +
          ",\"bytesPerBlade\":" + std::to_string(settings_.reference ? renderer_.grass().referenceBytesPerBlade() : 0) +
          ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
          std::to_string(c.lodInstances[2]) + "]" +

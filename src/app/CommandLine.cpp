@@ -16,6 +16,14 @@ bool parseInt(const std::string& s, int lo, int hi, int& out) {
   out = static_cast<int>(v);
   return true;
 }
+bool parseDouble(const std::string& s, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end || errno || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
 bool parseFloat(const std::string& s, float& out) {
   char* end = nullptr;
   errno = 0;
@@ -29,14 +37,14 @@ bool parseFloat(const std::string& s, float& out) {
 bool parseCameraPose(const std::string& text, scene::CameraPose& pose) {
   std::stringstream in(text);
   std::string part;
-  float v[5];
+  double v[5];
   int n = 0;
   while (std::getline(in, part, ',')) {
-    if (n == 5 || !parseFloat(part, v[n])) return false;
+    if (n == 5 || !parseDouble(part, v[n])) return false;
     ++n;
   }
   if (n != 5) return false;
-  pose = {v[0], v[1], v[2], v[3], v[4]};
+  pose = {v[0], v[1], v[2], static_cast<float>(v[3]), static_cast<float>(v[4])};
   return true;
 }
 

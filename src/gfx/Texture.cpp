@@ -52,4 +52,16 @@ void Texture::bind(int unit) const {
   glBindTexture(desc_.target, id_);
 }
 
+void Texture::upload(int x, int y, int layer, int width, int height, const void* pixels) const {
+  if (!id_ || width <= 0 || height <= 0) return;
+  glBindTexture(desc_.target, id_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (desc_.target == GL_TEXTURE_2D_ARRAY)
+    glTexSubImage3D(desc_.target, 0, x, y, layer, width, height, 1, desc_.format, desc_.type, pixels);
+  else
+    glTexSubImage2D(desc_.target, 0, x, y, width, height, desc_.format, desc_.type, pixels);
+  GL_CHECK(("Texture::upload " + label_).c_str());
+  glBindTexture(desc_.target, 0);
+}
+
 }  // namespace gfx

@@ -34,6 +34,9 @@ class Texture {
   Texture& operator=(Texture&& o) noexcept;
 
   void bind(int unit) const;
+  // Replaces a rectangle of level 0 (of one layer of a 2D array) with `pixels` in the texture's
+  // format and type, rows tightly packed.
+  void upload(int x, int y, int layer, int width, int height, const void* pixels) const;
   GLuint id() const { return id_; }
   const TextureDesc& desc() const { return desc_; }
   const std::string& label() const { return label_; }

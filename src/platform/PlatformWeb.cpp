@@ -261,8 +261,7 @@ EMSCRIPTEN_KEEPALIVE const char* grass_reset() {
 }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_get() { return out(theApp().cameraJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_set(double x, double y, double z, double yaw, double pitch) {
-  theApp().setCamera({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(yaw),
-                      static_cast<float>(pitch)});
+  theApp().setCamera({x, y, z, static_cast<float>(yaw), static_cast<float>(pitch)});
   return out(theApp().cameraJson());
 }
 EMSCRIPTEN_KEEPALIVE void grass_freeze(int frozen, double t) {
@@ -271,7 +270,7 @@ EMSCRIPTEN_KEEPALIVE void grass_freeze(int frozen, double t) {
 EMSCRIPTEN_KEEPALIVE const char* grass_stats() { return out(theApp().statsJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_frame_times() { return out(theApp().takeFrameTimesJson()); }
 EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
-  return theApp().heightAt(static_cast<float>(x), static_cast<float>(z));
+  return theApp().heightAt(x, z);
 }
 EMSCRIPTEN_KEEPALIVE void grass_request_capture(int withUi) { theApp().requestCapture(withUi != 0); }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {

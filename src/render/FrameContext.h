@@ -1,8 +1,10 @@
 // What every pass reads for one frame: the settings, camera matrices, light, time and the
-// counters it adds its draws to.
+// counters it adds its draws to. Positions are in render space (world minus `origin`,
+// scene/WorldOrigin.h): the camera, the light, the tiles' boxes, the matrices.
 #pragma once
 
 #include "scene/Camera.h"
+#include "scene/Clipmap.h"
 #include "scene/Culling.h"
 #include "scene/GrassField.h"
 #include "scene/GrassLod.h"
@@ -31,12 +33,14 @@ struct DrawCounters {
 
 struct FrameContext {
   const scene::Settings& settings;
-  const scene::Camera& camera;
+  const scene::Camera& camera;                  // render space
   const scene::Terrain& terrain;
   const scene::GrassLayout& layout;
-  const std::vector<scene::Aabb>& tileBounds;
-  scene::Light light;
-  glm::mat4 view, projection, viewProj;
+  const std::vector<scene::MeadowTile>& tiles;  // grass tiles within reach (the field's in reference mode)
+  const scene::Clipmap& clipmap;                // the endless terrain's levels (unused in reference mode)
+  glm::dvec3 origin{0.0};                       // the render origin in the world
+  scene::Light light;                           // render space
+  glm::mat4 view{1.0f}, projection{1.0f}, viewProj{1.0f};
   int width = 1, height = 1;
   float time = 0.0f;  // the animation clock (wind); frozen by freeze()
   DrawCounters counters;
@@ -50,13 +54,5 @@ struct FrameContext {
 
   bool reference() const { return settings.reference; }
 };
-
-// Tiles whose box meets a frustum (terrain tiles: any distance, all of them cast and receive).
-inline std::vector<int> visibleTiles(const std::vector<scene::Aabb>& bounds, const scene::Frustum& f) {
-  std::vector<int> out;
-  for (int t = 0; t < static_cast<int>(bounds.size()); ++t)
-    if (f.intersects(bounds[t])) out.push_back(t);
-  return out;
-}
 
 }  // namespace render

@@ -10,7 +10,12 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
   terrain_ = gfx::Program("terrain.vert", "terrain.frag", defines);
   grassReference_ = gfx::Program("grass.vert", "grass.frag", defines);
-  defines.push_back("GPU_PLACEMENT");
+  {
+    auto clip = defines;
+    for (const auto& d : ClipmapTerrain::defines()) clip.push_back(d);
+    clipmap_ = gfx::Program("clipmap.vert", "terrain.frag", clip);
+  }
+  for (const auto& d : GrassRenderer::placementDefines()) defines.push_back(d);
   grassPlaced_ = gfx::Program("grass.vert", "grass.frag", defines);
   if (gfx::multiDrawAvailable()) {
     auto multi = defines;
@@ -21,7 +26,7 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
       return false;
     }
   }
-  for (const gfx::Program* p : {&terrain_, &grassReference_, &grassPlaced_})
+  for (const gfx::Program* p : {&terrain_, &clipmap_, &grassReference_, &grassPlaced_})
     if (!*p) {
       error = p->error();
       return false;
@@ -31,13 +36,14 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
 
 void GBufferPass::release() {
   terrain_ = gfx::Program(gfx::NoCreate);
+  clipmap_ = gfx::Program(gfx::NoCreate);
   grassReference_ = gfx::Program(gfx::NoCreate);
   grassPlaced_ = gfx::Program(gfx::NoCreate);
   grassMulti_ = gfx::Program(gfx::NoCreate);
 }
 
-void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& terrain,
-                         const GrassRenderer& grass) {
+void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
+                         const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
   gbuffer.bindForWriting();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -61,7 +67,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   g.set("uViewProj", ctx.viewProj);
   g.set("uGrassAlbedo", 0);
   g.set("uGrassMaterial", 1);
-  grass.setUniforms(g, ctx.settings, ctx.time);
+  grass.setUniforms(g, ctx.settings, ctx.time, ctx.origin);
   // bladeTransparency: dithered coverage (soft edges and tips) and, for thin far blades, a width of
   // at least about a pixel whose coverage fades instead (geometric anti-aliasing, grass.vert).
   const bool soft = ctx.settings.bladeTransparency;
@@ -74,10 +80,9 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   if (ctx.reference()) {
     ctx.bladesDrawn += grass.drawReference(ctx.counters);
   } else {
-    g.set("uHeightMap", 2);
-    terrain.bindHeightMap(2);
-    grass.setPlacementUniforms(g, ctx.layout, ctx.terrain, ctx.camera.position());
-    auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), 1e30f, -1);
+    clipmap.bind(g, 2, ctx.clipmap, ctx.origin);
+    grass.setPlacementUniforms(g, ctx.layout, ctx.camera.position());
+    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1);
     const std::uint64_t before = ctx.counters.instances;
     grass.drawTiles(g, ctx.layout, tiles, ctx.counters, multi);
     ctx.bladesDrawn += ctx.counters.instances - before;
@@ -85,18 +90,31 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
 
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  terrain_.use();
-  terrain_.set("uViewProj", ctx.viewProj);
-  terrain_.set("uAlbedoMap", 0);
-  terrain_.set("uNormalMap", 1);
-  terrain_.set("uRoughnessMap", 2);
-  terrain_.set("uOcclusionMap", 3);
-  terrain_.set("uCameraPos", ctx.camera.position());
-  // The tint grows with the meadow's density (about 30 blades per square metre hide the soil).
-  const float perSquareMetre = static_cast<float>(ctx.layout.count) / (ctx.layout.fieldSize * ctx.layout.fieldSize);
-  terrain_.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
-  terrain.bindMaterials();
-  terrain.drawVisible(ctx.reference(), ctx.tileBounds, frustum, ctx.counters);
+  const gfx::Program& t = ctx.reference() ? terrain_ : clipmap_;
+  t.use();
+  t.set("uViewProj", ctx.viewProj);
+  t.set("uAlbedoMap", 0);
+  t.set("uNormalMap", 1);
+  t.set("uRoughnessMap", 2);
+  t.set("uOcclusionMap", 3);
+  t.set("uCameraPos", ctx.camera.position());
+  // The material maps repeat every 3 m and 21.9 m: the origin's phase in each, so texture
+  // coordinates stay small (render space) and continuous across origin steps.
+  const double a = 3.0, b = 3.0 * 7.3;
+  t.set("uTexOrigin", glm::vec4(static_cast<float>(std::fmod(ctx.origin.x / a, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / a, 1.0)),
+                                static_cast<float>(std::fmod(ctx.origin.x / b, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / b, 1.0))));
+  // The meadow floor's tint grows with the meadow's density (about 30 blades per square metre hide
+  // the soil), and far away the ground wears the meadow's look where blades are no longer drawn.
+  const float perSquareMetre = static_cast<float>(ctx.layout.density());
+  t.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
+  t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
+  field.bindMaterials();
+  if (ctx.reference()) {
+    field.draw(ctx.counters);
+  } else {
+    clipmap.bind(t, 4, ctx.clipmap, ctx.origin);
+    clipmap.draw(t, ctx.clipmap, ctx.origin, frustum, ctx.counters);
+  }
 }
 
 }  // namespace render

@@ -1,10 +1,12 @@
 #include "render/GrassRenderer.h"
 
+#include "render/ClipmapTerrain.h"
 #include "scene/Materials.h"
 #include "scene/Trail.h"
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace render {
@@ -71,24 +73,25 @@ bool GrassRenderer::setReferenceBlades(const scene::GrassLayout& layout, const s
   referenceBlades_ = 0;
   constexpr std::uint64_t kBladeBytes = sizeof(scene::BladeInstance);
   std::uint64_t bytes = 0;
-  if (!scene::checkedBytes(layout.count, kBladeBytes, scene::kMaxReferenceBytes, bytes)) {
+  const std::int64_t count = layout.fieldBlades();
+  if (!scene::checkedBytes(count, kBladeBytes, scene::kMaxReferenceBytes, bytes)) {
     const std::uint64_t maxBlades = scene::kMaxReferenceBytes / kBladeBytes;
     error_ = "reference mode holds at most " + std::to_string(maxBlades) + " blades (" +
-             std::to_string(scene::kMaxReferenceBytes >> 20) + " MiB); " + std::to_string(layout.count) +
+             std::to_string(scene::kMaxReferenceBytes >> 20) + " MiB); " + std::to_string(count) +
              " asked for: no grass drawn. Lower the blade count or leave reference mode.";
     reference_->setInstances(0, std::vector<scene::BladeInstance>{});
     return false;
   }
-  if (!reference_->reserveInstances(0, static_cast<std::size_t>(bytes), static_cast<std::size_t>(layout.count))) {
+  if (!reference_->reserveInstances(0, static_cast<std::size_t>(bytes), static_cast<std::size_t>(count))) {
     error_ = "the GPU could not allocate " + std::to_string(bytes >> 20) + " MiB for " +
-             std::to_string(layout.count) + " reference grass blades: no grass drawn";
+             std::to_string(count) + " reference grass blades: no grass drawn";
     return false;
   }
   // A few tiles at a time: the CPU copy stays small however many blades there are.
   std::vector<scene::BladeInstance> chunk;
   std::size_t offset = 0;
   constexpr int kTilesPerUpload = 16;
-  for (int t = 0; t < layout.tileCount(); t += kTilesPerUpload) {
+  for (int t = 0; t < layout.fieldTileCount(); t += kTilesPerUpload) {
     chunk.clear();
     scene::appendTileBlades(layout, terrain, t, t + kTilesPerUpload, chunk);
     const std::size_t n = chunk.size() * sizeof(scene::BladeInstance);
@@ -111,10 +114,17 @@ void GrassRenderer::bindMaterials(int albedoUnit, int materialUnit) const {
   material_.bind(materialUnit);
 }
 
-void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s, float time) const {
+void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s, float time,
+                                const glm::dvec3& origin) const {
   float dir = glm::radians(s.windDirection);
+  const glm::dvec2 windDir(std::sin(static_cast<double>(dir)), -std::cos(static_cast<double>(dir)));
   p.set("uTime", time);
-  p.set("uWindDir", glm::vec2(std::sin(dir), -std::cos(dir)));
+  p.set("uWindDir", glm::vec2(windDir));
+  // The origin's share of the gust phases (shaders/wind.glsl), in double and wrapped to a period.
+  const double twoPi = 6.283185307179586;
+  const double travel = (origin.x * windDir.x + origin.z * windDir.y) * 0.18;
+  p.set("uWindPhase", glm::vec2(static_cast<float>(std::fmod(travel, twoPi)),
+                                static_cast<float>(std::fmod(travel * 0.41 + origin.x * 0.05, twoPi))));
   p.set("uWindSpeed", s.windSpeed);
   p.set("uBladeHeight", scene::kBladeBaseHeight);
   p.set("uBladeWidth", scene::kBladeBaseWidth);
@@ -125,14 +135,17 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,
-                                         const scene::Terrain& terrain, const glm::vec3& eye) const {
-  p.set("uTileSize", layout.tileSize);
+                                         const glm::vec3& eye) const {
   p.setUint("uSeed", layout.seed);
-  p.set("uFieldMin", glm::vec2(-terrain.half()));
-  p.set("uCellSize", terrain.cellSize());
-  p.set("uCells", terrain.cells());
   p.set("uCameraPos", eye);
-  p.set("uDensity", glm::vec3(scene::kFullDensityDistance, scene::kMinDensity, scene::kFadeBand));
+  p.set("uDensity", glm::vec4(scene::kFullDensityDistance, scene::kMinDensity, scene::kFadeBand, scene::kGrassDistance));
+  p.set("uGrassFade", scene::kGrassFadeLength);
+}
+
+std::vector<std::string> GrassRenderer::placementDefines() {
+  std::vector<std::string> d = ClipmapTerrain::defines();
+  d.insert(d.begin(), "GPU_PLACEMENT");
+  return d;
 }
 
 std::size_t GrassRenderer::drawReference(DrawCounters& counters) const {
@@ -151,12 +164,12 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
   if (!lods_) return;
   if (multi) {
     const GLint table = p.uniform("uDraws");
-    std::vector<glm::vec4> draws;
+    std::vector<glm::uvec4> draws;
     std::vector<GLsizei> instances;
     for (int lod = 0; lod < scene::kLodCount; ++lod) {
       auto flush = [&] {
         if (draws.empty()) return;
-        glUniform4fv(table, static_cast<GLsizei>(draws.size()), &draws[0].x);
+        glUniform4uiv(table, static_cast<GLsizei>(draws.size()), &draws[0].x);
         lods_->bind(static_cast<std::size_t>(lod));
         gfx::multiDrawElementsInstanced(lods_->indexType(static_cast<std::size_t>(lod)),
                                         static_cast<GLsizei>(lods_->indexCount(static_cast<std::size_t>(lod))),
@@ -167,9 +180,11 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
       };
       for (const auto& t : tiles) {
         if (t.lod != lod) continue;
-        const glm::vec2 o = layout.tileOrigin(t.tile);
-        draws.emplace_back(o.x, o.y, static_cast<float>(layout.bladesInTile(t.tile)),
-                           static_cast<float>(t.tile * 17 + t.subCell + 1));
+        std::uint32_t ox, oz;
+        std::memcpy(&ox, &t.origin.x, 4);
+        std::memcpy(&oz, &t.origin.y, 4);
+        draws.emplace_back(ox, oz, scene::tileHash(t.key, layout.seed),
+                           static_cast<std::uint32_t>(t.tileBlades) * 32u + static_cast<std::uint32_t>(t.subCell + 1));
         instances.push_back(static_cast<GLsizei>(t.count));
         counters.instances += static_cast<std::uint64_t>(t.count);
         counters.vertices += static_cast<std::uint64_t>(t.count) * lodVertices_[lod];
@@ -181,13 +196,12 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
     gfx::VertexArray::unbind();
     return;
   }
-  const GLint origin = p.uniform("uTileOrigin"), tile = p.uniform("uTile"), blades = p.uniform("uTileBlades");
+  const GLint origin = p.uniform("uTileOrigin"), tile = p.uniform("uTileHash"), blades = p.uniform("uTileBlades");
   const GLint subCell = p.uniform("uSubCell");
   for (const auto& t : tiles) {
-    const glm::vec2 o = layout.tileOrigin(t.tile);
-    glUniform2f(origin, o.x, o.y);
-    glUniform1ui(tile, static_cast<GLuint>(t.tile));
-    glUniform1f(blades, static_cast<float>(layout.bladesInTile(t.tile)));
+    glUniform2f(origin, t.origin.x, t.origin.y);
+    glUniform1ui(tile, scene::tileHash(t.key, layout.seed));
+    glUniform1f(blades, static_cast<float>(t.tileBlades));
     glUniform1i(subCell, t.subCell);
     lods_->drawInstances(static_cast<std::size_t>(t.lod), static_cast<std::size_t>(t.count));
     counters.add(static_cast<std::uint64_t>(t.count), static_cast<std::uint64_t>(t.count) * lodVertices_[t.lod]);

@@ -34,17 +34,19 @@ class GrassRenderer {
   void dropReferenceBlades();
 
   void bindMaterials(int albedoUnit, int materialUnit) const;
-  // Blade, wind and trampling uniforms shared by both modes (the trail on texture unit kTrailUnit).
-  void setUniforms(const gfx::Program& p, const scene::Settings& s, float time) const;
-  // The trampling trail the blades read this frame (nullptr: none) and its corner on the ground.
+  // Blade, wind and trampling uniforms shared by both modes (the trail on texture unit kTrailUnit),
+  // for a render origin.
+  void setUniforms(const gfx::Program& p, const scene::Settings& s, float time, const glm::dvec3& origin) const;
+  // The trampling trail the blades read this frame (nullptr: none) and its corner on the ground
+  // (render space).
   static constexpr int kTrailUnit = 5;
   void setTrail(const gfx::Texture* trail, const glm::vec2& origin) {
     trail_ = trail;
     trailOrigin_ = origin;
   }
-  // Optimized-mode uniforms that stay for the frame (layout, terrain, camera, heights on `unit`).
-  void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::Terrain& terrain,
-                            const glm::vec3& eye) const;
+  // Optimized-mode uniforms that stay for the frame (seed, camera, density); the heights come from
+  // ClipmapTerrain::bind.
+  void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const glm::vec3& eye) const;
 
   // Draws every reference blade; returns the instances drawn.
   std::size_t drawReference(DrawCounters& counters) const;
@@ -53,6 +55,8 @@ class GrassRenderer {
   static constexpr int kMultiDrawBatch = 128;
   void drawTiles(const gfx::Program& p, const scene::GrassLayout& layout, const std::vector<scene::TileDraw>& tiles,
                  DrawCounters& counters, bool multi = false) const;
+  // The defines of every GPU_PLACEMENT program (it reads the clipmap's heights).
+  static std::vector<std::string> placementDefines();
   // The defines of a MULTI_DRAW program variant.
   static std::vector<std::string> multiDrawDefines();
 

@@ -1,5 +1,7 @@
 #include "render/PostPass.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 
 namespace render {
@@ -111,8 +113,10 @@ const gfx::Texture& PostPass::resolveTaa(FrameContext& ctx, const GBuffer& gbuff
   taa_.set("uCurrent", 0);
   taa_.set("uHistory", 1);
   taa_.set("uDepth", 5);
-  // Current pixel (unjittered) and depth -> world -> where the previous frame's camera saw it.
-  taa_.set("uReproject", previousViewProj_ * glm::inverse(ctx.unjitteredViewProj));
+  // Current pixel (unjittered) and depth -> render space -> where the previous frame's camera saw it
+  // (through the previous frame's render space, should the origin have stepped in between).
+  const glm::vec3 step = glm::vec3(ctx.origin - previousOrigin_);
+  taa_.set("uReproject", previousViewProj_ * glm::translate(glm::mat4(1.0f), step) * glm::inverse(ctx.unjitteredViewProj));
   taa_.set("uBlend", historyValid_ ? kTaaBlend : 1.0f);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
@@ -121,6 +125,7 @@ const gfx::Texture& PostPass::resolveTaa(FrameContext& ctx, const GBuffer& gbuff
   historyValid_ = true;
   historySettings_ = now;
   previousViewProj_ = ctx.unjitteredViewProj;
+  previousOrigin_ = ctx.origin;
   return history_[current_];
 }
 

@@ -54,6 +54,7 @@ class PostPass {
   int current_ = 0;
   bool historyValid_ = false;
   glm::mat4 previousViewProj_{1.0f};  // unjittered
+  glm::dvec3 previousOrigin_{0.0};    // the render origin it was in
   scene::Settings historySettings_;
   std::string error_;
 };

@@ -24,6 +24,7 @@ bool Renderer::create(std::string& error) {
       !lighting_.create(floatNormals_, error) || !post_.create(error))
     return false;
   terrain_.createMaterials();
+  clipmap_.create();
   grass_.create();
   if (!ui_.create()) {
     error = "Dear ImGui's OpenGL ES 3 backend failed to initialise";
@@ -43,10 +44,14 @@ void Renderer::release() {
   post_.release();
   gbuffer_.release();
   terrain_.release();
+  clipmap_.release();
   grass_.release();
 }
 
-void Renderer::setTerrain(const scene::Terrain& terrain, int tilesPerSide) { terrain_.build(terrain, tilesPerSide); }
+void Renderer::setField(const scene::HeightGrid* grid) {
+  if (grid) terrain_.build(*grid);
+  else terrain_.drop();
+}
 
 bool Renderer::setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference) {
   error_.clear();
@@ -92,13 +97,13 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   // 1. Shadow map(s) of the light.
   if (ctx.settings.shadows) {
     timer_.begin(kPassShadow);
-    shadow_.render(ctx, terrain_, grass_);
+    shadow_.render(ctx, terrain_, clipmap_, grass_);
     timer_.end(kPassShadow);
   }
 
   // 2. Geometry into the G-buffer.
   timer_.begin(kPassGBuffer);
-  gbufferPass_.render(ctx, gbuffer_, terrain_, grass_);
+  gbufferPass_.render(ctx, gbuffer_, terrain_, clipmap_, grass_);
   timer_.end(kPassGBuffer);
 
   // 3. Deferred lighting into the scene target.

@@ -2,7 +2,8 @@
 //   0. trail     the trampling trail around the camera (one small full-screen pass, untimed)
 //   1. shadow    depth from the light, into the light's shadow map(s)
 //   2. gbuffer   terrain and grass into albedo / normal / material / depth, at the scene
-//                resolution (output size x renderScale)
+//                resolution (output size x renderScale); the endless terrain is a clipmap whose
+//                heights are refreshed (only where the walker moved) before the passes
 //   3. lighting  full-screen deferred shading, sky and fog into the offscreen scene target
 //   4. post      anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
 //                present into the default framebuffer at the output size (PostPass.h)
@@ -12,6 +13,7 @@
 #pragma once
 
 #include "gfx/GpuTimer.h"
+#include "render/ClipmapTerrain.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
 #include "render/GBufferPass.h"
@@ -45,7 +47,13 @@ class Renderer {
   bool create(std::string& error);
   void release();
 
-  void setTerrain(const scene::Terrain& terrain, int tilesPerSide);
+  // Reference mode: the field's mesh (nullptr: none, optimized mode).
+  void setField(const scene::HeightGrid* grid);
+  // The endless terrain: refills the clipmap samples a move made new (all after invalidate()).
+  void updateClipmap(const scene::Terrain& terrain, const scene::Clipmap& clipmap, const std::vector<scene::SampleRect>& dirty) {
+    clipmap_.update(terrain, clipmap, dirty);
+  }
+  const ClipmapTerrain& clipmap() const { return clipmap_; }
   // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
   bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference);
 
@@ -72,6 +80,7 @@ class Renderer {
   std::string error_;
   GBuffer gbuffer_;
   TerrainMesh terrain_;
+  ClipmapTerrain clipmap_;
   GrassRenderer grass_;
   TrailPass trail_;
   ShadowPass shadow_;

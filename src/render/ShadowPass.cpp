@@ -13,12 +13,20 @@ namespace render {
 bool ShadowPass::create(std::string& error) {
   terrainSun_ = gfx::Program("terrain.vert", "shadow.frag");
   terrainPoint_ = gfx::Program("terrain.vert", "shadow.frag", {"POINT_SHADOW"});
+  const std::vector<std::string> clip = ClipmapTerrain::defines();
+  std::vector<std::string> clipPoint = clip;
+  clipPoint.push_back("POINT_SHADOW");
+  clipmapSun_ = gfx::Program("clipmap.vert", "shadow.frag", clip);
+  clipmapPoint_ = gfx::Program("clipmap.vert", "shadow.frag", clipPoint);
   grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag");
   grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", {"POINT_SHADOW"});
-  grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT"});
-  grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", {"GPU_PLACEMENT", "POINT_SHADOW"});
+  const std::vector<std::string> placed = GrassRenderer::placementDefines();
+  std::vector<std::string> placedPoint = placed;
+  placedPoint.push_back("POINT_SHADOW");
+  grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placed);
+  grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placedPoint);
   if (gfx::multiDrawAvailable()) {
-    std::vector<std::string> sun = {"GPU_PLACEMENT"}, point = {"GPU_PLACEMENT", "POINT_SHADOW"};
+    std::vector<std::string> sun = placed, point = placedPoint;
     for (const auto& d : GrassRenderer::multiDrawDefines()) {
       sun.push_back(d);
       point.push_back(d);
@@ -31,7 +39,8 @@ bool ShadowPass::create(std::string& error) {
         return false;
       }
   }
-  for (const gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_})
+  for (const gfx::Program* p : {&terrainSun_, &terrainPoint_, &clipmapSun_, &clipmapPoint_, &grassSun_, &grassPoint_,
+                                 &grassSunPlaced_, &grassPointPlaced_})
     if (!*p) {
       error = p->error();
       return false;
@@ -40,7 +49,7 @@ bool ShadowPass::create(std::string& error) {
 }
 
 void ShadowPass::release() {
-  for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_,
+  for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &clipmapSun_, &clipmapPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_,
                           &grassSunMulti_, &grassPointMulti_})
     *p = gfx::Program(gfx::NoCreate);
   map_ = ShadowMap();
@@ -89,64 +98,63 @@ glm::mat4 lightView(const glm::vec3& lightDir, const glm::vec3& centre, float ba
   return glm::lookAt(centre + lightDir * back, centre, up);
 }
 
-// The depth range (in light view space) that holds the whole field, so every caster is in.
-void fieldDepthRange(const glm::mat4& view, const scene::Terrain& terrain, float& zNear, float& zFar, glm::vec3* lo,
-                     glm::vec3* hi) {
-  const float h = terrain.half();
-  const float top = terrain.maxHeight() + scene::kBladeBaseHeight * 1.5f;
+scene::Aabb fieldBox(const scene::GrassLayout& layout) {
+  const float lo = static_cast<float>(layout.fieldMin()), hi = static_cast<float>(layout.fieldMin() + layout.fieldSide());
+  return {glm::vec3(lo, scene::Terrain::minHeight(), lo), glm::vec3(hi, scene::Terrain::maxHeight() + scene::kBladeReach, hi)};
+}
+}  // namespace
+
+glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout) {
+  const scene::Aabb box = fieldBox(layout);
+  const glm::vec3 centre = (box.lo + box.hi) * 0.5f;
+  glm::mat4 view = lightView(lightDir, centre, (box.hi.x - box.lo.x) * 2.0f);
   glm::vec3 a(1e30f), b(-1e30f);
   for (int i = 0; i < 8; ++i) {
-    glm::vec3 c((i & 1) ? h : -h, (i & 2) ? top : terrain.minHeight(), (i & 4) ? h : -h);
+    glm::vec3 c((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z);
     glm::vec3 v = glm::vec3(view * glm::vec4(c, 1.0f));
     a = glm::min(a, v);
     b = glm::max(b, v);
   }
-  zNear = -b.z - 1.0f;
-  zFar = -a.z + 1.0f;
-  if (lo) *lo = a;
-  if (hi) *hi = b;
-}
-}  // namespace
-
-glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::Terrain& terrain) {
-  const glm::vec3 centre(0.0f, (terrain.minHeight() + terrain.maxHeight()) * 0.5f, 0.0f);
-  glm::mat4 view = lightView(lightDir, centre, terrain.size() * 2.0f);
-  float zn, zf;
-  glm::vec3 lo, hi;
-  fieldDepthRange(view, terrain, zn, zf, &lo, &hi);
-  return glm::ortho(lo.x, hi.x, lo.y, hi.y, zn, zf) * view;
+  return glm::ortho(a.x, b.x, a.y, b.y, -b.z - 1.0f, -a.z + 1.0f) * view;
 }
 
-glm::mat4 ShadowPass::fitSunToView(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float distance,
-                                   const scene::Terrain& terrain, int resolution) {
-  return fitSunToSlice(lightDir, camera, aspect, 0.0f, distance, terrain, resolution);
+scene::Aabb ShadowPass::casterBox(const FrameContext& ctx, float cover) {
+  const glm::vec3 eye = ctx.camera.position();
+  const float r = cover + kShadowCasterReach;
+  return {glm::vec3(eye.x - r, scene::Terrain::minHeight(), eye.z - r),
+          glm::vec3(eye.x + r, scene::Terrain::maxHeight() + scene::kBladeReach, eye.z + r)};
 }
 
 glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
-                                    float farDist, const scene::Terrain& terrain, int resolution) {
+                                    float farDist, const scene::Aabb& casters, int resolution, const glm::dvec3& origin) {
   const float tanY = std::tan(glm::radians(scene::Camera::kFovY) * 0.5f), tanX = tanY * aspect;
-  const float h = terrain.half();
-  const scene::Aabb field{{-h, terrain.minHeight(), -h}, {h, terrain.maxHeight() + scene::kBladeBaseHeight * 1.5f, h}};
-  return scene::fitSunToSlice(lightDir, camera.position(), camera.forward(), tanX, tanY, nearDist, farDist, field,
-                              resolution);
+  return scene::fitSunToSlice(lightDir, camera.position(), camera.forward(), tanX, tanY, nearDist, farDist, casters,
+                              resolution, origin);
 }
 
 void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass,
-                             const TerrainMesh& terrain, const GrassRenderer& grass) {
+                             const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
   const bool reference = ctx.reference();
   const scene::Frustum frustum(viewProj);
 
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  const gfx::Program& tp = point ? terrainPoint_ : terrainSun_;
+  const gfx::Program& tp = reference ? (point ? terrainPoint_ : terrainSun_) : (point ? clipmapPoint_ : clipmapSun_);
   tp.use();
   tp.set("uViewProj", viewProj);
   if (point) {
     tp.set("uLightPos", light.position);
     tp.set("uLightFar", light.range);
   }
-  terrain.drawVisible(reference, ctx.tileBounds, frustum, ctx.counters);
+  if (reference) {
+    field.draw(ctx.counters);
+  } else {
+    // The morph follows the camera, as on screen, so the shadow's terrain is the drawn terrain.
+    tp.set("uCameraPos", ctx.camera.position());
+    clipmap.bind(tp, 2, ctx.clipmap, ctx.origin);
+    clipmap.draw(tp, ctx.clipmap, ctx.origin, frustum, ctx.counters);
+  }
   if (!withGrass) return;
 
   glDisable(GL_CULL_FACE);  // blades are two-sided
@@ -161,22 +169,23 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     gp.set("uLightPos", light.position);
     gp.set("uLightFar", light.range);
   }
-  grass.setUniforms(gp, ctx.settings, ctx.time);
+  grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin);
   grass.bindMaterials(0, 1);
   if (reference) {
     grass.drawReference(ctx.counters);
   } else {
-    gp.set("uHeightMap", 2);
-    terrain.bindHeightMap(2);
+    clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
     // Density follows the camera (what is thinned on screen is thinned in the shadow too).
-    grass.setPlacementUniforms(gp, ctx.layout, ctx.terrain, ctx.camera.position());
+    grass.setPlacementUniforms(gp, ctx.layout, ctx.camera.position());
     const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
-    auto tiles = scene::planTiles(ctx.layout, ctx.tileBounds, frustum, ctx.camera.position(), reach, scene::kLodCount - 1);
+    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), reach,
+                                  scene::kLodCount - 1);
     grass.drawTiles(gp, ctx.layout, tiles, ctx.counters, multi);
   }
 }
 
-void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const GrassRenderer& grass) {
+void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap,
+                        const GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
   if (!prepare(light, cascadeCount(ctx.settings))) return;
   const bool point = light.type == scene::LightType::Point;
@@ -202,27 +211,28 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const Gra
       map_.viewProj[f] = proj * glm::lookAt(light.position, light.position + kFaceDir[f], kFaceUp[f]);
     map_.coverDistance = 1e30f;
   } else if (ctx.reference()) {
-    map_.viewProj[0] = fitSunToField(light.direction, ctx.terrain);
+    map_.viewProj[0] = fitSunToField(light.direction, ctx.layout);
     map_.coverDistance = 1e30f;
     map_.splits[0] = 0.0f;
     map_.splits[1] = map_.coverDistance;
   } else if (map_.layers == 1) {
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
-    map_.viewProj[0] = fitSunToView(light.direction, ctx.camera, aspect, kShadowDistance, ctx.terrain, map_.resolution);
+    map_.viewProj[0] = fitSunToSlice(light.direction, ctx.camera, aspect, 0.0f, kShadowDistance,
+                                     casterBox(ctx, kShadowDistance), map_.resolution, ctx.origin);
     map_.coverDistance = kShadowDistance;
     map_.splits[0] = 0.0f;
     map_.splits[1] = kShadowDistance;
   } else {
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
     const std::vector<float> splits =
-        scene::cascadeSplits(scene::Camera::kNear, scene::cascadeFar(ctx.terrain.size()), map_.layers);
+        scene::cascadeSplits(scene::Camera::kNear, scene::cascadeFar(ctx.settings.terrainSize), map_.layers);
     for (int c = 0; c <= map_.layers; ++c) map_.splits[c] = splits[static_cast<std::size_t>(c)];
     for (int c = 0; c < map_.layers; ++c) {
       // Each slice reaches over the blend band into the next cascade, so both hold the band.
       const float band = c + 1 < map_.layers ? scene::cascadeBlendBand(splits[c], splits[c + 1]) : 0.0f;
       const float farEnd = splits[c + 1] + band;
-      map_.viewProj[c] =
-          fitSunToSlice(light.direction, ctx.camera, aspect, splits[c], farEnd, ctx.terrain, map_.resolution);
+      map_.viewProj[c] = fitSunToSlice(light.direction, ctx.camera, aspect, splits[c], farEnd,
+                                       casterBox(ctx, splits.back()), map_.resolution, ctx.origin);
       grassIn[c] = splits[c] < scene::kGrassShadowDistance;
     }
     map_.coverDistance = splits.back();
@@ -231,7 +241,7 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& terrain, const Gra
   for (int f = 0; f < faces; ++f) {
     map_.faces[f].bind();
     glClear(GL_DEPTH_BUFFER_BIT);
-    drawCasters(ctx, map_.viewProj[f], point, grassIn[f], terrain, grass);
+    drawCasters(ctx, map_.viewProj[f], point, grassIn[f], field, clipmap, grass);
   }
 
   glDisable(GL_POLYGON_OFFSET_FILL);

@@ -5,9 +5,10 @@
 //
 // Reference mode fits the sun's frustum around the whole field and draws every blade, as the
 // report does. Optimized mode fits it around the camera's view out to kShadowDistance (a sphere, so
-// its size is constant, its origin snapped to whole texels so shadows do not shimmer as the camera
-// moves), extends it towards the sun over the whole field so distant hills still cast, culls
-// tiles against it, and lets grass cast only near the camera with its cheapest blade.
+// its size is constant, its origin snapped to whole texels of the world's grid so shadows do not
+// shimmer as the camera moves), makes it deep enough for hills up to kShadowCasterReach away
+// towards the sun, culls terrain levels and grass tiles against it, and lets grass cast only near
+// the camera with its cheapest blade. The shadow follows the walker anywhere in the world.
 //
 // With shadowCascades > 1 (optimized mode) the sun renders one map per slice of the view frustum
 // (scene/Cascades.h: practical splits out to cascadeFar), each fitted around its slice's bounding
@@ -21,6 +22,7 @@
 #include "gfx/Texture.h"
 #include "render/FrameContext.h"
 #include "render/GrassRenderer.h"
+#include "render/ClipmapTerrain.h"
 #include "render/TerrainMesh.h"
 #include "scene/Cascades.h"
 
@@ -30,6 +32,7 @@
 namespace render {
 
 inline constexpr float kShadowDistance = 70.0f;  // metres of view the optimized sun shadow covers
+inline constexpr float kShadowCasterReach = 250.0f;  // metres beyond it that terrain still casts from
 
 struct ShadowMap {
   scene::LightType type = scene::LightType::Sun;
@@ -56,23 +59,24 @@ class ShadowPass {
   // The cascades the sun uses for these settings (1 in reference mode and for the point light).
   static int cascadeCount(const scene::Settings& s);
   // Renders the light's shadow map.
-  void render(FrameContext& ctx, const TerrainMesh& terrain, const GrassRenderer& grass);
+  void render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass);
   const ShadowMap& map() const { return map_; }
 
-  // The sun's light-space matrix fitted around the whole field.
-  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::Terrain& terrain);
-  // ... fitted around the camera's view out to `distance`, snapped to texels of a `resolution` map.
-  static glm::mat4 fitSunToView(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float distance,
-                                const scene::Terrain& terrain, int resolution);
-  // ... fitted around the slice [nearDist, farDist] of the camera's view, snapped the same way.
+  // The sun's light-space matrix fitted around the whole reference field.
+  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout);
+  // ... fitted around the slice [nearDist, farDist] of the camera's view (render space), snapped to
+  // texels of a `resolution` map on the world's grid, deep enough for the casters in `casters`.
   static glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
-                                 float farDist, const scene::Terrain& terrain, int resolution);
+                                 float farDist, const scene::Aabb& casters, int resolution, const glm::dvec3& origin);
+  // The box that holds every caster the optimized sun shadow needs (render space).
+  static scene::Aabb casterBox(const FrameContext& ctx, float cover);
 
  private:
-  void drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass, const TerrainMesh& terrain,
-                   const GrassRenderer& grass);
+  void drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass, const TerrainMesh& field,
+                   const ClipmapTerrain& clipmap, const GrassRenderer& grass);
 
-  gfx::Program terrainSun_{gfx::NoCreate}, terrainPoint_{gfx::NoCreate};
+  gfx::Program terrainSun_{gfx::NoCreate}, terrainPoint_{gfx::NoCreate};              // reference field
+  gfx::Program clipmapSun_{gfx::NoCreate}, clipmapPoint_{gfx::NoCreate};              // endless terrain
   gfx::Program grassSun_{gfx::NoCreate}, grassPoint_{gfx::NoCreate};              // reference
   gfx::Program grassSunPlaced_{gfx::NoCreate}, grassPointPlaced_{gfx::NoCreate};  // optimized
   gfx::Program grassSunMulti_{gfx::NoCreate}, grassPointMulti_{gfx::NoCreate};    // ... with multi-draw

@@ -51,13 +51,17 @@ void TrailPass::render(FrameContext& ctx) {
     active_ = false;
     return;
   }
-  const glm::vec3 eye = ctx.camera.position();
-  const glm::vec2 foot(eye.x, eye.z);
-  const glm::vec2 origin = scene::trailOrigin(eye);
+  // World positions in double (the trail stays put in the world when the render origin steps);
+  // the shader gets them relative to this frame's origin.
+  const glm::dvec3 eye = glm::dvec3(ctx.camera.position()) + ctx.origin;
+  const glm::dvec2 foot(eye.x, eye.z);
+  const glm::dvec2 origin = scene::trailOriginWorld(eye);
   const bool fresh = !active_;
   // The window moved by whole texels; a jump (teleport) stamps only where the feet are now.
-  const glm::ivec2 shift = glm::ivec2(glm::round((origin - origin_) / scene::kTrailTexel));
-  const glm::vec2 from = fresh || glm::distance(foot, foot_) > scene::kTrailTeleport ? foot : foot_;
+  const glm::dvec2 moved = glm::round((origin - origin_) / static_cast<double>(scene::kTrailTexel));
+  const glm::ivec2 shift = glm::abs(moved.x) > 1e6 || glm::abs(moved.y) > 1e6 ? glm::ivec2(1 << 20) : glm::ivec2(moved);
+  const glm::dvec2 from = fresh || glm::distance(foot, foot_) > scene::kTrailTeleport ? foot : foot_;
+  const glm::dvec2 o2(ctx.origin.x, ctx.origin.z);
 
   const int next = 1 - current_;
   targets_[next].bind();
@@ -75,10 +79,10 @@ void TrailPass::render(FrameContext& ctx) {
   const glm::ivec2 s = fresh ? glm::ivec2(scene::kTrailTexels * 2) : shift;
   glUniform2i(program_.uniform("uShift"), s.x, s.y);
   program_.set("uDecay", scene::trailDecay(ctx.dt));
-  program_.set("uOrigin", origin);
+  program_.set("uOrigin", glm::vec2(origin - o2));
   program_.set("uTexel", scene::kTrailTexel);
-  program_.set("uFootFrom", from);
-  program_.set("uFootTo", foot);
+  program_.set("uFootFrom", glm::vec2(from - o2));
+  program_.set("uFootTo", glm::vec2(foot - o2));
   program_.set("uRadius", scene::kTrailRadius);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
@@ -87,6 +91,7 @@ void TrailPass::render(FrameContext& ctx) {
 
   current_ = next;
   origin_ = origin;
+  renderOrigin_ = glm::vec2(origin - o2);
   foot_ = foot;
   active_ = true;
 }

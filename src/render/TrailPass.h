@@ -22,7 +22,8 @@ class TrailPass {
   void render(FrameContext& ctx);
   // The trail this frame's grass reads, or nullptr when there is none.
   const gfx::Texture* current() const { return active_ ? &textures_[current_] : nullptr; }
-  glm::vec2 origin() const { return origin_; }
+  // The trail's corner relative to this frame's render origin.
+  glm::vec2 origin() const { return renderOrigin_; }
 
  private:
   gfx::Program program_{gfx::NoCreate};
@@ -30,8 +31,9 @@ class TrailPass {
   gfx::Framebuffer targets_[2] = {gfx::Framebuffer(gfx::NoCreate), gfx::Framebuffer(gfx::NoCreate)};
   int current_ = 0;
   bool active_ = false;      // the current texture holds a trail
-  glm::vec2 origin_{0.0f};   // of the current texture
-  glm::vec2 foot_{0.0f};     // the feet at the last update
+  glm::dvec2 origin_{0.0};   // of the current texture, world
+  glm::dvec2 foot_{0.0};     // the feet at the last update, world
+  glm::vec2 renderOrigin_{0.0f};
 };
 
 }  // namespace render

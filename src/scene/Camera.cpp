@@ -28,24 +28,31 @@ void Camera::look(float dx, float dy, float sensitivity) {
   pose.pitch = std::clamp(pose.pitch - dy * sensitivity, -89.0f, 89.0f);
 }
 
-void Camera::walk(const MoveInput& in, float dt, const Terrain& terrain) {
+Camera Camera::relativeTo(const glm::dvec3& origin) const {
+  Camera c = *this;
+  c.pose.x -= origin.x;
+  c.pose.y -= origin.y;
+  c.pose.z -= origin.z;
+  return c;
+}
+
+void Camera::walk(const MoveInput& in, float dt, const Terrain& terrain, const WalkArea& area) {
   glm::vec3 f = forward();
   glm::vec2 ahead = glm::length(glm::vec2(f.x, f.z)) > 1e-4f ? glm::normalize(glm::vec2(f.x, f.z)) : glm::vec2(0, -1);
   glm::vec2 side(right().x, right().z);
   glm::vec2 dir = ahead * in.forward + side * in.right;
   if (glm::length(dir) > 1.0f) dir = glm::normalize(dir);
   float speed = kWalkSpeed * (in.fast ? kFastFactor : 1.0f);
-  pose.x += dir.x * speed * dt;
-  pose.z += dir.y * speed * dt;
-  settle(terrain);
+  pose.x += static_cast<double>(dir.x * speed * dt);
+  pose.z += static_cast<double>(dir.y * speed * dt);
+  settle(terrain, area);
 }
 
-void Camera::settle(const Terrain& terrain) {
-  const float limit = terrain.half() - 0.5f;
+void Camera::settle(const Terrain& terrain, const WalkArea& area) {
   if (!std::isfinite(pose.x)) pose.x = 0;
   if (!std::isfinite(pose.z)) pose.z = 0;
-  pose.x = std::clamp(pose.x, -limit, limit);
-  pose.z = std::clamp(pose.z, -limit, limit);
+  pose.x = std::clamp(pose.x, area.lo, area.hi);
+  pose.z = std::clamp(pose.z, area.lo, area.hi);
   pose.y = terrain.heightAt(pose.x, pose.z) + kEyeHeight;
   if (!std::isfinite(pose.yaw)) pose.yaw = 0;
   if (!std::isfinite(pose.pitch)) pose.pitch = 0;
@@ -62,6 +69,16 @@ CameraPose benchmarkPose(std::uint64_t frame, const Terrain& terrain) {
   // Walking counter-clockwise seen from above: the direction of travel is the tangent.
   c.pose.yaw = 90.0f - glm::degrees(angle) + 180.0f;
   c.pose.pitch = -8.0f;
+  c.settle(terrain);
+  return c.pose;
+}
+
+CameraPose walkingPose(std::uint64_t frame, const Terrain& terrain) {
+  Camera c;
+  c.pose.x = -8.0 + static_cast<double>(frame) * (Camera::kWalkSpeed * Camera::kFastFactor / 60.0);
+  c.pose.z = 22.0;
+  c.pose.yaw = 90.0f;
+  c.pose.pitch = -6.0f;
   c.settle(terrain);
   return c.pose;
 }

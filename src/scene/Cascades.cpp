@@ -47,7 +47,7 @@ glm::mat4 sunView(const glm::vec3& lightDir, float back) {
 }
 
 glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const glm::vec3& forward, float tanX, float tanY,
-                        float nearDist, float farDist, const Aabb& field, int resolution) {
+                        float nearDist, float farDist, const Aabb& field, int resolution, const glm::dvec3& origin) {
   // The slice's bounding sphere: its size does not change as the camera turns, so snapping keeps
   // the shadow still.
   const SliceSphere sphere = sliceSphere(nearDist, farDist, tanX, tanY);
@@ -57,7 +57,11 @@ glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const g
   const glm::mat4 view = sunView(lightDir, back);
   const glm::vec3 cv = glm::vec3(view * glm::vec4(centre, 1.0f));
   const float texel = 2.0f * radius / static_cast<float>(std::max(resolution, 1));
-  const glm::vec2 c = snapToTexel(glm::vec2(cv), texel);
+  // Snap on the world's grid: the origin's light-space offset (rotation only) in double.
+  const glm::dvec3 ro = glm::dmat3(glm::dmat4(view)) * origin;
+  const double texelD = static_cast<double>(texel);
+  const glm::dvec2 world = glm::dvec2(cv) + glm::dvec2(ro);
+  const glm::vec2 c = glm::vec2(glm::floor(world / texelD) * texelD - glm::dvec2(ro));
   // Depth: the whole field, so casters between the sun and the slice are in.
   float zMin = 1e30f, zMax = -1e30f;
   for (int i = 0; i < 8; ++i) {

@@ -43,9 +43,12 @@ glm::mat4 sunView(const glm::vec3& lightDir, float back);
 
 // The sun's light-space matrix for the slice [nearDist, farDist] of a camera at `eye` looking along
 // `forward` (half-angle tangents tanX, tanY): an orthographic window around the slice's sphere,
-// its centre snapped to whole texels of a `resolution` map, deep enough for everything in `field`.
+// its centre snapped to whole texels of a `resolution` map, deep enough for everything in `casters`.
+// Positions are in render space; `origin` is the render origin in the world: the snapping happens
+// on the world's texel grid (in double), so shadows stay still when the origin steps.
 glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const glm::vec3& forward, float tanX, float tanY,
-                        float nearDist, float farDist, const Aabb& field, int resolution);
+                        float nearDist, float farDist, const Aabb& casters, int resolution,
+                        const glm::dvec3& origin = glm::dvec3(0.0));
 
 // The width of the cross-fade band at the far end of a cascade [nearDist, farDist] (metres).
 inline float cascadeBlendBand(float nearDist, float farDist) { return 0.12f * (farDist - nearDist); }

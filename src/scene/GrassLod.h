@@ -14,6 +14,8 @@
 //    distance and shrinks to nothing over a band before it is dropped, so blades fade in and out
 //    smoothly while the camera moves; the per-tile instance count only trims blades that are
 //    already invisible.
+//  - Reach: blades are drawn out to kGrassDistance and shrink away over its last kGrassFadeLength
+//    metres; beyond, the ground itself wears the meadow's colour and response (terrain.frag).
 //  - Shadows: grass casts into the shadow map only within kGrassShadowDistance of the camera and
 //    with the cheapest blade (3 vertices); the terrain casts everywhere.
 #pragma once
@@ -30,6 +32,8 @@ inline constexpr float kFullDensityDistance = 10.0f;
 inline constexpr float kMinDensity = 0.03f;
 inline constexpr float kFadeBand = 0.25f;  // fraction of the density over which a blade shrinks away
 inline constexpr float kGrassShadowDistance = 35.0f;
+inline constexpr float kGrassDistance = 90.0f;    // metres from the camera that blades are drawn to
+inline constexpr float kGrassFadeLength = 20.0f;  // ... shrinking away over the last of them
 
 inline int lodForDistance(float d) {
   int lod = 0;

@@ -14,7 +14,7 @@ namespace scene {
 struct Light {
   LightType type = LightType::Sun;
   glm::vec3 direction{0, 1, 0};  // towards the light (sun)
-  glm::vec3 position{0, 5, 0};   // world position (point)
+  glm::vec3 position{0, 5, 0};   // position (point), render space
   glm::vec3 radiance{1, 1, 1};   // colour * intensity
   float range = 40.0f;           // point light: distance where it fades out; shadow far plane
   int shadowResolution = 2048;   // texels per side (per cube face for a point light)
@@ -25,12 +25,14 @@ inline glm::vec3 directionFromAngles(float yawDeg, float pitchDeg) {
   return {std::cos(p) * std::sin(y), std::sin(p), -std::cos(p) * std::cos(y)};
 }
 
-inline Light makeLight(const Settings& s, const Terrain& terrain) {
+// The light for these settings, positioned in render space (world minus `origin`).
+inline Light makeLight(const Settings& s, const Terrain& terrain, const glm::dvec3& origin = glm::dvec3(0.0)) {
   Light l;
   l.type = s.lightType;
   l.direction = directionFromAngles(s.lightYaw, s.lightPitch);
   const glm::vec3& p = s.pointLightPosition;
-  l.position = glm::vec3(p.x, terrain.heightAt(p.x, p.z) + p.y, p.z);
+  l.position = glm::vec3(static_cast<float>(p.x - origin.x), terrain.heightAt(p.x, p.z) + p.y,
+                         static_cast<float>(p.z - origin.z));
   l.radiance = glm::pow(s.lightColor, glm::vec3(2.2f)) * s.lightIntensity;  // sRGB colour -> linear
   l.shadowResolution = static_cast<int>(s.lightType == LightType::Point ? s.shadowMapSize / 2 : s.shadowMapSize);
   return l;

@@ -11,77 +11,86 @@ namespace scene {
 
 namespace {
 constexpr int kOctaves = 5;
-constexpr float kBaseWavelength = 70.0f;  // metres: the size of the rolling hills
-constexpr float kBaseAmplitude = 5.5f;    // metres
+constexpr double kBaseWavelength = 70.0;  // metres: the size of the rolling hills
+constexpr double kBaseAmplitude = 5.5;    // metres; the octaves' amplitudes sum to under kMaxTerrainHeight
+constexpr double kGain = 0.42, kLacunarity = 2.1;
 }  // namespace
 
-Terrain::Terrain(std::uint32_t seed, float size, int cells) : seed_(seed), size_(size), cells_(std::max(cells, 1)) {
+Terrain::Terrain(std::uint32_t seed) : seed_(seed) {
   // The seed picks a far-away window into the noise per octave, so seeds give unrelated hills.
   for (int o = 0; o < kOctaves; ++o) {
     std::uint32_t h = hash32(seed_ * 16u + static_cast<std::uint32_t>(o) + 1u);
-    offsets_[o] = glm::vec2(unitFloat(h), unitFloat(hash32(h))) * 997.0f;
+    offsets_[o] = glm::dvec2(unitFloat(h), unitFloat(hash32(h))) * 997.0;
   }
+}
+
+double Terrain::noiseHeight(double x, double z) const {
+  double h = 0.0, amp = kBaseAmplitude, freq = 1.0 / kBaseWavelength;
+  for (int o = 0; o < kOctaves; ++o) {
+    h += amp * glm::perlin(glm::dvec2(x, z) * freq + offsets_[o]);
+    amp *= kGain;
+    freq *= kLacunarity;
+  }
+  return h;
+}
+
+float Terrain::heightAt(double x, double z) const {
+  const double gx = x / kGridSpacing, gz = z / kGridSpacing;
+  const double fi = std::floor(gx), fj = std::floor(gz);
+  const auto i = static_cast<std::int64_t>(fi), j = static_cast<std::int64_t>(fj);
+  const float fx = static_cast<float>(gx - fi), fz = static_cast<float>(gz - fj);
+  const float h00 = gridHeight(i, j), h10 = gridHeight(i + 1, j), h01 = gridHeight(i, j + 1), h11 = gridHeight(i + 1, j + 1);
+  // The same expression as the shaders' triangle interpolation (shaders/clipmap.glsl).
+  if (fx >= fz) return h00 + fx * (h10 - h00) + fz * (h11 - h10);
+  return h00 + fz * (h01 - h00) + fx * (h11 - h01);
+}
+
+glm::vec3 Terrain::normalAt(double x, double z) const {
+  const double gx = x / kGridSpacing, gz = z / kGridSpacing;
+  const double fi = std::floor(gx), fj = std::floor(gz);
+  const auto i = static_cast<std::int64_t>(fi), j = static_cast<std::int64_t>(fj);
+  const float h00 = gridHeight(i, j), h10 = gridHeight(i + 1, j), h01 = gridHeight(i, j + 1), h11 = gridHeight(i + 1, j + 1);
+  const float cell = static_cast<float>(kGridSpacing);
+  float dhdx, dhdz;
+  if (gx - fi >= gz - fj) { dhdx = (h10 - h00) / cell; dhdz = (h11 - h10) / cell; }
+  else { dhdx = (h11 - h01) / cell; dhdz = (h01 - h00) / cell; }
+  return glm::normalize(glm::vec3(-dhdx, 1.0f, -dhdz));
+}
+
+glm::vec3 Terrain::gridNormal(std::int64_t i, std::int64_t j, int step) const {
+  const float span = static_cast<float>(2.0 * step * kGridSpacing);
+  const float dhdx = (gridHeight(i + step, j) - gridHeight(i - step, j)) / span;
+  const float dhdz = (gridHeight(i, j + step) - gridHeight(i, j - step)) / span;
+  return glm::normalize(glm::vec3(-dhdx, 1.0f, -dhdz));
+}
+
+HeightGrid::HeightGrid(const Terrain& terrain, double lo, double size)
+    : lo_(std::round(lo / kGridSpacing) * kGridSpacing),
+      cells_(std::max(1, static_cast<int>(std::lround(size / kGridSpacing)))) {
   const int n = cells_ + 1;
+  const auto i0 = static_cast<std::int64_t>(std::llround(lo_ / kGridSpacing));
   heights_.resize(static_cast<std::size_t>(n) * n);
-  const float cell = cellSize();
   minHeight_ = 1e30f;
   maxHeight_ = -1e30f;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      float h = noiseHeight(-half() + i * cell, -half() + j * cell);
+      const float h = terrain.gridHeight(i0 + i, i0 + j);
       heights_[static_cast<std::size_t>(j) * n + i] = h;
       minHeight_ = std::min(minHeight_, h);
       maxHeight_ = std::max(maxHeight_, h);
     }
 }
 
-float Terrain::noiseHeight(float x, float z) const {
-  float h = 0.0f, amp = kBaseAmplitude, freq = 1.0f / kBaseWavelength;
-  for (int o = 0; o < kOctaves; ++o) {
-    h += amp * glm::perlin(glm::vec2(x, z) * freq + offsets_[o]);
-    amp *= 0.42f;
-    freq *= 2.1f;
-  }
-  return h;
-}
-
-float Terrain::gridHeight(int i, int j) const {
-  const int n = cells_ + 1;
+float HeightGrid::height(int i, int j) const {
   i = std::clamp(i, 0, cells_);
   j = std::clamp(j, 0, cells_);
-  return heights_[static_cast<std::size_t>(j) * n + i];
+  return heights_[static_cast<std::size_t>(j) * (cells_ + 1) + i];
 }
 
-float Terrain::heightAt(float x, float z) const {
-  const float cell = cellSize();
-  float gx = std::clamp((x + half()) / cell, 0.0f, static_cast<float>(cells_));
-  float gz = std::clamp((z + half()) / cell, 0.0f, static_cast<float>(cells_));
-  int i = std::min(static_cast<int>(gx), cells_ - 1);
-  int j = std::min(static_cast<int>(gz), cells_ - 1);
-  float fx = gx - i, fz = gz - j;
-  // Each cell is split along the diagonal from (i, j) to (i+1, j+1), as TerrainMesh triangulates it.
-  float h00 = gridHeight(i, j), h10 = gridHeight(i + 1, j), h01 = gridHeight(i, j + 1), h11 = gridHeight(i + 1, j + 1);
-  if (fx >= fz) return h00 + fx * (h10 - h00) + fz * (h11 - h10);
-  return h00 + fz * (h01 - h00) + fx * (h11 - h01);
-}
-
-glm::vec3 Terrain::normalAt(float x, float z) const {
-  const float cell = cellSize();
-  float gx = std::clamp((x + half()) / cell, 0.0f, static_cast<float>(cells_));
-  float gz = std::clamp((z + half()) / cell, 0.0f, static_cast<float>(cells_));
-  int i = std::min(static_cast<int>(gx), cells_ - 1);
-  int j = std::min(static_cast<int>(gz), cells_ - 1);
-  float h00 = gridHeight(i, j), h10 = gridHeight(i + 1, j), h01 = gridHeight(i, j + 1), h11 = gridHeight(i + 1, j + 1);
-  float dhdx, dhdz;
-  if (gx - i >= gz - j) { dhdx = (h10 - h00) / cell; dhdz = (h11 - h10) / cell; }
-  else { dhdx = (h11 - h01) / cell; dhdz = (h01 - h00) / cell; }
-  return glm::normalize(glm::vec3(-dhdx, 1.0f, -dhdz));
-}
-
-glm::vec3 Terrain::vertexNormal(int i, int j) const {
-  const float cell = cellSize();
-  float dhdx = (gridHeight(i + 1, j) - gridHeight(i - 1, j)) / (2.0f * cell);
-  float dhdz = (gridHeight(i, j + 1) - gridHeight(i, j - 1)) / (2.0f * cell);
+glm::vec3 HeightGrid::normal(int i, int j) const {
+  const float span = 2.0f * cellSize();
+  const float dhdx = (height(i + 1, j) - height(i - 1, j)) / span;
+  const float dhdz = (height(i, j + 1) - height(i, j - 1)) / span;
   return glm::normalize(glm::vec3(-dhdx, 1.0f, -dhdz));
 }
 

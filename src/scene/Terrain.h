@@ -1,6 +1,10 @@
-// The procedural ground: fractal Perlin noise (GLM's glm::perlin, several octaves, offset by the seed)
-// sampled on a regular grid. heightAt() interpolates that grid exactly as the rendered triangles do,
-// so blade roots and the walking camera sit on the surface that is drawn. No GL in here.
+// The procedural ground, defined for every (x, z): fractal Perlin noise (GLM's glm::perlin in double
+// precision, several octaves, offset by the seed). What is drawn is that noise sampled on a
+// world-aligned grid of kGridSpacing metres and interpolated on the grid's triangles (each cell split
+// along the diagonal from (i, j) to (i + 1, j + 1)); heightAt() is exactly that surface, so the walker
+// and the blade roots stand on what the finest terrain level draws. Coarser terrain levels sample the
+// same function at every 2^l-th grid point. Double precision keeps the hills the same shape and the
+// samples exact at any distance from the origin (the world reaches +-1,000,000 m). No GL in here.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,35 +14,53 @@
 
 namespace scene {
 
+inline constexpr double kGridSpacing = 0.5;       // metres between samples of the finest grid
+inline constexpr float kMaxTerrainHeight = 9.5f;  // |height| never exceeds this (sum of the octaves' amplitudes)
+inline constexpr double kWorldLimit = 1000000.0;  // the walker stays within +-this in x and z
+
 class Terrain {
  public:
-  // A square field of side `size` metres centred on the origin, `cells` grid cells per side.
-  Terrain(std::uint32_t seed, float size, int cells);
+  explicit Terrain(std::uint32_t seed);
 
   // The continuous noise function the grid samples (metres).
-  float noiseHeight(float x, float z) const;
-  // The height of the drawn surface at (x, z): the grid's triangles, clamped at the border.
-  float heightAt(float x, float z) const;
+  double noiseHeight(double x, double z) const;
+  // The sample at grid point (i, j), i.e. at (i, j) * kGridSpacing, as the GPU stores it.
+  float gridHeight(std::int64_t i, std::int64_t j) const {
+    return static_cast<float>(noiseHeight(static_cast<double>(i) * kGridSpacing, static_cast<double>(j) * kGridSpacing));
+  }
+  // The height of the drawn surface at (x, z): the finest grid's triangles.
+  float heightAt(double x, double z) const;
   // The surface normal of the drawn triangle at (x, z).
-  glm::vec3 normalAt(float x, float z) const;
-  // The smooth normal at grid vertex (i, j), from central differences (used for the mesh).
-  glm::vec3 vertexNormal(int i, int j) const;
+  glm::vec3 normalAt(double x, double z) const;
+  // The smooth normal at grid point (i, j) from central differences over `step` grid points.
+  glm::vec3 gridNormal(std::int64_t i, std::int64_t j, int step = 1) const;
 
-  float size() const { return size_; }
-  float half() const { return size_ * 0.5f; }
-  int cells() const { return cells_; }
-  float cellSize() const { return size_ / static_cast<float>(cells_); }
   std::uint32_t seed() const { return seed_; }
-  float gridHeight(int i, int j) const;  // (cells+1)^2 samples, clamped indices
-  float minHeight() const { return minHeight_; }
-  float maxHeight() const { return maxHeight_; }
-  const std::vector<float>& heights() const { return heights_; }
+  static constexpr float minHeight() { return -kMaxTerrainHeight; }
+  static constexpr float maxHeight() { return kMaxTerrainHeight; }
 
  private:
   std::uint32_t seed_;
-  float size_;
+  glm::dvec2 offsets_[5];
+};
+
+// The report's finite field (reference mode): the terrain's grid over a square [lo, lo + size]^2
+// whose corner lies on the grid, sampled once into memory for one mesh.
+class HeightGrid {
+ public:
+  HeightGrid(const Terrain& terrain, double lo, double size);
+  int cells() const { return cells_; }       // per side
+  float cellSize() const { return static_cast<float>(kGridSpacing); }
+  float lo() const { return static_cast<float>(lo_); }
+  float size() const { return static_cast<float>(cells_ * kGridSpacing); }
+  float height(int i, int j) const;          // sample (i, j) of the grid, clamped indices
+  glm::vec3 normal(int i, int j) const;      // central differences, clamped at the border
+  float minHeight() const { return minHeight_; }
+  float maxHeight() const { return maxHeight_; }
+
+ private:
+  double lo_;
   int cells_;
-  glm::vec2 offsets_[6];
   std::vector<float> heights_;
   float minHeight_ = 0, maxHeight_ = 0;
 };

@@ -26,6 +26,11 @@ inline constexpr float kTrailMaxDt = 0.25f;        // seconds: longer frames cou
 inline glm::vec2 trailOrigin(const glm::vec3& eye) {
   return glm::floor(glm::vec2(eye.x, eye.z) / kTrailTexel) * kTrailTexel - glm::vec2(kTrailSize * 0.5f);
 }
+// ... in double, for a camera anywhere in the world.
+inline glm::dvec2 trailOriginWorld(const glm::dvec3& eye) {
+  const double texel = static_cast<double>(kTrailTexel);
+  return glm::floor(glm::dvec2(eye.x, eye.z) / texel) * texel - glm::dvec2(kTrailSize * 0.5);
+}
 
 // What is left of a push after `dt` seconds of wall time: exp(-dt / kTrailSpringTime), so any
 // frame rate springs back alike (two frames of dt/2 equal one of dt).

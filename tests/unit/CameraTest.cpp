@@ -1,35 +1,65 @@
-// The walking camera: W moves along the view direction, the eyes stay above the ground, the field's
-// border holds, and the command line parses poses.
+// The walking camera: W moves along the view direction, the eyes stay above the ground, the walk
+// area holds (the reference field, or the world's +-1,000,000 m), positions keep centimetres far out,
+// render space is exact, and the command line parses poses.
 #include "app/CommandLine.h"
 #include "scene/Camera.h"
+#include "scene/WorldOrigin.h"
 
 #include <gtest/gtest.h>
 
 using namespace scene;
 
 TEST(Camera, WalksForwardAndFollowsTheGround) {
-  Terrain t(1337, 100.0f, 200);
+  Terrain t(1337);
   Camera c;
   c.pose = {0, 0, 0, 90.0f, 0};  // looking towards +X
   c.settle(t);
   MoveInput in;
   in.forward = 1;
   for (int i = 0; i < 60; ++i) c.walk(in, 1.0f / 60.0f, t);
-  EXPECT_NEAR(c.pose.x, Camera::kWalkSpeed, 1e-3f);
-  EXPECT_NEAR(c.pose.z, 0.0f, 1e-4f);
-  EXPECT_FLOAT_EQ(c.pose.y, t.heightAt(c.pose.x, c.pose.z) + Camera::kEyeHeight);
+  EXPECT_NEAR(c.pose.x, Camera::kWalkSpeed, 1e-3);
+  EXPECT_NEAR(c.pose.z, 0.0, 1e-4);
+  EXPECT_DOUBLE_EQ(c.pose.y, t.heightAt(c.pose.x, c.pose.z) + Camera::kEyeHeight);
 }
 
-TEST(Camera, StaysInsideTheField) {
-  Terrain t(1, 100.0f, 200);
+TEST(Camera, StaysInsideItsArea) {
+  Terrain t(1);
   Camera c;
   c.pose = {0, 0, 0, 0, 0};
   MoveInput in;
   in.forward = 1;
   in.fast = true;
-  for (int i = 0; i < 1000; ++i) c.walk(in, 0.1f, t);
-  EXPECT_GE(c.pose.z, -t.half());
-  EXPECT_LE(c.pose.z, -t.half() + 1.0f);
+  const WalkArea field{-49.5, 49.5};
+  for (int i = 0; i < 1000; ++i) c.walk(in, 0.1f, t, field);
+  EXPECT_DOUBLE_EQ(c.pose.z, -49.5);
+  // The world's limit: +-1,000,000 m, clamped beyond.
+  c.pose = {5e6, 0, -5e6, 0, 0};
+  c.settle(t);
+  EXPECT_DOUBLE_EQ(c.pose.x, kWorldLimit);
+  EXPECT_DOUBLE_EQ(c.pose.z, -kWorldLimit);
+}
+
+TEST(Camera, WalksInCentimetresAThousandKilometresOut) {
+  Terrain t(1337);
+  Camera c;
+  c.pose = {999000.0, 0, 0, 90.0f, 0};
+  c.settle(t);
+  MoveInput in;
+  in.forward = 1;
+  for (int i = 0; i < 6; ++i) c.walk(in, 1.0f / 60.0f, t);  // 40 cm
+  EXPECT_NEAR(c.pose.x - 999000.0, 6 * Camera::kWalkSpeed / 60.0, 1e-6);
+}
+
+TEST(Camera, RenderSpaceIsSmallAndExact) {
+  Camera c;
+  c.pose = {100123.25, 5.0, -99999.75, 10.0f, -5.0f};
+  const glm::dvec3 o = renderOrigin(c.pose.x, c.pose.z);
+  EXPECT_DOUBLE_EQ(std::fmod(o.x, kOriginStep), 0.0);
+  const glm::vec3 p = c.relativeTo(o).position();
+  EXPECT_LE(std::abs(p.x), kOriginStep / 2);
+  EXPECT_LE(std::abs(p.z), kOriginStep / 2);
+  EXPECT_EQ(static_cast<double>(p.x) + o.x, 100123.25);
+  EXPECT_EQ(static_cast<double>(p.z) + o.z, -99999.75);
 }
 
 TEST(Camera, LookClampsPitch) {
@@ -43,13 +73,14 @@ TEST(Camera, LookClampsPitch) {
 TEST(CommandLine, ParsesTheAutomationFlags) {
   app::CommandLine cl;
   std::string err;
-  ASSERT_TRUE(app::parseCommandLine({"--set", "bladeCount=10", "--set", "shadows=false", "--camera", "1,2,3,45,-10",
+  ASSERT_TRUE(app::parseCommandLine({"--set", "bladeCount=10", "--set", "shadows=false", "--camera", "100000.25,2,3,45,-10",
                                      "--time", "2.5", "--frames", "3", "--width", "320", "--height", "180",
                                      "--screenshot", "a.png", "--stats", "s.json"},
                                     cl, err))
       << err;
   EXPECT_EQ(cl.sets.size(), 2u);
   ASSERT_TRUE(cl.camera);
+  EXPECT_DOUBLE_EQ(cl.camera->x, 100000.25);
   EXPECT_FLOAT_EQ(cl.camera->yaw, 45.0f);
   EXPECT_FLOAT_EQ(*cl.time, 2.5f);
   EXPECT_EQ(cl.frames, 3);

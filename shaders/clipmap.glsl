@@ -1,0 +1,55 @@
+// The terrain's clipmap levels on the GPU (scene/Clipmap.h explains the scheme): per level a layer of
+// a toroidal RGBA32F texture whose texel for cell c holds the heights of its four corners
+// (c, c + x, c + z, c + x + z), and where each level's window lies. Grid indices here are relative
+// to the render origin (scene/WorldOrigin.h), so every number stays small at any distance from the
+// world's origin. The constants come from C++ as defines (render/ClipmapTerrain.cpp).
+//   CLIPMAP_LEVELS, CLIPMAP_QUADS, CLIPMAP_TEXELS, CLIPMAP_SPACING, MORPH_START, MORPH_END
+
+uniform highp sampler2DArray uHeights;
+// Per level: the window's minimum corner as a grid index relative to the render origin (xy), and
+// the texel that holds it (zw).
+uniform highp ivec4 uLevels[CLIPMAP_LEVELS];
+
+float levelSpacing(int level) { return CLIPMAP_SPACING * float(1 << level); }
+
+// The corner heights of the cell at relative grid index `rel` of a level (within its window and margins).
+vec4 levelCell(int level, ivec2 rel) {
+  ivec4 w = uLevels[level];
+  ivec2 t = (w.zw + rel - w.xy + CLIPMAP_TEXELS) % CLIPMAP_TEXELS;
+  return texelFetch(uHeights, ivec3(t, level), 0);
+}
+
+// The height inside a cell at fraction f, on the cell's two triangles (split from corner 00 to 11),
+// the same expression as scene::Terrain::heightAt.
+float cellHeight(vec4 h, vec2 f) {
+  return f.x >= f.y ? h.x + f.x * (h.y - h.x) + f.y * (h.w - h.y) : h.x + f.y * (h.z - h.x) + f.x * (h.w - h.z);
+}
+
+// The morph factor of a level at Chebyshev distance d from the camera (0 for the outermost level).
+float levelMorph(int level, float d) {
+  if (level >= CLIPMAP_LEVELS - 1) return 0.0;
+  return clamp((d / levelSpacing(level) - MORPH_START) / (MORPH_END - MORPH_START), 0.0, 1.0);
+}
+
+// The drawn terrain's height at render-space point p (x, z) for a camera at `eye` (render space):
+// the finest level whose window holds p, blended towards the next by that level's morph. Levels
+// beyond `maxLevel` are not searched (grass never stands that far).
+float terrainHeightAt(vec2 p, vec3 eye, int maxLevel) {
+  float d = max(abs(p.x - eye.x), abs(p.y - eye.z));
+  for (int l = 0; l < CLIPMAP_LEVELS; ++l) {
+    if (l > maxLevel) break;
+    float s = levelSpacing(l);
+    vec2 u = p / s;
+    ivec2 c = ivec2(floor(u));
+    ivec2 local = c - uLevels[l].xy;
+    if (any(lessThan(local, ivec2(0))) || any(greaterThanEqual(local, ivec2(CLIPMAP_QUADS)))) continue;
+    float h = cellHeight(levelCell(l, c), u - vec2(c));
+    float a = levelMorph(l, d);
+    if (a <= 0.0) return h;
+    vec2 u1 = u * 0.5;
+    ivec2 c1 = ivec2(floor(u1));
+    float h1 = cellHeight(levelCell(l + 1, c1), u1 - vec2(c1));
+    return a >= 1.0 ? h1 : h + (h1 - h) * a;
+  }
+  return 0.0;
+}
