@@ -10,7 +10,12 @@
 // fxaa / taa, dithered blade transparency off, and renderScale 0.5 (each against the defaults).
 // The feature scenarios compare the sun's cascades (1 = one map, the default, against 3) and
 // trampling (off against on, the default) at 350,000 blades.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup]
+// The walking scenario runs 1,000 frames (200 with --quick) in a straight line east at running
+// speed (12 m/s, 0.2 m a frame: every terrain level's window and 20 columns of grass tiles move on
+// the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
+// take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
+// and the longest frame.
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup|walking]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -61,6 +66,7 @@ const FEATURES = [
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['cascades=1', 'cascades=3'] },
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] },
 ];
+const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 if (only) scenarios.length = 0;
 if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
@@ -69,6 +75,7 @@ const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo:
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
   reference: false, ...MODES[mode] });
 
+const p99 = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.ceil(0.99 * (s.length - 1)))]; };
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.floor((s.length - 1) / 2)] : NaN; };
 const p95 = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.ceil(0.95 * (s.length - 1)))]; };
 const blockFrames = (msPerFrame) => Math.max(MIN_BLOCK, Math.min(MAX_BLOCK, Math.floor((BLOCK_SECONDS * 1000) / Math.max(msPerFrame, 1))));
@@ -132,6 +139,7 @@ async function benchWeb() {
         print(results[results.length - 1]);
       }
     }
+    if (!only || only === 'walking') results.push(...await benchWebWalking(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
     if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
@@ -154,12 +162,43 @@ async function benchWeb() {
   return results;
 }
 
+// The walking run: `frames` frames of scene::walkingPose, every one waited for.
+async function benchWebWalking(browser, server) {
+  const results = [];
+  for (const bladeCount of WALK.counts) {
+    const page = await browser.newPage({ viewport: { width: WALK.width, height: WALK.height }, deviceScaleFactor: 1 });
+    await page.goto(`${server.url}?probe=false&benchmark=true&cameraPath=walk&ui=false&bladeCount=${bladeCount}`);
+    await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 300000 });
+    const r = await page.evaluate(async ({ warmup, frames }) => {
+      const g = window.grass;
+      await g.frames(warmup);
+      g.frameTimes();
+      const start = g.camera();
+      await g.frames(frames);
+      return { times: g.frameTimes(), start, end: g.camera(), stats: g.stats() };
+    }, { warmup: WARMUP, frames: WALK.frames });
+    await page.close();
+    results.push(walkResult('web', bladeCount, r.times, r.end.x - r.start.x));
+  }
+  return results;
+}
+
+function walkResult(targetName, bladeCount, times, metres) {
+  const w = { target: targetName, kind: 'walking', mode: 'optimized', bladeCount, width: WALK.width, height: WALK.height,
+    frames: times.length, metres: +metres.toFixed(1), frameMsMedian: +median(times).toFixed(2),
+    frameMsP99: +p99(times).toFixed(2), frameMsMax: +Math.max(...times).toFixed(2) };
+  w.maxToMedian = +(w.frameMsMax / w.frameMsMedian).toFixed(2);
+  console.log(`${w.target.padEnd(7)} walking ${String(bladeCount).padStart(8)} blades, ${w.frames} frames over ${w.metres} m at ` +
+    `${w.width}x${w.height}: median ${w.frameMsMedian} ms, p99 ${w.frameMsP99} ms, longest ${w.frameMsMax} ms (${w.maxToMedian}x the median)`);
+  return w;
+}
+
 // --- native -------------------------------------------------------------------------------------------
-function runNative(settings, frames, extra = []) {
+function runNative(settings, frames, extra = [], { path: cameraPath = '--camera-path', width = WIDTH, height = HEIGHT } = {}) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-bench-'));
   const stats = path.join(dir, 'stats.json');
   const a = ['-a', '-s', `-screen 0 ${WIDTH}x${HEIGHT}x24`, path.join(ROOT, 'build/native/grass'), '--benchmark',
-    '--camera-path', '--width', String(WIDTH), '--height', String(HEIGHT), '--frames', String(frames), '--stats', stats,
+    cameraPath, '--width', String(width), '--height', String(height), '--frames', String(frames), '--stats', stats,
     ...Object.entries(settings).flatMap(([k, v]) => ['--set', `${k}=${v}`]), ...extra];
   return new Promise((resolve, reject) => {
     execFile('xvfb-run', a, { timeout: 900000 }, (err, stdout, stderr) => {
@@ -169,6 +208,16 @@ function runNative(settings, frames, extra = []) {
       resolve(s);
     });
   });
+}
+
+async function benchNativeWalking() {
+  const results = [];
+  for (const bladeCount of WALK.counts) {
+    const s = await runNative({ ui: false, bladeCount }, WARMUP + WALK.frames, [], { path: '--walk-path', width: WALK.width, height: WALK.height });
+    const times = s.frameTimes.slice(WARMUP - 1);
+    results.push(walkResult('native', bladeCount, times, (times.length * 12) / 60));
+  }
+  return results;
 }
 
 async function benchNative() {
@@ -191,6 +240,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
+  if (!only || only === 'walking') results.push(...await benchNativeWalking());
   if (only) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);

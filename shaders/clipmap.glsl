@@ -5,7 +5,8 @@
 // world's origin. The constants come from C++ as defines (render/ClipmapTerrain.cpp).
 //   CLIPMAP_LEVELS, CLIPMAP_QUADS, CLIPMAP_TEXELS, CLIPMAP_SPACING, MORPH_START, MORPH_END
 
-uniform highp sampler2DArray uHeights;
+uniform highp sampler2DArray uHeights;   // per cell: the corner heights h00, h10, h01, h11
+uniform highp sampler2DArray uVertices;  // per grid point: height, dh/dx, dh/dz
 // Per level: the window's minimum corner as a grid index relative to the render origin (xy), and
 // the texel that holds it (zw).
 uniform highp ivec4 uLevels[CLIPMAP_LEVELS];
@@ -15,8 +16,15 @@ float levelSpacing(int level) { return CLIPMAP_SPACING * float(1 << level); }
 // The corner heights of the cell at relative grid index `rel` of a level (within its window and margins).
 vec4 levelCell(int level, ivec2 rel) {
   ivec4 w = uLevels[level];
-  ivec2 t = (w.zw + rel - w.xy + CLIPMAP_TEXELS) % CLIPMAP_TEXELS;
+  ivec2 t = (w.zw + rel - w.xy) & (CLIPMAP_TEXELS - 1);  // CLIPMAP_TEXELS is a power of two
   return texelFetch(uHeights, ivec3(t, level), 0);
+}
+
+// The height and slope at grid point `rel` of a level.
+vec4 levelVertex(int level, ivec2 rel) {
+  ivec4 w = uLevels[level];
+  ivec2 t = (w.zw + rel - w.xy) & (CLIPMAP_TEXELS - 1);
+  return texelFetch(uVertices, ivec3(t, level), 0);
 }
 
 // The height inside a cell at fraction f, on the cell's two triangles (split from corner 00 to 11),

@@ -15,13 +15,7 @@ uniform vec3 uCameraPos;   // render space
 out vec3 vWorld;
 out vec3 vNormal;
 
-// The normal at relative grid index `rel` of a level, by central differences of its texels.
-vec3 levelNormal(int level, ivec2 rel) {
-  vec4 here = levelCell(level, rel);                // h(i, j), h(i+1, j), h(i, j+1), h(i+1, j+1)
-  vec4 back = levelCell(level, rel - ivec2(1));     // h(i-1, j-1), h(i, j-1), h(i-1, j), h(i, j)
-  float span = 2.0 * levelSpacing(level);
-  return vec3(-(here.y - back.z) / span, 1.0, -(here.z - back.y) / span);
-}
+vec3 slopeNormal(vec4 v) { return vec3(-v.y, 1.0, -v.z); }
 
 void main() {
   ivec2 g = ivec2(aGrid);
@@ -32,13 +26,14 @@ void main() {
   // The window's corner is even, so g's parity is the world grid's.
   ivec2 odd = g & 1;
   ivec2 evenRel = rel - odd;
-  float h = levelCell(uLevel, rel).x;
-  vec3 n = levelNormal(uLevel, rel);
+  vec4 v = levelVertex(uLevel, rel);
+  float h = v.x;
+  vec3 n = slopeNormal(v);
   if (a > 0.0) {
-    float he = levelCell(uLevel, evenRel).x;
+    float he = levelVertex(uLevel, evenRel).x;
     h = a >= 1.0 ? he : h + (he - h) * a;
     // The coarser level's normal at the even neighbour (its own vertex there).
-    vec3 nc = levelNormal(uLevel + 1, evenRel / 2);
+    vec3 nc = slopeNormal(levelVertex(uLevel + 1, evenRel / 2));
     n = a >= 1.0 ? nc : mix(n, nc, a);
   }
   vec2 xz = (vec2(uLevels[uLevel].xy) + vec2(g) - vec2(odd) * a) * s;

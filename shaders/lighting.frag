@@ -1,7 +1,12 @@
 // Deferred lighting: reads the G-buffer, reconstructs the world position from depth, and shades one
 // light (the sun, or a point light when POINT_LIGHT is defined) with Cook-Torrance, shadowed by its
-// shadow map with PCF (the sun's cascades, cross-faded at their borders). Indirect light (sky ambient and, except on grass, sky specular) is scaled by
-// ambient occlusion and is never shadowed. Sky, aerial fog, ACES tone mapping and gamma end it.
+// shadow map with PCF (the sun's cascades, cross-faded at their borders). Indirect light (sky
+// ambient and, except on grass, sky specular) is scaled by ambient occlusion and is never shadowed.
+// The sky, aerial perspective, ACES tone mapping and gamma end it. The sky is an analytic dome
+// around the chosen sky colour: paler and brighter towards the horizon, a forward-scattering halo
+// around the sun (Henyey-Greenstein) and the sun's disc, tinted by the light's colour. Aerial
+// perspective fades distant ground into the sky's colour along the view, halo included, so haze
+// towards the sun glows; it reaches the horizon colour before the terrain's last level ends.
 #include "common.glsl"
 #include "pbr.glsl"
 
@@ -37,18 +42,42 @@ uniform vec2 uShadowTexel;     // 1 / shadow map size
 uniform float uShadowCover;    // metres from the camera the shadow map covers
 #endif
 
-// The sky's radiance, scaled so that after tone mapping the sky straight up shows about the
-// chosen sky colour; the horizon is paler, as haze makes it.
-vec3 skyRadiance(vec3 dir) {
-  float up = clamp(dir.y, -0.2, 1.0);
+// Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
+float phaseHG(float cosTheta, float g) {
+  float g2 = g * g;
+  return (1.0 - g2) / (4.0 * PI * pow(max(1.0 + g2 - 2.0 * g * cosTheta, 1e-4), 1.5));
+}
+
+// The sky's radiance without the sun's disc, scaled so that after tone mapping the sky straight up
+// shows about the chosen sky colour; the horizon is paler and brighter, as haze makes it.
+vec3 skyDome(vec3 dir) {
+  float up = clamp(dir.y, 0.0, 1.0);
   vec3 zenith = uSkyColor * 1.6;
-  vec3 horizon = mix(uSkyColor * 1.6, vec3(1.35, 1.32, 1.25), 0.45);
-  vec3 sky = mix(horizon, zenith, pow(max(up, 0.0), 0.5));
+  vec3 horizon = mix(uSkyColor * 1.6, vec3(1.45, 1.42, 1.36), 0.5);
+  vec3 sky = mix(horizon, zenith, pow(up, 0.45));
 #ifndef POINT_LIGHT
-  float s = max(dot(dir, uLightDir), 0.0);
-  sky += uLightColor * (pow(s, 900.0) * 3.0 + pow(s, 12.0) * 0.08);
+  float mu = dot(dir, uLightDir);
+  // The halo: strongest around the sun, wider and warmer near the horizon (longer air path).
+  float airmass = 1.0 / (max(up, 0.0) + 0.15);
+  sky += uLightColor * (phaseHG(mu, 0.78) * 0.09 + phaseHG(mu, 0.3) * 0.05) * min(airmass, 4.0) * 0.5;
 #endif
   return sky;
+}
+
+vec3 skyRadiance(vec3 dir) {
+  vec3 sky = skyDome(dir);
+#ifndef POINT_LIGHT
+  // The sun's disc (about half a degree across), with a soft rim.
+  float mu = dot(dir, uLightDir);
+  sky += uLightColor * smoothstep(0.99993, 0.99997, mu) * 12.0 * step(-0.02, uLightDir.y);
+#endif
+  return sky;
+}
+
+// How much of the colour at distance d the air replaces with its own: slow up close, complete by
+// the terrain's farthest level (3.8 km), so the ground never shows an edge against the sky.
+float aerialHaze(float d) {
+  return max(1.0 - exp(-pow(d / 1300.0, 1.25)), smoothstep(2900.0, 3700.0, d));
 }
 
 #ifndef POINT_LIGHT
@@ -168,9 +197,10 @@ void main() {
   }
 
   vec3 color = direct + indirect;
-  // Aerial perspective: distant hills fade into the horizon colour.
-  float fog = 1.0 - exp(-length(toCamera) * 0.0045);
-  color = mix(color, skyRadiance(normalize(vec3(-V.x, 0.02, -V.z))), fog);
+  // Aerial perspective: distant hills fade into the sky's colour just above the horizon in that
+  // direction (the halo included: the haze towards the sun glows in its colour).
+  float fog = aerialHaze(length(toCamera));
+  color = mix(color, skyDome(normalize(vec3(-V.x, 0.03, -V.z))), fog);
   outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
 #ifndef POINT_LIGHT
   if (uShadowDebug) {

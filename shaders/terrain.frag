@@ -45,8 +45,11 @@ void main() {
   ao = mix(ao, 0.7, far);
   // Past the blades: the meadow's canopy as a surface (normals leaning up like the blades', no
   // indirect specular, the blades' translucency).
-  float canopy = smoothstep(uGrassDistance - 25.0, uGrassDistance, d) * uGrassTint;
+  float canopy = smoothstep(uGrassDistance - 25.0, uGrassDistance - 5.0, d) * uGrassTint;
   mapped = normalize(mix(mapped, normalize(n + vec3(0.0, 1.5, 0.0)), canopy));
+  // ... and the blades' sheen and lighter tips, as a far field of blades shows them on average.
+  albedo = mix(albedo, vec3(0.1, 0.18, 0.06), canopy);
+  rough = mix(rough, 0.42, canopy);
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   outNormal = encodeNormal(mapped, step(0.5, canopy));

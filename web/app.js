@@ -14,6 +14,8 @@
 //   frameTimes()     milliseconds between frame starts since the last call
 //   heightAt(x, z)   terrain height in metres
 //   capture({ui})    Promise of {width, height, data: Uint8Array RGBA, rows top first}
+//   capture({coverage: true})  ... of the G-buffer's albedo at the scene resolution: alpha 255 on
+//                    geometry, 0 where the sky shows through (holes in the terrain)
 //   link()           a URL with every changed setting and the camera
 //   screenshot()     Promise of a PNG Blob of the scene without the panel
 //   glErrors()       GL errors raised since the last call (names)
@@ -118,6 +120,7 @@
         if (value === 'true') args.push('--benchmark');
       } else if (name === 'cameraPath') {
         if (value === 'bench') args.push('--camera-path');
+        else if (value === 'walk') args.push('--walk-path');
       } else if (!PAGE_PARAMS.has(name)) {
         pairs.push([clip(name), clip(value)]);
       }
@@ -192,8 +195,8 @@
     frameTimes() { return JSON.parse(call('grass_frame_times')); },
     heightAt(x, z) { return mod.ccall('grass_height_at', 'number', ['number', 'number'], [x, z]); },
     async capture(options) {
-      const withUi = !!(options && options.ui);
-      mod.ccall('grass_request_capture', null, ['number'], [withUi ? 1 : 0]);
+      const mode = options && options.coverage ? 2 : options && options.ui ? 1 : 0;
+      mod.ccall('grass_request_capture', null, ['number'], [mode]);
       await grass.frames(1);
       const ptr = mod.ccall('grass_capture_ptr', 'number', [], []);
       const width = mod.ccall('grass_capture_width', 'number', [], []);

@@ -23,8 +23,7 @@ double nowSeconds() {
 
 App::App() {
   terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed));
-  // The starting view: on a slope looking across the meadow, the sun from the side.
-  camera_.pose = {-8.0, 0.0, 22.0, 20.0f, -6.0f};
+  camera_.pose = kStartPose;
   camera_.settle(*terrain_, walkArea());
 }
 
@@ -125,7 +124,8 @@ void App::frame(const FrameInput& in) {
   // Input: look and walk.
   if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
   camera_.walk(in.move, dt, *terrain_, walkArea());
-  if (cameraPath_) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
+  if (cameraPath_ == CameraPath::Circle) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
+  if (cameraPath_ == CameraPath::Walk) camera_.setPose(scene::walkingPose(pathFrame_++, *terrain_));
 
   // The settings panel edits settings_ directly; what it changed is rebuilt below.
   renderer_.beginUiFrame();
@@ -143,7 +143,15 @@ void App::frame(const FrameInput& in) {
     view.historyOffset = historyNext_;
     for (int p = 0; p < render::kPassCount; ++p) view.gpuMs[p] = renderer_.timer().ms(p);
     view.gpuTimers = renderer_.timer().available();
-    if (panel_.draw(settings_, view) == ui::PanelAction::Reset) resetSettings();
+    view.x = camera_.pose.x;
+    view.z = camera_.pose.z;
+    view.endless = !settings_.reference;
+    const ui::PanelAction action = panel_.draw(settings_, view);
+    if (action == ui::PanelAction::Reset) resetSettings();
+    if (action == ui::PanelAction::ReturnToStart) {
+      camera_.pose = kStartPose;
+      camera_.settle(*terrain_, walkArea());
+    }
   }
   syncScene();
 

@@ -39,6 +39,8 @@ struct FrameStats {
 
 class App {
  public:
+  // The starting view: on a slope looking across the meadow, the sun from the side.
+  static constexpr scene::CameraPose kStartPose{-8.0, 0.0, 22.0, 20.0f, -6.0f};
 
   App();
   ~App();
@@ -71,11 +73,14 @@ class App {
   // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();
-  void setCameraPath(bool on) { cameraPath_ = on; }
+  // The benchmark's camera paths: a slow circle (scene::benchmarkPose) or a straight run east
+  // (scene::walkingPose); at most one is followed.
+  enum class CameraPath { None, Circle, Walk };
+  void setCameraPath(CameraPath path) { cameraPath_ = path; pathFrame_ = 0; }
   float heightAt(double x, double z) const { return terrain_->heightAt(x, z); }
   // Where the walker may go: the reference field, or the whole world.
   scene::WalkArea walkArea() const;
-  void requestCapture(bool withUi);
+  void requestCapture(bool withUi, bool coverage = false);
   const render::Capture& capture() const { return capture_; }
 
   const scene::Settings& settings() const { return settings_; }
@@ -110,7 +115,7 @@ class App {
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;
   std::string grassError_;
-  bool cameraPath_ = false;
+  CameraPath cameraPath_ = CameraPath::None;
   int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;

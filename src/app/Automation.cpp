@@ -54,9 +54,10 @@ void App::freeze(std::optional<float> t) {
   if (t) time_ = *t;
 }
 
-void App::requestCapture(bool withUi) {
+void App::requestCapture(bool withUi, bool coverage) {
   capture_.requested = true;
-  capture_.withUi = withUi;
+  capture_.withUi = withUi && !coverage;
+  capture_.coverage = coverage;
   capture_.ready = false;
 }
 

@@ -58,7 +58,8 @@ const char* usageText() {
          "  --screenshot out.png  save the last frame as PNG\n"
          "  --stats out.json      save the last frame's statistics as JSON\n"
          "  --benchmark           no vsync; wait for the GPU after every frame; record frame times\n"
-         "  --camera-path         walk the benchmark's fixed camera path\n"
+         "  --camera-path         walk the benchmark's fixed camera path (a circle)\n"
+         "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
          "  --help                this text\n";
 }
@@ -78,6 +79,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     if (a == "--help" || a == "-h") out.help = true;
     else if (a == "--benchmark") out.benchmark = true;
     else if (a == "--camera-path") out.cameraPath = true;
+    else if (a == "--walk-path") out.walkPath = true;
     else if (a == "--set") {
       if (!value(v)) return false;
       if (v.find('=') == std::string::npos) {

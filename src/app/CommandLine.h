@@ -20,7 +20,8 @@ struct CommandLine {
   std::string screenshot;            // --screenshot out.png (the last frame)
   std::string statsPath;             // --stats out.json (after the last frame)
   bool benchmark = false;            // --benchmark: no vsync, wait for the GPU after each frame
-  bool cameraPath = false;           // --camera-path: follow the benchmark's camera path
+  bool cameraPath = false;           // --camera-path: follow the benchmark's camera path (a circle)
+  bool walkPath = false;             // --walk-path: the benchmark's straight run east (scene::walkingPose)
   struct TimedSet {
     int frame;
     std::string pair;  // name=value

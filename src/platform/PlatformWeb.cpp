@@ -272,7 +272,8 @@ EMSCRIPTEN_KEEPALIVE const char* grass_frame_times() { return out(theApp().takeF
 EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
   return theApp().heightAt(x, z);
 }
-EMSCRIPTEN_KEEPALIVE void grass_request_capture(int withUi) { theApp().requestCapture(withUi != 0); }
+// mode: 0 the scene, 1 with the panel, 2 the G-buffer coverage (Capture::coverage).
+EMSCRIPTEN_KEEPALIVE void grass_request_capture(int mode) { theApp().requestCapture(mode == 1, mode == 2); }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {
   const auto& c = theApp().capture();
   return c.ready ? c.rgba.data() : nullptr;

@@ -1,8 +1,11 @@
 // The endless terrain on the GPU (scene/Clipmap.h has the scheme): one (N + 1)^2 grid of vertices
 // shared by every level, index ranges for level 0's whole window and for the 9 ring shapes of the
-// others, and the levels' heights in one toroidal RGBA32F 2D array texture (a layer per level, each
-// texel the four corner heights of a cell, so a blade root needs one fetch). update() computes only
-// the samples a move made new and uploads only the texels they touch.
+// others, each cut into 4 x 4 blocks that are culled on their own (a level surrounds the camera, so
+// most of it is behind or beside the view), and the levels' heights in one toroidal RGBA32F 2D
+// array texture (a layer per level, each texel the four corner heights of a cell, so a blade root
+// needs one fetch), and a second one whose texels hold each grid point's height and slope, so a
+// terrain vertex needs one fetch too (two more where it morphs). update() computes only the samples
+// a move made new and uploads only the texels they touch.
 #pragma once
 
 #include "gfx/Mesh.h"
@@ -31,20 +34,29 @@ class ClipmapTerrain {
 
   // The defines of a program that includes clipmap.glsl.
   static std::vector<std::string> defines();
-  // Binds the heights to `unit` and sets uHeights and uLevels for a render origin.
+  // Binds the corner heights to `unit` and the vertex heights and slopes to `unit` + 1, and sets
+  // uHeights, uVertices and uLevels for a render origin.
   void bind(const gfx::Program& p, int unit, const scene::Clipmap& clipmap, const glm::dvec3& origin) const;
-  // Draws every level whose box meets `frustum` with `p` (a clipmap.vert program, bound by bind());
-  // returns the levels drawn.
+  // Draws the blocks of levels [firstLevel, lastLevel] whose box meets `frustum` with `p` (a
+  // clipmap.vert program, bound by bind()); returns the blocks drawn.
   int draw(const gfx::Program& p, const scene::Clipmap& clipmap, const glm::dvec3& origin, const scene::Frustum& frustum,
-           DrawCounters& counters) const;
-  // A level's box relative to the render origin.
-  static scene::Aabb levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin);
+           DrawCounters& counters, int firstLevel = 0, int lastLevel = scene::kClipmapLevels - 1) const;
+  // A level's box relative to the render origin, or one of its 4 x 4 blocks.
+  static scene::Aabb levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, int block = -1);
+  static constexpr int kBlocks = 4;  // per side
   std::uint64_t samplesComputed() const { return samplesComputed_; }
 
  private:
+  // Fills the texels [x0, x1) x [z0, z1) of a level of `texture` with `fill(x, z, rgba)` and uploads them.
+  template <typename Fill>
+  void upload(const gfx::Texture& texture, int level, std::int64_t x0, std::int64_t z0, std::int64_t x1, std::int64_t z1,
+              Fill fill);
+
   std::unique_ptr<gfx::Mesh> grid_;
-  std::size_t first_[10] = {}, count_[10] = {};  // [0]: level 0 whole; [1 + v]: ring shape v
-  gfx::Texture heights_{gfx::NoCreate};
+  // [shape][block]: shape 0 is level 0's whole window, 1 + v ring shape v; blocks row by row.
+  std::size_t first_[10][kBlocks * kBlocks] = {}, count_[10][kBlocks * kBlocks] = {};
+  gfx::Texture heights_{gfx::NoCreate};   // per cell: corner heights h00, h10, h01, h11
+  gfx::Texture vertices_{gfx::NoCreate};  // per grid point: height, dh/dx, dh/dz (central differences)
   std::vector<float> samples_;    // per level, T x T toroidal
   std::vector<float> staging_;    // RGBA texels of one upload
   std::uint64_t samplesComputed_ = 0;

@@ -59,6 +59,11 @@ void GBuffer::bindForWriting() const {
   glViewport(0, 0, width_, height_);
 }
 
+void GBuffer::bindAlbedoForReading() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+}
+
 void GBuffer::bindTextures(int firstUnit) const {
   albedo_.bind(firstUnit);
   normal_.bind(firstUnit + 1);

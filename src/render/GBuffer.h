@@ -17,6 +17,8 @@ class GBuffer {
   void release();
 
   void bindForWriting() const;
+  // Binds the albedo target for glReadPixels (its alpha is 1 on geometry, 0 on the sky).
+  void bindAlbedoForReading() const;
   void bindTextures(int firstUnit) const;  // albedo, normal, material, depth on consecutive units
 
   int width() const { return width_; }

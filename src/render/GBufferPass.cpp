@@ -88,8 +88,15 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     ctx.bladesDrawn += ctx.counters.instances - before;
   }
 
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
+  // The clipmap's morph makes slivers of the triangles it is collapsing; snapped to the rasterizer's
+  // sub-pixel grid a sliver can turn over, and culled it would leave a pinhole of sky. So the
+  // endless terrain is drawn two-sided (its back faces are hidden behind front faces anyway).
+  if (ctx.reference()) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
   const gfx::Program& t = ctx.reference() ? terrain_ : clipmap_;
   t.use();
   t.set("uViewProj", ctx.viewProj);

@@ -105,6 +105,11 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   timer_.begin(kPassGBuffer);
   gbufferPass_.render(ctx, gbuffer_, terrain_, clipmap_, grass_);
   timer_.end(kPassGBuffer);
+  if (capture && capture->requested && capture->coverage) {
+    gbuffer_.bindAlbedoForReading();
+    readBack(*capture, ctx.width, ctx.height);
+    gfx::Framebuffer::bindDefault();
+  }
 
   // 3. Deferred lighting into the scene target.
   timer_.begin(kPassLighting);
@@ -115,7 +120,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   timer_.begin(kPassPost);
   post_.render(ctx, gbuffer_, outWidth, outHeight);
   timer_.end(kPassPost);
-  if (capture && capture->requested && !capture->withUi) readBack(*capture, outWidth, outHeight);
+  if (capture && capture->requested && !capture->withUi && !capture->coverage) readBack(*capture, outWidth, outHeight);
 
   // 5. The settings panel.
   timer_.begin(kPassUi);

@@ -9,7 +9,8 @@
 //                present into the default framebuffer at the output size (PostPass.h)
 //   5. ui        the ImGui panel on top, at the output size
 // A capture (for screenshots and tests) reads the default framebuffer back after pass 4 (scene
-// only) or pass 5 (with the panel), in the same frame, as WebGL requires.
+// only) or pass 5 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
+// the G-buffer after pass 2.
 #pragma once
 
 #include "gfx/GpuTimer.h"
@@ -34,6 +35,9 @@ namespace render {
 struct Capture {
   bool requested = false;
   bool withUi = false;
+  // The G-buffer's albedo target at the scene resolution instead of the picture: alpha is 1 where
+  // geometry was drawn and 0 where the sky shows (the tests look for holes in the terrain with it).
+  bool coverage = false;
   bool ready = false;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // row 0 at the top

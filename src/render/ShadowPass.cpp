@@ -138,8 +138,13 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   const bool reference = ctx.reference();
   const scene::Frustum frustum(viewProj);
 
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
+  // Two-sided for the clipmap, as in the G-buffer pass (GBufferPass.cpp: morphing slivers).
+  if (reference) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
   const gfx::Program& tp = reference ? (point ? terrainPoint_ : terrainSun_) : (point ? clipmapPoint_ : clipmapSun_);
   tp.use();
   tp.set("uViewProj", viewProj);
@@ -153,7 +158,15 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     // The morph follows the camera, as on screen, so the shadow's terrain is the drawn terrain.
     tp.set("uCameraPos", ctx.camera.position());
     clipmap.bind(tp, 2, ctx.clipmap, ctx.origin);
-    clipmap.draw(tp, ctx.clipmap, ctx.origin, frustum, ctx.counters);
+    // Levels beyond the first one that holds every caster the map needs add nothing to it.
+    const scene::Aabb casters = casterBox(ctx, map_.coverDistance);
+    int last = 0;
+    while (last + 1 < scene::kClipmapLevels) {
+      const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin);
+      if (b.lo.x <= casters.lo.x && b.lo.z <= casters.lo.z && b.hi.x >= casters.hi.x && b.hi.z >= casters.hi.z) break;
+      ++last;
+    }
+    clipmap.draw(tp, ctx.clipmap, ctx.origin, frustum, ctx.counters, 0, point ? scene::kClipmapLevels - 1 : last);
   }
   if (!withGrass) return;
 

@@ -34,7 +34,7 @@ class Camera {
   static constexpr float kFastFactor = 3.0f;
   static constexpr float kFovY = 60.0f;      // degrees
   static constexpr float kNear = 0.05f;
-  static constexpr float kFar = 6000.0f;  // beyond the terrain's outermost level (4 km), hidden by haze
+  static constexpr float kFar = 6000.0f;  // beyond the corners of the terrain's outermost level (3.8 km out), hidden by haze
 
   CameraPose pose;
 

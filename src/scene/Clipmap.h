@@ -26,17 +26,20 @@
 
 namespace scene {
 
-inline constexpr int kClipmapLevels = 8;        // level 7: 64 m spacing, out to 4 km from the walker
-inline constexpr int kClipmapQuads = 128;       // N: quads per level side (even, multiple of 4)
+inline constexpr int kClipmapLevels = 8;        // level 7: 64 m spacing, out to 3.8 km from the walker
+inline constexpr int kClipmapQuads = 120;       // N: quads per level side (even, multiple of 4)
 inline constexpr int kClipmapMargin = 2;        // samples kept beyond each window side (normals need 2)
-inline constexpr int kClipmapTexels = 136;      // texels per side of a level's toroidal texture (>= N + 1 + 2 margins)
+// Texels per side of a level's toroidal texture (>= N + 1 + 2 margins); a power of two, so the
+// shaders wrap with a mask (integer division is slow on software GPUs).
+inline constexpr int kClipmapTexels = 128;
 // Morph band of every level, in its own grid spacings of Chebyshev distance from the camera: 0 up
-// to kMorphStart, 1 from kMorphEnd. The window border is at least N/2 - 1 = 63 spacings away (morph
-// 1 there), and at most N/2 + 1 = 65 fine spacings = 32.5 coarse ones (the coarse level's morph 0).
-inline constexpr float kMorphStart = 40.0f;
-inline constexpr float kMorphEnd = 60.0f;
+// to kMorphStart, 1 from kMorphEnd. The window border is at least N/2 - 1 = 59 spacings away (morph
+// 1 there), and at most N/2 + 1 = 61 fine spacings = 30.5 coarse ones (the coarse level's morph 0).
+inline constexpr float kMorphStart = 36.0f;
+inline constexpr float kMorphEnd = 55.0f;
 static_assert(kClipmapQuads % 4 == 0, "windows must be even and centred holes integral");
 static_assert(kClipmapTexels >= kClipmapQuads + 1 + 2 * kClipmapMargin, "texture must hold the window and margins");
+static_assert((kClipmapTexels & (kClipmapTexels - 1)) == 0, "the toroidal wrap is a mask");
 static_assert(kMorphEnd < kClipmapQuads / 2 - 1, "morph must end before the window border");
 static_assert(kMorphStart > (kClipmapQuads / 2 + 1) * 0.5f, "morph must start beyond the inner level's border");
 
@@ -63,10 +66,7 @@ struct SampleRect {
 };
 
 // The toroidal texel that holds grid index g of a level.
-inline int toroidal(std::int64_t g) {
-  const std::int64_t m = g % kClipmapTexels;
-  return static_cast<int>(m < 0 ? m + kClipmapTexels : m);
-}
+inline int toroidal(std::int64_t g) { return static_cast<int>(g & (kClipmapTexels - 1)); }
 
 // Where the levels' windows are, and which samples each step of the walker makes new.
 class Clipmap {

@@ -68,6 +68,13 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
                 std::max(view.gpuMs[0], 0.0f), std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f),
                 std::max(view.gpuMs[4], 0.0f), std::max(view.gpuMs[3], 0.0f));
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
+  const double walked = std::sqrt(view.x * view.x + view.z * view.z);
+  ImGui::Text("At x %.0f m, z %.0f m (%.2f km out)%s", view.x, view.z, walked / 1000.0,
+              view.endless ? "" : ", in the report's field");
+  if (walked > 200.0) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Back to the start")) action = PanelAction::ReturnToStart;
+  }
   ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
                                         : "Click the scene (or press F) to walk and look");
 
@@ -95,11 +102,13 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
       s.bladeCount = std::clamp<std::int64_t>(blades, 0, scene::kMaxBlades);
     ImGui::SliderFloat("Wind direction", &s.windDirection, -180.0f, 180.0f, "%.0f deg");
     ImGui::SliderFloat("Wind speed", &s.windSpeed, 0.0f, 20.0f, "%.1f m/s");
-    if (ImGui::SliderFloat("Field size", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",
+    // The meadow is endless; the blades are counted per square of this side (the density), and
+    // reference mode draws a field of this size.
+    if (ImGui::SliderFloat("Per square of", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",
                            ImGuiSliderFlags_Logarithmic))
       s.terrainSize = std::clamp(s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize);
     ImGui::Checkbox("Trampling (blades bend away from your feet)", &s.trampling);
-    ImGui::Checkbox("Reference mode (the report's renderer)", &s.reference);
+    ImGui::Checkbox("Reference mode (the report's finite field)", &s.reference);
     int seed = static_cast<int>(s.seed);
     if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
   }

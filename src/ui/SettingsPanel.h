@@ -21,9 +21,11 @@ struct PanelView {
   int historyOffset = 0;           // index of the oldest entry
   std::string renderer;
   std::string error;
+  double x = 0.0, z = 0.0;  // the walker's world position, metres
+  bool endless = true;      // false in reference mode (the report's finite field)
 };
 
-enum class PanelAction { None, Reset };
+enum class PanelAction { None, Reset, ReturnToStart };
 
 class SettingsPanel {
  public:

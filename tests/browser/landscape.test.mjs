@@ -1,0 +1,269 @@
+// The endless landscape: walking kilometres in every direction keeps ground under the horizon with
+// flat frame times and a steady heap; the same place gives the same picture after walking away and
+// back; 100 km out the meadow looks and holds still like at the start; a slow turn and walks across
+// every terrain level's window steps show no holes and no pops.
+//
+// Holes are found in the G-buffer (grass.capture({coverage: true})): a pixel of the lower half of the
+// frame that no geometry covered is sky seen through the terrain.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { compare, greenFraction } from '../lib/pixels.mjs';
+import { GOLDEN, query } from '../lib/scenes.mjs';
+
+let browser, server;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const W = 320, H = 180;
+
+// Pixels of the frame below row `from` (a fraction; the lower half by default) that no geometry
+// covered: the sky shows through.
+async function holes(page, from = 0.5) {
+  const alpha = await page.evaluate(async () => {
+    const c = await window.grass.capture({ coverage: true });
+    const a = new Uint8Array(c.width * c.height);
+    for (let i = 0; i < a.length; ++i) a[i] = c.data[i * 4 + 3];
+    let s = '';
+    for (let i = 0; i < a.length; i += 0x8000) s += String.fromCharCode.apply(null, a.subarray(i, i + 0x8000));
+    return { width: c.width, height: c.height, b64: btoa(s) };
+  });
+  const a = Buffer.from(alpha.b64, 'base64');
+  let n = 0;
+  for (let y = Math.floor(alpha.height * from); y < alpha.height; ++y)
+    for (let x = 0; x < alpha.width; ++x) if (a[y * alpha.width + x] === 0) ++n;
+  return n;
+}
+
+const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
+
+async function open(settings, camera = GOLDEN.camera, extra = '') {
+  const url = `${server.url}?probe=false&benchmark=true&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, ...settings })}` +
+    `&camera=${camera.x},0,${camera.z},${camera.yaw},${camera.pitch}${extra}`;
+  return openPage(browser, url, { width: W, height: H });
+}
+
+// Moves the camera and draws `frames` frames; returns the capture and the frames' times.
+async function at(page, camera, frames = 2) {
+  await page.evaluate(async ({ camera, frames }) => {
+    window.grass.camera(camera);
+    await window.grass.frames(frames);
+  }, { camera, frames });
+  return capture(page);
+}
+
+test('walking 2 km east, north, west and south keeps ground below the horizon, frame times flat and the heap steady', async (t) => {
+  // Few blades: the frame is then cheap, and any cost of moving the rings and tiles stands out.
+  const p = await open({ bladeCount: 30000 });
+  try {
+    const { page } = p;
+    await page.evaluate(() => window.grass.frames(4));
+    const heap0 = await page.evaluate(() => window.grass.memory());
+    await page.evaluate(() => window.grass.frameTimes());
+    const legs = [[1, 0, 90], [0, -1, 0], [-1, 0, -90], [0, 1, 180]];  // east, north, west, south
+    let x = GOLDEN.camera.x, z = GOLDEN.camera.z;
+    const holed = [];
+    const times = [];
+    for (const [dx, dz, yaw] of legs)
+      for (let s = 0; s < 10; ++s) {
+        x += dx * 200;
+        z += dz * 200;
+        await at(page, { x, z, yaw, pitch: -6 }, 3);
+        const n = await holes(page);
+        if (n) holed.push(`${n} px at (${x}, ${z})`);
+        const ft = await page.evaluate(() => window.grass.frameTimes());
+        ft.forEach((ms, i) => times.push({ ms, at: `(${x}, ${z}) frame ${i}` }));
+      }
+    // ...and a few real steps with the keyboard (KeyW, the physical key).
+    const before = await page.evaluate(() => window.grass.camera());
+    await page.keyboard.down('KeyW');
+    await page.evaluate(() => window.grass.frames(6));
+    await page.keyboard.up('KeyW');
+    const walked = await page.evaluate(() => window.grass.camera());
+    assert.ok(Math.hypot(walked.x - before.x, walked.z - before.z) > 0.05, 'the key walked the camera');
+    const after = await holes(page);
+    if (after) holed.push(`${after} px after walking with the keyboard`);
+    (await page.evaluate(() => window.grass.frameTimes())).forEach((ms, i) => times.push({ ms, at: `keyboard frame ${i}` }));
+
+    assert.deepEqual(holed, [], 'no sky below the horizon');
+    const m = median(times.map((f) => f.ms));
+    const longest = [...times].sort((a, b) => b.ms - a.ms).slice(0, 4);
+    const msg = `${times.length} frames: median ${m.toFixed(1)} ms, longest ` + longest.map((f) => `${f.ms.toFixed(0)} ms at ${f.at}`).join(', ');
+    t.diagnostic(msg);
+    assert.ok(longest[0].ms <= 2 * m, msg);
+    const heap1 = await page.evaluate(() => window.grass.memory());
+    assert.equal(heap1.heapBytes, heap0.heapBytes, 'the wasm heap did not grow');
+    assert.ok(heap1.usedBytes - heap0.usedBytes < 512 * 1024,
+      `malloc'd bytes grew by ${heap1.usedBytes - heap0.usedBytes} over 8 km`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('the same place gives the same picture after walking 500 m away and back', async () => {
+  const p = await open({});
+  try {
+    const { page } = p;
+    const a = await at(page, GOLDEN.camera, 3);
+    for (let s = 1; s <= 5; ++s) await at(page, { ...GOLDEN.camera, x: GOLDEN.camera.x + 100 * s }, 1);
+    for (let s = 4; s >= 1; --s) await at(page, { ...GOLDEN.camera, x: GOLDEN.camera.x + 100 * s }, 1);
+    const b = await at(page, GOLDEN.camera, 3);
+    const d = compare(a, b);
+    assert.ok(d.meanAbs < 1, `mean difference ${d.meanAbs.toFixed(3)} after walking away and back`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+// The near meadow's green cover at a place: the mean over four views looking down in the four
+// directions (so the lie of the land there matters less than the blades).
+async function nearGreen(page, x, z) {
+  let sum = 0;
+  for (const yaw of [0, 90, 180, 270]) sum += greenFraction(await at(page, { x, z, yaw, pitch: -40 }, 2), NEAR);
+  return sum / 4;
+}
+const NEAR = { x0: 0, y0: 0.4, x1: 1, y1: 1 };
+
+test('100 km from the start the near blades look like those at the start and hold still', async (t) => {
+  const p = await open({});
+  try {
+    const { page } = p;
+    const g0 = await nearGreen(page, GOLDEN.camera.x, GOLDEN.camera.z);
+    const results = [];
+    for (const x of [10000, 100000]) {
+      const g1 = await nearGreen(page, GOLDEN.camera.x + x, GOLDEN.camera.z);
+      const a = await at(page, { ...GOLDEN.camera, x: GOLDEN.camera.x + x }, 3);
+      const b = await at(page, { ...GOLDEN.camera, x: GOLDEN.camera.x + x }, 2);
+      const still = compare(a, b).meanAbs;
+      results.push(`${x / 1000} km: green ${(g1 * 100).toFixed(1)} % (start ${(g0 * 100).toFixed(1)} %), frame to frame ${still.toFixed(3)}`);
+      // Within 5 percentage points of the start's near-grass cover.
+      assert.ok(Math.abs(g1 - g0) <= 0.05, results.at(-1));
+      // A frozen clock and a still camera draw the same frame: nothing jitters.
+      assert.ok(still < 0.05, results.at(-1));
+    }
+    t.diagnostic(results.join('; '));
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a slow turn and walks across every terrain level\'s window steps show no holes and no pops', async (t) => {
+  const p = await open({ antiAliasing: 'taa', bladeCount: 30000 });
+  try {
+    const { page } = p;
+    const holed = [];
+    for (let yaw = 0; yaw < 360; yaw += 15) {
+      await at(page, { ...GOLDEN.camera, yaw }, 1);
+      const n = await holes(page);
+      if (n) holed.push(`${n} px at yaw ${yaw}`);
+    }
+    assert.deepEqual(holed, [], 'no sky through the terrain while turning');
+
+    // Level l's window steps where x / 2^l crosses n + 0.5: walking 2 m across x = 8, 16, 32 and 64
+    // steps levels 4, 5, 6 and 7 (and the finer ones several times on the way).
+    const band = { y0: 0.3, y1: 0.6 };  // the far terrain and the horizon
+    const crop = (img) => {
+      const r0 = Math.floor(band.y0 * img.height), r1 = Math.ceil(band.y1 * img.height);
+      return { width: img.width, height: r1 - r0, data: img.data.subarray(r0 * img.width * 4, r1 * img.width * 4) };
+    };
+    const report = [];
+    for (const cx of [8, 16, 32, 64]) {
+      const diffs = [];
+      let prev = null;
+      for (let s = -5; s <= 5; ++s) {
+        const img = await at(page, { x: cx + 0.2 * s, z: 22, yaw: 90, pitch: 0 }, s === -5 ? 8 : 2);
+        // Looking level, the rows just below the middle reach the terrain's far end (3.8 km).
+        const n = await holes(page, 0.55);
+        if (n) holed.push(`${n} px walking at x ${cx + 0.2 * s}`);
+        if (prev) diffs.push(compare(crop(prev), crop(img)).meanAbs);
+        prev = img;
+      }
+      const excess = Math.max(...diffs) - median(diffs);
+      report.push(`x ${cx}: steps ${diffs.map((d) => d.toFixed(2)).join(' ')}, pop ${excess.toFixed(2)}`);
+      // A pop would stand out of the steady change of a slow walk by more than TAA's residual
+      // flicker (2.2 of 255 in the antialias test's sub-pixel turn).
+      assert.ok(excess <= 2.2, report.at(-1));
+    }
+    t.diagnostic(report.join('; '));
+    assert.deepEqual(holed, [], 'no sky through the terrain while walking across level steps');
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+// The ground's distance along the view for pixels of a frame (every 8th column), by marching the
+// terrain the walker stands on (grass.heightAt) along each pixel's ray; -1 where no ground is hit
+// within 160 m, and pixels within 2 rows of such a pixel (where anti-aliasing blends in the sky).
+async function groundDistances(page, width, height) {
+  return page.evaluate(({ W, H }) => {
+    const g = window.grass, c = g.camera();
+    const rad = Math.PI / 180, tanY = Math.tan(30 * rad), tanX = tanY * W / H;
+    const yw = c.yaw * rad, pt = c.pitch * rad;
+    const f = [Math.cos(pt) * Math.sin(yw), Math.sin(pt), -Math.cos(pt) * Math.cos(yw)];
+    const r = [Math.cos(yw), 0, Math.sin(yw)];
+    const u = [r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]];
+    const cols = [];
+    for (let x = 4; x < W; x += 8) {
+      const d = new Array(H).fill(-1);
+      for (let y = 0; y < H; ++y) {
+        const sx = ((x + 0.5) / W * 2 - 1) * tanX, sy = (1 - (y + 0.5) / H * 2) * tanY;
+        const v = [f[0] + r[0] * sx + u[0] * sy, f[1] + r[1] * sx + u[1] * sy, f[2] + r[2] * sx + u[2] * sy];
+        const n = Math.hypot(v[0], v[1], v[2]);
+        for (let t = 1; t < 160; t += 0.5) {
+          const px = c.x + v[0] / n * t, py = c.y + v[1] / n * t, pz = c.z + v[2] / n * t;
+          if (py <= g.heightAt(px, pz)) { d[y] = t * Math.hypot(v[0], v[2]) / n; break; }
+        }
+      }
+      for (let y = H - 1; y >= 0; --y) if (d[y] < 0) for (let k = 1; k <= 2 && y + k < H; ++k) d[y + k] = -1;
+      cols.push({ x, d });
+    }
+    return cols;
+  }, { W: width, H: height });
+}
+
+test('beyond the last blades the ground wears the meadow: no line where the blades stop', async (t) => {
+  const width = 640, height = 360;
+  const url = `${server.url}?probe=false&time=${GOLDEN.time}&${query(GOLDEN.settings)}`;
+  const p = await openPage(browser, url, { width, height });
+  try {
+    const { page } = p;
+    const report = [];
+    // Looking across the meadow from the start, where the grass distance (90 m) falls on open ground.
+    for (const yaw of [20, 60]) {
+      const img = await at(page, { ...GOLDEN.camera, yaw, pitch: -3 }, 3);
+      const cols = await groundDistances(page, width, height);
+      const sums = { before: [0, 0, 0, 0], after: [0, 0, 0, 0] };
+      for (const { x, d } of cols)
+        d.forEach((dist, y) => {
+          const side = dist >= 78 && dist < 88 ? 'before' : dist >= 92 && dist < 102 ? 'after' : null;
+          if (!side) return;
+          for (let dx = -4; dx < 4; ++dx) {
+            const i = (y * width + x + dx) * 4;
+            for (let c = 0; c < 3; ++c) sums[side][c] += img.data[i + c];
+            sums[side][3] += 1;
+          }
+        });
+      const mean = (s) => s.slice(0, 3).map((v) => v / s[3]);
+      const a = mean(sums.before), b = mean(sums.after);
+      report.push(`yaw ${yaw}: 78-88 m ${a.map((v) => v.toFixed(1)).join('/')} (${sums.before[3]} px), ` +
+        `92-102 m ${b.map((v) => v.toFixed(1)).join('/')} (${sums.after[3]} px)`);
+      assert.ok(sums.before[3] > 500 && sums.after[3] > 500, `both sides of the grass distance in view: ${report.at(-1)}`);
+      // Within 4 of 255 per channel on either side of the line where the blades stop.
+      for (let c = 0; c < 3; ++c) assert.ok(Math.abs(a[c] - b[c]) <= 4, report.at(-1));
+    }
+    t.diagnostic(report.join('; '));
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
