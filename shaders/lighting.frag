@@ -204,10 +204,12 @@ void main() {
   outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
 #ifndef POINT_LIGHT
   if (uShadowDebug) {
+    // Past the last cascade (and past the shadow's reach) nothing is tinted.
     int i = cascadeAt(viewDepth);
+    bool covered = i < uCascadeCount && length(toCamera) < uShadowCover;
     vec3 tint = i == 0 ? vec3(1.0, 0.15, 0.1) : i == 1 ? vec3(0.1, 1.0, 0.15) : i == 2 ? vec3(0.15, 0.3, 1.0)
-              : i == 3 ? vec3(1.0, 0.9, 0.05) : outColor.rgb;
-    outColor.rgb = mix(outColor.rgb, tint, 0.45);
+              : vec3(1.0, 0.9, 0.05);
+    if (covered) outColor.rgb = mix(outColor.rgb, tint, 0.45);
   }
 #endif
 }

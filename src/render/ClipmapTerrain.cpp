@@ -76,7 +76,7 @@ void ClipmapTerrain::update(const scene::Terrain& terrain, const scene::Clipmap&
   };
   for (const scene::SampleRect& r : dirty)
     for (std::int64_t z = r.z0; z < r.z1; ++z)
-      for (std::int64_t x = r.x0; x < r.x1; ++x) sample(r.level, x, z) = terrain.gridHeight(x << r.level, z << r.level);
+      for (std::int64_t x = r.x0; x < r.x1; ++x) sample(r.level, x, z) = terrain.gridHeight(x * (std::int64_t{1} << r.level), z * (std::int64_t{1} << r.level));
   for (const scene::SampleRect& r : dirty) samplesComputed_ += static_cast<std::uint64_t>(r.count());
 
   // Texels that read a changed sample: a cell reads its +1 corners, a vertex its +-1 neighbours.
@@ -166,7 +166,8 @@ int ClipmapTerrain::draw(const gfx::Program& p, const scene::Clipmap& clipmap, c
     for (int b = 0; b < kBlocks * kBlocks; ++b) {
       if (count_[shape][b] == 0 || !frustum.intersects(levelBox(clipmap, l, origin, b))) continue;
       grid_->drawRange(0, first_[shape][b], count_[shape][b]);
-      counters.add(1, count_[shape][b]);
+      counters.drawCalls += 1;  // not instances: those count grass
+      counters.vertices += count_[shape][b];
       ++drawn;
     }
   }

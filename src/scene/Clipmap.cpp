@@ -61,7 +61,8 @@ std::vector<glm::ivec2> ringQuads(int variant) {
 
 namespace {
 float levelSample(const Terrain& t, int level, std::int64_t i, std::int64_t j) {
-  return t.gridHeight(i << level, j << level);
+  const std::int64_t step = std::int64_t{1} << level;  // i * 2^level: i may be negative
+  return t.gridHeight(i * step, j * step);
 }
 }  // namespace
 

@@ -32,11 +32,12 @@ export const query = (s) => Object.entries(s).map(([k, v]) => `${k}=${encodeURIC
 // blades are a pixel or two wide at 320x180.
 export const FAR_BLADES = { x0: 0.0, y0: 0.42, x1: 1.0, y1: 0.6 };
 
-// Blade tips against the sky: standing below a crest 6.5 m ahead (found by marching the terrain of
-// seed 1337), the blades on it stand against the sky with nothing behind them.
+// Blade tips against the sky: the endless meadow's hills are too gentle to put near blades against
+// the sky, so this view uses the report's finite field (reference mode, the same blade shaders): at
+// its east edge, looking down past the last blades over the edge of the terrain (seed 1337).
 export const SKYLINE = {
-  camera: { x: -60, y: 0, z: -50, yaw: -90, pitch: 1 },
-  settings: { seed: 1337, ui: false },
-  region: { x0: 0.25, y0: 0.4, x1: 1.0, y1: 0.6 },  // blade tips over the sky
+  camera: { x: 48.6, y: 0, z: -8, yaw: 90, pitch: -30 },
+  settings: { seed: 1337, ui: false, reference: true },
+  region: { x0: 0.0, y0: 0.35, x1: 1.0, y1: 0.7 },  // blade tips over the sky
   sky: { x0: 0.0, y0: 0.05, x1: 1.0, y1: 0.2 },
 };
