@@ -5,7 +5,9 @@
 
 #include "render/Renderer.h"
 #include "scene/Camera.h"
+#include "scene/Clipmap.h"
 #include "scene/GrassField.h"
+#include "scene/Meadow.h"
 #include "scene/Settings.h"
 #include "scene/Terrain.h"
 #include "ui/SettingsPanel.h"
@@ -37,6 +39,8 @@ struct FrameStats {
 
 class App {
  public:
+  // The starting view: on a slope looking across the meadow, the sun from the side.
+  static constexpr scene::CameraPose kStartPose{-8.0, 0.0, 22.0, 20.0f, -6.0f};
 
   App();
   ~App();
@@ -69,9 +73,14 @@ class App {
   // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();
-  void setCameraPath(bool on) { cameraPath_ = on; }
-  float heightAt(float x, float z) const { return terrain_->heightAt(x, z); }
-  void requestCapture(bool withUi);
+  // The benchmark's camera paths: a slow circle (scene::benchmarkPose) or a straight run east
+  // (scene::walkingPose); at most one is followed.
+  enum class CameraPath { None, Circle, Walk };
+  void setCameraPath(CameraPath path) { cameraPath_ = path; pathFrame_ = 0; }
+  float heightAt(double x, double z) const { return terrain_->heightAt(x, z); }
+  // Where the walker may go: the reference field, or the whole world.
+  scene::WalkArea walkArea() const;
+  void requestCapture(bool withUi, bool coverage = false);
   const render::Capture& capture() const { return capture_; }
 
   const scene::Settings& settings() const { return settings_; }
@@ -81,13 +90,20 @@ class App {
 
  private:
   void syncScene();  // rebuilds what the changed settings invalidate
-  void buildTerrain();
 
   scene::Settings settings_;
   scene::Settings built_;  // the settings the GPU scene was built from
   std::unique_ptr<scene::Terrain> terrain_;
   scene::GrassLayout layout_{0, 100.0f, 0};
-  std::vector<scene::Aabb> tileBounds_;
+  // Reference mode: the report's finite field and its tiles; optimized mode: the meadow's tiles
+  // around the walker and the endless terrain's clipmap.
+  std::unique_ptr<scene::HeightGrid> field_;
+  std::vector<scene::MeadowTile> fieldTiles_;
+  scene::Meadow meadow_;
+  scene::Clipmap clipmap_;
+  std::vector<scene::SampleRect> dirty_;
+  glm::dvec3 origin_{0.0};
+  std::size_t tileCount_ = 0;  // grass tiles within reach this frame
   scene::Camera camera_;
   render::Renderer renderer_;
   ui::SettingsPanel panel_;
@@ -99,7 +115,7 @@ class App {
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;
   std::string grassError_;
-  bool cameraPath_ = false;
+  CameraPath cameraPath_ = CameraPath::None;
   int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;

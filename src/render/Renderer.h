@@ -2,16 +2,19 @@
 //   0. trail     the trampling trail around the camera (one small full-screen pass, untimed)
 //   1. shadow    depth from the light, into the light's shadow map(s)
 //   2. gbuffer   terrain and grass into albedo / normal / material / depth, at the scene
-//                resolution (output size x renderScale)
+//                resolution (output size x renderScale); the endless terrain is a clipmap whose
+//                heights are refreshed (only where the walker moved) before the passes
 //   3. lighting  full-screen deferred shading, sky and fog into the offscreen scene target
 //   4. post      anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
 //                present into the default framebuffer at the output size (PostPass.h)
 //   5. ui        the ImGui panel on top, at the output size
 // A capture (for screenshots and tests) reads the default framebuffer back after pass 4 (scene
-// only) or pass 5 (with the panel), in the same frame, as WebGL requires.
+// only) or pass 5 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
+// the G-buffer after pass 2.
 #pragma once
 
 #include "gfx/GpuTimer.h"
+#include "render/ClipmapTerrain.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
 #include "render/GBufferPass.h"
@@ -32,6 +35,9 @@ namespace render {
 struct Capture {
   bool requested = false;
   bool withUi = false;
+  // The G-buffer's albedo target at the scene resolution instead of the picture: alpha is 1 where
+  // geometry was drawn and 0 where the sky shows (the tests look for holes in the terrain with it).
+  bool coverage = false;
   bool ready = false;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // row 0 at the top
@@ -45,7 +51,13 @@ class Renderer {
   bool create(std::string& error);
   void release();
 
-  void setTerrain(const scene::Terrain& terrain, int tilesPerSide);
+  // Reference mode: the field's mesh (nullptr: none, optimized mode).
+  void setField(const scene::HeightGrid* grid);
+  // The endless terrain: refills the clipmap samples a move made new (all after invalidate()).
+  void updateClipmap(const scene::Terrain& terrain, const scene::Clipmap& clipmap, const std::vector<scene::SampleRect>& dirty) {
+    clipmap_.update(terrain, clipmap, dirty);
+  }
+  const ClipmapTerrain& clipmap() const { return clipmap_; }
   // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
   bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference);
 
@@ -72,6 +84,7 @@ class Renderer {
   std::string error_;
   GBuffer gbuffer_;
   TerrainMesh terrain_;
+  ClipmapTerrain clipmap_;
   GrassRenderer grass_;
   TrailPass trail_;
   ShadowPass shadow_;
