@@ -73,6 +73,7 @@ add_library(grass_scene STATIC
   src/scene/Cascades.cpp
   src/scene/Clipmap.cpp
   src/scene/Meadow.cpp
+  src/scene/Clumps.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)

@@ -61,3 +61,15 @@ float terrainHeightAt(vec2 p, vec3 eye, int maxLevel) {
   }
   return 0.0;
 }
+
+// The terrain's slope (dh/dx, dh/dz) at the grid point nearest to p, from the finest level whose
+// window holds p (the grass's look follows the lie of the land; both grass modes read it here).
+vec2 terrainSlopeAt(vec2 p, vec3 eye) {
+  for (int l = 0; l < CLIPMAP_LEVELS; ++l) {
+    ivec2 g = ivec2(floor(p / levelSpacing(l) + 0.5));
+    ivec2 local = g - uLevels[l].xy;
+    if (any(lessThan(local, ivec2(0))) || any(greaterThan(local, ivec2(CLIPMAP_QUADS)))) continue;
+    return levelVertex(l, g).yz;
+  }
+  return vec2(0.0);
+}

@@ -1,6 +1,8 @@
-// Grass G-buffer: albedo along the blade with per-blade tint, its own roughness, AO (dark roots) and
-// translucency; the normal mostly "up" (bent with the blade) and a little of the face, so lit blades
-// read as round; indirect specular is switched off for grass (normal.w = 1), as the report explains.
+// Grass G-buffer: albedo along the blade times the tint grass.vert chose (blade, clump, patch, kind),
+// or a seed head's or a flower's colour at the top; its own roughness, AO (dark roots, deeper in a
+// dense meadow) and translucency; the normal mostly "up" (bent with the blade) plus the face normal
+// turned about the blade's axis by how far across the blade the pixel is, so a flat strip is lit
+// like a rounded leaf; indirect specular is switched off for grass (normal.w = 1), as the report explains.
 // Soft edges without blending or sorting (uDither, the bladeTransparency setting): each pixel's
 // coverage is estimated (its distance to the blade's edge and tapering tip, from a strip that
 // grass.vert drew half a pixel wider, and the outline's alpha, each as a ramp one pixel wide
@@ -19,6 +21,11 @@ in float vCoverage;
 in float vAcross;
 in float vHalfWidth;
 in float vPixel;
+in vec3 vSide;
+in vec3 vTint;
+in vec4 vHead;
+in float vOcclusion;
+in float vDry;
 
 uniform sampler2D uGrassAlbedo;
 uniform sampler2D uGrassMaterial;
@@ -43,10 +50,18 @@ void main() {
     discard;  // the tapered tip
   }
   vec3 m = texture(uGrassMaterial, vUV).rgb;
-  vec3 tint = mix(vec3(0.85, 1.0, 0.75), vec3(1.15, 1.02, 0.8), vVariation);
+  vec3 colour = albedo.rgb * vTint;
+  // Dry grass: the leaf's own light and shade, in straw.
+  float leaf = dot(albedo.rgb, vec3(0.3, 0.6, 0.1));
+  colour = mix(colour, vec3(1.0, 0.78, 0.3) * leaf * 1.9, vDry);
+  colour = mix(colour, vHead.rgb, vHead.a);
   vec3 face = gl_FrontFacing ? vFace : -vFace;
-  vec3 n = normalize(normalize(vUp) + 0.45 * face);
-  outAlbedo = vec4(encodeAlbedo(albedo.rgb * tint), 1.0);
+  // Rounded across: the face normal turned towards the edge the pixel is nearest.
+  float turn = clamp(vAcross, -1.0, 1.0) * 0.8;
+  vec3 rounded = face * cos(turn) + normalize(vSide) * sin(turn);
+  vec3 n = normalize(normalize(vUp) + 0.5 * rounded);
+  float rough = mix(m.r, 0.65, vHead.a);
+  outAlbedo = vec4(encodeAlbedo(colour), 1.0);
   outNormal = encodeNormal(n, 1.0);
-  outMaterial = vec4(m.r, m.g, m.b, 1.0);
+  outMaterial = vec4(rough, m.g * vOcclusion, m.b * (1.0 - 0.5 * vHead.a), 1.0);
 }

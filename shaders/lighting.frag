@@ -40,6 +40,9 @@ uniform bool uShadowDebug;     // tint each cascade
 uniform vec3 uLightDir;        // towards the light
 uniform vec2 uShadowTexel;     // 1 / shadow map size
 uniform float uShadowCover;    // metres from the camera the shadow map covers
+uniform bool uContactShadows;  // march the depth buffer towards the sun near the camera
+uniform mat4 uViewProj;        // the G-buffer's (jittered) view-projection
+uniform vec2 uNearFar;         // the camera's near and far planes
 #endif
 
 // Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
@@ -117,6 +120,32 @@ float sunShadow(vec3 world, vec3 n, float viewDepth) {
   }
   return s;
 }
+// Contact shadows: a short march from the point towards the sun through the G-buffer's depth. A
+// step that lands behind what the camera saw there, by less than a blade's thickness, is in the
+// shadow of that blade: the fine shadows of blades on each other and on the ground that a shadow
+// map's texels are too coarse for. Only near the camera, where they show.
+float viewDepthAt(vec2 uv) {
+  float z = texture(uDepth, uv).r * 2.0 - 1.0;
+  return 2.0 * uNearFar.x * uNearFar.y / (uNearFar.y + uNearFar.x - z * (uNearFar.y - uNearFar.x));
+}
+
+float contactShadow(vec3 world, vec3 n, float dist) {
+  if (!uContactShadows || dist > 24.0) return 1.0;
+  float fade = 1.0 - smoothstep(16.0, 24.0, dist);
+  float stepLen = 0.04 * (1.0 + dist * 0.06);
+  // Interleaved gradient noise: a different start in neighbouring pixels, which FXAA/TAA smooth.
+  float jitter = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+  vec3 start = world + n * 0.02;
+  for (int i = 0; i < 12; ++i) {
+    vec3 q = start + uLightDir * (stepLen * (float(i) + jitter + 0.5));
+    vec4 c = uViewProj * vec4(q, 1.0);
+    vec2 uv = c.xy / c.w * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) break;
+    float dz = c.w - viewDepthAt(uv);
+    if (dz > 0.015 && dz < 0.3) return 1.0 - 0.85 * fade;
+  }
+  return 1.0;
+}
 #else
 float pointShadow(vec3 world, vec3 n, vec3 L) {
   vec3 p = world + n * 0.04;
@@ -177,12 +206,18 @@ void main() {
   float shadow = uShadows ? sunShadow(world, N, viewDepth) : 1.0;
   // Fade out before the edge of the area the shadow map covers, rather than cut.
   shadow = mix(shadow, 1.0, smoothstep(0.85 * uShadowCover, uShadowCover, length(toCamera)));
+  if (uShadows) shadow *= contactShadow(world, N, length(toCamera));
 #endif
 
-  vec3 direct = cookTorrance(N, V, L, albedo, roughness, radiance);
-  // Thin leaves let light through: seen against the light, lit blades glow.
+  vec3 diffuse, specular;
+  cookTorranceParts(N, V, L, albedo, roughness, radiance, diffuse, specular);
+  // Grass (no indirect specular): its sheen is spread over many thin, tilted blades, so a highlight
+  // stays dim and never blows out.
+  if (noIndirectSpecular) specular = min(specular * 0.45, radiance * 0.1);
+  vec3 direct = diffuse + specular;
+  // Thin leaves let light through: seen against the light, lit blades glow in the colour of the leaf.
   float back = pow(clamp(dot(-V, L), 0.0, 1.0), 3.0);
-  direct += albedo * translucency * radiance * (0.08 + 0.5 * back) * step(0.0, L.y);
+  direct += albedo * translucency * radiance * (0.08 + 1.0 * back) * step(0.0, L.y);
   direct *= shadow;
 
   // Indirect: a sky/ground hemisphere for diffuse, the sky for specular; scaled by AO, unshadowed.

@@ -25,8 +25,10 @@ vec3 fresnelSchlickRoughness(float cosTheta, vec3 F0, float roughness) {
   return F0 + (max(vec3(1.0 - roughness), F0) - F0) * pow(clamp(1.0 - cosTheta, 0.0, 1.0), 5.0);
 }
 
-// Radiance reflected towards V from a light of radiance `radiance` arriving from L.
-vec3 cookTorrance(vec3 N, vec3 V, vec3 L, vec3 albedo, float roughness, vec3 radiance) {
+// Radiance reflected towards V from a light of radiance `radiance` arriving from L, as its diffuse
+// and specular parts.
+void cookTorranceParts(vec3 N, vec3 V, vec3 L, vec3 albedo, float roughness, vec3 radiance, out vec3 diffuseOut,
+                       out vec3 specularOut) {
   vec3 H = normalize(V + L);
   float NdotL = max(dot(N, L), 0.0);
   float NdotV = max(dot(N, V), 1e-4);
@@ -38,5 +40,12 @@ vec3 cookTorrance(vec3 N, vec3 V, vec3 L, vec3 albedo, float roughness, vec3 rad
   vec3 specular = D * G * F / (4.0 * NdotV * max(NdotL, 1e-4));
   vec3 kd = (vec3(1.0) - F);
   vec3 diffuse = kd * albedo / PI;
-  return (diffuse + specular) * radiance * NdotL;
+  diffuseOut = diffuse * radiance * NdotL;
+  specularOut = specular * radiance * NdotL;
+}
+
+vec3 cookTorrance(vec3 N, vec3 V, vec3 L, vec3 albedo, float roughness, vec3 radiance) {
+  vec3 d, s;
+  cookTorranceParts(N, V, L, albedo, roughness, radiance, d, s);
+  return d + s;
 }

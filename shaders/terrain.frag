@@ -17,7 +17,10 @@ uniform sampler2D uOcclusionMap;
 uniform vec3 uCameraPos;
 uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
 uniform float uGrassDistance;  // metres: where the last blades are drawn
-uniform vec4 uTexOrigin;   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
+uniform vec4 uTexOrigin;
+uniform sampler2D uPatchMap;   // the meadow's patches (scene/Clumps.h), as the grass reads them
+uniform vec4 uMapOrigin;       // the render origin's phase in the patch map's period (zw)
+uniform float uVariety;        // the colorVariation setting   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
 
 const float kTileMetres = 3.0;
 
@@ -50,6 +53,18 @@ void main() {
   // ... and the blades' sheen and lighter tips, as a far field of blades shows them on average.
   albedo = mix(albedo, vec3(0.1, 0.18, 0.06), canopy);
   rough = mix(rough, 0.42, canopy);
+  // The meadow's patches tint the far ground as they tint the blades (grass.vert: the same map and
+  // the same lie-of-the-land terms), so drier and lusher patches carry on past the blades.
+  vec2 patchTexel = texture(uPatchMap, (vWorld.xz + uMapOrigin.zw) / PATCH_METRES).rg;
+  float steep = clamp(length(n.xz) / max(n.y, 0.2) * 1.6, 0.0, 1.0);
+  float lush = clamp(patchTexel.g + 0.04 * (-vWorld.y) - 0.25 * steep, 0.0, 1.0);
+  float dry = clamp(patchTexel.r + 0.015 * vWorld.y + 0.2 * steep, 0.0, 1.0);
+  float meadow = max(far, canopy);
+  albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * meadow);
+  albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
+
+  // Under the blades the floor sees less of the sky (denser meadow, darker floor).
+  ao *= 1.0 - 0.45 * uGrassTint * (1.0 - canopy) * (1.0 - far);
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   outNormal = encodeNormal(mapped, step(0.5, canopy));

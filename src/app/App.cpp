@@ -89,6 +89,7 @@ void App::syncScene() {
     if (graphicsReady_) renderer_.setField(field_.get());
   }
   if (!sceneBuilt_) clipmap_ = scene::Clipmap();  // new GL objects: refill the heights
+  if (graphicsReady_) renderer_.setMeadowSeed(static_cast<std::uint32_t>(settings_.seed));
   // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
   const bool grassChanged = fieldChanged || settings_.bladeCount != built_.bladeCount;
   if (graphicsReady_ && (!sceneBuilt_ || grassChanged)) {
@@ -165,10 +166,11 @@ void App::frame(const FrameInput& in) {
   const glm::dvec3 eye = camera_.worldPosition();
   origin_ = settings_.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
   const std::vector<scene::MeadowTile>* tiles = &fieldTiles_;
+  // The clipmap's heights follow the walker in both modes: the grass reads the lie of the land there.
+  dirty_.clear();
+  clipmap_.update(eye.x, eye.z, dirty_);
+  renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
   if (!settings_.reference) {
-    dirty_.clear();
-    clipmap_.update(eye.x, eye.z, dirty_);
-    renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
     tiles = &meadow_.around(*terrain_, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin_);
   }
   tileCount_ = tiles->size();

@@ -8,11 +8,19 @@ namespace render {
 bool GBufferPass::create(bool floatNormals, std::string& error) {
   std::vector<std::string> defines;
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
-  terrain_ = gfx::Program("terrain.vert", "terrain.frag", defines);
-  grassReference_ = gfx::Program("grass.vert", "grass.frag", defines);
+  {
+    auto t = defines;
+    for (const auto& d : GrassRenderer::lookDefines()) t.push_back(d);
+    terrain_ = gfx::Program("terrain.vert", "terrain.frag", t);
+  }
+  {
+    auto look = defines;
+    for (const auto& d : GrassRenderer::lookDefines()) look.push_back(d);
+    grassReference_ = gfx::Program("grass.vert", "grass.frag", look);
+  }
   {
     auto clip = defines;
-    for (const auto& d : ClipmapTerrain::defines()) clip.push_back(d);
+    for (const auto& d : GrassRenderer::lookDefines()) clip.push_back(d);
     clipmap_ = gfx::Program("clipmap.vert", "terrain.frag", clip);
   }
   for (const auto& d : GrassRenderer::placementDefines()) defines.push_back(d);
@@ -67,7 +75,8 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   g.set("uViewProj", ctx.viewProj);
   g.set("uGrassAlbedo", 0);
   g.set("uGrassMaterial", 1);
-  grass.setUniforms(g, ctx.settings, ctx.time, ctx.origin);
+  grass.setUniforms(g, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
+  clipmap.bind(g, 2, ctx.clipmap, ctx.origin);
   // bladeTransparency: dithered coverage (soft edges and tips) and, for thin far blades, a width of
   // at least about a pixel whose coverage fades instead (geometric anti-aliasing, grass.vert).
   const bool soft = ctx.settings.bladeTransparency;
@@ -80,7 +89,6 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   if (ctx.reference()) {
     ctx.bladesDrawn += grass.drawReference(ctx.counters);
   } else {
-    clipmap.bind(g, 2, ctx.clipmap, ctx.origin);
     grass.setPlacementUniforms(g, ctx.layout, ctx.camera.position());
     auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1);
     const std::uint64_t before = ctx.counters.instances;
@@ -116,6 +124,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   t.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
   t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
   field.bindMaterials();
+  grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);
   if (ctx.reference()) {
     field.draw(ctx.counters);
   } else {

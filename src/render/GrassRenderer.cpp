@@ -1,9 +1,11 @@
 #include "render/GrassRenderer.h"
 
 #include "render/ClipmapTerrain.h"
+#include "scene/Clumps.h"
 #include "scene/Materials.h"
 #include "scene/Trail.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -60,7 +62,23 @@ void GrassRenderer::create() {
   material_ = gfx::Texture(d, "grass material", m.material.rgba.data());
 }
 
+void GrassRenderer::setSeed(std::uint32_t seed) {
+  if (clumpMap_ && seed == mapSeed_) return;
+  const scene::MeadowMaps maps = scene::makeMeadowMaps(seed);
+  gfx::TextureDesc d;
+  d.width = d.height = scene::kClumpMapTexels;
+  d.wrap = GL_REPEAT;
+  d.minFilter = d.magFilter = GL_NEAREST;  // a texel is one clump's: never blend two
+  clumpMap_ = gfx::Texture(d, "meadow clump map", maps.clumps.data());
+  d.width = d.height = scene::kPatchMapTexels;
+  d.minFilter = d.magFilter = GL_LINEAR;   // smooth noise
+  patchMap_ = gfx::Texture(d, "meadow patch map", maps.patches.data());
+  mapSeed_ = seed;
+}
+
 void GrassRenderer::release() {
+  clumpMap_ = gfx::Texture(gfx::NoCreate);
+  patchMap_ = gfx::Texture(gfx::NoCreate);
   reference_.reset();
   lods_.reset();
   albedo_ = gfx::Texture(gfx::NoCreate);
@@ -109,13 +127,25 @@ void GrassRenderer::dropReferenceBlades() {
   referenceBlades_ = 0;
 }
 
+void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scene::Settings& s,
+                                     const glm::dvec3& origin) const {
+  patchMap_.bind(unit);
+  p.set("uPatchMap", unit);
+  const double pm = scene::kPatchMapMetres;
+  p.set("uMapOrigin", glm::vec4(0.0f, 0.0f, static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
+  p.set("uVariety", s.colorVariation);
+}
+
 void GrassRenderer::bindMaterials(int albedoUnit, int materialUnit) const {
   albedo_.bind(albedoUnit);
   material_.bind(materialUnit);
 }
 
-void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s, float time,
-                                const glm::dvec3& origin) const {
+void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s, float time, const glm::dvec3& origin,
+                                const glm::vec3& eye, float density) const {
+  p.set("uCameraPos", eye);
+  // Dense meadows shade their own roots (about 60 blades per square metre and up: fully).
+  p.set("uCanopy", std::clamp(density / 60.0f, 0.0f, 1.0f) * 0.8f);
   float dir = glm::radians(s.windDirection);
   const glm::dvec2 windDir(std::sin(static_cast<double>(dir)), -std::cos(static_cast<double>(dir)));
   p.set("uTime", time);
@@ -132,18 +162,36 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uTrample", trail_ && s.trampling ? scene::kTrailMaxBend : 0.0f);
   p.set("uTrailArea", glm::vec3(trailOrigin_, scene::kTrailSize));
   if (trail_) trail_->bind(kTrailUnit);
+  // The meadow's look: the maps tile the world, so the origin enters as its phase in each period.
+  p.set("uClumpMap", kClumpUnit);
+  p.set("uPatchMap", kPatchUnit);
+  clumpMap_.bind(kClumpUnit);
+  patchMap_.bind(kPatchUnit);
+  const double cm = scene::kClumpMapMetres, pm = scene::kPatchMapMetres;
+  p.set("uMapOrigin", glm::vec4(static_cast<float>(std::fmod(origin.x, cm)), static_cast<float>(std::fmod(origin.z, cm)),
+                                static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
+  p.set("uLook", glm::vec3(s.clumping, s.flowers, s.colorVariation));
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,
                                          const glm::vec3& eye) const {
+  (void)eye;
   p.setUint("uSeed", layout.seed);
-  p.set("uCameraPos", eye);
   p.set("uDensity", glm::vec4(scene::kFullDensityDistance, scene::kMinDensity, scene::kFadeBand, scene::kGrassDistance));
   p.set("uGrassFade", scene::kGrassFadeLength);
 }
 
-std::vector<std::string> GrassRenderer::placementDefines() {
+std::vector<std::string> GrassRenderer::lookDefines() {
   std::vector<std::string> d = ClipmapTerrain::defines();
+  auto f = [](float v) { return std::to_string(v); };
+  d.push_back("CLUMP_METRES " + f(scene::kClumpMapMetres));
+  d.push_back("CLUMP_OFFSET_RANGE " + f(scene::kClumpOffsetRange));
+  d.push_back("PATCH_METRES " + f(scene::kPatchMapMetres));
+  return d;
+}
+
+std::vector<std::string> GrassRenderer::placementDefines() {
+  std::vector<std::string> d = lookDefines();
   d.insert(d.begin(), "GPU_PLACEMENT");
   return d;
 }

@@ -28,18 +28,25 @@ class GrassRenderer {
 
   void create();
   void release();
+  // The meadow's clump and patch maps for a seed (scene/Clumps.h); rebuilt when the seed changes.
+  void setSeed(std::uint32_t seed);
   // Reference mode: regenerates the per-instance buffer. Returns false (0 blades) with error() if
   // the GPU buffer could not be allocated.
   bool setReferenceBlades(const scene::GrassLayout& layout, const scene::Terrain& terrain);
   void dropReferenceBlades();
 
   void bindMaterials(int albedoUnit, int materialUnit) const;
-  // Blade, wind and trampling uniforms shared by both modes (the trail on texture unit kTrailUnit),
-  // for a render origin.
-  void setUniforms(const gfx::Program& p, const scene::Settings& s, float time, const glm::dvec3& origin) const;
+  // The patch map for the terrain's far tint (terrain.frag), with its origin phase and the variety.
+  void setPatchUniforms(const gfx::Program& p, int unit, const scene::Settings& s, const glm::dvec3& origin) const;
+  // Blade, wind, trampling and look uniforms shared by both modes (the trail, clump and patch maps
+  // on their units), for a render origin, the camera (render space) and the meadow's density
+  // (blades per square metre). The programs also read the clipmap (ClipmapTerrain::bind).
+  void setUniforms(const gfx::Program& p, const scene::Settings& s, float time, const glm::dvec3& origin,
+                   const glm::vec3& eye, float density) const;
   // The trampling trail the blades read this frame (nullptr: none) and its corner on the ground
   // (render space).
   static constexpr int kTrailUnit = 5;
+  static constexpr int kClumpUnit = 6, kPatchUnit = 7;
   void setTrail(const gfx::Texture* trail, const glm::vec2& origin) {
     trail_ = trail;
     trailOrigin_ = origin;
@@ -55,7 +62,9 @@ class GrassRenderer {
   static constexpr int kMultiDrawBatch = 128;
   void drawTiles(const gfx::Program& p, const scene::GrassLayout& layout, const std::vector<scene::TileDraw>& tiles,
                  DrawCounters& counters, bool multi = false) const;
-  // The defines of every GPU_PLACEMENT program (it reads the clipmap's heights).
+  // The defines of every grass program (the meadow maps' sizes, the clipmap's layout), and of a
+  // GPU_PLACEMENT one.
+  static std::vector<std::string> lookDefines();
   static std::vector<std::string> placementDefines();
   // The defines of a MULTI_DRAW program variant.
   static std::vector<std::string> multiDrawDefines();
@@ -69,6 +78,8 @@ class GrassRenderer {
   std::unique_ptr<gfx::Mesh> lods_;  // one plain submesh per level of detail
   int lodVertices_[scene::kLodCount] = {};
   gfx::Texture albedo_{gfx::NoCreate}, material_{gfx::NoCreate};
+  gfx::Texture clumpMap_{gfx::NoCreate}, patchMap_{gfx::NoCreate};
+  std::uint32_t mapSeed_ = 0;
   std::size_t referenceBlades_ = 0;
   const gfx::Texture* trail_ = nullptr;
   glm::vec2 trailOrigin_{0.0f};

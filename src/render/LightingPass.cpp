@@ -69,6 +69,9 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
     p.set("uLightDir", ctx.light.direction);
     p.set("uShadowTexel", glm::vec2(1.0f / static_cast<float>(std::max(shadow.resolution, 1))));
     p.set("uShadowCover", std::min(shadow.coverDistance, 1e6f));
+    p.set("uContactShadows", ctx.settings.contactShadows ? 1 : 0);
+    p.set("uViewProj", ctx.viewProj);
+    p.set("uNearFar", glm::vec2(scene::Camera::kNear, scene::Camera::kFar));
   }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);

@@ -58,6 +58,8 @@ class Renderer {
     clipmap_.update(terrain, clipmap, dirty);
   }
   const ClipmapTerrain& clipmap() const { return clipmap_; }
+  // The meadow's clump and patch maps for a seed (kept while it stays).
+  void setMeadowSeed(std::uint32_t seed) { grass_.setSeed(seed); }
   // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
   bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference);
 

@@ -18,9 +18,14 @@ bool ShadowPass::create(std::string& error) {
   clipPoint.push_back("POINT_SHADOW");
   clipmapSun_ = gfx::Program("clipmap.vert", "shadow.frag", clip);
   clipmapPoint_ = gfx::Program("clipmap.vert", "shadow.frag", clipPoint);
-  grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag");
-  grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", {"POINT_SHADOW"});
-  const std::vector<std::string> placed = GrassRenderer::placementDefines();
+  std::vector<std::string> look = GrassRenderer::lookDefines();
+  look.push_back("SHADOW_PASS");
+  std::vector<std::string> lookPoint = look;
+  lookPoint.push_back("POINT_SHADOW");
+  grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag", look);
+  grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", lookPoint);
+  std::vector<std::string> placed = GrassRenderer::placementDefines();
+  placed.push_back("SHADOW_PASS");
   std::vector<std::string> placedPoint = placed;
   placedPoint.push_back("POINT_SHADOW");
   grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placed);
@@ -182,12 +187,12 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     gp.set("uLightPos", light.position);
     gp.set("uLightFar", light.range);
   }
-  grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin);
+  grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
+  clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
   grass.bindMaterials(0, 1);
   if (reference) {
     grass.drawReference(ctx.counters);
   } else {
-    clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
     // Density follows the camera (what is thinned on screen is thinned in the shadow too).
     grass.setPlacementUniforms(gp, ctx.layout, ctx.camera.position());
     const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;

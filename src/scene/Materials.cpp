@@ -1,5 +1,7 @@
 #include "scene/Materials.h"
 
+#include "scene/Hash.h"
+
 #include <glm/glm.hpp>
 #include <glm/gtc/noise.hpp>
 
@@ -37,26 +39,55 @@ Image blank(int w, int h) {
 }  // namespace
 
 GroundMaterial makeGroundMaterial(int size) {
+  // A meadow floor: dark soil and moss under a litter of dead grass (thatch: short straw-coloured
+  // strokes lying every way), with a little grit. The tile is 3 m across (terrain.frag).
   GroundMaterial m{blank(size, size), blank(size, size), blank(size, size), blank(size, size)};
   std::vector<float> height(static_cast<std::size_t>(size) * size);
+  std::vector<glm::vec3> colour(static_cast<std::size_t>(size) * size);
+  std::vector<float> thatch(static_cast<std::size_t>(size) * size, 0.0f);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       glm::vec2 uv((x + 0.5f) / size, (y + 0.5f) / size);
-      float soil = tilingFbm(uv, 4, 5);          // large patches of moss and soil
-      float grit = tilingFbm(uv + 0.37f, 32, 3);  // pebbles and clods
-      height[static_cast<std::size_t>(y) * size + x] = 0.6f * grit + 0.4f * soil;
-      float moss = glm::smoothstep(-0.15f, 0.25f, soil);
-      glm::vec3 dirt(0.30f, 0.22f, 0.14f), mossy(0.20f, 0.30f, 0.10f);
-      glm::vec3 c = glm::mix(dirt, mossy, moss) * (0.85f + 0.3f * grit);
+      float soil = tilingFbm(uv, 4, 5);          // large patches of moss and bare soil
+      float grit = tilingFbm(uv + 0.37f, 32, 3);  // clods
+      height[static_cast<std::size_t>(y) * size + x] = 0.25f * grit + 0.4f * soil;
+      float moss = glm::smoothstep(-0.35f, 0.15f, soil);
+      glm::vec3 dirt(0.24f, 0.18f, 0.11f), mossy(0.19f, 0.27f, 0.09f);
+      colour[static_cast<std::size_t>(y) * size + x] = glm::mix(dirt, mossy, moss) * (0.9f + 0.2f * grit);
+    }
+  // Thatch: strokes 9 to 28 cm long, wrapping at the borders.
+  const int strokes = size * size / 40;
+  for (int i = 0; i < strokes; ++i) {
+    const std::uint32_t h = hash32(static_cast<std::uint32_t>(i) * 0x9E3779B9u + 0x51ED27u);
+    const float cx = unitFloat(h) * size, cy = unitFloat(hash32(h)) * size;
+    const float angle = unitFloat(hash32(h ^ 0xA5A5u)) * 6.2831853f;
+    const float length = (0.03f + 0.06f * unitFloat(hash32(h ^ 0x5A5Au))) * size;
+    const float shade = unitFloat(hash32(h ^ 0x3C3Cu));
+    const glm::vec3 straw = glm::mix(glm::vec3(0.40f, 0.33f, 0.19f), glm::vec3(0.58f, 0.50f, 0.31f), shade);
+    const int steps = static_cast<int>(length * 2.0f) + 1;
+    for (int k = 0; k <= steps; ++k) {
+      const float f = static_cast<float>(k) / static_cast<float>(steps) - 0.5f;
+      const int x = static_cast<int>(std::floor(cx + std::cos(angle) * length * f));
+      const int y = static_cast<int>(std::floor(cy + std::sin(angle) * length * f));
+      const std::size_t at = static_cast<std::size_t>(((y % size) + size) % size) * size + ((x % size) + size) % size;
+      colour[at] = glm::mix(colour[at], straw, 0.85f);
+      thatch[at] = 1.0f;
+      height[at] += 0.06f;
+    }
+  }
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const std::size_t at = static_cast<std::size_t>(y) * size + x;
+      const glm::vec3 c = colour[at];
       std::uint8_t* a = m.albedo.at(x, y);
       a[0] = toByte(c.r); a[1] = toByte(c.g); a[2] = toByte(c.b); a[3] = 255;
-      float rough = 0.75f + 0.2f * moss - 0.1f * grit;
+      float rough = thatch[at] > 0.0f ? 0.7f : 0.88f;
       std::uint8_t* r = m.roughness.at(x, y);
       r[0] = r[1] = r[2] = toByte(rough);
     }
   // Normals and AO from the detail height, wrapping at the borders so the tile stays seamless.
   auto h = [&](int x, int y) { return height[static_cast<std::size_t>((y + size) % size) * size + (x + size) % size]; };
-  const float bump = 6.0f;
+  const float bump = 3.0f;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       float dx = (h(x + 1, y) - h(x - 1, y)) * bump, dy = (h(x, y + 1) - h(x, y - 1)) * bump;

@@ -18,7 +18,9 @@ bool Settings::operator==(const Settings& o) const {
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
          terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
          antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
-         shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling;
+         shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
+         clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
+         contactShadows == o.contactShadows;
 }
 
 namespace {
@@ -209,6 +211,10 @@ const std::vector<Field>& fields() {
       intField("shadowCascades", &Settings::shadowCascades, 1, 4),
       boolField("shadowDebug", &Settings::shadowDebug),
       boolField("trampling", &Settings::trampling),
+      floatField("clumping", &Settings::clumping, 0.0, 1.0),
+      floatField("flowers", &Settings::flowers, 0.0, 1.0),
+      floatField("colorVariation", &Settings::colorVariation, 0.0, 1.0),
+      boolField("contactShadows", &Settings::contactShadows),
   };
   return table;
 }

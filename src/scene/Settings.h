@@ -47,6 +47,11 @@ struct Settings {
                                                  // docs/BENCHMARKS.md for why one is the default on llvmpipe)
   bool shadowDebug = false;                      // tint each cascade in the lit picture
   bool trampling = true;                         // blades near the camera's feet bend away, spring back
+  // The meadow's look (scene/Clumps.h).
+  float clumping = 0.7f;                         // 0..1: how strongly blades gather in tufts that share facing, lean, height, hue
+  float flowers = 0.4f;                          // 0..1: how many wildflowers grow (0: none)
+  float colorVariation = 0.7f;                   // 0..1: patches of drier and lusher grass, clump and blade hues
+  bool contactShadows = true;                    // screen-space shadows of the blades on each other and the ground
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }

@@ -1,0 +1,134 @@
+// The meadow's look, each feature told apart from its absence on pixels: clumping varies colour at
+// the clump scale, patches at the 10 m scale, flowers bring hues no grass has, back-lit blades
+// glow, the blades' shadows show in the near grass at the default view, and no highlight blows out.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { compare } from '../lib/pixels.mjs';
+import { GOLDEN, query } from '../lib/scenes.mjs';
+
+let browser, server, p;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+  // No wind: every difference below comes from the setting changed, not from the blades moving.
+  const url = `${server.url}?probe=false&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, windSpeed: 0 })}`;
+  p = await openPage(browser, url, { width: GOLDEN.width, height: GOLDEN.height });
+});
+after(async () => {
+  await p?.close();
+  await browser?.close();
+  await server?.close();
+});
+
+const DEFAULTS = { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true, shadows: true };
+const DOWN = { ...GOLDEN.camera, pitch: -40 };  // the near meadow from above
+
+async function shot(settings, camera = GOLDEN.camera) {
+  await p.page.evaluate(async ({ settings, camera }) => {
+    window.grass.set(settings);
+    window.grass.camera(camera);
+    await window.grass.frames(3);
+  }, { settings: { ...DEFAULTS, ...settings }, camera });
+  return capture(p.page);
+}
+
+// The standard deviation of block means of `f(r, g, b)` over blocks of bw x bh pixels in a region.
+function blockSpread(img, { x0, y0, x1, y1 }, bw, bh, f) {
+  const means = [];
+  for (let by = Math.floor(y0 * img.height); by + bh <= Math.ceil(y1 * img.height); by += bh)
+    for (let bx = Math.floor(x0 * img.width); bx + bw <= Math.ceil(x1 * img.width); bx += bw) {
+      let s = 0;
+      for (let y = by; y < by + bh; ++y)
+        for (let x = bx; x < bx + bw; ++x) {
+          const i = (y * img.width + x) * 4;
+          s += f(img.data[i], img.data[i + 1], img.data[i + 2]);
+        }
+      means.push(s / (bw * bh));
+    }
+  const m = means.reduce((a, b) => a + b, 0) / means.length;
+  return Math.sqrt(means.reduce((a, b) => a + (b - m) ** 2, 0) / means.length);
+}
+const luma = (r, g, b) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
+const hue = (r, g) => r - g;  // yellow-to-green: dry grass, straw and flowers push it up
+
+function count(img, region, pred) {
+  let n = 0, all = 0;
+  for (let y = Math.floor(region.y0 * img.height); y < Math.ceil(region.y1 * img.height); ++y)
+    for (let x = Math.floor(region.x0 * img.width); x < Math.ceil(region.x1 * img.width); ++x) {
+      const i = (y * img.width + x) * 4;
+      if (pred(img.data[i], img.data[i + 1], img.data[i + 2])) ++n;
+      ++all;
+    }
+  return { n, fraction: n / all };
+}
+
+const NEAR = { x0: 0, y0: 0.55, x1: 1, y1: 1 };
+
+test('clumping gathers blades in tufts: more colour variance at the clump scale', async (t) => {
+  // Looking down, a 1 m clump spans about 20 to 40 pixels here: 12 x 12 pixel blocks.
+  const off = blockSpread(await shot({ clumping: 0 }, DOWN), { x0: 0, y0: 0.3, x1: 1, y1: 1 }, 12, 12, luma);
+  const on = blockSpread(await shot({ clumping: 1 }, DOWN), { x0: 0, y0: 0.3, x1: 1, y1: 1 }, 12, 12, luma);
+  t.diagnostic(`block luma spread: clumping 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+  assert.ok(on > off * 1.2, `clumping 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+});
+
+test('patches of drier and lusher grass: more colour variance at the 10 m scale', async (t) => {
+  // The band 15 to 40 m out, in blocks about 5 to 10 m wide.
+  const band = { x0: 0, y0: 0.42, x1: 1, y1: 0.62 };
+  const off = blockSpread(await shot({ colorVariation: 0 }), band, 40, 12, hue);
+  const on = blockSpread(await shot({ colorVariation: 1 }), band, 40, 12, hue);
+  t.diagnostic(`block (red - green) spread: colorVariation 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+  assert.ok(on > off * 1.3, `colorVariation 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+});
+
+test('wildflowers add hues no grass has', async (t) => {
+  // Grass and soil are never bluer than green, nor much redder than green and bright.
+  const flower = (r, g, b) => b > g + 12 || (r > g + 35 && r > 120);
+  const none = count(await shot({ flowers: 0 }, DOWN), NEAR, flower);
+  const some = count(await shot({ flowers: 1 }, DOWN), NEAR, flower);
+  t.diagnostic(`flower-coloured pixels: flowers 0 ${none.n}, 1 ${some.n}`);
+  assert.ok(some.n >= 30 && some.n > 5 * none.n + 10, `flowers 0: ${none.n} px, 1: ${some.n} px`);
+});
+
+test('back-lit blades glow: the sun behind the blades keeps them bright', async (t) => {
+  // A low sun straight ahead of the camera (behind the blades) and straight behind it (in front).
+  const grassPx = (img) => {
+    let s = 0, n = 0;
+    for (let y = Math.floor(0.55 * img.height); y < img.height; ++y)
+      for (let x = 0; x < img.width; ++x) {
+        const i = (y * img.width + x) * 4;
+        const [r, g, b] = [img.data[i], img.data[i + 1], img.data[i + 2]];
+        if (g - Math.max(r, b) > 20) { s += luma(r, g, b); ++n; }
+      }
+    return { mean: s / Math.max(n, 1), n };
+  };
+  const yaw = GOLDEN.camera.yaw;  // the camera looks along this yaw; the sun comes from lightYaw
+  const back = grassPx(await shot({ lightPitch: 12, lightYaw: yaw }));
+  const front = grassPx(await shot({ lightPitch: 12, lightYaw: yaw > 0 ? yaw - 180 : yaw + 180 }));
+  t.diagnostic(`grass luma: back-lit ${back.mean.toFixed(1)} (${back.n} px), front-lit ${front.mean.toFixed(1)} (${front.n} px)`);
+  // Seen from their shaded side, opaque blades would keep only the sky's light (measured with the
+  // transmission removed: back-lit 0.62x front-lit); light through the leaves keeps them near it.
+  assert.ok(back.n > 500 && front.n > 500, 'grass in view both ways');
+  assert.ok(back.mean > 0.8 * front.mean, `back-lit ${back.mean.toFixed(1)} vs front-lit ${front.mean.toFixed(1)}`);
+});
+
+test('the blades\' shadows show in the near grass at the default view', async (t) => {
+  const on = await shot({ shadows: true });
+  const off = await shot({ shadows: false });
+  const crop = (img) => {
+    const r0 = Math.floor(NEAR.y0 * img.height);
+    return { width: img.width, height: img.height - r0, data: img.data.subarray(r0 * img.width * 4) };
+  };
+  const d = compare(crop(on), crop(off)).meanAbs;
+  t.diagnostic(`near grass, shadows on vs off: mean difference ${d.toFixed(2)} of 255`);
+  assert.ok(d >= 3, `shadows on vs off differ by ${d.toFixed(2)} of 255 over the near grass`);
+});
+
+test('no highlight blows out: at most 0.2 % near-white pixels in the near grass', async (t) => {
+  const img = await shot({});
+  const white = count(img, NEAR, (r, g, b) => Math.min(r, g, b) >= 215);
+  t.diagnostic(`near-white: ${(white.fraction * 100).toFixed(3)} % (${white.n} px)`);
+  assert.ok(white.fraction <= 0.002, `${(white.fraction * 100).toFixed(3)} % near-white pixels`);
+  assert.deepEqual(p.messages, []);
+});
