@@ -155,6 +155,7 @@ else()
 
       tests/unit/CascadesTest.cpp
       tests/unit/ClipmapTest.cpp
+      tests/unit/ClumpsTest.cpp
       tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)

@@ -9,7 +9,8 @@
 // The image-quality scenario compares the post chain's settings the same way: anti-aliasing off /
 // fxaa / taa, dithered blade transparency off, and renderScale 0.5 (each against the defaults).
 // The feature scenarios compare the sun's cascades (1 = one map, the default, against 3) and
-// trampling (off against on, the default) at 350,000 blades.
+// trampling (off against on, the default) at 350,000 blades, and the meadow's look (clumping,
+// patches, flowers and contact shadows all off, against their defaults) at the default 250,000.
 // The walking scenario runs 1,000 frames (200 with --quick) in a straight line east at running
 // speed (12 m/s, 0.2 m a frame: every terrain level's window and 20 columns of grass tiles move on
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
@@ -59,12 +60,16 @@ const MODES = {
   'cascades=3': { shadowCascades: 3 },
   'trampling=off': { trampling: false },
   'trampling=on': { trampling: true },
+  // The meadow's look (clumps, patches, flowers, contact shadows) against all of it off.
+  'look=off': { clumping: 0, flowers: 0, colorVariation: 0, contactShadows: false },
+  'look=on': { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
 const FEATURES = [
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['cascades=1', 'cascades=3'] },
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] },
+  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['look=off', 'look=on'] },
 ];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 if (only) scenarios.length = 0;
@@ -295,6 +300,9 @@ function ratios(results) {
       if (ra && rb) console.log(`${t}: ${b} / ${a} at 350,000 blades: ${(rb.frameMsMedian / ra.frameMsMedian).toFixed(2)}x` +
         ` (shadow pass ${ra.gpuMs?.shadow ?? '-'} -> ${rb.gpuMs?.shadow ?? '-'} ms)`);
     }
+    const lookOff = get('look=off', 250000), lookOn = get('look=on', 250000);
+    if (lookOff && lookOn) console.log(`${t}: look=on / look=off at 250,000 blades: ${(lookOn.frameMsMedian / lookOff.frameMsMedian).toFixed(2)}x` +
+      ` (G-buffer ${lookOff.gpuMs?.gbuffer ?? '-'} -> ${lookOn.gpuMs?.gbuffer ?? '-'} ms, lighting ${lookOff.gpuMs?.lighting ?? '-'} -> ${lookOn.gpuMs?.lighting ?? '-'} ms)`);
   }
 }
 

@@ -117,6 +117,7 @@ void main() {
   float variation = fract(rotation * 5.09295818);
   float variation2 = fract(rotation * 41.8930);
   float variation3 = fract(rotation * 327.011);
+  float variation4 = fract(rotation * 2039.17);
 
   // --- The meadow where the blade stands ---
   vec4 clump = textureLod(uClumpMap, (root.xz + uMapOrigin.xy) / CLUMP_METRES, 0.0);
@@ -157,6 +158,11 @@ void main() {
   float clumpFacing = clump.w * 6.28318530718;
   float turn = mod(clumpFacing - rotation + 3.14159265, 6.28318530718) - 3.14159265;
   rotation += turn * 0.6 * clumping;
+
+  // Density follows the meadow too: dry patches and steep slopes lose some of their blades (a
+  // dropped blade collapses to nothing), so lush hollows read as thicker.
+  float sparse = (0.4 * dryness + 0.3 * steep) * variety;
+  keep *= step(sparse, variation4);
 
   float height = uBladeHeight * heightMul * keep;
   float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep * kindWidth;

@@ -108,6 +108,9 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
                            ImGuiSliderFlags_Logarithmic))
       s.terrainSize = std::clamp(s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize);
     ImGui::Checkbox("Trampling (blades bend away from your feet)", &s.trampling);
+    ImGui::SliderFloat("Clumping", &s.clumping, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Flowers", &s.flowers, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Colour variation", &s.colorVariation, 0.0f, 1.0f, "%.2f");
     ImGui::Checkbox("Reference mode (the report's finite field)", &s.reference);
     int seed = static_cast<int>(s.seed);
     if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
@@ -119,6 +122,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     int cascades = static_cast<int>(s.shadowCascades);
     if (ImGui::SliderInt("Sun shadow cascades", &cascades, 1, 4)) s.shadowCascades = std::clamp(cascades, 1, 4);
     ImGui::Checkbox("Tint cascades", &s.shadowDebug);
+    ImGui::Checkbox("Contact shadows (blades on each other)", &s.contactShadows);
     ImGui::SliderFloat("Mouse sensitivity", &s.mouseSensitivity, 0.01f, 2.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
   }
   if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -74,12 +74,25 @@ test('clumping gathers blades in tufts: more colour variance at the clump scale'
 });
 
 test('patches of drier and lusher grass: more colour variance at the 10 m scale', async (t) => {
-  // The band 15 to 40 m out, in blocks about 5 to 10 m wide.
-  const band = { x0: 0, y0: 0.42, x1: 1, y1: 0.62 };
-  const off = blockSpread(await shot({ colorVariation: 0 }), band, 40, 12, hue);
-  const on = blockSpread(await shot({ colorVariation: 1 }), band, 40, 12, hue);
-  t.diagnostic(`block (red - green) spread: colorVariation 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
-  assert.ok(on > off * 1.3, `colorVariation 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+  // Ten looks down at the near meadow, 15 m apart (about a patch apart): the spread of their mean
+  // hue is what the patches add over the terrain's own shading.
+  const spread = async (colorVariation) => {
+    const hues = [];
+    for (let k = 0; k < 10; ++k) {
+      const img = await shot({ colorVariation }, { x: -8 + 13 * k, y: 0, z: 22 + 7 * k, yaw: 20, pitch: -40 });
+      let s = 0, n = 0;
+      for (let y = Math.floor(0.3 * img.height); y < img.height; ++y)
+        for (let x = 0; x < img.width; ++x, ++n) s += hue(img.data[(y * img.width + x) * 4], img.data[(y * img.width + x) * 4 + 1]);
+      hues.push(s / n);
+    }
+    const m = hues.reduce((a, b) => a + b, 0) / hues.length;
+    return { sd: Math.sqrt(hues.reduce((a, b) => a + (b - m) ** 2, 0) / hues.length), hues };
+  };
+  const off = await spread(0);
+  const on = await spread(1);
+  t.diagnostic(`mean (red - green) per view: colorVariation 0 ${off.hues.map((h) => h.toFixed(1)).join(' ')} (spread ${off.sd.toFixed(2)}); ` +
+    `1 ${on.hues.map((h) => h.toFixed(1)).join(' ')} (spread ${on.sd.toFixed(2)})`);
+  assert.ok(on.sd > off.sd * 1.8, `colorVariation 0 spread ${off.sd.toFixed(2)}, 1 ${on.sd.toFixed(2)}`);
 });
 
 test('wildflowers add hues no grass has', async (t) => {
@@ -107,10 +120,10 @@ test('back-lit blades glow: the sun behind the blades keeps them bright', async 
   const back = grassPx(await shot({ lightPitch: 12, lightYaw: yaw }));
   const front = grassPx(await shot({ lightPitch: 12, lightYaw: yaw > 0 ? yaw - 180 : yaw + 180 }));
   t.diagnostic(`grass luma: back-lit ${back.mean.toFixed(1)} (${back.n} px), front-lit ${front.mean.toFixed(1)} (${front.n} px)`);
-  // Seen from their shaded side, opaque blades would keep only the sky's light (measured with the
-  // transmission removed: back-lit 0.62x front-lit); light through the leaves keeps them near it.
+  // Seen from their shaded side, opaque blades keep only the sky's light: with the transmitted term
+  // removed from lighting.frag, back-lit measured 0.93x front-lit here (51.9 vs 55.8); with it, 1.18x.
   assert.ok(back.n > 500 && front.n > 500, 'grass in view both ways');
-  assert.ok(back.mean > 0.8 * front.mean, `back-lit ${back.mean.toFixed(1)} vs front-lit ${front.mean.toFixed(1)}`);
+  assert.ok(back.mean > 1.08 * front.mean, `back-lit ${back.mean.toFixed(1)} vs front-lit ${front.mean.toFixed(1)}`);
 });
 
 test('the blades\' shadows show in the near grass at the default view', async (t) => {
@@ -123,6 +136,19 @@ test('the blades\' shadows show in the near grass at the default view', async (t
   const d = compare(crop(on), crop(off)).meanAbs;
   t.diagnostic(`near grass, shadows on vs off: mean difference ${d.toFixed(2)} of 255`);
   assert.ok(d >= 3, `shadows on vs off differ by ${d.toFixed(2)} of 255 over the near grass`);
+});
+
+test('contact shadows darken the near grass the shadow map is too coarse for', async (t) => {
+  const crop = (img) => {
+    const r0 = Math.floor(NEAR.y0 * img.height);
+    return { width: img.width, height: img.height - r0, data: img.data.subarray(r0 * img.width * 4) };
+  };
+  const on = crop(await shot({ contactShadows: true }));
+  const off = crop(await shot({ contactShadows: false }));
+  const mean = (img) => { let s = 0; for (let i = 0; i < img.data.length; i += 4) s += luma(img.data[i], img.data[i + 1], img.data[i + 2]); return s / (img.data.length / 4); };
+  const d = compare(on, off).meanAbs;
+  t.diagnostic(`near grass, contactShadows on vs off: mean difference ${d.toFixed(2)} of 255, luma ${mean(off).toFixed(1)} -> ${mean(on).toFixed(1)}`);
+  assert.ok(d >= 1.5 && mean(on) < mean(off) - 1, `contact shadows: difference ${d.toFixed(2)}, luma ${mean(off).toFixed(1)} -> ${mean(on).toFixed(1)}`);
 });
 
 test('no highlight blows out: at most 0.2 % near-white pixels in the near grass', async (t) => {
