@@ -73,6 +73,7 @@ add_library(grass_scene STATIC
   src/scene/Cascades.cpp
   src/scene/Clipmap.cpp
   src/scene/Meadow.cpp
+  src/scene/Clumps.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
@@ -154,6 +155,7 @@ else()
 
       tests/unit/CascadesTest.cpp
       tests/unit/ClipmapTest.cpp
+      tests/unit/ClumpsTest.cpp
       tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
