@@ -125,7 +125,7 @@ void main() {
   vec2 slope = terrainSlopeAt(root.xz, uCameraPos);       // dh/dx, dh/dz
   // Blades grow in clumps: the root moves part of the way to its clump's centre (tufts with
   // ground between them), and onto the terrain there.
-  vec2 pull = toCentre * (0.45 * uLook.x);
+  vec2 pull = toCentre * (0.35 * uLook.x);
 #ifdef GPU_PLACEMENT
   root.xz += pull;
   root.y = terrainHeightAt(root.xz, uCameraPos, 2);
@@ -229,7 +229,7 @@ void main() {
 
   // Colour at three scales: the blade, its clump and the meadow's patch, then its kind.
   vec3 tint = mix(vec3(0.88, 1.0, 0.8), vec3(1.1, 1.02, 0.82), variation);
-  tint *= mix(vec3(1.0), mix(vec3(0.86, 1.04, 0.86), vec3(1.16, 1.04, 0.74), clump.z), 0.6 * variety);
+  tint *= mix(vec3(1.0), mix(vec3(0.86, 1.04, 0.86), vec3(1.16, 1.04, 0.74), clump.z), 0.9 * variety * clumping);
   tint = mix(tint, tint * vec3(0.78, 1.04, 0.72), lushness * 0.6);
   if (kind == 1) tint *= vec3(0.92, 1.0, 0.95);
   vec3 headColour = vec3(0.30, 0.22, 0.10);  // seed heads: straw-brown (linear)

@@ -142,7 +142,7 @@ float contactShadow(vec3 world, vec3 n, float dist) {
     vec2 uv = c.xy / c.w * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) break;
     float dz = c.w - viewDepthAt(uv);
-    if (dz > 0.015 && dz < 0.3) return 1.0 - 0.85 * fade;
+    if (dz > 0.015 && dz < 0.3) return 1.0 - 0.6 * fade;
   }
   return 1.0;
 }

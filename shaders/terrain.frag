@@ -17,10 +17,10 @@ uniform sampler2D uOcclusionMap;
 uniform vec3 uCameraPos;
 uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
 uniform float uGrassDistance;  // metres: where the last blades are drawn
-uniform vec4 uTexOrigin;
+uniform vec4 uTexOrigin;   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
 uniform sampler2D uPatchMap;   // the meadow's patches (scene/Clumps.h), as the grass reads them
 uniform vec4 uMapOrigin;       // the render origin's phase in the patch map's period (zw)
-uniform float uVariety;        // the colorVariation setting   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
+uniform float uVariety;        // the colorVariation setting
 
 const float kTileMetres = 3.0;
 
@@ -64,7 +64,7 @@ void main() {
   albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
 
   // Under the blades the floor sees less of the sky (denser meadow, darker floor).
-  ao *= 1.0 - 0.45 * uGrassTint * (1.0 - canopy) * (1.0 - far);
+  ao *= 1.0 - 0.3 * uGrassTint * (1.0 - canopy) * (1.0 - far);
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   outNormal = encodeNormal(mapped, step(0.5, canopy));

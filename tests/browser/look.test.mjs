@@ -21,7 +21,8 @@ after(async () => {
   await server?.close();
 });
 
-const DEFAULTS = { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true, shadows: true };
+// The defaults of everything a test here changes (the sun too: the back-lit test moves it).
+const DEFAULTS = { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true, shadows: true, lightPitch: 32, lightYaw: -35 };
 const DOWN = { ...GOLDEN.camera, pitch: -40 };  // the near meadow from above
 
 async function shot(settings, camera = GOLDEN.camera) {
@@ -33,24 +34,28 @@ async function shot(settings, camera = GOLDEN.camera) {
   return capture(p.page);
 }
 
-// The standard deviation of block means of `f(r, g, b)` over blocks of bw x bh pixels in a region.
-function blockSpread(img, { x0, y0, x1, y1 }, bw, bh, f) {
+// The standard deviation of block means of `f(r, g, b)` over blocks of bw x bh pixels in a region;
+// with `only`, over the pixels it accepts (blocks with fewer than a third of them are left out).
+function blockSpread(img, { x0, y0, x1, y1 }, bw, bh, f, only = () => true) {
   const means = [];
   for (let by = Math.floor(y0 * img.height); by + bh <= Math.ceil(y1 * img.height); by += bh)
     for (let bx = Math.floor(x0 * img.width); bx + bw <= Math.ceil(x1 * img.width); bx += bw) {
-      let s = 0;
+      let s = 0, n = 0;
       for (let y = by; y < by + bh; ++y)
         for (let x = bx; x < bx + bw; ++x) {
           const i = (y * img.width + x) * 4;
+          if (!only(img.data[i], img.data[i + 1], img.data[i + 2])) continue;
           s += f(img.data[i], img.data[i + 1], img.data[i + 2]);
+          ++n;
         }
-      means.push(s / (bw * bh));
+      if (n * 3 >= bw * bh) means.push(s / n);
     }
   const m = means.reduce((a, b) => a + b, 0) / means.length;
   return Math.sqrt(means.reduce((a, b) => a + (b - m) ** 2, 0) / means.length);
 }
 const luma = (r, g, b) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
 const hue = (r, g) => r - g;  // yellow-to-green: dry grass, straw and flowers push it up
+const blade = (r, g, b) => g > r + 4 && g > b + 4;  // a grass pixel, not the floor
 
 function count(img, region, pred) {
   let n = 0, all = 0;
@@ -65,12 +70,17 @@ function count(img, region, pred) {
 
 const NEAR = { x0: 0, y0: 0.55, x1: 1, y1: 1 };
 
-test('clumping gathers blades in tufts: more colour variance at the clump scale', async (t) => {
-  // Looking down, a 1 m clump spans about 20 to 40 pixels here: 12 x 12 pixel blocks.
-  const off = blockSpread(await shot({ clumping: 0 }, DOWN), { x0: 0, y0: 0.3, x1: 1, y1: 1 }, 12, 12, luma);
-  const on = blockSpread(await shot({ clumping: 1 }, DOWN), { x0: 0, y0: 0.3, x1: 1, y1: 1 }, 12, 12, luma);
-  t.diagnostic(`block luma spread: clumping 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
-  assert.ok(on > off * 1.2, `clumping 0 ${off.toFixed(2)}, 1 ${on.toFixed(2)}`);
+test('clumping gathers blades in tufts: more variance at the clump scale', async (t) => {
+  // Looking down, a 1 m clump spans about 10 to 20 pixels here. Blades gathered in tufts leave
+  // floor between them: the share of blade pixels in 24 x 24 pixel blocks (one or two clumps) varies
+  // more from block to block (0.14 -> 0.21 measured), where evenly spread blades cover every block
+  // alike.
+  const region = { x0: 0, y0: 0.3, x1: 1, y1: 1 };
+  const covered = (r, g, b) => (blade(r, g, b) ? 1 : 0);
+  const off = blockSpread(await shot({ clumping: 0 }, DOWN), region, 24, 24, covered);
+  const on = blockSpread(await shot({ clumping: 1 }, DOWN), region, 24, 24, covered);
+  t.diagnostic(`spread of the blade share of 24 px blocks: clumping 0 ${off.toFixed(3)}, 1 ${on.toFixed(3)}`);
+  assert.ok(on > off * 1.2, `clumping 0 ${off.toFixed(3)}, 1 ${on.toFixed(3)}`);
 });
 
 test('patches of drier and lusher grass: more colour variance at the 10 m scale', async (t) => {
