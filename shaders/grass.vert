@@ -161,7 +161,7 @@ void main() {
 
   // Density follows the meadow too: dry patches and steep slopes lose some of their blades (a
   // dropped blade collapses to nothing), so lush hollows read as thicker.
-  float sparse = (0.4 * dryness + 0.3 * steep) * variety;
+  float sparse = (0.25 * dryness + 0.25 * steep) * variety;
   keep *= step(sparse, variation4);
 
   float height = uBladeHeight * heightMul * keep;

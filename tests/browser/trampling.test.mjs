@@ -60,6 +60,8 @@ for (const reference of [false, true]) {
     await set({ trampling: true });
     await camera(VIEW);
     await frames(2);
+    // Standing at the view with trampling on: the blades at the walker's feet bend there too.
+    const standing = band(await shot());
     await walkThePath();
     const trampled = band(await shot());
     const bent = compare(untouched, trampled);
@@ -73,7 +75,7 @@ for (const reference of [false, true]) {
     const t0 = Date.now();
     let n = 0;
     while (Date.now() - t0 < 3000 || n < 20) { await frames(5); n += 5; }
-    const recovered = compare(untouched, band(await shot()));
+    const recovered = compare(standing, band(await shot()));
     assert.ok(recovered.meanAbs < bent.meanAbs * 0.1 && recovered.fractionOver < 0.003,
       `sprung back: mean difference ${recovered.meanAbs.toFixed(3)}, ${(recovered.fractionOver * 100).toFixed(2)} % of pixels`);
     assert.deepEqual(p.messages, []);
