@@ -150,7 +150,9 @@ async function nearGreen(page, x, z) {
 const NEAR = { x0: 0, y0: 0.4, x1: 1, y1: 1 };
 
 test('100 km from the start the near blades look like those at the start and hold still', async (t) => {
-  const p = await open({});
+  // The meadow's dry and lush patches (colorVariation) make places differ on purpose: off here, so
+  // the blades themselves are compared.
+  const p = await open({ colorVariation: 0 });
   try {
     const { page } = p;
     const g0 = await nearGreen(page, GOLDEN.camera.x, GOLDEN.camera.z);

@@ -16,7 +16,9 @@ const shot = () => capture(p.page);
 before(async () => {
   browser = await launchBrowser();
   server = await startServer('/');
-  const settings = { seed: 1337, ui: false, bladeCount: 250000, windSpeed: 0, shadowCascades: 1 };
+  // The default density (250,000 blades per 100 m square) on a 20 m square: reference mode then
+  // draws a 20 m field of 10,000 blades, which is all the path needs, in a fraction of the time.
+  const settings = { seed: 1337, ui: false, bladeCount: 10000, terrainSize: 20, windSpeed: 0, shadowCascades: 1 };
   p = await openPage(browser, `${server.url}?probe=false&${query(settings)}&time=1`, { width: 320, height: 180 });
 });
 after(async () => {

@@ -21,7 +21,8 @@ export const HILL_SHADOW = {
 // 2-4 m away need fine shadow texels (the first cascade) to show as more than a faint blur.
 export const CRISP_SHADOW = {
   camera: { x: 0, y: 0, z: 0, yaw: 0, pitch: -60 },
-  settings: { seed: 1337, ui: false, bladeCount: 6000, terrainSize: 20, windSpeed: 0, lightPitch: 55, lightYaw: 90 },
+  // Contact shadows off: what is measured is the shadow map's resolution.
+  settings: { seed: 1337, ui: false, bladeCount: 6000, terrainSize: 20, windSpeed: 0, lightPitch: 55, lightYaw: 90, contactShadows: false },
 };
 
 export const cameraArg = (c) => `${c.x},${c.y},${c.z},${c.yaw},${c.pitch}`;

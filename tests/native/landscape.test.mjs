@@ -8,8 +8,11 @@ import { compare, greenFraction, lumaStdDev } from '../lib/pixels.mjs';
 import { GOLDEN, setArgs } from '../lib/scenes.mjs';
 
 const size = { width: GOLDEN.width, height: GOLDEN.height, frames: 3 };
+// The meadow's dry and lush patches (colorVariation) make places differ on purpose: off here, so
+// the blades themselves are compared.
+const SETTINGS = { ...GOLDEN.settings, colorVariation: 0 };
 const args = (x) => ['--camera', `${GOLDEN.camera.x + x},0,${GOLDEN.camera.z},${GOLDEN.camera.yaw},${GOLDEN.camera.pitch}`,
-  '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
+  '--time', String(GOLDEN.time), ...setArgs(SETTINGS)];
 
 // The near meadow's green cover at x metres east of the start: the mean over four views looking
 // down in the four directions (so the lie of the land matters less than the blades).
@@ -17,7 +20,7 @@ async function nearGreen(x) {
   let sum = 0;
   for (const yaw of [0, 90, 180, 270]) {
     const r = await runNative(['--camera', `${GOLDEN.camera.x + x},0,${GOLDEN.camera.z},${yaw},-40`, '--time', String(GOLDEN.time),
-      ...setArgs(GOLDEN.settings)], { ...size, frames: 2 });
+      ...setArgs(SETTINGS)], { ...size, frames: 2 });
     assert.equal(r.code, 0, r.stderr);
     sum += greenFraction(r.image, { x0: 0, y0: 0.4, x1: 1, y1: 1 });
   }
