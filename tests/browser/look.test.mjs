@@ -131,7 +131,8 @@ test('back-lit blades glow: the sun behind the blades keeps them bright', async 
   const front = grassPx(await shot({ lightPitch: 12, lightYaw: yaw > 0 ? yaw - 180 : yaw + 180 }));
   t.diagnostic(`grass luma: back-lit ${back.mean.toFixed(1)} (${back.n} px), front-lit ${front.mean.toFixed(1)} (${front.n} px)`);
   // Seen from their shaded side, opaque blades keep only the sky's light: with the transmitted term
-  // removed from lighting.frag, back-lit measured 0.93x front-lit here (51.9 vs 55.8); with it, 1.18x.
+  // removed from lighting.frag, back-lit measured 0.93x front-lit here (51.9 vs 55.8, at an earlier
+  // tuning of the look that gave 1.18x with it); with it, now 1.26x (79.3 vs 63.1).
   assert.ok(back.n > 500 && front.n > 500, 'grass in view both ways');
   assert.ok(back.mean > 1.08 * front.mean, `back-lit ${back.mean.toFixed(1)} vs front-lit ${front.mean.toFixed(1)}`);
 });
