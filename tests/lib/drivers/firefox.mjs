@@ -17,7 +17,10 @@ import { waitForDownload } from './common.mjs';
 export const caps = {
   background: true,    // another tab in front hides the page (document.hidden)
   cpuThrottle: false,  // no such command in WebDriver BiDi
-  webglWarnings: true,      // read from Firefox's stdout (the banner)
+  // Firefox's WebGL warnings are read from its stdout where it writes them (the banner), but not
+  // every one is written: in the CI run a bad bindBuffer target on a fresh context wrote none, so
+  // the driver test does not count on them here (grass.glErrors() reports GL errors everywhere).
+  webglWarnings: false,
 };
 
 // Firefox's WebGL notices that are not faults of the page. The shadow maps are sampled with
