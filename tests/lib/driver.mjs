@@ -22,7 +22,7 @@
 //                      true (Chromium)
 // caps.webglWarnings: whether `messages` also gets the warnings the browser's WebGL writes itself
 // (INVALID_OPERATION and the like), as Chromium's console does; WebKit's driver sees only what
-// scripts log (grass.glErrors() reports GL errors in every engine).
+// scripts log, Firefox's not all of them (grass.glErrors() reports GL errors in every engine).
 // In Chromium `page` is playwright's Page itself and the result also has `context`; a test that
 // uses more than the list above runs in Chromium only.
 export const ENGINES = ['chromium', 'firefox', 'webkit'];
