@@ -294,7 +294,20 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     evaluate,
     async waitForFunction(fn, arg, { timeout = 30000 } = {}) {
       await toFrame();
-      const r = take(await driver.executeScript(waitScript(fn), arg === undefined ? null : arg, timeout));
+      // WebKitWebDriver now and then answers a waiting script with "Could not parse script result"
+      // (seen once in a CI run, on a page that was still starting; the same test passed alone):
+      // waiting is idempotent, so it is asked again, within the same time limit.
+      const end = Date.now() + timeout;
+      let r;
+      for (;;) {
+        try {
+          r = take(await driver.executeScript(waitScript(fn), arg === undefined ? null : arg, Math.max(end - Date.now(), 1)));
+          break;
+        } catch (e) {
+          if (!/Could not parse script result/.test(e.message) || Date.now() >= end) throw e;
+          await toFrame();
+        }
+      }
       if (r.error !== null) throw new Error(`page.waitForFunction: ${r.error}`);
       if (!r.ok) throw new Error(`page.waitForFunction: timed out after ${timeout} ms`);
       return true;
