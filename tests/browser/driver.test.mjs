@@ -68,7 +68,7 @@ test('messages: console warnings and errors, uncaught errors; not console.log', 
   p.messages.length = before;
 });
 
-test('messages: the browser\'s own WebGL warnings', { skip: !caps.webglWarnings && 'this engine\'s driver sees only what scripts log' }, async () => {
+test('messages: the browser\'s own WebGL warnings', { skip: !caps.webglWarnings && 'this engine\'s driver does not see all of the browser\'s own WebGL warnings' }, async () => {
   const before = p.messages.length;
   await p.page.evaluate(() => document.createElement('canvas').getContext('webgl2').bindBuffer(0x1234, null));
   await p.page.waitForFunction(() => new Promise((r) => setTimeout(() => r(true), 200)));
