@@ -126,7 +126,10 @@ function freePort() {
 
 async function startDriver(env) {
   const port = await freePort();
-  const proc = spawn(WEBDRIVER, [`--port=${port}`], { env, stdio: ['ignore', 'ignore', 'pipe'] });
+  // In a process group of its own, with the MiniBrowser it starts: close() ends the whole group, so
+  // a browser the driver could not quit (a broken session) does not outlive its page and keep the
+  // test process waiting on the pipe it inherited.
+  const proc = spawn(WEBDRIVER, [`--port=${port}`], { env, stdio: ['ignore', 'ignore', 'pipe'], detached: true });
   let stderr = '';
   proc.stderr.on('data', (d) => { stderr = (stderr + d).slice(-4000); });
   const exited = new Promise((r) => proc.once('exit', r));
@@ -216,7 +219,7 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     await driver.getSession();
     await driver.manage().setTimeouts({ script: SCRIPT_TIMEOUT_MS, pageLoad: 120000 });
   } catch (e) {
-    server.proc.kill();
+    try { process.kill(-server.proc.pid, 'SIGKILL'); } catch { /* ended already */ }
     throw new Error(`webkit driver: no session: ${e.message}\n${server.stderr()}`);
   }
 
@@ -229,8 +232,9 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     closed = true;
     browser.pages.delete(handle);
     preloads.delete(id);
-    await driver.quit().catch(() => {});
-    server.proc.kill();
+    // quit() of a broken session may never answer: at most 20 s.
+    await Promise.race([driver.quit().catch(() => {}), new Promise((r) => setTimeout(r, 20000).unref())]);
+    try { process.kill(-server.proc.pid, 'SIGKILL'); } catch { /* the group has ended already */ }
     await server.exited;
     // The browser's helper processes may still be writing there for a moment.
     try { fs.rmSync(home, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 }); } catch (e) {
