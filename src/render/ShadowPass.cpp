@@ -13,21 +13,19 @@ namespace render {
 bool ShadowPass::create(std::string& error) {
   terrainSun_ = gfx::Program("terrain.vert", "shadow.frag");
   terrainPoint_ = gfx::Program("terrain.vert", "shadow.frag", {"POINT_SHADOW"});
+  // Each program in a sun and a point-light (cube) variant: the same defines, plus POINT_SHADOW.
+  const auto plus = [](std::vector<std::string> defines, const char* more) {
+    defines.push_back(more);
+    return defines;
+  };
   const std::vector<std::string> clip = ClipmapTerrain::defines();
-  std::vector<std::string> clipPoint = clip;
-  clipPoint.push_back("POINT_SHADOW");
   clipmapSun_ = gfx::Program("clipmap.vert", "shadow.frag", clip);
-  clipmapPoint_ = gfx::Program("clipmap.vert", "shadow.frag", clipPoint);
-  std::vector<std::string> look = GrassRenderer::lookDefines();
-  look.push_back("SHADOW_PASS");
-  std::vector<std::string> lookPoint = look;
-  lookPoint.push_back("POINT_SHADOW");
+  clipmapPoint_ = gfx::Program("clipmap.vert", "shadow.frag", plus(clip, "POINT_SHADOW"));
+  const std::vector<std::string> look = plus(GrassRenderer::lookDefines(), "SHADOW_PASS");
   grassSun_ = gfx::Program("grass.vert", "grass_shadow.frag", look);
-  grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", lookPoint);
-  std::vector<std::string> placed = GrassRenderer::placementDefines();
-  placed.push_back("SHADOW_PASS");
-  std::vector<std::string> placedPoint = placed;
-  placedPoint.push_back("POINT_SHADOW");
+  grassPoint_ = gfx::Program("grass.vert", "grass_shadow.frag", plus(look, "POINT_SHADOW"));
+  const std::vector<std::string> placed = plus(GrassRenderer::placementDefines(), "SHADOW_PASS");
+  const std::vector<std::string> placedPoint = plus(placed, "POINT_SHADOW");
   grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placed);
   grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placedPoint);
   if (gfx::multiDrawAvailable()) {
