@@ -73,6 +73,7 @@ add_library(grass_scene STATIC
   src/scene/Cascades.cpp
   src/scene/Clipmap.cpp
   src/scene/Meadow.cpp
+  src/scene/ScreenDensity.cpp
   src/scene/Clumps.cpp
   src/gfx/VertexFormat.cpp
   src/app/CommandLine.cpp)
@@ -156,6 +157,7 @@ else()
       tests/unit/CascadesTest.cpp
       tests/unit/ClipmapTest.cpp
       tests/unit/ClumpsTest.cpp
+      tests/unit/ScreenDensityTest.cpp
       tests/unit/TrailTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)

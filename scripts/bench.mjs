@@ -16,7 +16,9 @@
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
 // take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
 // and the longest frame.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup|walking]
+// The cap scenario compares 16,777,216 blades with 1,000,000 on the same 100 m field (the screen's
+// caps on the drawn density, scene/ScreenDensity.h, bound what the larger count costs).
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|cap|startup|walking]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -63,6 +65,9 @@ const MODES = {
   // The meadow's look (clumps, patches, flowers, contact shadows) against all of it off.
   'look=off': { clumping: 0, flowers: 0, colorVariation: 0, contactShadows: false },
   'look=on': { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true },
+  // Bounded cost (scene/ScreenDensity.h): the most blades against 1,000,000 on the same field.
+  'blades=1M': { bladeCount: 1000000 },
+  'blades=16.7M': { bladeCount: 16777216 },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -71,10 +76,12 @@ const FEATURES = [
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] },
   { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['look=off', 'look=on'] },
 ];
+const CAP = { bladeCount: 1000000, terrainSize: 100, shadows: true, modes: ['blades=1M', 'blades=16.7M'] };
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 if (only) scenarios.length = 0;
 if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
+if (!only || only === 'cap') scenarios.push(CAP);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -87,7 +94,7 @@ const blockFrames = (msPerFrame) => Math.max(MIN_BLOCK, Math.min(MAX_BLOCK, Math
 
 function row(targetName, sc, mode, times, stats) {
   return {
-    target: targetName, mode, bladeCount: sc.bladeCount, terrainSize: sc.terrainSize, shadows: sc.shadows,
+    target: targetName, mode, bladeCount: MODES[mode]?.bladeCount ?? sc.bladeCount, terrainSize: sc.terrainSize, shadows: sc.shadows,
     frameMsMedian: +median(times).toFixed(2), frameMsP95: +p95(times).toFixed(2), frames: times.length,
     gpuMs: stats.gpuMs ?? null, bladesDrawn: stats.bladesDrawn, instancesDrawn: stats.instancesDrawn,
     verticesDrawn: stats.verticesDrawn, lodInstances: stats.lodInstances, drawCalls: stats.drawCalls,
@@ -300,6 +307,9 @@ function ratios(results) {
       if (ra && rb) console.log(`${t}: ${b} / ${a} at 350,000 blades: ${(rb.frameMsMedian / ra.frameMsMedian).toFixed(2)}x` +
         ` (shadow pass ${ra.gpuMs?.shadow ?? '-'} -> ${rb.gpuMs?.shadow ?? '-'} ms)`);
     }
+    const few = get('blades=1M', 1000000), most = get('blades=16.7M', 16777216);
+    if (few && most) console.log(`${t}: 16,777,216 / 1,000,000 blades on the same 100 m field: ${(most.frameMsMedian / few.frameMsMedian).toFixed(2)}x` +
+      ` (instances ${few.instancesDrawn} -> ${most.instancesDrawn})`);
     const lookOff = get('look=off', 250000), lookOn = get('look=on', 250000);
     if (lookOff && lookOn) console.log(`${t}: look=on / look=off at 250,000 blades: ${(lookOn.frameMsMedian / lookOff.frameMsMedian).toFixed(2)}x` +
       ` (G-buffer ${lookOff.gpuMs?.gbuffer ?? '-'} -> ${lookOn.gpuMs?.gbuffer ?? '-'} ms, lighting ${lookOff.gpuMs?.lighting ?? '-'} -> ${lookOn.gpuMs?.lighting ?? '-'} ms)`);

@@ -40,6 +40,7 @@ uniform int uSubCell;          // -1: instance = blade of the tile; else instanc
 #endif
 uniform uint uSeed;
 uniform vec4 uDensity;         // full-density distance, minimum density, fade band, grass distance
+uniform vec2 uDensityCap;      // the screen's caps: canopy / max(d, 1), pixel / max(d, 1)^3 (scene/ScreenDensity.h)
 uniform float uGrassFade;      // metres over which blades shrink away before the grass distance
 const float kSubCell = 2.5;    // scene::kSubCellSize
 #else
@@ -97,10 +98,14 @@ void main() {
   // fade band; the survivors widen so the meadow keeps its coverage.
   float dist = distance(root.xz, uCameraPos.xz);
   float density = dist <= uDensity.x ? 1.0 : max(uDensity.x * uDensity.x / (dist * dist), uDensity.y);
+  // However dense the meadow, no more than the screen can show (scene/ScreenDensity.h).
+  float capDist = max(dist, 1.0);
+  density = min(density, min(uDensityCap.x / capDist, uDensityCap.y / (capDist * capDist * capDist)));
   float rank = (float(k) + 0.5) / uTileBlades;
   float keep = clamp((density * (1.0 + uDensity.z) - rank) / (density * uDensity.z), 0.0, 1.0);
-  // Coverage needs width * count to stay: widen by 1 / density, up to 3.5 times (wider blades read
-  // as cards); the terrain takes on the grass's colour in the distance for the rest.
+  // Width * count would keep the coverage, but wider blades read as cards: WIDEN_CAP is 1 (the
+  // blades keep their width, at least MIN_BLADE_PIXELS on screen) and the terrain takes on the
+  // grass's colour in the distance for the rest.
   float widen = min(1.0 / density, WIDEN_CAP);
   // Before the grass distance every blade shrinks away; the ground beyond wears the meadow's colour.
   keep *= clamp((uDensity.w - dist) / uGrassFade, 0.0, 1.0);

@@ -178,6 +178,7 @@ void App::frame(const FrameInput& in) {
   render::FrameContext ctx{settings_, view, *terrain_, layout_, *tiles, clipmap_, origin_,
                            scene::makeLight(settings_, *terrain_, origin_), {}, {}, {}, sw, sh, time_, {}};
   ctx.dt = std::min(dt, scene::kTrailMaxDt);
+  ctx.screenDensity = scene::ScreenDensity::forScreen(layout_.density(), sh, scene::Camera::kFovY);
   ctx.view = view.view();
   ctx.projection = view.projection(static_cast<float>(w) / static_cast<float>(h));
   ctx.unjitteredViewProj = ctx.projection * ctx.view;

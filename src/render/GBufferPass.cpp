@@ -89,8 +89,8 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   if (ctx.reference()) {
     ctx.bladesDrawn += grass.drawReference(ctx.counters);
   } else {
-    grass.setPlacementUniforms(g, ctx.layout, ctx.camera.position());
-    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1);
+    grass.setPlacementUniforms(g, ctx.layout, ctx.screenDensity);
+    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
     const std::uint64_t before = ctx.counters.instances;
     grass.drawTiles(g, ctx.layout, tiles, ctx.counters, multi);
     ctx.bladesDrawn += ctx.counters.instances - before;

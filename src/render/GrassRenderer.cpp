@@ -182,10 +182,10 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,
-                                         const glm::vec3& eye) const {
-  (void)eye;
+                                         const scene::ScreenDensity& screen) const {
   p.setUint("uSeed", layout.seed);
   p.set("uDensity", glm::vec4(scene::kFullDensityDistance, scene::kMinDensity, scene::kFadeBand, scene::kGrassDistance));
+  p.set("uDensityCap", glm::vec2(screen.canopy, screen.pixel));
   p.set("uGrassFade", scene::kGrassFadeLength);
 }
 

@@ -53,7 +53,7 @@ class GrassRenderer {
   }
   // Optimized-mode uniforms that stay for the frame (seed, camera, density); the heights come from
   // ClipmapTerrain::bind.
-  void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const glm::vec3& eye) const;
+  void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::ScreenDensity& screen) const;
 
   // Draws every reference blade; returns the instances drawn.
   std::size_t drawReference(DrawCounters& counters) const;

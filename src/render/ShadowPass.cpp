@@ -192,10 +192,10 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
     grass.drawReference(ctx.counters);
   } else {
     // Density follows the camera (what is thinned on screen is thinned in the shadow too).
-    grass.setPlacementUniforms(gp, ctx.layout, ctx.camera.position());
+    grass.setPlacementUniforms(gp, ctx.layout, ctx.screenDensity);
     const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
     auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), reach,
-                                  scene::kLodCount - 1);
+                                  scene::kLodCount - 1, ctx.screenDensity);
     grass.drawTiles(gp, ctx.layout, tiles, ctx.counters, multi);
   }
 }

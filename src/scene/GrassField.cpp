@@ -2,6 +2,7 @@
 
 #include "scene/GrassLod.h"
 #include "scene/Hash.h"
+#include "scene/ScreenDensity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,8 @@ BladeInstance bladeAt(const GrassLayout& layout, const Terrain& terrain, TileKey
 }
 
 std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<MeadowTile>& tiles, const glm::dvec3& origin,
-                                const Frustum& frustum, const glm::vec3& eye, float maxDistance, int forceLod) {
+                                const Frustum& frustum, const glm::vec3& eye, float maxDistance, int forceLod,
+                                const ScreenDensity& screen) {
   std::vector<TileDraw> out;
   for (const MeadowTile& tile : tiles) {
     const std::int64_t n = layout.bladesInTile(tile.key);
@@ -94,13 +96,13 @@ std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<Mea
         TileDraw cell = draw;
         cell.subCell = c;
         cell.lod = forceLod >= 0 ? forceLod : lodForDistance(dc);
-        cell.count = bladesToDraw(nc, dc);
+        cell.count = bladesToDraw(nc, dc, screen);
         if (cell.count > 0) out.push_back(cell);
       }
       continue;
     }
     draw.lod = forceLod >= 0 ? forceLod : lodForDistance(d);
-    draw.count = bladesToDraw(n, d);
+    draw.count = bladesToDraw(n, d, screen);
     if (draw.count > 0) out.push_back(draw);
   }
   return out;

@@ -105,10 +105,14 @@ struct TileDraw {
   std::int64_t count = 0;
 };
 
+struct ScreenDensity;  // scene/ScreenDensity.h
+
 // The tiles inside `frustum` (and within `maxDistance` of `eye`, both in render space), with LOD and
-// density-thinned counts; `forceLod` >= 0 draws every tile at that level (the shadow pass uses the cheapest).
+// counts thinned by distance and capped by `screen`; `forceLod` >= 0 draws every tile at that level
+// (the shadow pass uses the cheapest).
 std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<MeadowTile>& tiles, const glm::dvec3& origin,
-                                const Frustum& frustum, const glm::vec3& eye, float maxDistance, int forceLod);
+                                const Frustum& frustum, const glm::vec3& eye, float maxDistance, int forceLod,
+                                const ScreenDensity& screen);
 
 // Appends the blades of field tiles [firstTile, endTile) to `out`: the reference renderer uploads its
 // buffer a few tiles at a time, so the CPU never holds the whole field.

@@ -8,8 +8,10 @@
 //  - Density: the number of blades a pixel covers grows with the square of the distance, so beyond
 //    kFullDensityDistance the drawn fraction falls as (kFullDensityDistance / d)^2, down to
 //    kMinDensity. Blades stand on an R2 sequence, so drawing a tile's first n blades thins it
-//    evenly. Width grows by 1 / density (up to 3.5 times), so the covered area stays; beyond that
-//    the terrain under far grass takes on the grass's colour (terrain.frag), as the eye expects.
+//    evenly. Blades keep their width (grass.vert's WIDEN_CAP is 1) but never get narrower on screen
+//    than MIN_BLADE_PIXELS, and the terrain under far grass takes on the grass's colour
+//    (terrain.frag), as the eye expects. However dense the meadow, the caps of ScreenDensity.h
+//    bound what is drawn by what the screen can show.
 //  - No popping: each blade compares its own rank in the tile (k / n) with the density at its own
 //    distance and shrinks to nothing over a band before it is dropped, so blades fade in and out
 //    smoothly while the camera moves; the per-tile instance count only trims blades that are
@@ -46,14 +48,6 @@ inline float densityAt(float d) {
   float r = kFullDensityDistance / d;
   float v = r * r;
   return v < kMinDensity ? kMinDensity : v;
-}
-
-// Instances to draw from a tile of n blades whose nearest point is d metres away: all blades that
-// can be visible anywhere in the tile (those at the far side shrink themselves away).
-inline std::int64_t bladesToDraw(std::int64_t n, float nearestDistance) {
-  double want = static_cast<double>(n) * densityAt(nearestDistance) * (1.0 + kFadeBand);
-  std::int64_t c = static_cast<std::int64_t>(want + 0.999);
-  return c < n ? c : n;
 }
 
 struct BladeVertex2D {

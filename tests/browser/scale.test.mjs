@@ -3,7 +3,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
-import { compare } from '../lib/pixels.mjs';
+import { compare, differsFraction } from '../lib/pixels.mjs';
 
 let browser, server, p;
 before(async () => {
@@ -74,5 +74,37 @@ test('WEBGL_multi_draw batches the tile draws and draws the same picture; withou
   if (offered) assert.ok(multiStats.drawCalls * 4 < singleStats.drawCalls, `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
   else assert.equal(multiStats.drawCalls, singleStats.drawCalls, 'without the extension: the same per-tile draws');
   assert.ok(compare(single, multi).meanAbs < 0.05, 'the same picture');
+  assert.deepEqual(p.messages, []);
+});
+
+// Bounded cost (scene/ScreenDensity.h): past what the screen can show, more blades draw no more
+// instances, and the picture keeps its cover. The URL's absurd count (clamped to 16,777,216 in the
+// 100 m field, 1,700 blades a square metre) must leave the page answering.
+test('past the screen\'s cap more blades cost no more and cover as much', async (t) => {
+  const view = async (bladeCount) => {
+    await p.page.evaluate((n) => { window.grass.set({ bladeCount: n }); window.grass.camera({ x: 0, z: 0, yaw: 0, pitch: -8 }); }, bladeCount);
+    const started = Date.now();
+    const img = await capture(p.page);
+    const ms = Date.now() - started;
+    return { img, ms, stats: await p.page.evaluate(() => window.grass.stats()) };
+  };
+  const bare = await view(0);
+  const m1 = await view(1000000);
+  const m4 = await view(4000000);
+  const huge = await view('1e12');
+  const lower = { y0: 0.5, y1: 1 };
+  const cover = (v) => differsFraction(v.img, bare.img, lower);
+  const row = (name, v) => `${name}: ${v.stats.instancesDrawn} instances, cover ${cover(v).toFixed(3)}, capture ${v.ms} ms`;
+  t.diagnostic([row('1M', m1), row('4M', m4), row('16.7M', huge)].join('; '));
+  assert.equal(huge.stats.bladeCount, 16777216);
+  assert.ok(huge.stats.instancesDrawn < m1.stats.instancesDrawn * 2,
+    `16.7 M blades draw ${huge.stats.instancesDrawn} instances, 1 M ${m1.stats.instancesDrawn}`);
+  assert.ok(huge.stats.instancesDrawn < m4.stats.instancesDrawn * 1.3, 'past the cap the instances hardly grow');
+  // Measured at 320x180: 0.628 of the lower frame covered with 1 M, 0.601 with 4 M and 16.7 M (the
+  // denser canopy hides more of the bright flowers and ground texture between the blades).
+  assert.ok(cover(huge) >= cover(m1) * 0.9, `cover ${cover(huge).toFixed(3)} vs ${cover(m1).toFixed(3)} with 1 M`);
+  assert.ok(cover(m1) > 0.5, 'the near ground is covered');
+  assert.ok(huge.ms < 15000, `a capture of the 16.7 M meadow took ${huge.ms} ms`);
+  await p.page.evaluate(() => window.grass.set({ bladeCount: 300000 }));
   assert.deepEqual(p.messages, []);
 });

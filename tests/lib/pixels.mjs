@@ -72,6 +72,24 @@ export function compare(a, b, threshold = 24) {
   return { meanAbs: sum / (n * 3), fractionOver: over / n };
 }
 
+// The fraction of a region's pixels whose largest channel differs from `b`'s by more than
+// `threshold` (e.g. where blades cover the bare ground of the same view).
+export function differsFraction(a, b, { x0 = 0, y0 = 0, x1 = 1, y1 = 1 } = {}, threshold = 24) {
+  if (a.width !== b.width || a.height !== b.height) throw new Error(`size ${a.width}x${a.height} vs ${b.width}x${b.height}`);
+  const xa = Math.floor(x0 * a.width), xb = Math.ceil(x1 * a.width);
+  const ya = Math.floor(y0 * a.height), yb = Math.ceil(y1 * a.height);
+  let over = 0;
+  for (let y = ya; y < yb; ++y) {
+    for (let x = xa; x < xb; ++x) {
+      const i = (y * a.width + x) * 4;
+      let m = 0;
+      for (let c = 0; c < 3; ++c) m = Math.max(m, Math.abs(a.data[i + c] - b.data[i + c]));
+      if (m > threshold) ++over;
+    }
+  }
+  return over / Math.max(1, (xb - xa) * (yb - ya));
+}
+
 // High-frequency energy of luma in a region: the mean |4 L(x,y) - L of the 4 neighbours| (a
 // discrete Laplacian). Aliased edges, stair steps and dither noise raise it; anti-aliasing lowers it.
 export function laplacianEnergy(img, { x0 = 0, y0 = 0, x1 = 1, y1 = 1 } = {}) {

@@ -4,6 +4,7 @@
 
 #include "scene/GrassLod.h"
 #include "scene/Meadow.h"
+#include "scene/ScreenDensity.h"
 #include "scene/Settings.h"
 #include "scene/WorldOrigin.h"
 
@@ -141,7 +142,7 @@ TEST(GrassField, NearTilesArePlannedBySubCellAndFarTilesWhole) {
   const auto& tiles = meadow.around(terrain, 0.0, 0.0, kGrassDistance, origin);
   glm::mat4 everything = glm::ortho(-200.0f, 200.0f, -200.0f, 200.0f, -200.0f, 200.0f);
   const glm::vec3 eye(0, terrain.heightAt(0, 0) + 1.65f, 0);
-  auto plan = planTiles(layout, tiles, origin, Frustum(everything), eye, kGrassDistance, -1);
+  auto plan = planTiles(layout, tiles, origin, Frustum(everything), eye, kGrassDistance, -1, ScreenDensity{});
   std::int64_t near = 0, far = 0, drawn = 0;
   for (const auto& d : plan) {
     (d.subCell >= 0 ? near : far)++;

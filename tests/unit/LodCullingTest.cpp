@@ -1,6 +1,7 @@
 // Level of detail and culling: the policy the optimized grass path follows, tested without GL.
 #include "scene/Culling.h"
 #include "scene/GrassLod.h"
+#include "scene/ScreenDensity.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -26,9 +27,10 @@ TEST(GrassLod, DensityFallsWithTheSquareOfDistanceAndIsContinuous) {
 }
 
 TEST(GrassLod, BladesToDrawNeverExceedsTheTile) {
-  EXPECT_EQ(bladesToDraw(1000, 0.0f), 1000);
-  EXPECT_EQ(bladesToDraw(0, 50.0f), 0);
-  std::int64_t far = bladesToDraw(1000, 48.0f);
+  const ScreenDensity uncapped;
+  EXPECT_EQ(bladesToDraw(1000, 0.0f, uncapped), 1000);
+  EXPECT_EQ(bladesToDraw(0, 50.0f, uncapped), 0);
+  std::int64_t far = bladesToDraw(1000, 48.0f, uncapped);
   EXPECT_GT(far, 1000 * densityAt(48.0f));
   EXPECT_LT(far, 1000 * densityAt(48.0f) * (1.0f + kFadeBand) + 2);
 }
