@@ -20,7 +20,7 @@ bool Settings::operator==(const Settings& o) const {
          antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
-         contactShadows == o.contactShadows;
+         contactShadows == o.contactShadows && legacyPasses == o.legacyPasses;
 }
 
 namespace {
@@ -215,6 +215,7 @@ const std::vector<Field>& fields() {
       floatField("flowers", &Settings::flowers, 0.0, 1.0),
       floatField("colorVariation", &Settings::colorVariation, 0.0, 1.0),
       boolField("contactShadows", &Settings::contactShadows),
+      boolField("legacyPasses", &Settings::legacyPasses),
   };
   return table;
 }

@@ -52,6 +52,9 @@ struct Settings {
   float flowers = 0.4f;                          // 0..1: how many wildflowers grow (0: none)
   float colorVariation = 0.7f;                   // 0..1: patches of drier and lusher grass, clump and blade hues
   bool contactShadows = true;                    // screen-space shadows of the blades on each other and the ground
+  // The benchmark's yardstick: the fixed full-screen passes as they were before they were made
+  // cheaper (lighting over every pixel, FXAA and the present as two passes, the panel drawn every frame).
+  bool legacyPasses = false;
 
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }
