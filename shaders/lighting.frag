@@ -2,13 +2,12 @@
 // light (the sun, or a point light when POINT_LIGHT is defined) with Cook-Torrance, shadowed by its
 // shadow map with PCF (the sun's cascades, cross-faded at their borders). Indirect light (sky
 // ambient and, except on grass, sky specular) is scaled by ambient occlusion and is never shadowed.
-// The sky, aerial perspective, ACES tone mapping and gamma end it. The sky is an analytic dome
-// around the chosen sky colour: paler and brighter towards the horizon, a forward-scattering halo
-// around the sun (Henyey-Greenstein) and the sun's disc, tinted by the light's colour. Aerial
-// perspective fades distant ground into the sky's colour along the view, halo included, so haze
-// towards the sun glows; it reaches the horizon colour before the terrain's last level ends.
+// Aerial perspective, ACES tone mapping and gamma end it. Aerial perspective fades distant ground
+// into the sky's colour (sky.glsl) along the view, halo included, so haze towards the sun glows; it
+// reaches the horizon colour before the terrain's last level ends.
 #include "common.glsl"
 #include "pbr.glsl"
+#include "sky.glsl"
 
 in vec2 vUV;
 out vec4 outColor;
@@ -20,8 +19,6 @@ uniform sampler2D uDepth;
 
 uniform mat4 uInvViewProj;
 uniform vec3 uCameraPos;
-uniform vec3 uLightColor;      // colour * intensity, linear
-uniform vec3 uSkyColor;        // linear
 uniform float uAmbient;        // the ambientOcclusion setting: strength of the indirect light
 uniform bool uShadows;
 
@@ -37,45 +34,12 @@ uniform vec4 uCascadeEnd;      // far end of each cascade along the view axis (m
 uniform vec4 uCascadeBand;     // cross-fade band after each cascade's end (metres)
 uniform vec3 uCameraForward;
 uniform bool uShadowDebug;     // tint each cascade
-uniform vec3 uLightDir;        // towards the light
 uniform vec2 uShadowTexel;     // 1 / shadow map size
 uniform float uShadowCover;    // metres from the camera the shadow map covers
 uniform bool uContactShadows;  // march the depth buffer towards the sun near the camera
 uniform mat4 uViewProj;        // the G-buffer's (jittered) view-projection
 uniform vec2 uNearFar;         // the camera's near and far planes
 #endif
-
-// Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
-float phaseHG(float cosTheta, float g) {
-  float g2 = g * g;
-  return (1.0 - g2) / (4.0 * PI * pow(max(1.0 + g2 - 2.0 * g * cosTheta, 1e-4), 1.5));
-}
-
-// The sky's radiance without the sun's disc, scaled so that after tone mapping the sky straight up
-// shows about the chosen sky colour; the horizon is paler and brighter, as haze makes it.
-vec3 skyDome(vec3 dir) {
-  float up = clamp(dir.y, 0.0, 1.0);
-  vec3 zenith = uSkyColor * 1.6;
-  vec3 horizon = mix(uSkyColor * 1.6, vec3(1.45, 1.42, 1.36), 0.5);
-  vec3 sky = mix(horizon, zenith, pow(up, 0.45));
-#ifndef POINT_LIGHT
-  float mu = dot(dir, uLightDir);
-  // The halo: strongest around the sun, wider and warmer near the horizon (longer air path).
-  float airmass = 1.0 / (max(up, 0.0) + 0.15);
-  sky += uLightColor * (phaseHG(mu, 0.78) * 0.09 + phaseHG(mu, 0.3) * 0.05) * min(airmass, 4.0) * 0.5;
-#endif
-  return sky;
-}
-
-vec3 skyRadiance(vec3 dir) {
-  vec3 sky = skyDome(dir);
-#ifndef POINT_LIGHT
-  // The sun's disc (about half a degree across), with a soft rim.
-  float mu = dot(dir, uLightDir);
-  sky += uLightColor * smoothstep(0.99993, 0.99997, mu) * 12.0 * step(-0.02, uLightDir.y);
-#endif
-  return sky;
-}
 
 // How much of the colour at distance d the air replaces with its own: slow up close, complete by
 // the terrain's farthest level (3.8 km), so the ground never shows an edge against the sky.
@@ -164,10 +128,6 @@ float pointShadow(vec3 world, vec3 n, vec3 L) {
 }
 #endif
 
-vec3 acesFilm(vec3 x) {
-  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
-}
-
 void main() {
   float depth = texture(uDepth, vUV).r;
   vec4 clip = vec4(vUV * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
@@ -176,9 +136,10 @@ void main() {
   vec3 toCamera = uCameraPos - world;
   vec3 V = normalize(toCamera);
 
+  // Where the lighting pass runs depth-tested (the default) the sky's pixels never get here: sky.frag
+  // draws them. With legacyPasses this one pass shades every pixel, the sky's too.
   if (depth >= 1.0) {
-    vec3 sky = skyRadiance(-V);
-    outColor = vec4(pow(acesFilm(sky), vec3(1.0 / 2.2)), 1.0);
+    outColor = skyPixel(-V);
     return;
   }
 

@@ -64,6 +64,14 @@ void GBuffer::bindAlbedoForReading() const {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
 }
 
+void GBuffer::copyDepthTo(const gfx::Framebuffer& target) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
+  glDisable(GL_SCISSOR_TEST);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  target.bind();
+}
+
 void GBuffer::bindTextures(int firstUnit) const {
   albedo_.bind(firstUnit);
   normal_.bind(firstUnit + 1);

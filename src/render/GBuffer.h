@@ -19,6 +19,9 @@ class GBuffer {
   void bindForWriting() const;
   // Binds the albedo target for glReadPixels (its alpha is 1 on geometry, 0 on the sky).
   void bindAlbedoForReading() const;
+  // Copies the depth into `target`'s depth attachment (the same size and format, DEPTH_COMPONENT24),
+  // for a later pass's depth test; leaves `target` bound for drawing.
+  void copyDepthTo(const gfx::Framebuffer& target) const;
   void bindTextures(int firstUnit) const;  // albedo, normal, material, depth on consecutive units
 
   int width() const { return width_; }

@@ -4,13 +4,21 @@
 
 namespace render {
 
+namespace {
+// Colours are picked in sRGB; shading happens in linear light.
+glm::vec3 linearSky(const FrameContext& ctx) { return glm::pow(ctx.settings.skyColor, glm::vec3(2.2f)); }
+}  // namespace
+
 bool LightingPass::create(bool floatNormals, std::string& error) {
-  std::vector<std::string> defines;
+  // Both triangles lie on the far plane (fullscreen.vert), where the depth test sorts them.
+  std::vector<std::string> defines{"AT_FAR_PLANE"};
+  skySun_ = gfx::Program("fullscreen.vert", "sky.frag", defines);
+  skyPoint_ = gfx::Program("fullscreen.vert", "sky.frag", {"AT_FAR_PLANE", "POINT_LIGHT"});
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
   sun_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
   defines.push_back("POINT_LIGHT");
   point_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
-  for (const gfx::Program* p : {&sun_, &point_})
+  for (const gfx::Program* p : {&sun_, &point_, &skySun_, &skyPoint_})
     if (!*p) {
       error = p->error();
       return false;
@@ -21,16 +29,25 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
 void LightingPass::release() {
   sun_ = gfx::Program(gfx::NoCreate);
   point_ = gfx::Program(gfx::NoCreate);
+  skySun_ = gfx::Program(gfx::NoCreate);
+  skyPoint_ = gfx::Program(gfx::NoCreate);
 }
 
 void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow,
                           const gfx::Framebuffer& target, int width, int height) {
+  const bool legacy = ctx.settings.legacyPasses;
+  if (!legacy) gbuffer.copyDepthTo(target);
   target.bind();
   glViewport(0, 0, width, height);
-  glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
+  if (legacy) {
+    glDisable(GL_DEPTH_TEST);
+  } else {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);  // the far plane is behind every drawn pixel: geometry only
+  }
 
   const bool point = ctx.light.type == scene::LightType::Point;
   const gfx::Program& p = point ? point_ : sun_;
@@ -46,8 +63,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));
   p.set("uCameraPos", ctx.camera.position());
   p.set("uLightColor", ctx.light.radiance);
-  // Colours are picked in sRGB; shading happens in linear light.
-  p.set("uSkyColor", glm::pow(ctx.settings.skyColor, glm::vec3(2.2f)));
+  p.set("uSkyColor", linearSky(ctx));
   p.set("uAmbient", ctx.settings.ambientOcclusion);
   p.set("uShadows", ctx.settings.shadows ? 1 : 0);
   if (point) {
@@ -75,7 +91,24 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
+  if (!legacy) drawSky(ctx);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+}
+
+void LightingPass::drawSky(FrameContext& ctx) const {
+  glDepthFunc(GL_LEQUAL);  // only where the depth is still the clear value 1.0
+  const bool point = ctx.light.type == scene::LightType::Point;
+  const gfx::Program& p = point ? skyPoint_ : skySun_;
+  p.use();
+  p.set("uInvViewProj", glm::inverse(ctx.viewProj));
+  p.set("uCameraPos", ctx.camera.position());
+  p.set("uLightColor", ctx.light.radiance);
+  p.set("uSkyColor", linearSky(ctx));
+  if (!point) p.set("uLightDir", ctx.light.direction);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ctx.counters.add(0, 3);
 }
 
 }  // namespace render

@@ -1,5 +1,13 @@
 // The deferred lighting pass: a full-screen triangle that shades the G-buffer with the light and its
 // shadow map, and draws the sky, into the scene target (render/PostPass.h).
+// The sky is about a third of the default view, and the lighting shader is the frame's most costly
+// one, so only the geometry's pixels run it: the G-buffer's depth is copied (a depth blit) into the
+// scene target's own depth attachment (WebGL forbids sampling a texture attached to the framebuffer
+// drawn into, so the G-buffer's depth texture itself cannot be the one tested), and the lit triangle,
+// drawn on the far plane, passes the depth test (GL_GREATER) only where geometry is. A rasteriser
+// skips shading masked-out blocks (llvmpipe does, in 4x4 blocks). The sky's pixels (depth still the
+// clear value 1.0, GL_LEQUAL) then get sky.frag, which only evaluates the sky. With legacyPasses the
+// lit triangle runs over every pixel, untested, and draws the sky itself (the old path).
 #pragma once
 
 #include "gfx/Program.h"
@@ -19,7 +27,10 @@ class LightingPass {
               int width, int height);
 
  private:
+  void drawSky(FrameContext& ctx) const;
+
   gfx::Program sun_{gfx::NoCreate}, point_{gfx::NoCreate};
+  gfx::Program skySun_{gfx::NoCreate}, skyPoint_{gfx::NoCreate};
 };
 
 }  // namespace render

@@ -32,6 +32,7 @@ void PostPass::release() {
   taa_ = gfx::Program(gfx::NoCreate);
   present_ = gfx::Program(gfx::NoCreate);
   sceneFbo_ = gfx::Framebuffer(gfx::NoCreate);
+  sceneDepth_ = gfx::Texture(gfx::NoCreate);
   postFbo_ = gfx::Framebuffer(gfx::NoCreate);
   scene_ = gfx::Texture(gfx::NoCreate);
   post_ = gfx::Texture(gfx::NoCreate);
@@ -63,7 +64,19 @@ bool PostPass::resize(int width, int height) {
     fbo.setDrawBuffers(1);
     if (!fbo.check() && error_.empty()) error_ = fbo.error();
   };
-  target(scene_, sceneFbo_, "scene colour");
+  // The scene target's depth: never sampled, only tested against (render/LightingPass.h).
+  gfx::TextureDesc depth = d;
+  depth.internalFormat = GL_DEPTH_COMPONENT24;
+  depth.format = GL_DEPTH_COMPONENT;
+  depth.type = GL_UNSIGNED_INT;
+  depth.minFilter = depth.magFilter = GL_NEAREST;
+  sceneDepth_ = gfx::Texture(depth, "scene depth (the G-buffer's, copied)");
+  scene_ = gfx::Texture(d, "scene colour");
+  sceneFbo_ = gfx::Framebuffer("scene colour");
+  sceneFbo_.attachColor(0, scene_);
+  sceneFbo_.attachDepth(sceneDepth_);
+  sceneFbo_.setDrawBuffers(1);
+  if (!sceneFbo_.check()) error_ = sceneFbo_.error();
   target(post_, postFbo_, "post colour (FXAA)");
   target(history_[0], historyFbo_[0], "TAA history 0");
   target(history_[1], historyFbo_[1], "TAA history 1");
@@ -82,7 +95,10 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
   if (aa != scene::AntiAliasing::Taa) historyValid_ = false;
   const gfx::Texture* image = &scene_;
   if (aa == scene::AntiAliasing::Fxaa) {
-    postFbo_.bind();
+    // At a render scale of 1 the present would be an exact copy: FXAA writes the window instead.
+    const bool direct = !ctx.settings.legacyPasses && width_ == outWidth && height_ == outHeight;
+    if (direct) gfx::Framebuffer::bindDefault();
+    else postFbo_.bind();
     glViewport(0, 0, width_, height_);
     fxaa_.use();
     scene_.bind(0);
@@ -90,6 +106,10 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
     fxaa_.set("uTexel", glm::vec2(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_)));
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ctx.counters.add(0, 3);
+    if (direct) {
+      glDepthMask(GL_TRUE);
+      return;
+    }
     image = &post_;
   } else if (aa == scene::AntiAliasing::Taa) {
     image = &resolveTaa(ctx, gbuffer);

@@ -2,7 +2,9 @@
 // scene resolution (output size x renderScale), anti-aliased there, then presented (scaled with
 // linear filtering) into the default framebuffer at the output size, under the UI.
 //   off   scene target -> present
-//   fxaa  scene target -> FXAA (fxaa.frag) -> post target -> present
+//   fxaa  scene target -> FXAA (fxaa.frag) -> post target -> present; at a render scale of 1,
+//         scene target -> FXAA straight into the default framebuffer (one pass, no present;
+//         with legacyPasses the two passes as before)
 //   taa   scene target + history (reprojected by depth, clamped to the 3x3 neighbourhood)
 //         -> resolve (taa.frag) into the other history target -> present; the two history
 //         targets swap every frame (ping-pong)
@@ -31,7 +33,8 @@ class PostPass {
   void release();
   // (Re)allocates the targets for a scene resolution; returns false with error() set on failure.
   bool resize(int width, int height);
-  // Where the lighting pass draws: the scene target, width() x height().
+  // Where the lighting pass draws: the scene target, width() x height(), with a depth attachment of
+  // the G-buffer's format (DEPTH_COMPONENT24) that the lighting pass copies the G-buffer's depth into.
   const gfx::Framebuffer& sceneTarget() const { return sceneFbo_; }
   // Anti-aliases the scene target and presents it into the default framebuffer at the output size.
   void render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, int outHeight);
@@ -47,6 +50,7 @@ class PostPass {
 
   int width_ = 0, height_ = 0;
   gfx::Program fxaa_{gfx::NoCreate}, taa_{gfx::NoCreate}, present_{gfx::NoCreate};
+  gfx::Texture sceneDepth_{gfx::NoCreate};
   gfx::Texture scene_{gfx::NoCreate}, post_{gfx::NoCreate}, history_[2] = {gfx::Texture(gfx::NoCreate), gfx::Texture(gfx::NoCreate)};
   gfx::Framebuffer sceneFbo_{gfx::NoCreate}, postFbo_{gfx::NoCreate};
   gfx::Framebuffer historyFbo_[2] = {gfx::Framebuffer(gfx::NoCreate), gfx::Framebuffer(gfx::NoCreate)};
