@@ -112,6 +112,7 @@ set(APP_SOURCES
   src/render/GBufferPass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp
+  src/render/UiCache.cpp
   src/render/UiPass.cpp
   src/ui/SettingsPanel.cpp
   "${EMBEDDED_SHADERS}")

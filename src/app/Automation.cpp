@@ -93,6 +93,7 @@ std::string App::statsJson() const {
          ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
          std::to_string(c.lodInstances[2]) + "]" +
          ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
+         ",\"uiRedraws\":" + std::to_string(renderer_.uiRedraws()) +
          ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
          ",\"sceneWidth\":" + std::to_string(sceneWidth_) + ",\"sceneHeight\":" + std::to_string(sceneHeight_) +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +

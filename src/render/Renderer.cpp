@@ -122,9 +122,9 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   timer_.end(kPassPost);
   if (capture && capture->requested && !capture->withUi && !capture->coverage) readBack(*capture, outWidth, outHeight);
 
-  // 5. The settings panel.
+  // 5. The settings panel (from its cache, redrawn only when it changed).
   timer_.begin(kPassUi);
-  ui_.render();
+  ui_.render(!ctx.settings.legacyPasses, outWidth, outHeight);
   timer_.end(kPassUi);
   if (capture && capture->requested && capture->withUi) readBack(*capture, outWidth, outHeight);
 }

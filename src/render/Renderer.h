@@ -4,10 +4,16 @@
 //   2. gbuffer   terrain and grass into albedo / normal / material / depth, at the scene
 //                resolution (output size x renderScale); the endless terrain is a clipmap whose
 //                heights are refreshed (only where the walker moved) before the passes
-//   3. lighting  full-screen deferred shading, sky and fog into the offscreen scene target
+//   3. lighting  deferred shading and fog where there is geometry (depth-tested against a copy of
+//                the G-buffer's depth), then the sky where there is none, into the offscreen scene
+//                target (LightingPass.h)
 //   4. post      anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
-//                present into the default framebuffer at the output size (PostPass.h)
-//   5. ui        the ImGui panel on top, at the output size
+//                present into the default framebuffer at the output size; at scale 1, FXAA writes
+//                the default framebuffer itself (PostPass.h)
+//   5. ui        the ImGui panel on top, at the output size, composited from a texture that is
+//                redrawn only when the panel changed (UiCache.h)
+// legacyPasses restores the old 3-5 (lighting over every pixel, FXAA then a present, the panel
+// drawn every frame), the benchmark's yardstick.
 // A capture (for screenshots and tests) reads the default framebuffer back after pass 4 (scene
 // only) or pass 5 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
 // the G-buffer after pass 2.
@@ -72,6 +78,7 @@ class Renderer {
 
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
+  std::uint64_t uiRedraws() const { return ui_.redraws(); }
   bool floatNormals() const { return floatNormals_; }
   const std::string& rendererName() const { return rendererName_; }
   const std::string& error() const { return error_; }

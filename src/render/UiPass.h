@@ -1,6 +1,12 @@
 // Draws the ImGui overlay with Dear ImGui's OpenGL3 backend in its ES 3 / WebGL2 flavour
 // ("#version 300 es"). The platform layer owns the GLFW side of ImGui; this is the GL side.
+// The panel is drawn through its cache (render/UiCache.h): into a texture only when its draw data
+// changed, composited every frame; with legacyPasses straight into the window every frame.
 #pragma once
+
+#include "render/UiCache.h"
+
+#include <cstdint>
 
 namespace render {
 
@@ -10,10 +16,14 @@ class UiPass {
   void release();
   void newFrame();
   void fontsChanged();  // the font atlas was rebuilt: upload it again
-  void render();  // ImGui::Render() and draw into the bound (default) framebuffer
+  // ImGui::Render(), then the panel over the default framebuffer (outWidth x outHeight).
+  void render(bool cached, int outWidth, int outHeight);
+  // How many times the cached panel was drawn (stats().uiRedraws).
+  std::uint64_t redraws() const { return cache_.redraws(); }
 
  private:
   bool created_ = false;
+  UiCache cache_;
 };
 
 }  // namespace render
