@@ -132,18 +132,22 @@ void App::frame(const FrameInput& in) {
   renderer_.beginUiFrame();
   ImGui::NewFrame();
   if (settings_.ui) {
-    ui::PanelView view;
-    view.frameMs = stats_.frameMs;
-    view.bladesDrawn = stats_.bladesDrawn;
-    view.verticesDrawn = stats_.counters.vertices;
+    if (settings_.legacyPasses || in.seconds - readoutSeconds_ >= kReadoutSeconds) {
+      readoutSeconds_ = in.seconds;
+      readout_.frameMs = stats_.frameMs;
+      readout_.bladesDrawn = stats_.bladesDrawn;
+      readout_.verticesDrawn = stats_.counters.vertices;
+      std::copy(history_, history_ + kHistory, readoutHistory_);
+      readout_.history = readoutHistory_;
+      readout_.historyCount = kHistory;
+      readout_.historyOffset = historyNext_;
+      for (int p = 0; p < render::kPassCount; ++p) readout_.gpuMs[p] = renderer_.timer().ms(p);
+      readout_.gpuTimers = renderer_.timer().available();
+    }
+    ui::PanelView view = readout_;
     view.renderer = renderer_.rendererName();
     view.error = grassError_;
     view.cursorLocked = in.cursorLocked;
-    view.history = history_;
-    view.historyCount = kHistory;
-    view.historyOffset = historyNext_;
-    for (int p = 0; p < render::kPassCount; ++p) view.gpuMs[p] = renderer_.timer().ms(p);
-    view.gpuTimers = renderer_.timer().available();
     view.x = camera_.pose.x;
     view.z = camera_.pose.z;
     view.endless = !settings_.reference;
