@@ -11,12 +11,15 @@
 // The feature scenarios compare the sun's cascades (1 = one map, the default, against 3) and
 // trampling (off against on, the default) at 350,000 blades, and the meadow's look (clumping,
 // patches, flowers and contact shadows all off, against their defaults) at the default 250,000.
+// The passes scenarios compare the fixed full-screen passes (lighting, post, the panel, which is
+// shown) as they were (legacyPasses=true) against the new ones, at 0 blades (where those passes are
+// most of the frame) and at the default 250,000.
 // The walking scenario runs 1,000 frames (200 with --quick) in a straight line east at running
 // speed (12 m/s, 0.2 m a frame: every terrain level's window and 20 columns of grass tiles move on
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
 // take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
 // and the longest frame.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup|walking]
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|passes|startup|walking]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -29,7 +32,8 @@ const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
-// --only image / features / startup: just that scenario (no count change).
+// --only image / features / passes / startup: just that scenario (no count change); features
+// includes passes.
 const only = opt('--only', null);
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
 const WIDTH = 1280, HEIGHT = 720;
@@ -63,6 +67,9 @@ const MODES = {
   // The meadow's look (clumps, patches, flowers, contact shadows) against all of it off.
   'look=off': { clumping: 0, flowers: 0, colorVariation: 0, contactShadows: false },
   'look=on': { clumping: 0.7, flowers: 0.4, colorVariation: 0.7, contactShadows: true },
+  // The fixed full-screen passes, old and new, with the settings panel shown (its cost is one of them).
+  'passes=legacy': { legacyPasses: true, ui: true },
+  'passes=new': { legacyPasses: false, ui: true },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -71,10 +78,15 @@ const FEATURES = [
   { bladeCount: 350000, terrainSize: 100, shadows: true, modes: ['trampling=off', 'trampling=on'] },
   { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['look=off', 'look=on'] },
 ];
+const PASSES = [
+  { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['passes=legacy', 'passes=new'] },
+  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['passes=legacy', 'passes=new'] },
+];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 if (only) scenarios.length = 0;
 if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
+if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -303,6 +315,13 @@ function ratios(results) {
     const lookOff = get('look=off', 250000), lookOn = get('look=on', 250000);
     if (lookOff && lookOn) console.log(`${t}: look=on / look=off at 250,000 blades: ${(lookOn.frameMsMedian / lookOff.frameMsMedian).toFixed(2)}x` +
       ` (G-buffer ${lookOff.gpuMs?.gbuffer ?? '-'} -> ${lookOn.gpuMs?.gbuffer ?? '-'} ms, lighting ${lookOff.gpuMs?.lighting ?? '-'} -> ${lookOn.gpuMs?.lighting ?? '-'} ms)`);
+    for (const sc of PASSES) {
+      const old = get('passes=legacy', sc.bladeCount), now = get('passes=new', sc.bladeCount);
+      const pass = (r, k) => (r.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));
+      if (old && now) console.log(`${t}: passes new / legacy at ${sc.bladeCount.toLocaleString('en')} blades: ` +
+        `${(now.frameMsMedian / old.frameMsMedian).toFixed(2)}x (${old.frameMsMedian} -> ${now.frameMsMedian} ms; ` +
+        ['lighting', 'post', 'ui'].map((k) => `${k} ${pass(old, k)} -> ${pass(now, k)} ms`).join(', ') + ')');
+    }
   }
 }
 
