@@ -1,0 +1,135 @@
+// The fixed full-screen passes (render/Renderer.h): lighting only where there is geometry with the
+// sky drawn apart, FXAA straight into the window at render scale 1, and the settings panel from its
+// cache draw the same picture as the old passes (legacyPasses=true), and the cache really skips the
+// panel's redraw while the panel stays the same.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { compare, lumaStdDev } from '../lib/pixels.mjs';
+import { GOLDEN, query } from '../lib/scenes.mjs';
+
+let browser, server;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const open = (settings, size = GOLDEN) =>
+  openPage(browser, `${server.url}?time=${GOLDEN.time}&${query({ ...GOLDEN.settings, ...settings })}`,
+    { width: size.width, height: size.height });
+
+// `phase`: start on a frame whose index is a multiple of it (TAA's jitter follows the frame index and
+// cycles every 8 frames; a changed setting restarts its history, so two runs from the same phase
+// see the same sub-pixel offsets).
+async function shot(p, settings, { frames = 3, ui = false, phase = 1 } = {}) {
+  await p.page.evaluate(async ({ settings, camera, frames, phase }) => {
+    while (window.grass.stats().frame % phase !== 0) await window.grass.frames(1);
+    window.grass.set(settings);
+    window.grass.camera(camera);
+    await window.grass.frames(frames);
+  }, { settings, camera: GOLDEN.camera, frames, phase });
+  return capture(p.page, { ui });
+}
+
+test('the new passes draw the picture of the legacy passes (no panel)', async (t) => {
+  const p = await open({});
+  try {
+    // fxaa at scale 1 (FXAA into the window), off, fxaa at 0.5 (FXAA, then the present), the point
+    // light (its own sky variant); taa accumulates over its jitter cycle.
+    const cases = [{ antiAliasing: 'fxaa' }, { antiAliasing: 'fxaa', renderScale: 0.5 },
+      { antiAliasing: 'off', lightType: 'point' }, { antiAliasing: 'taa' }];
+    for (const c of cases) {
+      const taa = c.antiAliasing === 'taa';
+      const o = taa ? { frames: 12, phase: 8 } : { frames: 2 };
+      const settings = { renderScale: 1, lightType: 'sun', ...c };
+      const legacy = await shot(p, { ...settings, legacyPasses: true }, o);
+      const now = await shot(p, { ...settings, legacyPasses: false }, o);
+      const d = compare(legacy, now, 8);
+      t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
+      assert.ok(lumaStdDev(now) > 10, `${JSON.stringify(c)}: not blank`);
+      if (taa) {
+        // TAA's accumulation is not bit-for-bit repeatable here between two runs of the same path
+        // (measured: about 2 mean |diff|), so the legacy picture must be as close as a second run.
+        const again = compare(now, await shot(p, { ...settings, legacyPasses: false }, o), 8);
+        t.diagnostic(`taa, the new path twice: mean |diff| ${again.meanAbs.toFixed(3)}`);
+        assert.ok(d.meanAbs < again.meanAbs * 1.5 + 0.2, `taa: mean |diff| ${d.meanAbs} against ${again.meanAbs} between two runs`);
+        continue;
+      }
+      // The same shaders on the same G-buffer: identical up to a rounding step (measured here: 0.000
+      // mean, no pixel over 8, in every case).
+      assert.ok(d.meanAbs < 0.1, `${JSON.stringify(c)}: mean |diff| ${d.meanAbs}`);
+      assert.ok(d.fractionOver < 0.001, `${JSON.stringify(c)}: ${d.fractionOver} of the pixels differ by more than 8`);
+    }
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('the cached panel looks like the panel drawn every frame, and is redrawn only when it changes', async (t) => {
+  // 640x400: the panel starts open (smaller windows fold it). No blades: quick frames.
+  const size = { width: 640, height: 400 };
+  const p = await open({ ui: true, bladeCount: 0 }, size);
+  try {
+    const scene = await shot(p, { legacyPasses: false });
+    const legacy = await shot(p, { legacyPasses: true }, { ui: true });
+    const now = await shot(p, { legacyPasses: false }, { ui: true });
+    const panel = compare(scene, now, 24);
+    const d = compare(legacy, now, 24);
+    t.diagnostic(`panel against the scene: ${(panel.fractionOver * 100).toFixed(1)} % of the pixels; ` +
+      `cached against legacy: mean |diff| ${d.meanAbs.toFixed(3)}, ${(d.fractionOver * 100).toFixed(2)} % over 24`);
+    assert.ok(panel.fractionOver > 0.15, 'the capture with the panel shows the panel');
+    // The readout's figures (frame time, its graph, GPU times) differ between any two frames; the
+    // rest of the panel must match to the 8-bit rounding of compositing a premultiplied texture.
+    assert.ok(d.meanAbs < 1.5, `mean |diff| ${d.meanAbs}`);
+    assert.ok(d.fractionOver < 0.02, `${d.fractionOver} of the pixels differ by more than 24`);
+
+    // Redraws: the readout refreshes twice a second, so over n frames the panel is redrawn at most
+    // once per half second elapsed (plus one), not every frame.
+    const r = await p.page.evaluate(async () => {
+      const g = window.grass;
+      await g.frames(2);
+      const r0 = g.stats().uiRedraws, t0 = performance.now();
+      await g.frames(8);
+      const r1 = g.stats().uiRedraws, t1 = performance.now();
+      g.set({ lightPitch: 50 });
+      await g.frames(1);
+      return { during: r1 - r0, ms: t1 - t0, afterChange: g.stats().uiRedraws - r1 };
+    });
+    t.diagnostic(`${r.during} redraws over 8 frames in ${r.ms.toFixed(0)} ms; ${r.afterChange} after a setting changed`);
+    assert.ok(r.during <= Math.ceil(r.ms / 500) + 1, JSON.stringify(r));
+    assert.ok(r.afterChange >= 1, 'a changed setting redraws the panel');
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a folded panel is drawn once and then only composited', async () => {
+  // 320x180 folds the panel to its title bar: no readout, nothing changes from frame to frame.
+  const p = await open({ ui: true });
+  try {
+    const r = await p.page.evaluate(async () => {
+      const g = window.grass;
+      await g.frames(3);
+      const r0 = g.stats().uiRedraws;
+      await g.frames(8);
+      const r1 = g.stats().uiRedraws;
+      g.set({ legacyPasses: true });
+      await g.frames(2);
+      return { first: r0, during: r1 - r0, legacy: g.stats().uiRedraws - r1 };
+    });
+    assert.ok(r.first >= 1, JSON.stringify(r));
+    assert.equal(r.during, 0, JSON.stringify(r));
+    assert.equal(r.legacy, 0, 'legacyPasses draws the panel straight into the window');
+    const img = await capture(p.page, { ui: true });
+    assert.ok(lumaStdDev(img) > 10);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
