@@ -163,3 +163,15 @@ TEST(Settings, CascadesDebugAndTrampling) {
   EXPECT_TRUE(d.shadowDebug);
   EXPECT_FALSE(d.trampling);
 }
+
+TEST(Settings, LegacyPasses) {
+  Settings s;
+  std::string w;
+  EXPECT_FALSE(s.legacyPasses);
+  EXPECT_EQ(setSetting(s, "legacyPasses", "true", &w), SetResult::Applied);
+  EXPECT_TRUE(s.legacyPasses);
+  EXPECT_NE(s, Settings());
+  EXPECT_EQ(setSetting(s, "legacyPasses", "maybe", &w), SetResult::Invalid);
+  EXPECT_TRUE(s.legacyPasses);
+  EXPECT_NE(toJson(s).find("\"legacyPasses\":true"), std::string::npos);
+}
