@@ -132,8 +132,11 @@ void App::frame(const FrameInput& in) {
   renderer_.beginUiFrame();
   ImGui::NewFrame();
   if (settings_.ui) {
-    if (settings_.legacyPasses || in.seconds - readoutSeconds_ >= kReadoutSeconds) {
+    const bool due = in.seconds - readoutSeconds_ >= kReadoutSeconds &&
+                     (stats_.frame >= readoutFrame_ + kReadoutFrames || readoutSeconds_ < -1.0e29);
+    if (settings_.legacyPasses || due) {
       readoutSeconds_ = in.seconds;
+      readoutFrame_ = stats_.frame;
       readout_.frameMs = stats_.frameMs;
       readout_.bladesDrawn = stats_.bladesDrawn;
       readout_.verticesDrawn = stats_.counters.vertices;

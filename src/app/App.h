@@ -124,12 +124,15 @@ class App {
   float history_[kHistory] = {};
   int historyNext_ = 0;
   // The panel's readout (frame time and its graph, GPU times, counts) as last shown: refreshed
-  // every kReadoutSeconds rather than every frame, so that in between the panel's picture stays the
-  // same and its cached image (render/UiCache.h) is reused. legacyPasses refreshes every frame.
+  // every kReadoutSeconds, and no more often than every kReadoutFrames frames (a slow machine would
+  // otherwise refresh it every frame), so that in between the panel's picture stays the same and its
+  // cached image (render/UiCache.h) is reused. legacyPasses refreshes every frame.
   static constexpr double kReadoutSeconds = 0.5;
+  static constexpr std::uint64_t kReadoutFrames = 8;
   ui::PanelView readout_;
   float readoutHistory_[kHistory] = {};
   double readoutSeconds_ = -1.0e30;
+  std::uint64_t readoutFrame_ = 0;
   float uiScale_ = 0.0f;
 };
 

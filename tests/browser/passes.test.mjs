@@ -88,8 +88,8 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
     assert.ok(d.meanAbs < 1.5, `mean |diff| ${d.meanAbs}`);
     assert.ok(d.fractionOver < 0.02, `${d.fractionOver} of the pixels differ by more than 24`);
 
-    // Redraws: the readout refreshes twice a second, so over n frames the panel is redrawn at most
-    // once per half second elapsed (plus one), not every frame.
+    // Redraws: the readout refreshes twice a second but at most every 8th frame, so over 8 frames
+    // the panel is redrawn at most once per half second elapsed (plus one), and at most twice.
     const r = await p.page.evaluate(async () => {
       const g = window.grass;
       await g.frames(2);
@@ -101,7 +101,7 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
       return { during: r1 - r0, ms: t1 - t0, afterChange: g.stats().uiRedraws - r1 };
     });
     t.diagnostic(`${r.during} redraws over 8 frames in ${r.ms.toFixed(0)} ms; ${r.afterChange} after a setting changed`);
-    assert.ok(r.during <= Math.ceil(r.ms / 500) + 1, JSON.stringify(r));
+    assert.ok(r.during <= Math.min(Math.ceil(r.ms / 500) + 1, 2), JSON.stringify(r));
     assert.ok(r.afterChange >= 1, 'a changed setting redraws the panel');
     assert.deepEqual(p.messages, []);
   } finally {
