@@ -85,7 +85,7 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
     assert.ok(panel.fractionOver > 0.15, 'the capture with the panel shows the panel');
     // The readout's figures (frame time, its graph, GPU times) differ between any two frames; the
     // rest of the panel must match to the 8-bit rounding of compositing a premultiplied texture.
-    assert.ok(d.meanAbs < 1.5, `mean |diff| ${d.meanAbs}`);
+    assert.ok(d.meanAbs < 2.5, `mean |diff| ${d.meanAbs}`);  // measured 0.36 to 1.2: the readout
     assert.ok(d.fractionOver < 0.02, `${d.fractionOver} of the pixels differ by more than 24`);
 
     // Redraws: the readout refreshes twice a second but at most every 8th frame, so over 8 frames

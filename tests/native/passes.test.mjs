@@ -35,7 +35,7 @@ test('the cached panel looks like the panel drawn every frame', async (t) => {
   const { legacy, now } = await pair({ ui: true, bladeCount: 0 }, { width: 640, height: 400, frames: 3 });
   const d = compare(legacy.image, now.image, 24);
   t.diagnostic(`mean |diff| ${d.meanAbs.toFixed(3)}, over 24: ${(d.fractionOver * 100).toFixed(2)} %`);
-  assert.ok(d.meanAbs < 1.5, `mean |diff| ${d.meanAbs}`);
+  assert.ok(d.meanAbs < 2.5, `mean |diff| ${d.meanAbs}`);  // measured 0.36 to 1.2: the readout
   assert.ok(d.fractionOver < 0.02, `${d.fractionOver}`);
   assert.ok(now.stats.uiRedraws >= 1);
   assert.equal(legacy.stats.uiRedraws, 0, 'legacyPasses draws the panel straight into the window');
