@@ -35,7 +35,7 @@ const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
 const target = opt('--target', 'both');
 const quick = args.includes('--quick');
-// --only image / features / passes / startup: just that scenario (no count change); features
+// --only image / features / passes / cap / startup: just that scenario (no count change); features
 // includes passes.
 const only = opt('--only', null);
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
