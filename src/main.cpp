@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   for (const auto& s : cmd.sets) application->applySettings(s, false);
   if (cmd.camera) application->setCamera(*cmd.camera);
   if (cmd.time) application->freeze(*cmd.time);
+  application->setEagerShaders(cmd.eagerShaders);
   application->setCameraPath(cmd.walkPath     ? app::App::CameraPath::Walk
                              : cmd.cameraPath ? app::App::CameraPath::Circle
                                               : app::App::CameraPath::None);

@@ -36,7 +36,7 @@ scene::WalkArea App::walkArea() const {
 App::~App() { releaseGraphics(); }
 
 bool App::initGraphics(std::string& error) {
-  if (!renderer_.create(error)) {
+  if (!renderer_.create(settings_, error)) {
     renderer_.release();
     return false;
   }
@@ -106,7 +106,34 @@ void App::syncScene() {
   }
 }
 
-void App::frame(const FrameInput& in) {
+const std::string& App::errorText() const {
+  return renderer_.shaderError().empty() ? grassError_ : renderer_.shaderError();
+}
+
+const std::vector<scene::MeadowTile>& App::followWalker() {
+  // Render space: the world relative to an origin near the walker (the finite field keeps the
+  // world's origin). The endless terrain and the meadow follow the walker.
+  const glm::dvec3 eye = camera_.worldPosition();
+  origin_ = settings_.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
+  // The clipmap's heights follow the walker in both modes: the grass reads the lie of the land there.
+  dirty_.clear();
+  clipmap_.update(eye.x, eye.z, dirty_);
+  renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
+  const std::vector<scene::MeadowTile>& tiles =
+      settings_.reference ? fieldTiles_ : meadow_.around(*terrain_, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin_);
+  tileCount_ = tiles.size();
+  return tiles;
+}
+
+bool App::frame(const FrameInput& in) {
+  // Before the first frame: while the programs it draws with still compile in the background, the
+  // terrain and the meadow around the walker are made ready and nothing is drawn, so the page stays
+  // responsive and shows its progress. Where programs do not compile in the background, render()
+  // waits for them instead.
+  if (graphicsReady_ && stats_.frame == 0 && gfx::Program::compilesInBackground() && !renderer_.prepare(settings_)) {
+    followWalker();
+    return false;
+  }
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
@@ -120,7 +147,7 @@ void App::frame(const FrameInput& in) {
   lastSeconds_ = in.seconds;
   time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
 
-  if (!graphicsReady_) return;  // the context is lost: nothing to draw with until it is restored
+  if (!graphicsReady_) return false;  // the context is lost: nothing to draw with until it is restored
 
   // Input: look and walk.
   if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
@@ -137,7 +164,7 @@ void App::frame(const FrameInput& in) {
     view.bladesDrawn = stats_.bladesDrawn;
     view.verticesDrawn = stats_.counters.vertices;
     view.renderer = renderer_.rendererName();
-    view.error = grassError_;
+    view.error = errorText();
     view.cursorLocked = in.cursorLocked;
     view.history = history_;
     view.historyCount = kHistory;
@@ -161,21 +188,9 @@ void App::frame(const FrameInput& in) {
   const float scale = std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
   const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, renderer_.maxFramebufferSize());
   const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxFramebufferSize());
-  // Render space: the world relative to an origin near the walker (the finite field keeps the
-  // world's origin). The endless terrain and the meadow follow the walker.
-  const glm::dvec3 eye = camera_.worldPosition();
-  origin_ = settings_.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
-  const std::vector<scene::MeadowTile>* tiles = &fieldTiles_;
-  // The clipmap's heights follow the walker in both modes: the grass reads the lie of the land there.
-  dirty_.clear();
-  clipmap_.update(eye.x, eye.z, dirty_);
-  renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
-  if (!settings_.reference) {
-    tiles = &meadow_.around(*terrain_, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin_);
-  }
-  tileCount_ = tiles->size();
+  const std::vector<scene::MeadowTile>& tiles = followWalker();
   const scene::Camera view = camera_.relativeTo(origin_);
-  render::FrameContext ctx{settings_, view, *terrain_, layout_, *tiles, clipmap_, origin_,
+  render::FrameContext ctx{settings_, view, *terrain_, layout_, tiles, clipmap_, origin_,
                            scene::makeLight(settings_, *terrain_, origin_), {}, {}, {}, sw, sh, time_, {}};
   ctx.dt = std::min(dt, scene::kTrailMaxDt);
   ctx.view = view.view();
@@ -197,6 +212,7 @@ void App::frame(const FrameInput& in) {
   stats_.frame += 1;
   float cpu = static_cast<float>((nowSeconds() - t0) * 1000.0);
   stats_.cpuMs = stats_.frame == 1 ? cpu : stats_.cpuMs * 0.9f + cpu * 0.1f;
+  return true;
 }
 
 }  // namespace app

@@ -56,7 +56,9 @@ class App {
   void setUiScale(float scale);
   int maxFramebufferSize() const { return renderer_.maxFramebufferSize(); }
 
-  void frame(const FrameInput& in);
+  // Draws a frame; false when nothing was drawn (the context is lost, or the first frame's shader
+  // programs are still compiling in the background): the platform then neither presents nor counts it.
+  bool frame(const FrameInput& in);
 
   // --- automation ---------------------------------------------------------------------------------
   // Applies "name=value" pairs (newline- or &-separated); logs and returns one warning per rejected
@@ -70,6 +72,8 @@ class App {
   bool setCamera(const scene::CameraPose& pose);
   void freeze(std::optional<float> t);
   std::string statsJson() const;
+  // What the panel and stats().error show: a shader that failed to build, else the grass's error.
+  const std::string& errorText() const;
   // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();
@@ -77,6 +81,9 @@ class App {
   // (scene::walkingPose); at most one is followed.
   enum class CameraPath { None, Circle, Walk };
   void setCameraPath(CameraPath path) { cameraPath_ = path; pathFrame_ = 0; }
+  // Build every shader program when the renderer is created (for comparison and tests) instead of
+  // when first drawn with.
+  void setEagerShaders(bool eager) { gfx::Program::setEager(eager); }
   float heightAt(double x, double z) const { return terrain_->heightAt(x, z); }
   // Where the walker may go: the reference field, or the whole world.
   scene::WalkArea walkArea() const;
@@ -90,6 +97,8 @@ class App {
 
  private:
   void syncScene();  // rebuilds what the changed settings invalidate
+  // Moves the render origin, the terrain clipmap and the meadow's tiles to the walker; the tiles.
+  const std::vector<scene::MeadowTile>& followWalker();
 
   scene::Settings settings_;
   scene::Settings built_;  // the settings the GPU scene was built from

@@ -13,6 +13,21 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
   return buf;
 }
+// A JSON string literal of `s`.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') out += std::string("\\") + ch;
+    else if (ch == '\n') out += "\\n";
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += ch;
+  }
+  return out + "\"";
+}
 // Positions: centimetres anywhere in the +-1,000,000 m world.
 std::string coord(double v) {
   char buf[48];
@@ -96,7 +111,10 @@ std::string App::statsJson() const {
          ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
          ",\"sceneWidth\":" + std::to_string(sceneWidth_) + ",\"sceneHeight\":" + std::to_string(sceneHeight_) +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
-         ",\"error\":" + (grassError_.empty() ? "null" : "\"" + grassError_ + "\"") + "}";
+         ",\"programsCompiled\":" + std::to_string(gfx::Program::compiledCount()) +
+         ",\"shaders\":\"" + (gfx::Program::eager() ? "eager" : "lazy") + "\"" +
+         ",\"parallelShaderCompile\":" + (gfx::Program::compilesInBackground() ? "true" : "false") +
+         ",\"error\":" + (errorText().empty() ? "null" : quoted(errorText())) + "}";
 }
 
 }  // namespace app

@@ -61,6 +61,7 @@ const char* usageText() {
          "  --camera-path         walk the benchmark's fixed camera path (a circle)\n"
          "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
+         "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
          "  --help                this text\n";
 }
 
@@ -80,7 +81,14 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--benchmark") out.benchmark = true;
     else if (a == "--camera-path") out.cameraPath = true;
     else if (a == "--walk-path") out.walkPath = true;
-    else if (a == "--set") {
+    else if (a == "--shaders") {
+      if (!value(v)) return false;
+      if (v != "lazy" && v != "eager") {
+        error = "--shaders expects lazy or eager, got '" + v + "'";
+        return false;
+      }
+      out.eagerShaders = v == "eager";
+    } else if (a == "--set") {
       if (!value(v)) return false;
       if (v.find('=') == std::string::npos) {
         error = "--set expects name=value, got '" + v + "'";

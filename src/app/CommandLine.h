@@ -22,6 +22,7 @@ struct CommandLine {
   bool benchmark = false;            // --benchmark: no vsync, wait for the GPU after each frame
   bool cameraPath = false;           // --camera-path: follow the benchmark's camera path (a circle)
   bool walkPath = false;             // --walk-path: the benchmark's straight run east (scene::walkingPose)
+  bool eagerShaders = false;         // --shaders eager: build every shader program up front (default lazy)
   struct TimedSet {
     int frame;
     std::string pair;  // name=value

@@ -1,6 +1,10 @@
 // GL error reporting and extension queries shared by the GL layer.
 #include "gfx/Gl.h"
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
+
 #include <cstdio>
 #include <cstring>
 #include <set>
@@ -70,6 +74,15 @@ bool hasExtension(const char* name) {
     if (ext.size() > 3 && ext.compare(0, 3, "GL_") == 0 && ext.compare(3, std::string::npos, name) == 0) return true;
   }
   return false;
+}
+
+bool enableParallelShaderCompile() {
+#ifdef __EMSCRIPTEN__
+  const EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = emscripten_webgl_get_current_context();
+  return context && emscripten_webgl_enable_extension(context, "KHR_parallel_shader_compile");
+#else
+  return hasExtension("GL_KHR_parallel_shader_compile");
+#endif
 }
 
 bool multiDrawAvailable() {

@@ -35,6 +35,12 @@ const char* glEnumName(GLenum e);
 bool hasExtension(const char* name);
 void resetExtensionCache();
 
+// KHR_parallel_shader_compile: the driver compiles and links in the background, and
+// GL_COMPLETION_STATUS_KHR asks without waiting whether it is done. Enables it where WebGL needs an
+// extension enabled before use (Emscripten 3.1.6 does not do it for this one). Per context.
+bool enableParallelShaderCompile();
+constexpr GLenum kCompletionStatusKhr = 0x91B1;  // GL_COMPLETION_STATUS_KHR
+
 }  // namespace gfx
 
 #if defined(GRASS_DEBUG_GL) && GRASS_DEBUG_GL && !defined(__EMSCRIPTEN__)

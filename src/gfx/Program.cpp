@@ -4,6 +4,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -49,23 +50,33 @@ bool expandIncludes(const std::string& file, std::string& out, std::string* erro
   return true;
 }
 
-GLuint compile(GLenum stage, const std::string& file, const std::string& text, std::string& error) {
+// Reads a shader's info log after a failed compile.
+std::string shaderLog(GLuint s) {
+  GLint len = 0;
+  glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+  std::string log(len > 0 ? static_cast<std::size_t>(len) : 1, '\0');
+  glGetShaderInfoLog(s, len, nullptr, log.data());
+  return log.c_str();
+}
+
+GLuint startCompile(GLenum stage, const std::string& text) {
   GLuint s = glCreateShader(stage);
   const char* p = text.c_str();
   glShaderSource(s, 1, &p, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint len = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-    std::string log(len > 0 ? static_cast<std::size_t>(len) : 1, '\0');
-    glGetShaderInfoLog(s, len, nullptr, log.data());
-    error = "shader '" + file + "' (GLSL ES 3.00) failed to compile:\n" + log.c_str();
-    glDeleteShader(s);
-    return 0;
-  }
   return s;
+}
+
+// What every program shares: the build mode, and this context's count and first failure.
+struct BuildLog {
+  bool eager = false;
+  bool parallel = false;  // KHR_parallel_shader_compile enabled
+  int compiled = 0;
+  std::string failure;
+};
+BuildLog& buildLog() {
+  static BuildLog log;
+  return log;
 }
 
 }  // namespace
@@ -85,60 +96,145 @@ std::string Program::preprocess(const std::string& file, const std::vector<std::
 }
 
 Program::Program(const std::string& vertexFile, const std::string& fragmentFile, const std::vector<std::string>& defines)
-    : label_(vertexFile + " + " + fragmentFile) {
-  std::string vs = preprocess(vertexFile, defines, &error_);
-  if (vs.empty()) { std::fprintf(stderr, "[shader] %s\n", error_.c_str()); return; }
-  std::string fs = preprocess(fragmentFile, defines, &error_);
-  if (fs.empty()) { std::fprintf(stderr, "[shader] %s\n", error_.c_str()); return; }
+    : vertexFile_(vertexFile), fragmentFile_(fragmentFile), defines_(defines), label_(vertexFile + " + " + fragmentFile) {
+  if (buildLog().eager) id();
+}
 
-  GLuint v = compile(GL_VERTEX_SHADER, vertexFile, vs, error_);
-  GLuint f = v ? compile(GL_FRAGMENT_SHADER, fragmentFile, fs, error_) : 0;
-  if (!v || !f) {
-    if (v) glDeleteShader(v);
-    std::fprintf(stderr, "[shader] %s\n", error_.c_str());
+void Program::setEager(bool eager) { buildLog().eager = eager; }
+bool Program::eager() { return buildLog().eager; }
+bool Program::compilesInBackground() { return buildLog().parallel; }
+int Program::compiledCount() { return buildLog().compiled; }
+const std::string& Program::buildFailure() { return buildLog().failure; }
+
+void Program::resetBuildLog() {
+  BuildLog& log = buildLog();
+  log.compiled = 0;
+  log.failure.clear();
+  log.parallel = enableParallelShaderCompile();
+}
+
+void Program::fail(std::string message) const {
+  error_ = std::move(message);
+  failed_ = finished_ = true;
+  std::fprintf(stderr, "[shader] %s\n", error_.c_str());
+  if (buildLog().failure.empty()) buildLog().failure = error_;
+}
+
+void Program::request() const {
+  if (started_ || vertexFile_.empty()) return;
+  started_ = true;
+  buildLog().compiled += 1;
+  std::string error;
+  const std::string vs = preprocess(vertexFile_, defines_, &error);
+  const std::string fs = vs.empty() ? std::string() : preprocess(fragmentFile_, defines_, &error);
+  if (vs.empty() || fs.empty()) {
+    fail(error);
     return;
   }
-  GLuint p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
+  // Compile and link without asking for any status: with KHR_parallel_shader_compile (and in
+  // browsers, whose GPU process works while the page runs on) this does not wait for the driver.
+  vertexShader_ = startCompile(GL_VERTEX_SHADER, vs);
+  fragmentShader_ = startCompile(GL_FRAGMENT_SHADER, fs);
+  id_ = glCreateProgram();
+  glAttachShader(id_, vertexShader_);
+  glAttachShader(id_, fragmentShader_);
+  glLinkProgram(id_);
+}
+
+bool Program::ready() const {
+  request();
+  if (finished_) return true;
+  if (!buildLog().parallel) return false;
+  GLint done = 0;
+  glGetProgramiv(id_, kCompletionStatusKhr, &done);
+  return done != 0;
+}
+
+void Program::finish() const {
+  request();
+  if (finished_) return;
+  finished_ = true;
   GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint len = 0;
-    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-    std::string log(len > 0 ? static_cast<std::size_t>(len) : 1, '\0');
-    glGetProgramInfoLog(p, len, nullptr, log.data());
-    error_ = "program '" + label_ + "' failed to link:\n" + log.c_str();
-    std::fprintf(stderr, "[shader] %s\n", error_.c_str());
-    glDeleteProgram(p);
-    return;
+    // The shaders' logs name the line; the link log explains interface mismatches.
+    std::string message;
+    const std::pair<GLuint, const std::string*> stages[] = {{vertexShader_, &vertexFile_}, {fragmentShader_, &fragmentFile_}};
+    for (const auto& [shader, file] : stages) {
+      GLint compiled = 0;
+      glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
+      if (!compiled && message.empty())
+        message = "shader '" + *file + "' (GLSL ES 3.00) failed to compile:\n" + shaderLog(shader);
+    }
+    if (message.empty()) {
+      GLint len = 0;
+      glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &len);
+      std::string log(len > 0 ? static_cast<std::size_t>(len) : 1, '\0');
+      glGetProgramInfoLog(id_, len, nullptr, log.data());
+      message = "program '" + label_ + "' failed to link:\n" + log.c_str();
+    }
+    glDeleteProgram(id_);
+    id_ = 0;
+    fail(message);
+  } else {
+    // Every uniform's location now, in one go: a later first look-up in the middle of a frame
+    // would wait until the browser's GPU process has drawn everything queued before it.
+    GLint count = 0, longest = 0;
+    glGetProgramiv(id_, GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(id_, GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::vector<char> name(static_cast<std::size_t>(std::max(longest, 1)) + 1);
+    for (GLint i = 0; i < count; ++i) {
+      GLsizei length = 0;
+      GLint size = 0;
+      GLenum type = 0;
+      glGetActiveUniform(id_, static_cast<GLuint>(i), static_cast<GLsizei>(name.size()), &length, &size, &type, name.data());
+      std::string n(name.data(), static_cast<std::size_t>(length));
+      if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0) n.resize(n.size() - 3);  // arrays by their name
+      uniforms_.emplace(n, glGetUniformLocation(id_, n.c_str()));
+    }
   }
-  id_ = p;
+  glDeleteShader(vertexShader_);
+  glDeleteShader(fragmentShader_);
+  vertexShader_ = fragmentShader_ = 0;
+}
+
+GLuint Program::id() const {
+  finish();
+  return id_;
 }
 
 Program::~Program() {
+  if (vertexShader_) glDeleteShader(vertexShader_);
+  if (fragmentShader_) glDeleteShader(fragmentShader_);
   if (id_) glDeleteProgram(id_);
 }
 
-Program::Program(Program&& o) noexcept
-    : id_(std::exchange(o.id_, 0)), label_(std::move(o.label_)), error_(std::move(o.error_)),
-      uniforms_(std::move(o.uniforms_)) {}
+Program::Program(Program&& o) noexcept { *this = std::move(o); }
 
 Program& Program::operator=(Program&& o) noexcept {
   if (this != &o) {
+    if (vertexShader_) glDeleteShader(vertexShader_);
+    if (fragmentShader_) glDeleteShader(fragmentShader_);
     if (id_) glDeleteProgram(id_);
-    id_ = std::exchange(o.id_, 0);
+    vertexFile_ = std::move(o.vertexFile_);
+    fragmentFile_ = std::move(o.fragmentFile_);
+    defines_ = std::move(o.defines_);
     label_ = std::move(o.label_);
+    id_ = std::exchange(o.id_, 0);
+    vertexShader_ = std::exchange(o.vertexShader_, 0);
+    fragmentShader_ = std::exchange(o.fragmentShader_, 0);
+    started_ = std::exchange(o.started_, false);
+    finished_ = std::exchange(o.finished_, false);
+    failed_ = std::exchange(o.failed_, false);
     error_ = std::move(o.error_);
     uniforms_ = std::move(o.uniforms_);
+    o.vertexFile_.clear();  // the moved-from program is empty
   }
   return *this;
 }
 
 GLint Program::uniform(const char* name) const {
+  if (!id()) return -1;  // failed: glUniform* ignores location -1
   auto it = uniforms_.find(name);
   if (it != uniforms_.end()) return it->second;
   GLint loc = glGetUniformLocation(id_, name);

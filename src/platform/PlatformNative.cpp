@@ -158,7 +158,10 @@ int run(app::App& app, const app::CommandLine& cmd) {
       if (c.frame == frame) app.applySettings(c.pair, false);
     const bool last = cmd.frames > 0 && frame + 1 >= cmd.frames;
     if (last && !cmd.screenshot.empty()) app.requestCapture(app.settings().ui);
-    app.frame(in);
+    if (!app.frame(in)) {  // the first frame's programs are still compiling: not a frame yet
+      --frame;
+      continue;
+    }
     if (cmd.benchmark) glFinish();  // the frame is drawn before its time is taken
     glfwSwapBuffers(window);
 

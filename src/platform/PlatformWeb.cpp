@@ -169,10 +169,11 @@ void frame(void*) {
   in.cursorLocked = g.locked || g.dragging;
   g.lookDx = g.lookDy = 0;
 
-  g.app->frame(in);
-  if (g.benchmark || g.probing) {
+  if (!g.app->frame(in)) return;  // nothing drawn yet: the page keeps its status ('Preparing shaders')
+  if (g.benchmark || g.probing || g.frame == 0) {
     // glFinish only flushes in browsers; reading a pixel back waits until the frame is drawn, so
-    // the next frame's start time measures this one.
+    // the next frame's start time measures this one (and the first frame counts as drawn, for
+    // grass.timing(), when it is).
     std::uint8_t px[4];
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     // The browser's frame pacing (vsync) hides how long a frame really takes; this does not.
@@ -215,6 +216,8 @@ int run(app::App& app, const app::CommandLine& cmd) {
     EM_ASM({ if (Module.onFatal) Module.onFatal(UTF8ToString($0)); }, error.c_str());
     return 1;
   }
+  // The scene is built; the first frame's shader programs may still be compiling.
+  EM_ASM({ if (Module.onStage) Module.onStage('shaders'); });
 
   emscripten_set_keydown_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onKey);
   emscripten_set_keyup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onKey);

@@ -50,6 +50,18 @@ void GBufferPass::release() {
   grassMulti_ = gfx::Program(gfx::NoCreate);
 }
 
+const gfx::Program& GBufferPass::grassProgram(const scene::Settings& s) const {
+  if (s.reference) return grassReference_;
+  return s.multiDraw && grassMulti_ ? grassMulti_ : grassPlaced_;
+}
+
+const gfx::Program& GBufferPass::terrainProgram(const scene::Settings& s) const { return s.reference ? terrain_ : clipmap_; }
+
+void GBufferPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+  out.push_back(&grassProgram(s));
+  out.push_back(&terrainProgram(s));
+}
+
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
                          const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
   gbuffer.bindForWriting();
@@ -68,8 +80,8 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
 
   // Grass first: it covers most of the near ground, so the terrain behind it fails the depth test.
   glDisable(GL_CULL_FACE);  // blades are two-sided
-  const bool multi = !ctx.reference() && ctx.settings.multiDraw && grassMulti_;
-  const gfx::Program& g = ctx.reference() ? grassReference_ : multi ? grassMulti_ : grassPlaced_;
+  const gfx::Program& g = grassProgram(ctx.settings);
+  const bool multi = &g == &grassMulti_;
   ctx.multiDraw = multi;
   g.use();
   g.set("uViewProj", ctx.viewProj);
@@ -105,7 +117,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   } else {
     glDisable(GL_CULL_FACE);
   }
-  const gfx::Program& t = ctx.reference() ? terrain_ : clipmap_;
+  const gfx::Program& t = terrainProgram(ctx.settings);
   t.use();
   t.set("uViewProj", ctx.viewProj);
   t.set("uAlbedoMap", 0);

@@ -33,7 +33,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   glDisable(GL_BLEND);
 
   const bool point = ctx.light.type == scene::LightType::Point;
-  const gfx::Program& p = point ? point_ : sun_;
+  const gfx::Program& p = program(ctx.settings);
   p.use();
   gbuffer.bindTextures(0);
   p.set("uAlbedo", 0);

@@ -15,10 +15,16 @@ class LightingPass {
  public:
   bool create(bool floatNormals, std::string& error);
   void release();
+  // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const { out.push_back(&program(s)); }
   void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, const gfx::Framebuffer& target,
               int width, int height);
 
  private:
+  const gfx::Program& program(const scene::Settings& s) const {
+    return s.lightType == scene::LightType::Point ? point_ : sun_;
+  }
+
   gfx::Program sun_{gfx::NoCreate}, point_{gfx::NoCreate};
 };
 

@@ -99,6 +99,12 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
   glDepthMask(GL_TRUE);
 }
 
+void PostPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+  if (s.antiAliasing == scene::AntiAliasing::Fxaa) out.push_back(&fxaa_);
+  if (s.antiAliasing == scene::AntiAliasing::Taa) out.push_back(&taa_);
+  out.push_back(&present_);
+}
+
 const gfx::Texture& PostPass::resolveTaa(FrameContext& ctx, const GBuffer& gbuffer) {
   // A new size (resize() cleared it), other settings or the first TAA frame: start the history over.
   const scene::Settings now = pictureSettings(ctx.settings);

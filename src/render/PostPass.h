@@ -29,6 +29,8 @@ class PostPass {
 
   bool create(std::string& error);
   void release();
+  // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const;
   // (Re)allocates the targets for a scene resolution; returns false with error() set on failure.
   bool resize(int width, int height);
   // Where the lighting pass draws: the scene target, width() x height().

@@ -6,8 +6,9 @@
 
 namespace render {
 
-bool Renderer::create(std::string& error) {
+bool Renderer::create(const scene::Settings& first, std::string& error) {
   gfx::resetExtensionCache();
+  gfx::Program::resetBuildLog();
   const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   rendererName_ = name ? name : "unknown";
   GLint maxTexture = 0, maxRenderbuffer = 0, maxViewport[2] = {0, 0};
@@ -23,6 +24,7 @@ bool Renderer::create(std::string& error) {
   if (!trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
       !lighting_.create(floatNormals_, error) || !post_.create(error))
     return false;
+  prepare(first);
   terrain_.createMaterials();
   clipmap_.create();
   grass_.create();
@@ -84,7 +86,32 @@ void Renderer::readBack(Capture& c, int w, int h) const {
   c.requested = false;
 }
 
+gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
+  gfx::ProgramList programs;
+  trail_.listPrograms(s, programs);
+  shadow_.listPrograms(s, programs);
+  gbufferPass_.listPrograms(s, programs);
+  lighting_.listPrograms(s, programs);
+  post_.listPrograms(s, programs);
+  return programs;
+}
+
+bool Renderer::prepare(const scene::Settings& s) const {
+  const gfx::ProgramList programs = this->programs(s);
+  // Every compile is started before any status is asked for.
+  for (const gfx::Program* p : programs) p->request();
+  glFlush();  // the driver starts on them now, not when the frame's draws are flushed
+  bool ready = true;
+  for (const gfx::Program* p : programs) ready = p->ready() && ready;
+  return ready;
+}
+
 void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture) {
+  // Every program of the frame is built (and its uniforms looked up) before the first draw: in a
+  // browser, asking about a program waits until the GPU process has done all that was queued
+  // before the question, so asking between passes would wait for the earlier passes to be drawn.
+  for (const gfx::Program* p : programs(ctx.settings)) p->id();
+
   timer_.collect();
   if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
   if (!post_.resize(ctx.width, ctx.height)) error_ = post_.error();

@@ -47,8 +47,10 @@ enum Pass { kPassShadow = 0, kPassGBuffer, kPassLighting, kPassUi, kPassPost, kP
 
 class Renderer {
  public:
-  // Creates every GL object that does not depend on the scene. Returns false with `error` set.
-  bool create(std::string& error);
+  // Creates every GL object that does not depend on the scene, and starts building the shader
+  // programs a first frame with `first` draws with (the driver compiles them while the CPU builds
+  // the materials and the scene). Returns false with `error` set.
+  bool create(const scene::Settings& first, std::string& error);
   void release();
 
   // Reference mode: the field's mesh (nullptr: none, optimized mode).
@@ -68,6 +70,12 @@ class Renderer {
   void uiFontsChanged() { ui_.fontsChanged(); }
   // Largest framebuffer side this context renders (min of texture, renderbuffer, viewport limits).
   int maxFramebufferSize() const { return maxFramebufferSize_; }
+  // Starts building every shader program a frame with these settings draws with (side by side,
+  // where the driver compiles in the background); true when all can be used without waiting.
+  // render() waits for what is not ready.
+  bool prepare(const scene::Settings& s) const;
+  // The programs a frame with these settings draws with, as the passes list them.
+  gfx::ProgramList programs(const scene::Settings& s) const;
   void render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture);
 
   const gfx::GpuTimer& timer() const { return timer_; }
@@ -75,6 +83,9 @@ class Renderer {
   bool floatNormals() const { return floatNormals_; }
   const std::string& rendererName() const { return rendererName_; }
   const std::string& error() const { return error_; }
+  // The first shader program that failed to build in this context (programs are built when first
+  // drawn with, so this can appear after create() succeeded); empty if none.
+  const std::string& shaderError() const { return gfx::Program::buildFailure(); }
   // The largest scene target side the GL allows (the render scale is limited by it).
 
  private:

@@ -135,6 +135,24 @@ glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Came
                               resolution, origin);
 }
 
+const gfx::Program& ShadowPass::terrainProgram(const scene::Settings& s, bool point) const {
+  if (s.reference) return point ? terrainPoint_ : terrainSun_;
+  return point ? clipmapPoint_ : clipmapSun_;
+}
+
+const gfx::Program& ShadowPass::grassProgram(const scene::Settings& s, bool point) const {
+  if (s.reference) return point ? grassPoint_ : grassSun_;
+  if (s.multiDraw && grassSunMulti_) return point ? grassPointMulti_ : grassSunMulti_;
+  return point ? grassPointPlaced_ : grassSunPlaced_;
+}
+
+void ShadowPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+  if (!s.shadows) return;
+  const bool point = s.lightType == scene::LightType::Point;
+  out.push_back(&terrainProgram(s, point));
+  out.push_back(&grassProgram(s, point));
+}
+
 void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass,
                              const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
@@ -148,7 +166,7 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   } else {
     glDisable(GL_CULL_FACE);
   }
-  const gfx::Program& tp = reference ? (point ? terrainPoint_ : terrainSun_) : (point ? clipmapPoint_ : clipmapSun_);
+  const gfx::Program& tp = terrainProgram(ctx.settings, point);
   tp.use();
   tp.set("uViewProj", viewProj);
   if (point) {
@@ -174,10 +192,8 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   if (!withGrass) return;
 
   glDisable(GL_CULL_FACE);  // blades are two-sided
-  const bool multi = !reference && ctx.settings.multiDraw && grassSunMulti_;
-  const gfx::Program& gp = reference ? (point ? grassPoint_ : grassSun_)
-                           : multi   ? (point ? grassPointMulti_ : grassSunMulti_)
-                                     : (point ? grassPointPlaced_ : grassSunPlaced_);
+  const gfx::Program& gp = grassProgram(ctx.settings, point);
+  const bool multi = &gp == &grassSunMulti_ || &gp == &grassPointMulti_;
   gp.use();
   gp.set("uViewProj", viewProj);
   gp.set("uGrassAlbedo", 0);

@@ -58,6 +58,8 @@ class ShadowPass {
   bool prepare(const scene::Light& light, int cascades);
   // The cascades the sun uses for these settings (1 in reference mode and for the point light).
   static int cascadeCount(const scene::Settings& s);
+  // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const;
   // Renders the light's shadow map.
   void render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass);
   const ShadowMap& map() const { return map_; }
@@ -74,6 +76,10 @@ class ShadowPass {
  private:
   void drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass, const TerrainMesh& field,
                    const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+
+  // The variants a frame with these settings draws with (for the sun or the point light).
+  const gfx::Program& terrainProgram(const scene::Settings& s, bool point) const;
+  const gfx::Program& grassProgram(const scene::Settings& s, bool point) const;
 
   gfx::Program terrainSun_{gfx::NoCreate}, terrainPoint_{gfx::NoCreate};              // reference field
   gfx::Program clipmapSun_{gfx::NoCreate}, clipmapPoint_{gfx::NoCreate};              // endless terrain

@@ -19,6 +19,10 @@ class TrailPass {
   bool create(bool floatTargets, std::string& error);
   void release();
   // Updates the trail for this frame's camera and wall-clock dt; forgets it when trampling is off.
+  // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+    if (s.trampling && program_) out.push_back(&program_);
+  }
   void render(FrameContext& ctx);
   // The trail this frame's grass reads, or nullptr when there is none.
   const gfx::Texture* current() const { return active_ ? &textures_[current_] : nullptr; }
