@@ -2,6 +2,8 @@
 # - GLFW 3 and WebGL 2 must be asked for explicitly (3.1.6 defaults to GLFW 2 and WebGL 1).
 # - Linked to .js (not .html: Debian has no html minifier); the page is our own web/index.html.
 # - MODULARIZE: web/app.js creates the module, so the page needs no inline script (strict CSP).
+#   It also loads grass.wasm itself (instantiateWasm) and calls main (callMain) once the page has
+#   shown that it is preparing the meadow.
 set(WEB_EXPORTS
   _main _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
   _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
@@ -13,7 +15,7 @@ target_link_options(grass PRIVATE
   -sMODULARIZE=1 -sEXPORT_NAME=createGrassModule -sENVIRONMENT=web
   -sDYNAMIC_EXECUTION=0 -sMINIFY_HTML=0 -sEXIT_RUNTIME=0
   -sEXPORTED_FUNCTIONS=${WEB_EXPORTS_CSV}
-  -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8
+  -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8,callMain
   "$<$<CONFIG:Debug>:-sASSERTIONS=2;-g>")
 set_target_properties(grass PROPERTIES SUFFIX ".js")
 

@@ -20,8 +20,9 @@
 //   screenshot()     Promise of a PNG Blob of the scene without the panel
 //   glErrors()       GL errors raised since the last call (names)
 //   memory()         {heapBytes, usedBytes} of the WebAssembly heap
-//   timing()         {runtimeMs, firstFrameMs}: milliseconds from navigation to the module's
-//                    runtime being up, and to the first frame drawn
+//   timing()         {runtimeMs, firstFrameMs, stages}: milliseconds from navigation to the
+//                    module's runtime being up, to the first frame drawn, and to the start of each
+//                    start-up stage the status names (download, compile, prepare, shaders)
 'use strict';
 
 (function () {
@@ -30,7 +31,7 @@
   // Settings that describe how the page is driven rather than the meadow: not stored.
   const NOT_STORED = new Set(['ui']);
   // Parameters that are not settings: they steer the page itself.
-  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath']);
+  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath', 'shaders']);
   const MAX_PARAM_LENGTH = 2048;
 
   const $ = (id) => document.getElementById(id);
@@ -118,6 +119,9 @@
         else console.warn("grass: ignored time '" + clip(value).slice(0, 40) + "': expected a number of seconds");
       } else if (name === 'benchmark') {
         if (value === 'true') args.push('--benchmark');
+      } else if (name === 'shaders') {
+        if (value === 'eager' || value === 'lazy') args.push('--shaders', value);
+        else console.warn("grass: ignored shaders '" + clip(value).slice(0, 40) + "': expected lazy or eager");
       } else if (name === 'cameraPath') {
         if (value === 'bench') args.push('--camera-path');
         else if (value === 'walk') args.push('--walk-path');
@@ -141,6 +145,22 @@
   let firstFrameMs = null;
   let runtimeMs = null;   // the module compiled and its runtime up
   let mod = null;
+  let failed = false;
+  const stages = {};      // stage name -> milliseconds from navigation to its start
+
+  // Until the first frame the status says what the page is doing. A stage's text shows only while
+  // nothing failed (a failure's message stays).
+  const STAGE_TEXT = {
+    download: 'Downloading the renderer\u2026',
+    compile: 'Compiling the renderer\u2026',
+    prepare: 'Preparing the meadow\u2026',
+    shaders: 'Preparing shaders\u2026',
+  };
+  function stage(name, detail) {
+    if (!(name in stages)) stages[name] = performance.now();
+    if (!failed && firstFrameMs === null && STAGE_TEXT[name])
+      showStatus(STAGE_TEXT[name].replace('\u2026', detail ? ' ' + detail + '\u2026' : '\u2026'));
+  }
 
   function call(name, types, args) {
     if (!mod) throw new Error('grass: the module is not loaded yet (await grass.ready)');
@@ -223,11 +243,12 @@
     },
     glErrors() { return JSON.parse(call('grass_gl_errors')); },
     memory() { return JSON.parse(call('grass_memory')); },
-    timing() { return { runtimeMs, firstFrameMs }; },
+    timing() { return { runtimeMs, firstFrameMs, stages: { ...stages } }; },
   };
   window.grass = grass;
 
   function fail(message) {
+    failed = true;
     showStatus(message, 'error');
     controls.hidden = true;
     toolbar.hidden = true;
@@ -320,7 +341,36 @@
     canvas.classList.toggle('locked', !!locked);
   }
 
-  showStatus('Loading the meadow\u2026');
+  // grass.wasm compiles while it downloads (instantiateStreaming, where it is served as
+  // application/wasm); the bytes received so far show in the status.
+  function instantiateWasm(imports, receive) {
+    stage('download');
+    fetch('grass.wasm', { credentials: 'same-origin' }).then((response) => {
+      if (!response.ok) throw new Error('grass.wasm: HTTP ' + response.status + ' ' + response.statusText);
+      const total = Number(response.headers.get('Content-Length')) || 0;
+      const streaming = typeof WebAssembly.instantiateStreaming === 'function' && response.body &&
+        typeof TransformStream === 'function' && /^application\/wasm\b/.test(response.headers.get('Content-Type') || '');
+      if (!streaming) {
+        // Served with another type (or an old browser): download, then compile.
+        return response.arrayBuffer().then((bytes) => { stage('compile'); return WebAssembly.instantiate(bytes, imports); });
+      }
+      let received = 0;
+      const counted = response.body.pipeThrough(new TransformStream({
+        transform(chunk, controller) {
+          received += chunk.byteLength;
+          if (total) stage('download', Math.min(99, Math.round(100 * received / total)) + '%');
+          controller.enqueue(chunk);
+        },
+        flush() { stage('compile'); },
+      }));
+      return WebAssembly.instantiateStreaming(new Response(counted, { headers: response.headers }), imports);
+    }).then((result) => receive(result.instance, result.module),
+      (err) => fail('The renderer (grass.wasm) could not be loaded: ' + (err && err.message ? err.message : err) +
+                    '. If you host this page, check that grass.wasm is next to index.html.'));
+    return {};  // the exports come through receive()
+  }
+
+  stage('download');
   const config = {
     canvas,
     arguments: moduleArguments(params, stored),
@@ -361,9 +411,27 @@
       }
     },
     onFatal(message) { fail(message); },
-    // The module object is this config object, extended; it is usable once the runtime is up,
-    // which is before the first frame.
-    onRuntimeInitialized() { mod = config; runtimeMs = performance.now(); },
+    onStage(name) { stage(name); },
+    instantiateWasm,
+    noInitialRun: true,  // main() runs from startMain(), after the page said it is preparing the meadow
+    // The module object is this config object, extended; it is usable once main() has built the
+    // App, which is before the first frame.
+    onRuntimeInitialized() {
+      runtimeMs = performance.now();
+      stage('prepare');
+      // main() builds the meadow in one go: first let the status be painted (the callback of the
+      // next animation frame runs before that paint, a timeout set there after it). A hidden page
+      // paints nothing and runs no animation frames: it starts after a short timeout instead.
+      let started = false;
+      const startMain = () => {
+        if (started) return;
+        started = true;
+        mod = config;
+        config.callMain(config.arguments);
+      };
+      requestAnimationFrame(() => setTimeout(startMain, 0));
+      setTimeout(startMain, 100);
+    },
   };
   createGrassModule(config).catch((err) => fail('The renderer failed to start: ' + err));
 
