@@ -17,9 +17,10 @@ export const caps = driver.caps;
 // Chromium's command line (Chromium only; the benchmark scripts add to it).
 export const chromiumArgs = driver.chromiumArgs;
 
-export async function startServer(prefix = '/') {
+// `root`: the folder served (the page as built, unless a benchmark compares another build).
+export async function startServer(prefix = '/', root = WEB_DIR) {
   const hooks = driver.serverHooks;
-  const handler = createHandler(WEB_DIR, { prefix, inject: hooks && hooks.inject });
+  const handler = createHandler(root, { prefix, inject: hooks && hooks.inject });
   const server = http.createServer((req, res) => { if (!(hooks && hooks.route(req, res))) handler(req, res); });
   await new Promise((res, rej) => server.listen(0, '127.0.0.1', res).on('error', rej));
   const { port } = server.address();

@@ -1,0 +1,78 @@
+// Shader programs are built when first drawn with: the default frame compiles only the programs it
+// draws with, and the picture is the one that compiling every program up front (shaders=eager)
+// gives. The status names the start-up stages on the way to the first frame.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { compare } from '../lib/pixels.mjs';
+import { GOLDEN, cameraArg, query } from '../lib/scenes.mjs';
+
+let browser, server;
+before(async () => {
+  browser = await launchBrowser();
+  server = await startServer('/');
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const url = (extra) => `${server.url}?probe=false&${query(GOLDEN.settings)}&camera=${cameraArg(GOLDEN.camera)}` +
+  `&time=${GOLDEN.time}${extra}`;
+
+test('lazy shader programs draw the picture eager ones do, and fewer are compiled', async () => {
+  const shots = {}, stats = {};
+  for (const mode of ['lazy', 'eager']) {
+    const p = await openPage(browser, url(mode === 'eager' ? '&shaders=eager' : ''), { width: GOLDEN.width, height: GOLDEN.height });
+    try {
+      shots[mode] = await capture(p.page);
+      stats[mode] = await p.page.evaluate(() => window.grass.stats());
+      const stages = await p.page.evaluate(() => window.grass.timing().stages);
+      for (const s of ['download', 'compile', 'prepare', 'shaders'])
+        assert.ok(Number.isFinite(stages[s]), `stage ${s} recorded (${JSON.stringify(stages)})`);
+      assert.deepEqual(p.messages, []);
+    } finally {
+      await p.close();
+    }
+  }
+  assert.equal(stats.lazy.shaders, 'lazy');
+  assert.equal(stats.eager.shaders, 'eager');
+  assert.equal(stats.lazy.error, null);
+  assert.equal(stats.eager.error, null);
+  // The default frame: trail, shadow terrain + grass, G-buffer grass + terrain, lighting, FXAA,
+  // present; eager builds every variant (reference mode, point light, TAA, ...).
+  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 9, `lazy: ${stats.lazy.programsCompiled}`);
+  assert.ok(stats.eager.programsCompiled >= 2 * stats.lazy.programsCompiled,
+    `eager ${stats.eager.programsCompiled} vs lazy ${stats.lazy.programsCompiled}`);
+  // The same programs draw the same frame: any difference is a bug, not noise (same seed, camera,
+  // frozen time, size); a few pixels' rounding at most.
+  const d = compare(shots.lazy, shots.eager, 8);
+  assert.ok(d.meanAbs < 0.5 && d.fractionOver < 0.002, `lazy vs eager: ${JSON.stringify(d)}`);
+});
+
+test('a program first drawn with later is built then: switching to the point light and TAA', async () => {
+  const p = await openPage(browser, url(''), { width: GOLDEN.width, height: GOLDEN.height });
+  try {
+    const before = (await p.page.evaluate(() => window.grass.stats())).programsCompiled;
+    await p.page.evaluate(() => window.grass.set({ lightType: 'point', antiAliasing: 'taa' }));
+    await p.page.evaluate(() => window.grass.frames(2));
+    const s = await p.page.evaluate(() => window.grass.stats());
+    assert.ok(s.programsCompiled > before, `${before} -> ${s.programsCompiled}`);
+    assert.equal(s.error, null);
+    assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('a shaders value that does not parse is ignored with one warning', async () => {
+  const p = await openPage(browser, url('&shaders=sometimes'), { width: GOLDEN.width, height: GOLDEN.height });
+  try {
+    assert.equal((await p.page.evaluate(() => window.grass.stats())).shaders, 'lazy');
+    assert.equal(p.messages.length, 1, p.messages.join('\n'));
+    assert.match(p.messages[0], /ignored shaders 'sometimes'/);
+  } finally {
+    await p.close();
+  }
+});

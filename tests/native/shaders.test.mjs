@@ -1,0 +1,31 @@
+// Natively, too: lazily built shader programs draw the picture eager ones (--shaders eager) do,
+// and the default frame compiles fewer of them.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { runNative } from '../lib/native.mjs';
+import { compare } from '../lib/pixels.mjs';
+import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+
+const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
+const size = { width: GOLDEN.width, height: GOLDEN.height };
+
+test('lazy shader programs draw the picture eager ones do, and fewer are compiled', async () => {
+  const lazy = await runNative(base, size);
+  const eager = await runNative([...base, '--shaders', 'eager'], size);
+  assert.equal(lazy.code, 0, lazy.stderr);
+  assert.equal(eager.code, 0, eager.stderr);
+  assert.equal(lazy.stats.shaders, 'lazy');
+  assert.equal(eager.stats.shaders, 'eager');
+  assert.equal(lazy.stats.error, null);
+  assert.ok(lazy.stats.programsCompiled >= 6 && lazy.stats.programsCompiled <= 9, `lazy: ${lazy.stats.programsCompiled}`);
+  assert.ok(eager.stats.programsCompiled >= 2 * lazy.stats.programsCompiled,
+    `eager ${eager.stats.programsCompiled} vs lazy ${lazy.stats.programsCompiled}`);
+  const d = compare(lazy.image, eager.image, 8);
+  assert.ok(d.meanAbs < 0.5 && d.fractionOver < 0.002, `lazy vs eager: ${JSON.stringify(d)}`);
+});
+
+test('--shaders takes lazy or eager only', async () => {
+  const r = await runNative(['--shaders', 'sometimes'], size);
+  assert.equal(r.code, 2);
+  assert.match(r.stderr, /--shaders expects lazy or eager, got 'sometimes'/);
+});
