@@ -74,6 +74,9 @@ class App {
   std::string statsJson() const;
   // What the panel and stats().error show: a shader that failed to build, else the grass's error.
   const std::string& errorText() const;
+  // The first shader program that failed to build (empty if none). A failure in the first frame
+  // stops the program as a failed start would (the platforms say so); a later one is shown.
+  const std::string& shaderError() const { return renderer_.shaderError(); }
   // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();

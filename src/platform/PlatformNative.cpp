@@ -162,6 +162,11 @@ int run(app::App& app, const app::CommandLine& cmd) {
       --frame;
       continue;
     }
+    if (frame == 0 && !app.shaderError().empty()) {  // the first frame's programs did not build
+      std::fprintf(stderr, "grass: %s\n", app.shaderError().c_str());
+      exitCode = 1;
+      break;
+    }
     if (cmd.benchmark) glFinish();  // the frame is drawn before its time is taken
     glfwSwapBuffers(window);
 

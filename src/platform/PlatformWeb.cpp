@@ -170,6 +170,12 @@ void frame(void*) {
   g.lookDx = g.lookDy = 0;
 
   if (!g.app->frame(in)) return;  // nothing drawn yet: the page keeps its status ('Preparing shaders')
+  if (g.frame == 0 && !g.app->shaderError().empty()) {
+    // The first frame's programs did not build: a failed start, not a black page.
+    EM_ASM({ if (Module.onFatal) Module.onFatal(UTF8ToString($0)); }, g.app->shaderError().c_str());
+    emscripten_cancel_main_loop();
+    return;
+  }
   if (g.benchmark || g.probing || g.frame == 0) {
     // glFinish only flushes in browsers; reading a pixel back waits until the frame is drawn, so
     // the next frame's start time measures this one (and the first frame counts as drawn, for
