@@ -23,11 +23,19 @@ class LightingPass {
  public:
   bool create(bool floatNormals, std::string& error);
   void release();
+  // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+    out.push_back(&program(s));
+    if (!s.legacyPasses) out.push_back(s.lightType == scene::LightType::Point ? &skyPoint_ : &skySun_);
+  }
   void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, const gfx::Framebuffer& target,
               int width, int height);
 
  private:
   void drawSky(FrameContext& ctx) const;
+  const gfx::Program& program(const scene::Settings& s) const {
+    return s.lightType == scene::LightType::Point ? point_ : sun_;
+  }
 
   gfx::Program sun_{gfx::NoCreate}, point_{gfx::NoCreate};
   gfx::Program skySun_{gfx::NoCreate}, skyPoint_{gfx::NoCreate};

@@ -24,6 +24,8 @@ class UiCache {
  public:
   bool create(std::string& error);
   void release();
+  // The program that composites the cached panel (Renderer::prepare builds it ahead).
+  const gfx::Program& program() const { return composite_; }
   // The font atlas was rebuilt: the next frame redraws, whatever its draw data.
   void fontsChanged() { ++fontGeneration_; }
   // True when `data` differs from what the texture holds (or the texture is missing or too small);

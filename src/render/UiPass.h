@@ -5,6 +5,7 @@
 #pragma once
 
 #include "render/UiCache.h"
+#include "scene/Settings.h"
 
 #include <cstdint>
 
@@ -18,6 +19,10 @@ class UiPass {
   void fontsChanged();  // the font atlas was rebuilt: upload it again
   // ImGui::Render(), then the panel over the default framebuffer (outWidth x outHeight).
   void render(bool cached, int outWidth, int outHeight);
+  // Adds the programs a frame with these settings draws with (ImGui's own are its backend's).
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+    if (s.ui && !s.legacyPasses) out.push_back(&cache_.program());
+  }
   // How many times the cached panel was drawn (stats().uiRedraws).
   std::uint64_t redraws() const { return cache_.redraws(); }
 
