@@ -64,6 +64,7 @@ add_custom_command(
 # --- pure code (no GL): scene data and maths, settings; unit-tested natively ------------------------
 add_library(grass_scene STATIC
   src/scene/Settings.cpp
+  src/scene/Quality.cpp
   src/scene/Terrain.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
@@ -156,7 +157,8 @@ else()
       tests/unit/CascadesTest.cpp
       tests/unit/ClipmapTest.cpp
       tests/unit/ClumpsTest.cpp
-      tests/unit/TrailTest.cpp)
+      tests/unit/TrailTest.cpp
+      tests/unit/QualityTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -1,5 +1,7 @@
 #include "scene/Settings.h"
 
+#include "scene/Quality.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -18,6 +20,7 @@ bool Settings::operator==(const Settings& o) const {
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
          terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
          antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
+         renderScaleAuto == o.renderScaleAuto && targetFrameMs == o.targetFrameMs &&
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
          contactShadows == o.contactShadows;
@@ -136,6 +139,18 @@ Field colorField(const char* name, glm::vec3 Settings::*member) {
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = {
+      // First: a stored record or a link applies the level before the settings changed after it.
+      {"quality",
+       [](Settings& s, const std::string& v, std::string& why) {
+         const auto q = parseQuality(trim(v));
+         if (!q) {
+           why = "expected low, medium, high, ultra or custom";
+           return SetResult::Invalid;
+         }
+         applyQuality(s, *q);  // custom: keeps the settings as they are
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(qualityName(qualityOf(s))); }},
       floatField("lightPitch", &Settings::lightPitch, -10.0, 90.0),
       floatField("lightYaw", &Settings::lightYaw, -180.0, 180.0),
       floatField("lightIntensity", &Settings::lightIntensity, 0.0, 20.0),
@@ -207,7 +222,20 @@ const std::vector<Field>& fields() {
        },
        [](const Settings& s) { return quote(antiAliasingName(s.antiAliasing)); }},
       boolField("bladeTransparency", &Settings::bladeTransparency),
-      floatField("renderScale", &Settings::renderScale, kMinRenderScale, kMaxRenderScale),
+      {"renderScale",
+       [](Settings& s, const std::string& v, std::string& why) {
+         if (trim(v) == "auto") {
+           s.renderScaleAuto = true;
+           return SetResult::Applied;
+         }
+         const auto fixed = floatField("renderScale", &Settings::renderScale, kMinRenderScale, kMaxRenderScale);
+         const SetResult r = fixed.set(s, v, why);
+         if (r != SetResult::Invalid) s.renderScaleAuto = false;
+         else why = "expected a number or auto";
+         return r;
+       },
+       [](const Settings& s) { return s.renderScaleAuto ? quote("auto") : fmt(s.renderScale); }},
+      floatField("targetFrameMs", &Settings::targetFrameMs, kMinTargetFrameMs, kMaxTargetFrameMs),
       intField("shadowCascades", &Settings::shadowCascades, 1, 4),
       boolField("shadowDebug", &Settings::shadowDebug),
       boolField("trampling", &Settings::trampling),

@@ -14,6 +14,8 @@ namespace scene {
 enum class LightType : int { Sun = 0, Point = 1 };
 // Post-process anti-aliasing of the lit picture (WebGL2 cannot sample multisampled targets).
 enum class AntiAliasing : int { Off = 0, Fxaa = 1, Taa = 2 };
+// The quality levels (scene/Quality.h), cheapest first; Custom: one of their settings set by hand.
+enum class Quality : int { Low = 0, Medium = 1, High = 2, Ultra = 3, Custom = 4 };
 
 struct Settings {
   // Light (the report's menu).
@@ -42,6 +44,9 @@ struct Settings {
   AntiAliasing antiAliasing = AntiAliasing::Fxaa;
   bool bladeTransparency = true;                 // dithered (screen-door) soft blade edges, tips and far fades
   float renderScale = 1.0f;                      // scene resolution / output resolution
+  bool renderScaleAuto = false;                  // renderScale=auto: the scale follows the frame time
+                                                 // (scene/AutoScale.h), within the quality level's range
+  float targetFrameMs = 1000.0f / 60.0f;         // the frame time renderScale=auto holds
   // Sun shadow cascades and grass that reacts to the walker.
   std::int64_t shadowCascades = 1;               // 1..4 sun shadow maps along the view (1 = one map; see
                                                  // docs/BENCHMARKS.md for why one is the default on llvmpipe)
@@ -64,6 +69,8 @@ inline constexpr float kMaxTerrainSize = 1000.0f;
 inline constexpr std::int64_t kMaxSeed = 2147483647;
 inline constexpr float kMinRenderScale = 0.25f;
 inline constexpr float kMaxRenderScale = 2.0f;
+inline constexpr float kMinTargetFrameMs = 4.0f;
+inline constexpr float kMaxTargetFrameMs = 200.0f;
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };
 
