@@ -65,6 +65,7 @@ add_custom_command(
 add_library(grass_scene STATIC
   src/scene/Settings.cpp
   src/scene/Quality.cpp
+  src/scene/AutoScale.cpp
   src/scene/Terrain.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
@@ -158,7 +159,8 @@ else()
       tests/unit/ClipmapTest.cpp
       tests/unit/ClumpsTest.cpp
       tests/unit/TrailTest.cpp
-      tests/unit/QualityTest.cpp)
+      tests/unit/QualityTest.cpp
+      tests/unit/AutoScaleTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,57 @@
+// renderScale=auto: a controller that steers the scene resolution so that frames hold a frame-time
+// target as the view changes. It sees one frame time per frame and answers with the scale to draw
+// the next frame at. Pure logic, no clock and no GL: App feeds it the wall time between frames, the
+// unit tests a synthetic frame-cost model.
+//
+// Hysteresis keeps it from oscillating: the frame time is smoothed; the scale moves only after the
+// smoothed time has stayed outside a band around the target for a while; each move is a small
+// factor, within the quality level's range; after a move it waits (cool-down) for the new frame time
+// to show. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
+// seen: after a long quiet spell in the band it tries one step up, and if that overshoots it steps
+// back and waits twice as long before trying again.
+#pragma once
+
+#include <cstdint>
+
+namespace scene {
+
+struct AutoScaleConfig {
+  float targetMs = 1000.0f / 60.0f;  // the frame time to hold
+  float minScale = 0.5f, maxScale = 1.0f;
+  float band = 0.15f;                // within target x (1 +- band): leave the scale alone
+  float smoothing = 0.1f;            // weight of each new frame in the smoothed frame time
+  int settleFrames = 12;             // frames outside the band before the scale moves
+  int coolDownFrames = 20;           // frames ignored after a move (the old scale's frames in flight)
+  float maxStepDown = 0.8f;          // the smallest factor of one move down
+  float maxStepUp = 1.1f;            // the largest factor of one move up
+  int probeUpFrames = 240;           // frames in the band (at less than maxScale) before trying a step up
+  int maxProbeUpFrames = 3840;       // the longest wait between such tries, after repeated overshoots
+};
+
+class AutoScale {
+ public:
+  // Starts over at `scale` (clamped to the range); forgets the measured frame times.
+  void reset(const AutoScaleConfig& config, float scale);
+  // One frame's time in milliseconds; returns true when the scale changed.
+  bool update(float frameMs);
+
+  float scale() const { return scale_; }
+  float smoothedMs() const { return smoothedMs_; }
+  const AutoScaleConfig& config() const { return config_; }
+  std::uint64_t changes() const { return changes_; }  // moves since reset
+
+ private:
+  void move(float factor);
+
+  AutoScaleConfig config_;
+  float scale_ = 1.0f;
+  float smoothedMs_ = 0.0f;
+  bool haveSample_ = false;
+  int over_ = 0, under_ = 0, inBand_ = 0;  // consecutive frames above, below, within the band
+  int coolDown_ = 0;
+  int probeWait_ = 0;          // the current wait before a step up that headroom did not ask for
+  int sinceProbe_ = -1;        // frames since such a step (-1: none pending)
+  std::uint64_t changes_ = 0;
+};
+
+}  // namespace scene
