@@ -2,6 +2,7 @@
 
 #include "scene/Jitter.h"
 #include "scene/Light.h"
+#include "scene/Quality.h"
 #include "scene/Trail.h"
 #include "scene/WorldOrigin.h"
 
@@ -106,12 +107,42 @@ void App::syncScene() {
   }
 }
 
+float App::sceneScale(float frameMs) {
+  if (!settings_.renderScaleAuto) {
+    autoScaleOn_ = false;
+    return std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+  }
+  // The range is the quality level's; a custom mix may go as low as any renderScale, up to 1.
+  scene::AutoScaleConfig config;
+  const scene::Quality q = scene::qualityOf(settings_);
+  if (q == scene::Quality::Custom) {
+    config.minScale = scene::kMinRenderScale;
+    config.maxScale = 1.0f;
+  } else {
+    config.minScale = scene::qualityLevel(q).minAutoScale;
+    config.maxScale = scene::qualityLevel(q).renderScale;
+  }
+  config.targetMs = settings_.targetFrameMs;
+  const auto& had = autoScale_.config();
+  if (!autoScaleOn_ || had.minScale != config.minScale || had.maxScale != config.maxScale ||
+      had.targetMs != config.targetMs) {
+    // Turned on, or a new level or target: start from the top of the range and adapt down.
+    autoScale_.reset(config, config.maxScale);
+    autoScaleOn_ = true;
+  } else if (frameMs > 0.0f) {
+    autoScale_.update(frameMs);
+  }
+  return autoScale_.scale();
+}
+
 void App::frame(const FrameInput& in) {
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
+  float lastFrameMs = 0.0f;
   if (stats_.frame > 0) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
+    lastFrameMs = ms;
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
     if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);
     history_[historyNext_] = ms;
@@ -147,6 +178,7 @@ void App::frame(const FrameInput& in) {
     view.x = camera_.pose.x;
     view.z = camera_.pose.z;
     view.endless = !settings_.reference;
+    view.sceneScale = sceneScale_;
     const ui::PanelAction action = panel_.draw(settings_, view);
     if (action == ui::PanelAction::Reset) resetSettings();
     if (action == ui::PanelAction::ReturnToStart) {
@@ -157,8 +189,10 @@ void App::frame(const FrameInput& in) {
   syncScene();
 
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
-  // The scene resolution: the output size x renderScale, within what a texture may be.
-  const float scale = std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+  // The scene resolution: the output size x renderScale (or the auto scale), within what a texture
+  // may be.
+  const float scale = sceneScale(lastFrameMs);
+  sceneScale_ = scale;
   const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, renderer_.maxFramebufferSize());
   const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxFramebufferSize());
   // Render space: the world relative to an origin near the walker (the finite field keeps the

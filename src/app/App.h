@@ -4,6 +4,7 @@
 #pragma once
 
 #include "render/Renderer.h"
+#include "scene/AutoScale.h"
 #include "scene/Camera.h"
 #include "scene/Clipmap.h"
 #include "scene/GrassField.h"
@@ -90,6 +91,9 @@ class App {
 
  private:
   void syncScene();  // rebuilds what the changed settings invalidate
+  // The scene resolution's scale this frame: the fixed renderScale, or renderScale=auto's, which
+  // sees `frameMs` (the wall time of the last frame; <= 0 for none).
+  float sceneScale(float frameMs);
 
   scene::Settings settings_;
   scene::Settings built_;  // the settings the GPU scene was built from
@@ -117,6 +121,9 @@ class App {
   std::string grassError_;
   CameraPath cameraPath_ = CameraPath::None;
   int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution
+  float sceneScale_ = 1.0f;                // and its scale
+  scene::AutoScale autoScale_;
+  bool autoScaleOn_ = false;               // autoScale_ was set up for the current settings
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;
   // The panel's frame-time graph: the last kHistory frame times, oldest at historyNext_.

@@ -95,6 +95,12 @@ std::string App::statsJson() const {
          ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
          ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
          ",\"sceneWidth\":" + std::to_string(sceneWidth_) + ",\"sceneHeight\":" + std::to_string(sceneHeight_) +
+         ",\"renderScale\":" + num(sceneScale_) + ",\"autoScale\":" + (autoScaleOn_ ? "true" : "false") +
+         ",\"autoScaleChanges\":" + std::to_string(autoScaleOn_ ? autoScale_.changes() : 0) +
+         ",\"autoScaleRange\":" +
+         (autoScaleOn_ ? "[" + num(autoScale_.config().minScale) + "," + num(autoScale_.config().maxScale) + "]"
+                       : std::string("null")) +
+         ",\"targetFrameMs\":" + num(settings_.targetFrameMs) +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
          ",\"error\":" + (grassError_.empty() ? "null" : "\"" + grassError_ + "\"") + "}";
 }

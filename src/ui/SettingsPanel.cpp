@@ -1,5 +1,7 @@
 #include "ui/SettingsPanel.h"
 
+#include "scene/Quality.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -78,6 +80,21 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
                                         : "Click the scene (or press F) to walk and look");
 
+  // The quality level (the start-up probe's choice, or the visitor's): one combo over the settings
+  // it fixes; 'custom' is listed only while one of them was changed by hand.
+  {
+    const scene::Quality current = scene::qualityOf(s);
+    if (ImGui::BeginCombo("Quality", scene::qualityName(current))) {
+      for (const auto& level : scene::qualityLevels()) {
+        if (ImGui::Selectable(level.name, level.id == current)) scene::applyQuality(s, level.id);
+      }
+      if (current == scene::Quality::Custom) ImGui::Selectable("custom", true);
+      ImGui::EndCombo();
+    }
+    if (s.renderScaleAuto)
+      ImGui::TextDisabled("Render scale %.2f (auto, holding %.1f ms a frame)", view.sceneScale, s.targetFrameMs);
+  }
+
   if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) {
     int type = static_cast<int>(s.lightType);
     ImGui::RadioButton("Sun", &type, 0);
@@ -130,8 +147,19 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::Combo("Anti-aliasing", &aa, "off\0FXAA\0TAA\0");
     s.antiAliasing = static_cast<scene::AntiAliasing>(std::clamp(aa, 0, 2));
     ImGui::Checkbox("Soft blade edges (dithered)", &s.bladeTransparency);
-    if (ImGui::SliderFloat("Render scale", &s.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale, "%.2f"))
-      s.renderScale = std::clamp(s.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+    // Auto: the scale follows the frame time (the slider then shows the current scale); dragging the
+    // slider fixes it again.
+    if (ImGui::Checkbox("Auto render scale", &s.renderScaleAuto) && !s.renderScaleAuto)
+      s.renderScale = std::clamp(view.sceneScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+    float shown = s.renderScaleAuto ? view.sceneScale : s.renderScale;
+    if (ImGui::SliderFloat("Render scale", &shown, scene::kMinRenderScale, scene::kMaxRenderScale,
+                           s.renderScaleAuto ? "%.2f (auto)" : "%.2f")) {
+      s.renderScale = std::clamp(shown, scene::kMinRenderScale, scene::kMaxRenderScale);
+      s.renderScaleAuto = false;
+    }
+    if (s.renderScaleAuto)
+      ImGui::SliderFloat("Target frame time", &s.targetFrameMs, scene::kMinTargetFrameMs, 100.0f, "%.1f ms",
+                         ImGuiSliderFlags_Logarithmic);
   }
   if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;
   ImGui::TextDisabled("%s", view.renderer.c_str());

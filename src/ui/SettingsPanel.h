@@ -23,6 +23,7 @@ struct PanelView {
   std::string error;
   double x = 0.0, z = 0.0;  // the walker's world position, metres
   bool endless = true;      // false in reference mode (the report's finite field)
+  float sceneScale = 1.0f;  // the scene resolution's scale this frame (renderScale=auto's, when on)
 };
 
 enum class PanelAction { None, Reset, ReturnToStart };
