@@ -1,9 +1,11 @@
 // The page's glue: checks for WebGL2, starts the WebAssembly module with the stored and the URL's
 // settings, shows loading, error and context-loss states, the controls overlay, the toolbar
-// (copy link, screenshot), keeps settings in localStorage, tunes the starting blade count with a
+// (copy link, screenshot), keeps settings in localStorage, picks the starting quality level with a
 // short probe, and exposes window.grass, the automation interface used by the tests and the bench:
 //   ready            Promise, resolved after the first frame was drawn
-//   probed           Promise of the start-up probe's result {ran, reason, medianMs, bladeCount}
+//   probed           Promise of the start-up probe's result {ran, reason, quality, medianMs, bladeCount,
+//                    tried: [{quality, medianMs}]}
+//   qualityLevels()  the quality levels, cheapest first (scene/Quality.h)
 //   settings()       current settings (object)          defaults()   the fixed defaults
 //   set(partial)     apply settings, returns the applied (clamped) settings
 //   reset()          restore the defaults
@@ -30,7 +32,12 @@
   // Settings that describe how the page is driven rather than the meadow: not stored.
   const NOT_STORED = new Set(['ui']);
   // Parameters that are not settings: they steer the page itself.
-  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'benchmark', 'cameraPath']);
+  // probeFrameMs=N (tests only): the probe reads every frame as taking N ms, whatever it took, to
+  // stand in for a machine of that speed at every level.
+  const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'probeFrameMs', 'benchmark', 'cameraPath']);
+  // What the probe sets: the quality level's settings and renderScale=auto.
+  const PROBE_SETTINGS = ['quality', 'renderScale', 'bladeCount', 'shadowMapSize', 'shadowCascades', 'antiAliasing',
+    'contactShadows'];
   const MAX_PARAM_LENGTH = 2048;
 
   const $ = (id) => document.getElementById(id);
@@ -221,6 +228,7 @@
       return new Promise((resolve, reject) =>
         c.toBlob((b) => (b ? resolve(b) : reject(new Error('grass.screenshot: PNG encoding failed'))), 'image/png'));
     },
+    qualityLevels() { return JSON.parse(call('grass_quality_levels')); },
     glErrors() { return JSON.parse(call('grass_gl_errors')); },
     memory() { return JSON.parse(call('grass_memory')); },
     timing() { return { runtimeMs, firstFrameMs }; },
@@ -254,9 +262,11 @@
   const automation = params.get('probe') === 'false' || params.get('benchmark') === 'true';
   let probeReason = null;
   if (automation) probeReason = 'automation';
-  else if (params.has('bladeCount')) probeReason = 'url';
-  else if ('bladeCount' in stored) probeReason = 'stored';
-  let probedCount = null;  // the count the probe chose: not stored as the visitor's choice
+  else if (params.has('bladeCount') || params.has('quality')) probeReason = 'url';
+  else if ('bladeCount' in stored || 'quality' in stored) probeReason = 'stored';
+  const fakeFrameMs = Number(params.get('probeFrameMs'));
+  const probeFake = params.has('probeFrameMs') && Number.isFinite(fakeFrameMs) && fakeFrameMs > 0 ? fakeFrameMs : null;
+  let probedSettings = null;  // what the probe chose ({name: value}): not stored as the visitor's choice
   let lastSaved = null;
   let lastError = null;
 
@@ -264,7 +274,10 @@
     if (!mod || params.get('benchmark') === 'true') return;
     const changed = changedSettings();
     for (const name of NOT_STORED) delete changed[name];
-    if (probedCount !== null && changed.bladeCount === String(probedCount)) delete changed.bladeCount;
+    // While the probe's level stands, what it set is not the visitor's; once they pick another level
+    // or change one of its settings, their mix is kept whole (renderScale=auto included).
+    if (probedSettings && changed.quality === probedSettings.quality)
+      for (const name of PROBE_SETTINGS) if (changed[name] === probedSettings[name]) delete changed[name];
     const text = JSON.stringify(changed);
     if (text !== lastSaved) {
       saveStored(changed);
@@ -281,38 +294,73 @@
     }
   }
 
-  // Tunes the blade count: ~20 frames drawn and waited for, then a count that fits a 60 Hz frame
-  // with headroom. Skipped when the visitor chose a count, or for automation (probe=false).
-  async function runProbe() {
-    if (probeReason) return { ran: false, reason: probeReason };
-    if (document.hidden) return { ran: false, reason: 'hidden' };
-    await grass.frames(3);  // shaders compiled, buffers uploaded
+  // The median cost of the next frames, each drawn and waited for: about `count` frames, on a slow
+  // machine at least 3, within `maxMs` at most (then at least `least`). Milliseconds, or null.
+  async function measureFrames(count, maxMs, least, warm) {
+    await grass.frames(warm);  // shaders compiled, buffers uploaded (after a change of level too)
     call('grass_probe', ['number'], [1]);
     const start = performance.now();
     const first = frameCount;
-    // About 20 frames; on a slow machine at least 3, within a few seconds at most.
     const enough = () => {
       const n = frameCount - first, t = performance.now() - start;
-      return n >= 20 || (n >= 3 && t > 1500) || t > 6000;
+      return n >= count || (n >= 3 && t > maxMs / 4) || t > maxMs;
     };
     while (!enough()) await grass.frames(1);
     const times = JSON.parse(call('grass_probe', ['number'], [0])).filter(Number.isFinite).sort((a, b) => a - b);
-    if (times.length < 2) return { ran: false, reason: 'too few frames' };
-    const medianMs = times[Math.floor(times.length / 2)];
-    const current = grass.settings().bladeCount;
+    if (times.length < least) return null;
+    return { medianMs: probeFake ?? times[Math.floor(times.length / 2)], frames: times.length };
+  }
+
+  // Picks the quality level: measures `high`, then steps down a level at a time while
+  // the frames do not fit the budget, or tries ultra when they fit with room to spare. A slow machine
+  // so keeps a dense meadow and gives up resolution and shadow detail; then renderScale=auto holds
+  // the frame time as the view changes. Skipped when the visitor chose a level or a blade count, or
+  // for automation (probe=false, benchmark=true).
+  async function runProbe() {
+    if (probeReason) return { ran: false, reason: probeReason };
+    if (document.hidden) return { ran: false, reason: 'hidden' };
     const budgetMs = 12;  // of a 16.7 ms frame: the rest for the browser and the compositor
-    const factor = Math.min(Math.max(budgetMs / Math.max(medianMs, 0.1), 1 / 8), 8);
-    let bladeCount = current;
-    if (factor > 1.25 || factor < 0.8) {
-      const raw = Math.min(Math.max(current * factor, 20000), 2000000);
-      const magnitude = Math.pow(10, Math.floor(Math.log10(raw)) - 1);
-      bladeCount = Math.round(raw / magnitude) * magnitude;  // two significant digits
-      if (grass.settings().bladeCount === current) {  // unless the visitor changed it meanwhile
-        grass.set({ bladeCount });
-        probedCount = bladeCount;
+    const names = grass.qualityLevels().map((l) => l.name);
+    let index = names.indexOf('high');
+    const tried = [];
+    let setByProbe = grass.settings();
+    // Sets a level (at its fixed scale while measuring), unless the visitor changed a setting meanwhile.
+    const apply = (patch) => {
+      const now = grass.settings();
+      if (PROBE_SETTINGS.some((n) => JSON.stringify(now[n]) !== JSON.stringify(setByProbe[n]))) return false;
+      setByProbe = grass.set(patch);
+      return true;
+    };
+    const measure = async (i, count, maxMs, least, warm) => {
+      if (names[i] !== grass.settings().quality && !apply({ quality: names[i] })) return null;
+      const m = await measureFrames(count, maxMs, least, warm);
+      if (m) tried.push({ quality: names[i], medianMs: m.medianMs, frames: m.frames });
+      return m;
+    };
+    // A slow machine may draw only a frame or two of a level in its time: enough to compare levels.
+    const first = await measure(index, 20, 6000, 1, 3);
+    if (!first) return { ran: false, reason: 'too few frames' };
+    let medianMs = first.medianMs;
+    if (medianMs > budgetMs) {
+      while (index > 0 && medianMs > budgetMs) {
+        const m = await measure(index - 1, 10, 4000, 1, 2);
+        if (!m) break;
+        index -= 1;
+        medianMs = m.medianMs;
+      }
+    } else if (medianMs < budgetMs / 2 && index + 1 < names.length) {
+      const m = await measure(index + 1, 10, 4000, 1, 2);
+      if (m && m.medianMs <= budgetMs) {
+        index += 1;
+        medianMs = m.medianMs;
       }
     }
-    return { ran: true, medianMs, frames: times.length, bladeCount };
+    const quality = names[index];
+    if (!apply({ quality, renderScale: 'auto' })) return { ran: true, reason: 'changed by the visitor', tried };
+    probedSettings = {};
+    const chosen = changedSettings();
+    for (const name of PROBE_SETTINGS) if (name in chosen) probedSettings[name] = chosen[name];
+    return { ran: true, quality, medianMs, frames: first.frames, bladeCount: setByProbe.bladeCount, tried };
   }
 
   function onPointerLock(locked) {

@@ -6,6 +6,7 @@
 #include "platform/Platform.h"
 
 #include "gfx/Gl.h"
+#include "scene/Quality.h"
 #include "ui/SettingsPanel.h"
 
 #include <GLFW/glfw3.h>
@@ -259,6 +260,7 @@ EMSCRIPTEN_KEEPALIVE const char* grass_reset() {
   theApp().resetSettings();
   return out(theApp().settingsJson());
 }
+EMSCRIPTEN_KEEPALIVE const char* grass_quality_levels() { return out(scene::qualityLevelsJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_get() { return out(theApp().cameraJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_set(double x, double y, double z, double yaw, double pitch) {
   theApp().setCamera({x, y, z, static_cast<float>(yaw), static_cast<float>(pitch)});

@@ -196,38 +196,71 @@ test('the screenshot button downloads a PNG of the scene without the panel', asy
   }
 });
 
-test('the start-up probe tunes the blade count, unless the URL or stored settings set it', async () => {
+// The probe used to scale only the blade count (12 ms of a frame; on this machine it settled near
+// 31,000 blades and left the near ground bare). It now picks a quality level, trading resolution and
+// shadow detail before density, and turns renderScale=auto on; tests/browser/quality.test.mjs checks
+// the levels it picks on slow and fast machines and the density of its choice.
+test('the start-up probe picks a quality level, unless the URL or stored settings set it', async () => {
   let p = await openPage(browser, server.url, { width: 320, height: 180, probe: true });
   try {
     const r = await p.page.evaluate(() => window.grass.probed);
     assert.equal(r.ran, true, JSON.stringify(r));
-    assert.ok(r.frames >= 3 && r.medianMs > 0, JSON.stringify(r));
+    // At least one frame: on a slow (or busy) machine a level's frames may take seconds each.
+    assert.ok(r.frames >= 1 && r.medianMs > 0, JSON.stringify(r));
     const s = await p.page.evaluate(() => window.grass.settings());
     const d = await p.page.evaluate(() => window.grass.defaults());
-    assert.equal(s.bladeCount, r.bladeCount, 'the probe set the count it reports');
-    // The rule: about 12 ms of a frame; factors within 0.8..1.25 keep the default.
-    const factor = 12 / r.medianMs;
-    if (factor < 0.8) assert.ok(r.bladeCount < d.bladeCount, `slow frames (${r.medianMs} ms) lower the count`);
-    else if (factor > 1.25) assert.ok(r.bladeCount > d.bladeCount, `fast frames (${r.medianMs} ms) raise the count`);
-    else assert.equal(r.bladeCount, d.bladeCount);
+    const names = (await p.page.evaluate(() => window.grass.qualityLevels())).map((l) => l.name);
+    assert.equal(s.quality, r.quality, 'the probe set the level it reports');
+    assert.equal(s.bladeCount, r.bladeCount);
+    assert.equal(s.renderScale, 'auto');
+    // The rule: high first; down a level while frames take more than 12 ms, or up to
+    // ultra when they take less than 6 ms and ultra fits 12 ms.
+    assert.equal(r.tried[0].quality, 'high', JSON.stringify(r.tried));
+    const chosen = names.indexOf(r.quality);
+    if (r.tried[0].medianMs > 12) {
+      assert.ok(chosen < names.indexOf('high'), `slow frames (${r.tried[0].medianMs} ms) lower the level`);
+      const last = r.tried[r.tried.length - 1];
+      assert.equal(last.quality, r.quality);
+      assert.ok(last.medianMs <= 12 || chosen === 0, JSON.stringify(r.tried));
+    } else if (r.tried[0].medianMs >= 6) {
+      assert.equal(r.quality, 'high');
+    }
     assert.equal(d.bladeCount, 250000, 'defaults() stays fixed');
+    assert.equal(d.quality, 'custom', 'the defaults are high with fewer blades: no level');
+    assert.equal(d.renderScale, 1);
     // The probe's choice is not stored as if the visitor had made it.
     await p.page.evaluate(() => window.grass.set({ lightPitch: 40 }));
     await p.page.reload();
     await p.page.waitForFunction(() => window.grass && window.grass.ready);
-    const stored = JSON.parse(await p.page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
-    assert.ok(!('bladeCount' in stored.settings), JSON.stringify(stored));
+    let stored = JSON.parse(await p.page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    for (const name of ['bladeCount', 'quality', 'renderScale'])
+      assert.ok(!(name in stored.settings), JSON.stringify(stored));
+    assert.equal(stored.settings.lightPitch, '40');
+    // A level the visitor picks is stored like any setting, and then the probe leaves it alone.
+    const own = r.quality === 'medium' ? 'low' : 'medium';
+    await p.page.evaluate(() => window.grass.probed);
+    await p.page.evaluate((q) => window.grass.set({ quality: q }), own);
+    await p.page.reload();
+    await p.page.waitForFunction(() => window.grass && window.grass.ready);
+    stored = JSON.parse(await p.page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    assert.equal(stored.settings.quality, own, JSON.stringify(stored));
+    assert.deepEqual(await p.page.evaluate(() => window.grass.probed), { ran: false, reason: 'stored' });
+    assert.equal((await p.page.evaluate(() => window.grass.settings())).quality, own);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
   }
-  p = await openPage(browser, server.url + '?bladeCount=90000', { width: 320, height: 180, probe: true });
-  try {
-    const r = await p.page.evaluate(() => window.grass.probed);
-    assert.deepEqual(r, { ran: false, reason: 'url' });
-    assert.equal((await p.page.evaluate(() => window.grass.settings())).bladeCount, 90000);
-  } finally {
-    await p.close();
+  for (const query of ['?bladeCount=90000', '?quality=low']) {
+    p = await openPage(browser, server.url + query, { width: 320, height: 180, probe: true });
+    try {
+      const r = await p.page.evaluate(() => window.grass.probed);
+      assert.deepEqual(r, { ran: false, reason: 'url' });
+      const s = await p.page.evaluate(() => window.grass.settings());
+      if (query.includes('bladeCount')) assert.equal(s.bladeCount, 90000);
+      else assert.deepEqual([s.quality, s.renderScale], ['low', 0.5]);
+    } finally {
+      await p.close();
+    }
   }
   p = await openPage(browser, server.url, {
     width: 320, height: 180, probe: true,
