@@ -16,7 +16,11 @@
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
 // take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
 // and the longest frame.
-//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup|walking]
+// The auto-scale scenario runs renderScale=auto (quality high, 600 frames, 200 with --quick, 640x360) along
+// the bench camera path after timing the path at the two ends of the level's scale range; its target
+// is the geometric mean of those two frame times, so that the scale has to settle inside the range.
+// It reports the share of frames within 20 % of the target and how often the scale changed.
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--only image|features|startup|walking|auto]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -72,6 +76,10 @@ const FEATURES = [
   { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['look=off', 'look=on'] },
 ];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
+// renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
+// frames counted.
+const AUTO = { quality: 'high', ends: quick ? 10 : 20, settle: quick ? 60 : 120, frames: quick ? 200 : 600,
+  width: 640, height: 360 };
 if (only) scenarios.length = 0;
 if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
@@ -96,8 +104,8 @@ function row(targetName, sc, mode, times, stats) {
 }
 
 // --- browser ------------------------------------------------------------------------------------------
-async function openBenchPage(browser, server, settings) {
-  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+async function openBenchPage(browser, server, settings, { width = WIDTH, height = HEIGHT } = {}) {
+  const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   const q = 'probe=false&benchmark=true&cameraPath=bench&' + Object.entries(settings).map(([k, v]) => `${k}=${v}`).join('&');
   await page.goto(`${server.url}?${q}`);
   await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 300000 });
@@ -145,6 +153,7 @@ async function benchWeb() {
       }
     }
     if (!only || only === 'walking') results.push(...await benchWebWalking(browser, server));
+    if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
     if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
@@ -188,6 +197,46 @@ async function benchWebWalking(browser, server) {
   return results;
 }
 
+// renderScale=auto along the bench camera path (see AUTO).
+async function benchWebAuto(browser, server) {
+  const page = await openBenchPage(browser, server, { ui: false, quality: AUTO.quality }, AUTO);
+  const r = await page.evaluate(async ({ quality, ends, settle, frames, warmup }) => {
+    const g = window.grass;
+    const level = g.qualityLevels().find((l) => l.name === quality);
+    const med = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
+    const at = async (scale) => {
+      g.set({ renderScale: scale });
+      await g.frames(warmup);
+      g.frameTimes();
+      await g.frames(ends);
+      return med(g.frameTimes());
+    };
+    const top = await at(level.renderScale), bottom = await at(level.minAutoScale);
+    const target = Math.sqrt(top * bottom);
+    g.set({ renderScale: 'auto', targetFrameMs: target });
+    await g.frames(settle);
+    const before = g.stats();
+    g.frameTimes();
+    await g.frames(frames);
+    return { level, top, bottom, target, times: g.frameTimes(), before, after: g.stats() };
+  }, { ...AUTO, warmup: WARMUP });
+  await page.close();
+  return autoResult('web', r.level, r.top, r.bottom, r.target, r.times, r.before, r.after);
+}
+
+function autoResult(targetName, level, top, bottom, targetMs, times, before, after) {
+  const within = times.filter((t) => Math.abs(t - targetMs) <= 0.2 * targetMs).length / times.length;
+  const a = { target: targetName, kind: 'autoScale', quality: level.name, width: AUTO.width, height: AUTO.height,
+    scaleRange: [level.minAutoScale, level.renderScale], frameMsAtTop: +top.toFixed(2), frameMsAtBottom: +bottom.toFixed(2),
+    targetFrameMs: +targetMs.toFixed(2), frames: times.length, frameMsMedian: +median(times).toFixed(2),
+    withinShare: +within.toFixed(3), scaleChanges: after.autoScaleChanges - before.autoScaleChanges,
+    scaleBefore: before.renderScale, scaleAfter: after.renderScale };
+  console.log(`${a.target.padEnd(7)} renderScale=auto (${a.quality}, scale ${a.scaleRange.join('..')}): ${a.frameMsAtTop} ms at the top, ` +
+    `${a.frameMsAtBottom} ms at the bottom, target ${a.targetFrameMs} ms; ${(a.withinShare * 100).toFixed(1)} % of ${a.frames} frames ` +
+    `within 20 % of it (median ${a.frameMsMedian} ms), scale ${a.scaleBefore} -> ${a.scaleAfter}, ${a.scaleChanges} changes`);
+  return a;
+}
+
 function walkResult(targetName, bladeCount, times, metres) {
   const w = { target: targetName, kind: 'walking', mode: 'optimized', bladeCount, width: WALK.width, height: WALK.height,
     frames: times.length, metres: +metres.toFixed(1), frameMsMedian: +median(times).toFixed(2),
@@ -225,6 +274,23 @@ async function benchNativeWalking() {
   return results;
 }
 
+async function benchNativeAuto() {
+  // The level's range, as one frame with renderScale=auto reports it.
+  const size = { width: AUTO.width, height: AUTO.height };
+  const range = (await runNative({ ui: false, quality: AUTO.quality, renderScale: 'auto' }, 1, [], size)).autoScaleRange;
+  const level = { name: AUTO.quality, minAutoScale: range[0], renderScale: range[1] };
+  const at = async (scale) => median((await runNative({ ui: false, quality: AUTO.quality, renderScale: scale },
+    WARMUP + AUTO.ends, [], size)).frameTimes.slice(WARMUP - 1));
+  const top = await at(level.renderScale), bottom = await at(level.minAutoScale);
+  const target = Math.sqrt(top * bottom);
+  // The stats of the frame before the counted ones are not written natively: the changes counted are
+  // those of the whole run, settling included.
+  const s = await runNative({ ui: false, quality: AUTO.quality, renderScale: 'auto', targetFrameMs: target },
+    WARMUP + AUTO.settle + AUTO.frames, [], size);
+  const times = s.frameTimes.slice(WARMUP - 1 + AUTO.settle);
+  return autoResult('native', level, top, bottom, target, times, { autoScaleChanges: 0, renderScale: level.renderScale }, s);
+}
+
 async function benchNative() {
   const results = [];
   for (const sc of scenarios) {
@@ -246,6 +312,7 @@ async function benchNative() {
     }
   }
   if (!only || only === 'walking') results.push(...await benchNativeWalking());
+  if (!only || only === 'auto') results.push(await benchNativeAuto());
   if (only) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
