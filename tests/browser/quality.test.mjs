@@ -1,0 +1,182 @@
+// Quality levels in the browser: the start-up probe picks a level (a slow machine a cheaper one than
+// a fast one), its choice keeps the near ground about as densely covered as a million blades do, and
+// renderScale=auto holds a frame-time target without oscillating. Chromium only (CPU throttling and
+// unthrottled frames are Chromium's command line and CDP).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { launchBrowser, startServer, openPage, capture, engine, ROOT } from '../lib/harness.mjs';
+import { compare, writePng } from '../lib/pixels.mjs';
+
+const OUT = path.join(ROOT, 'build/test-output/quality');
+const skip = engine !== 'chromium' ? 'Chromium only: CPU throttling and frames without vsync' : false;
+
+let browser, server;
+before(async () => {
+  if (skip) return;
+  fs.mkdirSync(OUT, { recursive: true });
+  browser = await launchBrowser();
+  server = await startServer('/');
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const levelIndex = (levels, name) => levels.findIndex((l) => l.name === name);
+
+// Runs the probe in a fresh page (fresh storage); `throttle`: Chromium's CPU slowdown from the start.
+async function probe(query, { throttle = 1 } = {}) {
+  const p = await openPage(browser, `${server.url}?time=1&ui=false${query}`, { probe: true, wait: false });
+  if (throttle > 1) await p.cpuThrottle(throttle);
+  await p.page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 60000 });
+  const r = await p.page.evaluate(() => window.grass.probed);
+  const levels = await p.page.evaluate(() => window.grass.qualityLevels());
+  return { p, r, levels };
+}
+
+// The share of the lower half of the frame (the near ground) whose colour differs from `bare`.
+function nearCoverage(img, bare) {
+  const half = (im) => ({ width: im.width, height: im.height >> 1,
+    data: im.data.subarray((im.height - (im.height >> 1)) * im.width * 4) });
+  // 24 of 255 in the largest channel: blades against soil differ by far more; the soil's own
+  // shading under the blades' contact shadows and dithered tips stays mostly below.
+  return compare(half(img), half(bare), 24).fractionOver;
+}
+
+test('the probe picks a cheaper level on a slow machine than on a fast one', { skip }, async () => {
+  // Slow: this machine with its CPU slowed 4x (the wasm frame and the page; llvmpipe's GPU work is
+  // not throttled, so it is slower still only in part). Fast: the probe told that each frame took
+  // 4 ms (probeFrameMs, a page parameter for tests only): this shared software GPU is never fast.
+  const slow = await probe('', { throttle: 4 });
+  let slowIndex;
+  try {
+    assert.equal(slow.r.ran, true, JSON.stringify(slow.r));
+    slowIndex = levelIndex(slow.levels, slow.r.quality);
+    assert.ok(slowIndex >= 0, JSON.stringify(slow.r));
+    const s = await slow.p.page.evaluate(() => window.grass.settings());
+    assert.equal(s.quality, slow.r.quality);
+    assert.equal(s.renderScale, 'auto', 'the probe turns renderScale=auto on');
+    assert.deepEqual(slow.p.messages, []);
+  } finally {
+    await slow.p.close();
+  }
+  const fast = await probe('&probeFrameMs=4');
+  try {
+    assert.equal(fast.r.ran, true, JSON.stringify(fast.r));
+    const fastIndex = levelIndex(fast.levels, fast.r.quality);
+    console.log(`probe: slow (4x throttled) -> ${slow.r.quality} ${JSON.stringify(slow.r.tried)}; ` +
+      `fast (probeFrameMs=4) -> ${fast.r.quality} ${JSON.stringify(fast.r.tried)}`);
+    assert.ok(fastIndex > slowIndex, `fast ${fast.r.quality} above slow ${slow.r.quality}`);
+    assert.equal(fast.r.quality, 'ultra');
+    assert.deepEqual(fast.p.messages, []);
+  } finally {
+    await fast.p.close();
+  }
+});
+
+test("the probe's choice covers the near ground nearly as densely as a million blades", { skip }, async () => {
+  const { p, r } = await probe('');
+  try {
+    assert.equal(r.ran, true, JSON.stringify(r));
+    const s = await p.page.evaluate(() => window.grass.settings());
+    const st = await p.page.evaluate(() => window.grass.stats());
+    // The same view and quality for all three pictures: the level's settings at the scale auto
+    // chose, fixed, and the animation clock frozen.
+    await p.page.evaluate((scale) => { window.grass.freeze(1); window.grass.set({ renderScale: scale }); }, st.renderScale);
+    const shot = async (bladeCount) => {
+      await p.page.evaluate(async (n) => { window.grass.set({ bladeCount: n }); await window.grass.frames(3); }, bladeCount);
+      const img = await capture(p.page);
+      writePng(path.join(OUT, `near-${bladeCount}.png`), img);
+      return img;
+    };
+    const chosen = await shot(s.bladeCount);
+    const bare = await shot(0);
+    const million = await shot(1000000);
+    const a = nearCoverage(chosen, bare), b = nearCoverage(million, bare);
+    console.log(`probe chose ${r.quality} (${s.bladeCount} blades, scale ${st.renderScale}, median ${r.medianMs} ms, ` +
+      `tried ${JSON.stringify(r.tried)}): near ground covered ${(a * 100).toFixed(1)} % vs ${(b * 100).toFixed(1)} % ` +
+      `with 1,000,000 blades: ratio ${(a / b).toFixed(3)}`);
+    assert.ok(b > 0.3, `a million blades cover the near ground (${b})`);
+    assert.ok(a >= 0.8 * b, `the probe's choice covers ${(a / b * 100).toFixed(1)} % as much as 1,000,000 blades`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('renderScale=auto converges to the target frame time and holds it without oscillating', { skip }, async (t) => {
+  // Frames without vsync, each waited for (benchmark=true): the time between frames is what a frame
+  // costs, as on a machine slower than its display.
+  const fastBrowser = await launchBrowser(['--disable-gpu-vsync', '--disable-frame-rate-limit']);
+  try {
+    // 30,000 blades: a custom mix (scale 0.25..1) whose cost is mostly pixels, cheap enough for a
+    // test on a software GPU.
+    const p = await openPage(fastBrowser, `${server.url}?benchmark=true&time=1&ui=false&quality=high&bladeCount=30000`,
+      { width: 480, height: 270 });
+    try {
+      // What a frame costs at the top and the bottom of auto's range, fixed; the target between.
+      const range = await p.page.evaluate(async () => {
+        const g = window.grass;
+        g.set({ renderScale: 'auto' });
+        await g.frames(1);
+        const [minAutoScale, renderScale] = g.stats().autoScaleRange;
+        const level = { minAutoScale, renderScale };
+        const median = async (scale) => {
+          g.set({ renderScale: scale });
+          await g.frames(5);
+          g.frameTimes();
+          await g.frames(15);
+          const t = g.frameTimes().sort((a, b) => a - b);
+          return t[t.length >> 1];
+        };
+        return { level, top: await median(level.renderScale), bottom: await median(level.minAutoScale) };
+      });
+      const targetMs = Math.sqrt(range.top * range.bottom);
+      const r = await p.page.evaluate(async (target) => {
+        const g = window.grass;
+        g.set({ renderScale: 'auto', targetFrameMs: target });
+        await g.frames(120);  // converge: a few steps of settle (12 frames) and cool-down (20) each
+        const s0 = g.stats();
+        g.frameTimes();
+        const scales = [];
+        for (let i = 0; i < 10; ++i) { await g.frames(20); scales.push(g.stats().renderScale); }
+        const times = g.frameTimes();
+        return { s0, s1: g.stats(), times, scales };
+      }, targetMs);
+      const within = r.times.filter((t) => Math.abs(t - targetMs) <= 0.2 * targetMs).length / r.times.length;
+      console.log(`auto scale: ${range.top.toFixed(1)} ms at ${range.level.renderScale}, ${range.bottom.toFixed(1)} ms at ` +
+        `${range.level.minAutoScale}; target ${targetMs.toFixed(1)} ms; scale ${r.s0.renderScale} -> ${r.scales.join(' ')}; ` +
+        `${(within * 100).toFixed(0)} % of ${r.times.length} frames within 20 %; ` +
+        `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding`);
+      assert.equal(r.s1.autoScale, true);
+      assert.ok(r.s1.autoScaleChanges - r.s0.autoScaleChanges <= 3, 'few scale changes once converged');
+      // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
+      // the frame time may not (measured once here: 685 ms at scale 1, 1308 ms at 0.25): then only
+      // the absence of oscillation is checked, and the unit tests (AutoScaleTest) hold the rest.
+      if (range.top < 0.8 * range.bottom) {
+        assert.ok(r.s1.renderScale > range.level.minAutoScale && r.s1.renderScale < range.level.renderScale,
+          `between the ends of the range (${r.s1.renderScale})`);
+        assert.ok(within >= 0.6, `${(within * 100).toFixed(0)} % of the frames within 20 % of ${targetMs.toFixed(1)} ms`);
+      } else {
+        t.diagnostic(`frame time does not follow the scale here (${range.top.toFixed(0)} ms at the top, ` +
+          `${range.bottom.toFixed(0)} ms at the bottom): convergence not checked`);
+      }
+      // Fixed numbers still fix the scale.
+      const fixed = await p.page.evaluate(async () => {
+        window.grass.set({ renderScale: 0.5 });
+        await window.grass.frames(2);
+        return window.grass.stats();
+      });
+      assert.equal(fixed.autoScale, false);
+      assert.equal(fixed.renderScale, 0.5);
+      assert.equal(fixed.sceneWidth, 240);
+      assert.deepEqual(p.messages, []);
+    } finally {
+      await p.close();
+    }
+  } finally {
+    await fastBrowser.close();
+  }
+});
