@@ -16,7 +16,7 @@
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
 // take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
 // and the longest frame.
-// The auto-scale scenario runs renderScale=auto (quality high, 600 frames, 200 with --quick, 640x360) along
+// The auto-scale scenario runs renderScale=auto (high with 100,000 blades, 600 frames, 120 with --quick, 640x360) along
 // the bench camera path after timing the path at the two ends of the level's scale range; its target
 // is the geometric mean of those two frame times, so that the scale has to settle inside the range.
 // It reports the share of frames within 20 % of the target and how often the scale changed.
@@ -78,8 +78,10 @@ const FEATURES = [
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.
-const AUTO = { quality: 'high', ends: quick ? 10 : 20, settle: quick ? 60 : 120, frames: quick ? 200 : 600,
-  width: 640, height: 360 };
+// The high level's settings with 100,000 blades (a custom mix: scale 0.25..1), so that pixels weigh
+// in the frame and a software GPU draws the run in minutes.
+const AUTO = { quality: 'high', bladeCount: 100000, ends: quick ? 10 : 20, settle: quick ? 60 : 120,
+  frames: quick ? 120 : 600, width: 640, height: 360 };
 if (only) scenarios.length = 0;
 if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
@@ -199,10 +201,13 @@ async function benchWebWalking(browser, server) {
 
 // renderScale=auto along the bench camera path (see AUTO).
 async function benchWebAuto(browser, server) {
-  const page = await openBenchPage(browser, server, { ui: false, quality: AUTO.quality }, AUTO);
-  const r = await page.evaluate(async ({ quality, ends, settle, frames, warmup }) => {
+  const page = await openBenchPage(browser, server, { ui: false, quality: AUTO.quality, bladeCount: AUTO.bladeCount }, AUTO);
+  const r = await page.evaluate(async ({ ends, settle, frames, warmup }) => {
     const g = window.grass;
-    const level = g.qualityLevels().find((l) => l.name === quality);
+    g.set({ renderScale: 'auto' });
+    await g.frames(1);
+    const range = g.stats().autoScaleRange;
+    const level = { name: g.settings().quality, minAutoScale: range[0], renderScale: range[1] };
     const med = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
     const at = async (scale) => {
       g.set({ renderScale: scale });
@@ -277,15 +282,16 @@ async function benchNativeWalking() {
 async function benchNativeAuto() {
   // The level's range, as one frame with renderScale=auto reports it.
   const size = { width: AUTO.width, height: AUTO.height };
-  const range = (await runNative({ ui: false, quality: AUTO.quality, renderScale: 'auto' }, 1, [], size)).autoScaleRange;
-  const level = { name: AUTO.quality, minAutoScale: range[0], renderScale: range[1] };
-  const at = async (scale) => median((await runNative({ ui: false, quality: AUTO.quality, renderScale: scale },
+  const base = { ui: false, quality: AUTO.quality, bladeCount: AUTO.bladeCount };
+  const first = await runNative({ ...base, renderScale: 'auto' }, 1, [], size);
+  const level = { name: 'custom', minAutoScale: first.autoScaleRange[0], renderScale: first.autoScaleRange[1] };
+  const at = async (scale) => median((await runNative({ ...base, renderScale: scale },
     WARMUP + AUTO.ends, [], size)).frameTimes.slice(WARMUP - 1));
   const top = await at(level.renderScale), bottom = await at(level.minAutoScale);
   const target = Math.sqrt(top * bottom);
   // The stats of the frame before the counted ones are not written natively: the changes counted are
   // those of the whole run, settling included.
-  const s = await runNative({ ui: false, quality: AUTO.quality, renderScale: 'auto', targetFrameMs: target },
+  const s = await runNative({ ...base, renderScale: 'auto', targetFrameMs: target },
     WARMUP + AUTO.settle + AUTO.frames, [], size);
   const times = s.frameTimes.slice(WARMUP - 1 + AUTO.settle);
   return autoResult('native', level, top, bottom, target, times, { autoScaleChanges: 0, renderScale: level.renderScale }, s);
