@@ -70,7 +70,7 @@ inline constexpr std::int64_t kMaxSeed = 2147483647;
 inline constexpr float kMinRenderScale = 0.25f;
 inline constexpr float kMaxRenderScale = 2.0f;
 inline constexpr float kMinTargetFrameMs = 4.0f;
-inline constexpr float kMaxTargetFrameMs = 200.0f;
+inline constexpr float kMaxTargetFrameMs = 1000.0f;  // a software GPU may take that long
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };
 

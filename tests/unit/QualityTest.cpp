@@ -94,6 +94,6 @@ TEST(Quality, RenderScaleTakesAutoAndNumbersAsBefore) {
   EXPECT_EQ(setSetting(s, "renderScale", "big", &w), SetResult::Invalid);
   EXPECT_TRUE(s.renderScaleAuto) << "an invalid value leaves the setting";
   EXPECT_NE(w.find("expected a number or auto"), std::string::npos) << w;
-  EXPECT_EQ(setSetting(s, "targetFrameMs", "1000", &w), SetResult::Clamped);
+  EXPECT_EQ(setSetting(s, "targetFrameMs", "5000", &w), SetResult::Clamped);
   EXPECT_FLOAT_EQ(s.targetFrameMs, kMaxTargetFrameMs);
 }
