@@ -64,6 +64,8 @@ add_custom_command(
 # --- pure code (no GL): scene data and maths, settings; unit-tested natively ------------------------
 add_library(grass_scene STATIC
   src/scene/Settings.cpp
+  src/scene/Quality.cpp
+  src/scene/AutoScale.cpp
   src/scene/Terrain.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
@@ -159,7 +161,9 @@ else()
       tests/unit/ClipmapTest.cpp
       tests/unit/ClumpsTest.cpp
       tests/unit/ScreenDensityTest.cpp
-      tests/unit/TrailTest.cpp)
+      tests/unit/TrailTest.cpp
+      tests/unit/QualityTest.cpp
+      tests/unit/AutoScaleTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

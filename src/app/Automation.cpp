@@ -111,6 +111,12 @@ std::string App::statsJson() const {
          ",\"uiRedraws\":" + std::to_string(renderer_.uiRedraws()) +
          ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
          ",\"sceneWidth\":" + std::to_string(sceneWidth_) + ",\"sceneHeight\":" + std::to_string(sceneHeight_) +
+         ",\"renderScale\":" + num(sceneScale_) + ",\"autoScale\":" + (autoScaleOn_ ? "true" : "false") +
+         ",\"autoScaleChanges\":" + std::to_string(autoScaleOn_ ? autoScale_.changes() : 0) +
+         ",\"autoScaleRange\":" +
+         (autoScaleOn_ ? "[" + num(autoScale_.config().minScale) + "," + num(autoScale_.config().maxScale) + "]"
+                       : std::string("null")) +
+         ",\"targetFrameMs\":" + num(settings_.targetFrameMs) +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
          ",\"programsCompiled\":" + std::to_string(gfx::Program::compiledCount()) +
          ",\"shaders\":\"" + (gfx::Program::eager() ? "eager" : "lazy") + "\"" +
