@@ -142,6 +142,7 @@ void Program::request() const {
 }
 
 bool Program::ready() const {
+  if (vertexFile_.empty()) return true;  // not named (yet): nothing to build or wait for
   request();
   if (finished_) return true;
   if (!buildLog().parallel) return false;
