@@ -106,5 +106,7 @@ test('past the screen\'s cap more blades cost no more and cover as much', async 
   assert.ok(cover(m1) > 0.5, 'the near ground is covered');
   assert.ok(huge.ms < 15000, `a capture of the 16.7 M meadow took ${huge.ms} ms`);
   await p.page.evaluate(() => window.grass.set({ bladeCount: 300000 }));
-  assert.deepEqual(p.messages, []);
+  // The one message expected: the clamp of the absurd count.
+  assert.deepEqual(p.messages.filter((m) => !/'bladeCount': '1e12': out of range \[0, 16777216\], clamped to 16777216/.test(m)), []);
+  assert.equal(p.messages.length, 1, 'the clamp is reported once');
 });
