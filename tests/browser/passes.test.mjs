@@ -2,24 +2,16 @@
 // sky drawn apart, FXAA straight into the window at render scale 1, and the settings panel from its
 // cache draw the same picture as the old passes (legacyPasses=true), and the cache really skips the
 // panel's redraw while the panel stays the same.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
-let browser, server;
-before(async () => {
-  browser = await launchBrowser();
-  server = await startServer('/');
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 const open = (settings, size = GOLDEN) =>
-  openPage(browser, `${server.url}?time=${GOLDEN.time}&${query({ ...GOLDEN.settings, ...settings })}`,
+  openPage(env.browser, `${env.server.url}?time=${GOLDEN.time}&${query({ ...GOLDEN.settings, ...settings })}`,
     { width: size.width, height: size.height });
 
 // `phase`: start on a frame whose index is a multiple of it (TAA's jitter follows the frame index and

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { launchBrowser, startServer, openPage, capture, engine, ROOT } from '../lib/harness.mjs';
-import { compare, writePng } from '../lib/pixels.mjs';
+import { differsFraction, writePng } from '../lib/pixels.mjs';
 
 const OUT = path.join(ROOT, 'build/test-output/quality');
 const skip = engine !== 'chromium' ? 'Chromium only: CPU throttling and frames without vsync' : false;
@@ -37,13 +37,9 @@ async function probe(query, { throttle = 1 } = {}) {
 }
 
 // The share of the lower half of the frame (the near ground) whose colour differs from `bare`.
-function nearCoverage(img, bare) {
-  const half = (im) => ({ width: im.width, height: im.height >> 1,
-    data: im.data.subarray((im.height - (im.height >> 1)) * im.width * 4) });
-  // 24 of 255 in the largest channel: blades against soil differ by far more; the soil's own
-  // shading under the blades' contact shadows and dithered tips stays mostly below.
-  return compare(half(img), half(bare), 24).fractionOver;
-}
+// 24 of 255 in the largest channel: blades against soil differ by far more; the soil's own
+// shading under the blades' contact shadows and dithered tips stays mostly below.
+const nearCoverage = (img, bare) => differsFraction(img, bare, { y0: 0.5 }, 24);
 
 test('the probe picks a cheaper level on a slow machine than on a fast one', { skip }, async () => {
   // Slow: this machine with its CPU slowed 4x (the wasm frame and the page; llvmpipe's GPU work is

@@ -1,29 +1,21 @@
 // Shader programs are built when first drawn with: the default frame compiles only the programs it
 // draws with, and the picture is the one that compiling every program up front (shaders=eager)
 // gives. The status names the start-up stages on the way to the first frame.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, query } from '../lib/scenes.mjs';
 
-let browser, server;
-before(async () => {
-  browser = await launchBrowser();
-  server = await startServer('/');
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
-const url = (extra) => `${server.url}?probe=false&${query(GOLDEN.settings)}&camera=${cameraArg(GOLDEN.camera)}` +
+const url = (extra) => `${env.server.url}?probe=false&${query(GOLDEN.settings)}&camera=${cameraArg(GOLDEN.camera)}` +
   `&time=${GOLDEN.time}${extra}`;
 
 test('lazy shader programs draw the picture eager ones do, and fewer are compiled', async () => {
   const shots = {}, stats = {};
   for (const mode of ['lazy', 'eager']) {
-    const p = await openPage(browser, url(mode === 'eager' ? '&shaders=eager' : ''), { width: GOLDEN.width, height: GOLDEN.height });
+    const p = await openPage(env.browser, url(mode === 'eager' ? '&shaders=eager' : ''), { width: GOLDEN.width, height: GOLDEN.height });
     try {
       shots[mode] = await capture(p.page);
       stats[mode] = await p.page.evaluate(() => window.grass.stats());
@@ -51,7 +43,7 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
 });
 
 test('a program first drawn with later is built then: switching to the point light and TAA', async () => {
-  const p = await openPage(browser, url(''), { width: GOLDEN.width, height: GOLDEN.height });
+  const p = await openPage(env.browser, url(''), { width: GOLDEN.width, height: GOLDEN.height });
   try {
     const before = (await p.page.evaluate(() => window.grass.stats())).programsCompiled;
     await p.page.evaluate(() => window.grass.set({ lightType: 'point', antiAliasing: 'taa' }));
@@ -67,7 +59,7 @@ test('a program first drawn with later is built then: switching to the point lig
 });
 
 test('a shaders value that does not parse is ignored with one warning', async () => {
-  const p = await openPage(browser, url('&shaders=sometimes'), { width: GOLDEN.width, height: GOLDEN.height });
+  const p = await openPage(env.browser, url('&shaders=sometimes'), { width: GOLDEN.width, height: GOLDEN.height });
   try {
     assert.equal((await p.page.evaluate(() => window.grass.stats())).shaders, 'lazy');
     assert.equal(p.messages.length, 1, p.messages.join('\n'));

@@ -2,6 +2,7 @@
 // chosen by GRASS_ENGINE (tests/lib/driver.mjs: chromium, firefox or webkit), pages that record
 // console messages, and pixel capture. The calls are the same in every engine.
 import http from 'node:http';
+import { before, after } from 'node:test';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createHandler } from '../../scripts/serve.mjs';
@@ -39,6 +40,21 @@ export async function launchBrowser(extraArgs = []) {
 // none. The start-up probe is off (probe=false) unless `probe` is true; `init` is a function run in
 // the page before its own scripts, on every load (addInitScript), called with `initArg`.
 // Each page has its own storage. Resolves {page, messages, close, download, background} (driver.mjs).
+// One browser and the static server for a whole test file: registers node:test's before and after
+// hooks and returns the object that holds them once before has run ({browser, server}).
+export function useBrowser(prefix = '/') {
+  const env = { browser: null, server: null };
+  before(async () => {
+    env.browser = await launchBrowser();
+    env.server = await startServer(prefix);
+  });
+  after(async () => {
+    await env.browser?.close();
+    await env.server?.close();
+  });
+  return env;
+}
+
 export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
   init = null, initArg = undefined, deviceScaleFactor = 1, wait = true } = {}) {
   const u = new URL(url);
