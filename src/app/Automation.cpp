@@ -116,6 +116,7 @@ std::string App::statsJson() const {
          ",\"autoScaleRange\":" +
          (autoScaleOn_ ? "[" + num(autoScale_.config().minScale) + "," + num(autoScale_.config().maxScale) + "]"
                        : std::string("null")) +
+         ",\"autoScaleGoalMs\":" + (autoScaleOn_ ? num(autoScale_.goalMs()) : std::string("null")) +
          ",\"targetFrameMs\":" + num(settings_.targetFrameMs) +
          ",\"time\":" + num(time_) + ",\"renderer\":\"" + renderer + "\"" +
          ",\"programsCompiled\":" + std::to_string(gfx::Program::compiledCount()) +

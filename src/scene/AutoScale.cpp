@@ -16,6 +16,9 @@ void AutoScale::reset(const AutoScaleConfig& config, float scale) {
   probeWait_ = config_.probeUpFrames;
   sinceProbe_ = -1;
   changes_ = 0;
+  points_ = 0;
+  haveModel_ = false;
+  goalMs_ = config_.targetMs;
 }
 
 void AutoScale::move(float factor) {
@@ -27,10 +30,37 @@ void AutoScale::move(float factor) {
   coolDown_ = config_.coolDownFrames;
 }
 
+void AutoScale::observe() {
+  // The two latest points whose pixel counts differ by a fifth or more: nearer scales would fit
+  // the noise of the frame times rather than their slope.
+  const Point now{scale_ * scale_, smoothedMs_};
+  if (points_ > 0 && std::abs(now.pixels - point_[points_ - 1].pixels) < 0.2f * std::max(now.pixels, point_[points_ - 1].pixels)) {
+    point_[points_ - 1] = now;
+  } else if (points_ < 2) {
+    point_[points_++] = now;
+  } else {
+    point_[0] = point_[1];
+    point_[1] = now;
+  }
+  if (points_ < 2) return;
+  const Point& a = point_[0];
+  const Point& b = point_[1];
+  // A frame that got slower at a lower scale is noise (or a heavier view): no pixel cost seen.
+  pixelMs_ = std::max(0.0f, (b.ms - a.ms) / (b.pixels - a.pixels));
+  fixedMs_ = std::max(0.0f, b.ms - pixelMs_ * b.pixels);
+  haveModel_ = true;
+}
+
+float AutoScale::scaleFor(float ms) const {
+  if (!haveModel_) return scale_ * std::sqrt(ms / smoothedMs_);  // cost about the pixels, scale^2
+  if (pixelMs_ <= 0.0f) return ms >= fixedMs_ ? config_.maxScale : config_.minScale;
+  return std::sqrt(std::max(0.0f, ms - fixedMs_) / pixelMs_);
+}
+
 bool AutoScale::update(float frameMs) {
   if (!std::isfinite(frameMs) || frameMs <= 0.0f) return false;
   // One long hitch (a shader compiled, the tab was in the background) must not read as a slow view.
-  frameMs = std::min(frameMs, 3.0f * config_.targetMs);
+  frameMs = std::min(frameMs, 3.0f * std::max(goalMs_, smoothedMs_));
   // Smoothed through the cool-down too: by its end the old scale's frames weigh little.
   smoothedMs_ = haveSample_ ? smoothedMs_ + (frameMs - smoothedMs_) * config_.smoothing : frameMs;
   haveSample_ = true;
@@ -40,30 +70,62 @@ bool AutoScale::update(float frameMs) {
   }
   const float before = scale_;
   const float target = config_.targetMs;
-  // The picture's cost grows about with its pixels, the square of the scale.
-  const float ideal = std::sqrt(target / smoothedMs_);
+  const bool raised = goalMs_ > target;
   if (sinceProbe_ >= 0) ++sinceProbe_;
-  if (smoothedMs_ > target * (1.0f + config_.band)) {
+  if (smoothedMs_ > goalMs_ * (1.0f + config_.band)) {
     under_ = inBand_ = 0;
-    if (++over_ >= config_.settleFrames && scale_ > config_.minScale) {
-      // A step up that headroom did not ask for overshot: wait twice as long before the next one.
-      if (sinceProbe_ >= 0) probeWait_ = std::min(probeWait_ * 2, config_.maxProbeUpFrames);
-      sinceProbe_ = -1;
-      move(std::clamp(ideal, config_.maxStepDown, 0.97f));
+    if (++over_ >= config_.settleFrames) {
+      observe();
+      if (scale_ > config_.minScale) {
+        // A step up that headroom did not ask for overshot: wait twice as long before the next one.
+        if (sinceProbe_ >= 0) probeWait_ = std::min(probeWait_ * 2, config_.maxProbeUpFrames);
+        sinceProbe_ = -1;
+        move(std::clamp(scaleFor(goalMs_) / scale_, config_.maxStepDown, 0.97f));
+      } else if (haveModel_) {
+        // The lowest scale, settled, still misses the goal: no scale reaches it. Lowering the
+        // resolution is worth it only while it buys frame time, so aim for a frame at most `band`
+        // slower than this one, at the scale the model gives for that.
+        goalMs_ = smoothedMs_ * (1.0f + config_.band);
+        move(scaleFor(goalMs_) / scale_);
+      } else {
+        over_ = 0;
+      }
     }
-  } else if (smoothedMs_ < target * (1.0f - config_.band)) {
+  } else if (smoothedMs_ < goalMs_ * (1.0f - config_.band)) {
     over_ = inBand_ = 0;
-    if (++under_ >= config_.settleFrames && scale_ < config_.maxScale) {
-      probeWait_ = config_.probeUpFrames;  // headroom shows: no vsync hides it
-      sinceProbe_ = -1;
-      move(std::clamp(ideal, 1.03f, config_.maxStepUp));
+    if (++under_ >= config_.settleFrames) {
+      if (raised) {
+        // Well under a goal that was raised for lack of reach: the view got cheaper. The real
+        // target again, and a new model from what follows.
+        goalMs_ = target;
+        haveModel_ = false;
+        points_ = 0;
+      }
+      observe();
+      if (scale_ < config_.maxScale) {
+        probeWait_ = config_.probeUpFrames;  // headroom shows: no vsync hides it
+        sinceProbe_ = -1;
+        move(std::clamp(scaleFor(goalMs_) / scale_, 1.03f, config_.maxStepUp));
+      } else {
+        under_ = 0;
+      }
     }
   } else {
     over_ = under_ = 0;
     ++inBand_;
+    if (sinceProbe_ >= config_.settleFrames && smoothedMs_ > goalMs_) {
+      // A step up that headroom did not ask for made the frame slower than the goal, though still
+      // in the band: step back, and wait twice as long before the next try.
+      probeWait_ = std::min(probeWait_ * 2, config_.maxProbeUpFrames);
+      sinceProbe_ = -1;
+      move(1.0f / config_.maxStepUp);
+      return scale_ != before;
+    }
     // A tried step up that held for a while is kept.
     if (sinceProbe_ > 4 * config_.settleFrames) sinceProbe_ = -1;
-    if (inBand_ >= probeWait_ && scale_ < config_.maxScale && sinceProbe_ < 0) {
+    // Not while the goal is raised: there the model chose the scale, and frames well over the
+    // display's interval show any headroom.
+    if (!raised && inBand_ >= probeWait_ && scale_ < config_.maxScale && sinceProbe_ < 0) {
       move(config_.maxStepUp);
       sinceProbe_ = 0;
     }

@@ -9,6 +9,13 @@
 // to show. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
 // seen: after a long quiet spell in the band it tries one step up, and if that overshoots it steps
 // back and waits twice as long before trying again.
+//
+// Where even the range's lowest scale misses the target (a machine whose frame is mostly fixed
+// cost, such as a software rasterizer), lowering the resolution would blur the picture and buy
+// little: the controller fits the frame's cost to `fixed + perPixel * scale^2` from the settled
+// frame times of two scales and, when that model says the target is out of reach, aims instead for
+// a frame at most `band` slower than the lowest scale's: the scale climbs back to where it still
+// buys frame time. A cheaper view, seen as frames well under that goal, brings the real target back.
 #pragma once
 
 #include <cstdint>
@@ -37,11 +44,17 @@ class AutoScale {
 
   float scale() const { return scale_; }
   float smoothedMs() const { return smoothedMs_; }
+  // The frame time being held: the target, or more where the model says no scale reaches it.
+  float goalMs() const { return goalMs_; }
   const AutoScaleConfig& config() const { return config_; }
   std::uint64_t changes() const { return changes_; }  // moves since reset
 
  private:
   void move(float factor);
+  // A settled frame time at the current scale: refits the cost model and the goal.
+  void observe();
+  // The scale the model predicts meets `ms`; the square-root rule where there is no model yet.
+  float scaleFor(float ms) const;
 
   AutoScaleConfig config_;
   float scale_ = 1.0f;
@@ -52,6 +65,15 @@ class AutoScale {
   int probeWait_ = 0;          // the current wait before a step up that headroom did not ask for
   int sinceProbe_ = -1;        // frames since such a step (-1: none pending)
   std::uint64_t changes_ = 0;
+  // The cost model, from the last two settled points at different scales.
+  struct Point {
+    float pixels, ms;  // scale^2 and the smoothed frame time there
+  };
+  Point point_[2] = {};
+  int points_ = 0;
+  bool haveModel_ = false;
+  float fixedMs_ = 0.0f, pixelMs_ = 0.0f;  // frame ms = fixedMs_ + pixelMs_ * scale^2
+  float goalMs_ = 0.0f;
 };
 
 }  // namespace scene

@@ -144,14 +144,15 @@ test('renderScale=auto converges to the target frame time and holds it without o
       const within = r.times.filter((t) => Math.abs(t - targetMs) <= 0.2 * targetMs).length / r.times.length;
       console.log(`auto scale: ${range.top.toFixed(1)} ms at ${range.level.renderScale}, ${range.bottom.toFixed(1)} ms at ` +
         `${range.level.minAutoScale}; target ${targetMs.toFixed(1)} ms; scale ${r.s0.renderScale} -> ${r.scales.join(' ')}; ` +
-        `${(within * 100).toFixed(0)} % of ${r.times.length} frames within 20 %; ` +
+        `${(within * 100).toFixed(0)} % of ${r.times.length} frames within 20 % ` +
+        `(frames ${[0.1, 0.5, 0.9, 1].map((q) => [...r.times].sort((a, b) => a - b)[Math.min(r.times.length - 1, Math.floor(q * r.times.length))].toFixed(0)).join('/')} ms at 10/50/90/100 %); ` +
         `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding`);
       assert.equal(r.s1.autoScale, true);
       assert.ok(r.s1.autoScaleChanges - r.s0.autoScaleChanges <= 3, 'few scale changes once converged');
       // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
       // the frame time may not (measured once here: 685 ms at scale 1, 1308 ms at 0.25): then only
       // the absence of oscillation is checked, and the unit tests (AutoScaleTest) hold the rest.
-      if (range.top < 0.8 * range.bottom) {
+      if (range.bottom < 0.8 * range.top) {
         assert.ok(r.s1.renderScale > range.level.minAutoScale && r.s1.renderScale < range.level.renderScale,
           `between the ends of the range (${r.s1.renderScale})`);
         assert.ok(within >= 0.6, `${(within * 100).toFixed(0)} % of the frames within 20 % of ${targetMs.toFixed(1)} ms`);
@@ -159,6 +160,25 @@ test('renderScale=auto converges to the target frame time and holds it without o
         t.diagnostic(`frame time does not follow the scale here (${range.top.toFixed(0)} ms at the top, ` +
           `${range.bottom.toFixed(0)} ms at the bottom): convergence not checked`);
       }
+      // A target no scale reaches (half the bottom's frame): lowering the resolution stops where it
+      // stops buying frame time, so the scale comes back up from the floor to where a frame is at
+      // most 15 % slower than the floor's.
+      const out = await p.page.evaluate(async (target) => {
+        const g = window.grass;
+        g.set({ renderScale: 'auto', targetFrameMs: target });
+        // From the top: steps of 0.8 down to the floor (seven on this range, 32 frames each), one back.
+        await g.frames(270);
+        g.frameTimes();
+        await g.frames(30);
+        const t = g.frameTimes().sort((a, b) => a - b);
+        return { s: g.stats(), median: t[t.length >> 1] };
+      }, range.bottom * 0.5);
+      console.log(`auto scale out of reach (target ${(range.bottom * 0.5).toFixed(1)} ms): scale ${out.s.renderScale}, ` +
+        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes`);
+      assert.ok(out.s.autoScaleGoalMs > range.bottom * 0.5, 'the goal is raised past the target');
+      assert.ok(out.s.renderScale > 1.05 * range.level.minAutoScale, `off the floor (${out.s.renderScale})`);
+      if (range.bottom < 0.8 * range.top)
+        assert.ok(out.median < 1.4 * range.bottom, `${out.median.toFixed(1)} ms: near the floor's ${range.bottom.toFixed(1)} ms`);
       // Fixed numbers still fix the scale.
       const fixed = await p.page.evaluate(async () => {
         window.grass.set({ renderScale: 0.5 });

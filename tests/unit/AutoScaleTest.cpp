@@ -72,13 +72,39 @@ TEST(AutoScale, RisesWhenThereIsHeadroomAndStopsAtTheRangeTop) {
   EXPECT_EQ(run(a, cost, 2000, 600).changes, 0u);
 }
 
-TEST(AutoScale, StopsAtTheRangeBottomWhenTheTargetIsOutOfReach) {
+TEST(AutoScale, OutOfReachItHoldsWhereALowerScaleStopsBuyingTime) {
   AutoScale a;
   a.reset(config(16.7f, 0.5f, 1.0f), 1.0f);
-  const CostModel cost{30.0f, 20.0f};  // never below 35 ms
+  const CostModel cost{30.0f, 20.0f};  // never below 35 ms (scale 0.5); 50 ms at full scale
+  run(a, cost, 800);
+  // Down to the range's floor, which misses the target too: then back up to the scale whose frame
+  // is 15 % slower than the floor's, 40.25 ms, where 30 + 20 s^2 gives s = 0.72.
+  EXPECT_NEAR(a.scale(), 0.72f, 0.08f);
+  EXPECT_NEAR(a.goalMs(), 35.0f * 1.15f, 3.0f);
+  const RunResult held = run(a, cost, 2000, 800);
+  EXPECT_EQ(held.changes, 0u);
+}
+
+TEST(AutoScale, ASoftwareRasterizerKeepsItsResolution) {
+  // Measured on llvmpipe (tests/browser bench, 640x360): about 267 ms at scale 1 and 218 ms at
+  // 0.25, so almost all of the frame is fixed cost. Low's range is 0.25 to 0.5.
+  AutoScale a;
+  a.reset(config(16.7f, 0.25f, 0.5f), 0.5f);
+  const CostModel cost{214.0f, 52.0f};
   run(a, cost, 600);
-  EXPECT_FLOAT_EQ(a.scale(), 0.5f);
+  EXPECT_FLOAT_EQ(a.scale(), 0.5f) << "a quarter of the pixels buys 4 % of the frame: not worth it";
   EXPECT_EQ(run(a, cost, 2000, 600).changes, 0u);
+}
+
+TEST(AutoScale, TheTargetComesBackWhenTheViewGetsCheap) {
+  AutoScale a;
+  a.reset(config(16.7f, 0.25f, 1.0f), 1.0f);
+  run(a, CostModel{200.0f, 20.0f}, 600);  // out of reach: the goal is raised, the scale kept high
+  EXPECT_GT(a.goalMs(), 200.0f);
+  EXPECT_GT(a.scale(), 0.9f);
+  run(a, CostModel{4.0f, 20.0f}, 800, 600);  // now the target is in reach at s = 0.8
+  EXPECT_FLOAT_EQ(a.goalMs(), 16.7f);
+  EXPECT_NEAR(a.scale(), std::sqrt(12.7f / 20.0f), 0.1f);
 }
 
 TEST(AutoScale, FollowsAHeavierViewAndBack) {
