@@ -14,8 +14,16 @@ uniform vec2 uTexel;  // 1 / size
 const float kEdgeThresholdMin = 0.0312;  // ignore contrast below this (dark noise)
 const float kEdgeThreshold = 0.125;      // ... or below this fraction of the local maximum
 const float kSubpixel = 0.75;            // strength of the sub-pixel blend
+#ifdef LEGACY_PASSES
 const int kSearchSteps = 10;
 const float kStepScale[kSearchSteps] = float[kSearchSteps](1.0, 1.0, 1.0, 1.0, 1.0, 1.5, 2.0, 2.0, 4.0, 8.0);
+#else
+// Six rounds reach 21.5 pixels along an edge, about as far as ten unit-heavy rounds (22.5): the
+// long, shallow edges the far steps are for are few, and every round is paid by all the pixels a
+// software rasterizer shades together.
+const int kSearchSteps = 6;
+const float kStepScale[kSearchSteps] = float[kSearchSteps](1.0, 1.0, 1.5, 2.0, 4.0, 12.0);
+#endif
 
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 float lumaAt(vec2 uv) { return luma(textureLod(uImage, uv, 0.0).rgb); }

@@ -54,11 +54,21 @@ float cascadeShadow(vec3 p, int cascade) {
   if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
   float bias = 0.0004;
   float sum = 0.0;
-  // 3x3 PCF over hardware-filtered (bilinear) comparisons: a soft 4x4-texel footprint.
+#ifdef LEGACY_PASSES
+  // 3x3 PCF over hardware-filtered (bilinear) comparisons: a soft 4.5x4.5-texel footprint.
   for (int y = -1; y <= 1; ++y)
     for (int x = -1; x <= 1; ++x)
       sum += texture(uShadowMap, vec4(c.xy + vec2(x, y) * uShadowTexel * 1.25, float(cascade), c.z - bias));
   return sum / 9.0;
+#else
+  // 2x2 hardware-filtered (bilinear) comparisons two texels apart: each covers 2x2 texels, together
+  // a 4x4-texel footprint whose weights fall off towards its rim, as a tent filter's do. Nearly the
+  // 3x3 pattern's softness for 4 taps instead of 9.
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x)
+      sum += texture(uShadowMap, vec4(c.xy + (vec2(x, y) * 2.0 - 1.0) * uShadowTexel, float(cascade), c.z - bias));
+  return sum * 0.25;
+#endif
 }
 
 // The cascade that holds a point `viewDepth` metres along the view axis (uCascadeCount past the last).

@@ -16,9 +16,12 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
   skyPoint_ = gfx::Program("fullscreen.vert", "sky.frag", {"AT_FAR_PLANE", "POINT_LIGHT"});
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
   sun_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
+  std::vector<std::string> legacy = defines;
+  legacy.push_back("LEGACY_PASSES");
+  sunLegacy_ = gfx::Program("fullscreen.vert", "lighting.frag", legacy);
   defines.push_back("POINT_LIGHT");
   point_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
-  for (const gfx::Program* p : {&sun_, &point_, &skySun_, &skyPoint_})
+  for (const gfx::Program* p : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})
     if (!*p) {
       error = p->error();
       return false;
@@ -28,6 +31,7 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
 
 void LightingPass::release() {
   sun_ = gfx::Program(gfx::NoCreate);
+  sunLegacy_ = gfx::Program(gfx::NoCreate);
   point_ = gfx::Program(gfx::NoCreate);
   skySun_ = gfx::Program(gfx::NoCreate);
   skyPoint_ = gfx::Program(gfx::NoCreate);
@@ -85,7 +89,8 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
     p.set("uLightDir", ctx.light.direction);
     p.set("uShadowTexel", glm::vec2(1.0f / static_cast<float>(std::max(shadow.resolution, 1))));
     p.set("uShadowCover", std::min(shadow.coverDistance, 1e6f));
-    p.set("uContactShadows", ctx.settings.contactShadows ? 1 : 0);
+    // Contact shadows find blades in the depth buffer: with none drawn there is nothing to find.
+    p.set("uContactShadows", ctx.settings.contactShadows && (legacy || ctx.bladesDrawn > 0) ? 1 : 0);
     p.set("uViewProj", ctx.viewProj);
     p.set("uNearFar", glm::vec2(scene::Camera::kNear, scene::Camera::kFar));
   }

@@ -34,10 +34,13 @@ class LightingPass {
  private:
   void drawSky(FrameContext& ctx) const;
   const gfx::Program& program(const scene::Settings& s) const {
-    return s.lightType == scene::LightType::Point ? point_ : sun_;
+    if (s.lightType == scene::LightType::Point) return point_;
+    return s.legacyPasses ? sunLegacy_ : sun_;
   }
 
-  gfx::Program sun_{gfx::NoCreate}, point_{gfx::NoCreate};
+  // sunLegacy_: the sun's lighting as it was before the fixed passes were made cheaper (9 shadow
+  // taps, contact shadows marched with no blades drawn), for legacyPasses' side-by-side runs.
+  gfx::Program sun_{gfx::NoCreate}, sunLegacy_{gfx::NoCreate}, point_{gfx::NoCreate};
   gfx::Program skySun_{gfx::NoCreate}, skyPoint_{gfx::NoCreate};
 };
 

@@ -17,9 +17,10 @@ scene::Settings pictureSettings(scene::Settings s) {
 
 bool PostPass::create(std::string& error) {
   fxaa_ = gfx::Program("fullscreen.vert", "fxaa.frag");
+  fxaaLegacy_ = gfx::Program("fullscreen.vert", "fxaa.frag", {"LEGACY_PASSES"});
   taa_ = gfx::Program("fullscreen.vert", "taa.frag");
   present_ = gfx::Program("fullscreen.vert", "present.frag");
-  for (const gfx::Program* p : {&fxaa_, &taa_, &present_})
+  for (const gfx::Program* p : {&fxaa_, &fxaaLegacy_, &taa_, &present_})
     if (!*p) {
       error = p->error();
       return false;
@@ -29,6 +30,7 @@ bool PostPass::create(std::string& error) {
 
 void PostPass::release() {
   fxaa_ = gfx::Program(gfx::NoCreate);
+  fxaaLegacy_ = gfx::Program(gfx::NoCreate);
   taa_ = gfx::Program(gfx::NoCreate);
   present_ = gfx::Program(gfx::NoCreate);
   sceneFbo_ = gfx::Framebuffer(gfx::NoCreate);
@@ -100,10 +102,11 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
     if (direct) gfx::Framebuffer::bindDefault();
     else postFbo_.bind();
     glViewport(0, 0, width_, height_);
-    fxaa_.use();
+    const gfx::Program& fxaa = ctx.settings.legacyPasses ? fxaaLegacy_ : fxaa_;
+    fxaa.use();
     scene_.bind(0);
-    fxaa_.set("uImage", 0);
-    fxaa_.set("uTexel", glm::vec2(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_)));
+    fxaa.set("uImage", 0);
+    fxaa.set("uTexel", glm::vec2(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_)));
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ctx.counters.add(0, 3);
     if (direct) {
@@ -120,7 +123,7 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
 }
 
 void PostPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
-  if (s.antiAliasing == scene::AntiAliasing::Fxaa) out.push_back(&fxaa_);
+  if (s.antiAliasing == scene::AntiAliasing::Fxaa) out.push_back(s.legacyPasses ? &fxaaLegacy_ : &fxaa_);
   if (s.antiAliasing == scene::AntiAliasing::Taa) out.push_back(&taa_);
   out.push_back(&present_);
 }

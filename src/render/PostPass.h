@@ -51,7 +51,8 @@ class PostPass {
   const gfx::Texture& resolveTaa(FrameContext& ctx, const GBuffer& gbuffer);
 
   int width_ = 0, height_ = 0;
-  gfx::Program fxaa_{gfx::NoCreate}, taa_{gfx::NoCreate}, present_{gfx::NoCreate};
+  // fxaaLegacy_: FXAA's longer edge search as it was, for legacyPasses' side-by-side runs.
+  gfx::Program fxaa_{gfx::NoCreate}, fxaaLegacy_{gfx::NoCreate}, taa_{gfx::NoCreate}, present_{gfx::NoCreate};
   gfx::Texture sceneDepth_{gfx::NoCreate};
   gfx::Texture scene_{gfx::NoCreate}, post_{gfx::NoCreate}, history_[2] = {gfx::Texture(gfx::NoCreate), gfx::Texture(gfx::NoCreate)};
   gfx::Framebuffer sceneFbo_{gfx::NoCreate}, postFbo_{gfx::NoCreate};

@@ -116,10 +116,15 @@ void UiCache::beginRedraw(int outWidth, int outHeight) {
   valid_ = resize(outWidth, outHeight);
   fbo_.bind();
   glViewport(0, 0, outWidth, outHeight);
-  glDisable(GL_SCISSOR_TEST);
+  // Only the panel's rectangle is composited, so only it needs clearing: a window-sized clear on a
+  // software rasterizer costs as much as the panel itself (and the panel redraws on every frame
+  // its position readout changes, while walking).
+  std::copy(pendingRect_, pendingRect_ + 4, rect_);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect_[0], rect_[1], std::max(rect_[2] - rect_[0], 0), std::max(rect_[3] - rect_[1], 0));
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  std::copy(pendingRect_, pendingRect_ + 4, rect_);
+  glDisable(GL_SCISSOR_TEST);
   ++redraws_;
 }
 

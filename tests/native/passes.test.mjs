@@ -23,16 +23,21 @@ test('the new passes draw the picture of the legacy passes', async (t) => {
     const d = compare(legacy.image, now.image, 8);
     t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
     assert.ok(lumaStdDev(now.image) > 10, 'not blank');
-    // Same shaders on the same G-buffer (measured: 0.000 mean, no pixel over 8).
-    assert.ok(d.meanAbs < 0.1, `${JSON.stringify(c)}: mean |diff| ${d.meanAbs}`);
-    assert.ok(d.fractionOver < 0.001, `${JSON.stringify(c)}: ${d.fractionOver}`);
+    // The same G-buffer, shaded with 4 shadow taps instead of 9 and searched by FXAA over 6 rounds
+    // instead of 10: soft shadow edges and a few long edges move by a level or two (measured with
+    // FXAA at scale 1: 0.21 mean, 0.63 % of the pixels over 8). A pass left out or drawn wrong
+    // changes whole regions.
+    assert.ok(d.meanAbs < 0.6, `${JSON.stringify(c)}: mean |diff| ${d.meanAbs}`);
+    assert.ok(d.fractionOver < 0.02, `${JSON.stringify(c)}: ${d.fractionOver}`);
   }
 });
 
 test('the cached panel looks like the panel drawn every frame', async (t) => {
   // 640x400: the panel is open. Its readout's figures differ between any two runs; the rest must
   // match to the rounding of compositing a premultiplied texture.
-  const { legacy, now } = await pair({ ui: true, bladeCount: 0 }, { width: 640, height: 400, frames: 3 });
+  // Contact shadows off: legacyPasses marches them even with no blades drawn, the new path does not,
+  // and the ground's picture would differ where the panel does not.
+  const { legacy, now } = await pair({ ui: true, bladeCount: 0, contactShadows: false }, { width: 640, height: 400, frames: 3 });
   const d = compare(legacy.image, now.image, 24);
   t.diagnostic(`mean |diff| ${d.meanAbs.toFixed(3)}, over 24: ${(d.fractionOver * 100).toFixed(2)} %`);
   assert.ok(d.meanAbs < 2.5, `mean |diff| ${d.meanAbs}`);  // measured 0.36 to 1.2: the readout
