@@ -78,6 +78,7 @@ add_library(grass_scene STATIC
   src/scene/ScreenDensity.cpp
   src/scene/Clumps.cpp
   src/gfx/VertexFormat.cpp
+  src/gfx/MipChain.cpp
   src/app/CommandLine.cpp)
 target_include_directories(grass_scene PUBLIC src)
 target_include_directories(grass_scene SYSTEM PUBLIC "${THIRD_PARTY_INC}")
@@ -154,6 +155,7 @@ else()
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
       tests/unit/MaterialsTest.cpp
+      tests/unit/MipChainTest.cpp
       tests/unit/LodCullingTest.cpp
       tests/unit/JitterTest.cpp
 

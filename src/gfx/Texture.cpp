@@ -1,5 +1,7 @@
 #include "gfx/Texture.h"
 
+#include "gfx/MipChain.h"
+
 #include <utility>
 
 namespace gfx {
@@ -26,7 +28,20 @@ Texture::Texture(const TextureDesc& d, std::string label, const void* pixels) : 
     glTexParameteri(d.target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(d.target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   }
-  if (d.mipmaps && pixels) glGenerateMipmap(d.target);
+  if (d.mipmaps && pixels) {
+    const bool bytes = d.target == GL_TEXTURE_2D && d.format == GL_RGBA && d.type == GL_UNSIGNED_BYTE &&
+                       (d.internalFormat == GL_RGBA8 || d.internalFormat == GL_SRGB8_ALPHA8);
+    if (bytes) {
+      // On the CPU: see gfx/MipChain.h.
+      const auto levels = mipChain(static_cast<const std::uint8_t*>(pixels), d.width, d.height,
+                                   d.internalFormat == GL_SRGB8_ALPHA8);
+      for (std::size_t i = 0; i < levels.size(); ++i)
+        glTexImage2D(d.target, static_cast<GLint>(i + 1), d.internalFormat, levels[i].width, levels[i].height, 0, d.format,
+                     d.type, levels[i].rgba.data());
+    } else {
+      glGenerateMipmap(d.target);
+    }
+  }
   GL_CHECK(("Texture " + label_).c_str());
   glBindTexture(d.target, 0);
 }
