@@ -1,19 +1,17 @@
-// Terrain G-buffer: tiling PBR maps (albedo, normal, roughness, AO), normal mapped in a tangent frame
-// built from the heightfield normal; a second, larger-scale sample breaks up visible tiling. With
-// distance the ground takes on the meadow's look: its colour where thinned grass no longer hides it,
-// and past the grass distance also the grass's normal, roughness and translucency, so the meadow
-// seems to go on to the horizon. Positions are in render space; uTexOrigin carries the origin's
-// phase in each map's repeat, so the maps stay put in the world.
+// Terrain G-buffer: tiling PBR maps (albedo with AO in alpha, normal with roughness in alpha),
+// normal mapped in a tangent frame built from the heightfield normal; a second, larger-scale sample
+// breaks up visible tiling. With distance the ground takes on the meadow's look: its colour where
+// thinned grass no longer hides it, and past the grass distance also the grass's normal, roughness
+// and translucency, so the meadow seems to go on to the horizon. Positions are in render space;
+// uTexOrigin carries the origin's phase in each map's repeat, so the maps stay put in the world.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 
 in vec3 vWorld;
 in vec3 vNormal;
 
-uniform sampler2D uAlbedoMap;
-uniform sampler2D uNormalMap;
-uniform sampler2D uRoughnessMap;
-uniform sampler2D uOcclusionMap;
+uniform sampler2D uAlbedoMap;  // sRGB colour; ambient occlusion in alpha
+uniform sampler2D uNormalMap;  // tangent-space normal * 0.5 + 0.5; roughness in alpha
 uniform vec3 uCameraPos;
 uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
 uniform float uGrassDistance;  // metres: where the last blades are drawn
@@ -27,10 +25,12 @@ const float kTileMetres = 3.0;
 void main() {
   vec2 uv = vWorld.xz / kTileMetres + uTexOrigin.xy;
   vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + uTexOrigin.zw + 0.31;
-  vec3 albedo = mix(texture(uAlbedoMap, uv).rgb, texture(uAlbedoMap, uvLarge).rgb, 0.4);
-  vec3 tn = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
-  float rough = texture(uRoughnessMap, uv).r;
-  float ao = texture(uOcclusionMap, uv).r;
+  vec4 albedoAo = texture(uAlbedoMap, uv);
+  vec3 albedo = mix(albedoAo.rgb, texture(uAlbedoMap, uvLarge).rgb, 0.4);
+  vec4 normalRough = texture(uNormalMap, uv);
+  vec3 tn = normalRough.xyz * 2.0 - 1.0;
+  float rough = normalRough.a;
+  float ao = albedoAo.a;
 
   // Tangent frame of a heightfield whose texture u runs along +x and v along +z.
   vec3 n = normalize(vNormal);

@@ -122,8 +122,6 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   t.set("uViewProj", ctx.viewProj);
   t.set("uAlbedoMap", 0);
   t.set("uNormalMap", 1);
-  t.set("uRoughnessMap", 2);
-  t.set("uOcclusionMap", 3);
   t.set("uCameraPos", ctx.camera.position());
   // The material maps repeat every 3 m and 21.9 m: the origin's phase in each, so texture
   // coordinates stay small (render space) and continuous across origin steps.

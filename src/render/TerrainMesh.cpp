@@ -51,10 +51,14 @@ void TerrainMesh::build(const scene::HeightGrid& grid) {
 
 void TerrainMesh::createMaterials() {
   scene::GroundMaterial m = scene::makeGroundMaterial(256);
-  albedo_ = upload(m.albedo, GL_SRGB8_ALPHA8, "ground albedo");
-  normal_ = upload(m.normal, GL_RGBA8, "ground normal");
-  roughness_ = upload(m.roughness, GL_RGBA8, "ground roughness");
-  occlusion_ = upload(m.occlusion, GL_RGBA8, "ground occlusion");
+  // Occlusion into the albedo's alpha (an sRGB texture's alpha is linear), roughness into the
+  // normal's.
+  for (std::size_t i = 3; i < m.albedo.rgba.size(); i += 4) {
+    m.albedo.rgba[i] = m.occlusion.rgba[i - 3];
+    m.normal.rgba[i] = m.roughness.rgba[i - 3];
+  }
+  albedo_ = upload(m.albedo, GL_SRGB8_ALPHA8, "ground albedo and occlusion");
+  normal_ = upload(m.normal, GL_RGBA8, "ground normal and roughness");
 }
 
 void TerrainMesh::release() {
@@ -62,15 +66,11 @@ void TerrainMesh::release() {
   vertexCount_ = 0;
   albedo_ = gfx::Texture(gfx::NoCreate);
   normal_ = gfx::Texture(gfx::NoCreate);
-  roughness_ = gfx::Texture(gfx::NoCreate);
-  occlusion_ = gfx::Texture(gfx::NoCreate);
 }
 
 void TerrainMesh::bindMaterials() const {
   albedo_.bind(0);
   normal_.bind(1);
-  roughness_.bind(2);
-  occlusion_.bind(3);
 }
 
 void TerrainMesh::draw(DrawCounters& counters) const {

@@ -19,7 +19,7 @@ class TerrainMesh {
   void drop() { mesh_.reset(); vertexCount_ = 0; }
   void createMaterials();
   void release();
-  // Binds the four maps to units 0..3.
+  // Binds the two maps to units 0 (albedo, occlusion in alpha) and 1 (normal, roughness in alpha).
   void bindMaterials() const;
   // Draws the whole field; adds to `counters`.
   void draw(DrawCounters& counters) const;
@@ -28,7 +28,8 @@ class TerrainMesh {
  private:
   std::unique_ptr<gfx::Mesh> mesh_;
   std::size_t vertexCount_ = 0;
-  gfx::Texture albedo_{gfx::NoCreate}, normal_{gfx::NoCreate}, roughness_{gfx::NoCreate}, occlusion_{gfx::NoCreate};
+  // The ground's four maps in two textures: two fetches fewer for each pixel of ground.
+  gfx::Texture albedo_{gfx::NoCreate}, normal_{gfx::NoCreate};
 };
 
 }  // namespace render
