@@ -9,8 +9,10 @@ void AutoScale::reset(const AutoScaleConfig& config, float scale) {
   config_ = config;
   config_.minScale = std::min(config_.minScale, config_.maxScale);
   scale_ = std::clamp(scale, config_.minScale, config_.maxScale);
+  config_.warmFrames = std::clamp(config_.warmFrames, 1, 8);
   smoothedMs_ = 0.0f;
   haveSample_ = false;
+  warmCount_ = 0;
   over_ = under_ = inBand_ = 0;
   coolDown_ = 0;
   probeWait_ = config_.probeUpFrames;
@@ -28,6 +30,8 @@ void AutoScale::move(float factor) {
   scale_ = next;
   ++changes_;
   coolDown_ = config_.coolDownFrames;
+  warmCount_ = 0;  // the old scale's smoothed time says nothing of the new one
+  haveSample_ = false;
 }
 
 void AutoScale::observe() {
@@ -59,28 +63,43 @@ float AutoScale::scaleFor(float ms) const {
 
 bool AutoScale::update(float frameMs) {
   if (!std::isfinite(frameMs) || frameMs <= 0.0f) return false;
-  // One long hitch (a shader compiled, the tab was in the background) must not read as a slow view.
-  frameMs = std::min(frameMs, 3.0f * std::max(goalMs_, smoothedMs_));
-  // Smoothed through the cool-down too: by its end the old scale's frames weigh little.
-  smoothedMs_ = haveSample_ ? smoothedMs_ + (frameMs - smoothedMs_) * config_.smoothing : frameMs;
-  haveSample_ = true;
-  if (coolDown_ > 0) {
+  if (coolDown_ > 0) {  // frames drawn at the old scale, still in flight
     --coolDown_;
     return false;
   }
+  if (!haveSample_) {
+    // A fresh start of the smoothed time: the median of a few frames, so that neither one hitch
+    // nor a slow ramp from an old value decides the first move.
+    warm_[warmCount_++] = frameMs;
+    if (warmCount_ < config_.warmFrames) return false;
+    std::sort(warm_, warm_ + warmCount_);
+    smoothedMs_ = warm_[warmCount_ / 2];
+    haveSample_ = true;
+    return false;
+  }
+  // One long hitch (a shader compiled, the tab was in the background) must not read as a slow view.
+  frameMs = std::min(frameMs, 3.0f * smoothedMs_);
+  smoothedMs_ += (frameMs - smoothedMs_) * config_.smoothing;
+  // Frames outside the band before a move: settleFrames, or fewer where frames are slow (a move
+  // should not wait half a minute on a machine drawing two frames a second).
+  const int settle = std::clamp(static_cast<int>(config_.settleSeconds * 1000.0f / smoothedMs_), std::min(3, config_.settleFrames),
+                                config_.settleFrames);
   const float before = scale_;
   const float target = config_.targetMs;
   const bool raised = goalMs_ > target;
   if (sinceProbe_ >= 0) ++sinceProbe_;
   if (smoothedMs_ > goalMs_ * (1.0f + config_.band)) {
     under_ = inBand_ = 0;
-    if (++over_ >= config_.settleFrames) {
+    if (++over_ >= settle) {
       observe();
       if (scale_ > config_.minScale) {
         // A step up that headroom did not ask for overshot: wait twice as long before the next one.
         if (sinceProbe_ >= 0) probeWait_ = std::min(probeWait_ * 2, config_.maxProbeUpFrames);
         sinceProbe_ = -1;
-        move(std::clamp(scaleFor(goalMs_) / scale_, config_.maxStepDown, 0.97f));
+        // Far over the goal (no display's interval explains four times the goal), the estimate is
+        // followed all the way; near it, in small steps.
+        const float lowest = smoothedMs_ > 4.0f * goalMs_ ? 0.0f : config_.maxStepDown;
+        move(std::clamp(scaleFor(goalMs_) / scale_, lowest, 0.97f));
       } else if (haveModel_) {
         // The lowest scale, settled, still misses the goal: no scale reaches it. Lowering the
         // resolution is worth it only while it buys frame time, so aim for a frame at most `band`
@@ -93,7 +112,7 @@ bool AutoScale::update(float frameMs) {
     }
   } else if (smoothedMs_ < goalMs_ * (1.0f - config_.band)) {
     over_ = inBand_ = 0;
-    if (++under_ >= config_.settleFrames) {
+    if (++under_ >= settle) {
       if (raised) {
         // Well under a goal that was raised for lack of reach: the view got cheaper. The real
         // target again, and a new model from what follows.
@@ -113,7 +132,7 @@ bool AutoScale::update(float frameMs) {
   } else {
     over_ = under_ = 0;
     ++inBand_;
-    if (sinceProbe_ >= config_.settleFrames && smoothedMs_ > goalMs_) {
+    if (sinceProbe_ >= settle && smoothedMs_ > goalMs_) {
       // A step up that headroom did not ask for made the frame slower than the goal, though still
       // in the band: step back, and wait twice as long before the next try.
       probeWait_ = std::min(probeWait_ * 2, config_.maxProbeUpFrames);
@@ -122,7 +141,7 @@ bool AutoScale::update(float frameMs) {
       return scale_ != before;
     }
     // A tried step up that held for a while is kept.
-    if (sinceProbe_ > 4 * config_.settleFrames) sinceProbe_ = -1;
+    if (sinceProbe_ > 4 * settle) sinceProbe_ = -1;
     // Not while the goal is raised: there the model chose the scale, and frames well over the
     // display's interval show any headroom.
     if (!raised && inBand_ >= probeWait_ && scale_ < config_.maxScale && sinceProbe_ < 0) {

@@ -4,9 +4,10 @@
 // unit tests a synthetic frame-cost model.
 //
 // Hysteresis keeps it from oscillating: the frame time is smoothed; the scale moves only after the
-// smoothed time has stayed outside a band around the target for a while; each move is a small
-// factor, within the quality level's range; after a move it waits (cool-down) for the new frame time
-// to show. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
+// smoothed time has stayed outside a band around the target for a while (12 frames, or 2 s where
+// frames are slow); each move is a small factor, within the quality level's range, unless the frame
+// is far over the target; after a move it skips the frames in flight and starts the smoothed time
+// afresh from the median of the next few. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
 // seen: after a long quiet spell in the band it tries one step up, and if that overshoots it steps
 // back and waits twice as long before trying again.
 //
@@ -27,9 +28,12 @@ struct AutoScaleConfig {
   float minScale = 0.5f, maxScale = 1.0f;
   float band = 0.15f;                // within target x (1 +- band): leave the scale alone
   float smoothing = 0.1f;            // weight of each new frame in the smoothed frame time
-  int settleFrames = 12;             // frames outside the band before the scale moves
-  int coolDownFrames = 20;           // frames ignored after a move (the old scale's frames in flight)
-  float maxStepDown = 0.8f;          // the smallest factor of one move down
+  int settleFrames = 12;             // frames outside the band before the scale moves ...
+  float settleSeconds = 2.0f;        // ... or this long (at least 3 frames), where frames are slow
+  int coolDownFrames = 2;            // frames ignored after a move (the old scale's frames in flight)
+  int warmFrames = 5;                // then frames whose median starts the smoothed time afresh
+  float maxStepDown = 0.8f;          // the smallest factor of one move down (within 4x the goal;
+                                     // further over, one move goes as far as the estimate says)
   float maxStepUp = 1.1f;            // the largest factor of one move up
   int probeUpFrames = 240;           // frames in the band (at less than maxScale) before trying a step up
   int maxProbeUpFrames = 3840;       // the longest wait between such tries, after repeated overshoots
@@ -60,6 +64,8 @@ class AutoScale {
   float scale_ = 1.0f;
   float smoothedMs_ = 0.0f;
   bool haveSample_ = false;
+  float warm_[8] = {};
+  int warmCount_ = 0;         // samples gathered towards the fresh start of the smoothed time
   int over_ = 0, under_ = 0, inBand_ = 0;  // consecutive frames above, below, within the band
   int coolDown_ = 0;
   int probeWait_ = 0;          // the current wait before a step up that headroom did not ask for

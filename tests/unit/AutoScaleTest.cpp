@@ -96,6 +96,31 @@ TEST(AutoScale, ASoftwareRasterizerKeepsItsResolution) {
   EXPECT_EQ(run(a, cost, 2000, 600).changes, 0u);
 }
 
+TEST(AutoScale, ASlowMachineIsBackAtItsResolutionWithinSeconds) {
+  // Two frames a second (the page's low level on this machine: about 500 ms at 480x270), almost
+  // all of it fixed cost. The visitor must not watch a blurred meadow for half a minute.
+  AutoScale a;
+  a.reset(config(16.7f, 0.25f, 0.5f), 0.5f);
+  const CostModel cost{480.0f, 40.0f};
+  int belowTop = 0;
+  for (int i = 0; i < 30; ++i) {
+    if (a.scale() < 0.5f) ++belowTop;
+    a.update(cost(a.scale(), i));
+  }
+  EXPECT_FLOAT_EQ(a.scale(), 0.5f);
+  EXPECT_LE(belowTop, 12) << "frames drawn below the top of the range (6 s at 2 frames a second)";
+  EXPECT_EQ(run(a, cost, 200, 30).changes, 0u);
+}
+
+TEST(AutoScale, AHitchOnTheFirstFrameDecidesNothing) {
+  AutoScale a;
+  a.reset(config(16.7f, 0.25f, 1.0f), 1.0f);
+  a.update(2500.0f);  // the first frame after a change compiled its programs
+  for (int i = 0; i < 300; ++i) a.update(15.0f);
+  EXPECT_EQ(a.changes(), 0u);
+  EXPECT_NEAR(a.smoothedMs(), 15.0f, 0.01f);
+}
+
 TEST(AutoScale, TheTargetComesBackWhenTheViewGetsCheap) {
   AutoScale a;
   a.reset(config(16.7f, 0.25f, 1.0f), 1.0f);
