@@ -35,23 +35,35 @@ void AutoScale::move(float factor) {
 }
 
 void AutoScale::observe() {
-  // The two latest points whose pixel counts differ by a fifth or more: nearer scales would fit
-  // the noise of the frame times rather than their slope.
+  // The latest points at different scales (a point at the latest one's scale replaces it).
   const Point now{scale_ * scale_, smoothedMs_};
-  if (points_ > 0 && std::abs(now.pixels - point_[points_ - 1].pixels) < 0.2f * std::max(now.pixels, point_[points_ - 1].pixels)) {
+  if (points_ > 0 && std::abs(now.pixels - point_[points_ - 1].pixels) < 0.05f * std::max(now.pixels, point_[points_ - 1].pixels)) {
     point_[points_ - 1] = now;
-  } else if (points_ < 2) {
+  } else if (points_ < kPoints) {
     point_[points_++] = now;
   } else {
-    point_[0] = point_[1];
-    point_[1] = now;
+    std::copy(point_ + 1, point_ + kPoints, point_);
+    point_[kPoints - 1] = now;
   }
   if (points_ < 2) return;
-  const Point& a = point_[0];
-  const Point& b = point_[1];
+  // Least squares through the points.
+  float sx = 0.0f, sy = 0.0f, sxx = 0.0f, sxy = 0.0f, lo = 1e30f, hi = 0.0f;
+  for (int i = 0; i < points_; ++i) {
+    const Point& p = point_[i];
+    sx += p.pixels;
+    sy += p.ms;
+    sxx += p.pixels * p.pixels;
+    sxy += p.pixels * p.ms;
+    lo = std::min(lo, p.pixels);
+    hi = std::max(hi, p.pixels);
+  }
+  const float n = static_cast<float>(points_);
+  const float denom = n * sxx - sx * sx;
+  if (!(denom > 0.0f)) return;
   // A frame that got slower at a lower scale is noise (or a heavier view): no pixel cost seen.
-  pixelMs_ = std::max(0.0f, (b.ms - a.ms) / (b.pixels - a.pixels));
-  fixedMs_ = std::max(0.0f, b.ms - pixelMs_ * b.pixels);
+  pixelMs_ = std::max(0.0f, (n * sxy - sx * sy) / denom);
+  fixedMs_ = std::max(0.0f, (sy - pixelMs_ * sx) / n);
+  spread_ = hi / std::max(lo, 1e-6f);
   haveModel_ = true;
 }
 
@@ -75,11 +87,15 @@ bool AutoScale::update(float frameMs) {
     std::sort(warm_, warm_ + warmCount_);
     smoothedMs_ = warm_[warmCount_ / 2];
     haveSample_ = true;
+    sinceWarm_ = 1;
     return false;
   }
   // One long hitch (a shader compiled, the tab was in the background) must not read as a slow view.
   frameMs = std::min(frameMs, 3.0f * smoothedMs_);
-  smoothedMs_ += (frameMs - smoothedMs_) * config_.smoothing;
+  // The mean of the frames since the fresh start (the median counting as one), until there are as
+  // many as the smoothing weighs: a steadier estimate than a moving average seeded by one value.
+  ++sinceWarm_;
+  smoothedMs_ += (frameMs - smoothedMs_) * std::max(config_.smoothing, 1.0f / static_cast<float>(sinceWarm_));
   // Frames outside the band before a move: settleFrames, or fewer where frames are slow (a move
   // should not wait half a minute on a machine drawing two frames a second).
   const int settle = std::clamp(static_cast<int>(config_.settleSeconds * 1000.0f / smoothedMs_), std::min(3, config_.settleFrames),
@@ -99,7 +115,16 @@ bool AutoScale::update(float frameMs) {
         // Far over the goal (no display's interval explains four times the goal), the estimate is
         // followed all the way; near it, in small steps.
         const float lowest = smoothedMs_ > 4.0f * goalMs_ ? 0.0f : config_.maxStepDown;
-        move(std::clamp(scaleFor(goalMs_) / scale_, lowest, 0.97f));
+        const float floorMs = fixedMs_ + pixelMs_ * config_.minScale * config_.minScale;
+        if (haveModel_ && spread_ >= 2.0f && floorMs > goalMs_ * (1.0f + config_.band)) {
+          // Scales at least twice the pixels apart say that even the lowest misses the goal: aim
+          // at once for a frame at most `band` slower than the lowest scale's (as below, where the
+          // lowest was measured). Twice the pixels: no display's interval hides that much work.
+          goalMs_ = floorMs * (1.0f + config_.band);
+          move(scaleFor(goalMs_) / scale_);
+        } else {
+          move(std::clamp(scaleFor(goalMs_) / scale_, lowest, 0.97f));
+        }
       } else if (haveModel_) {
         // The lowest scale, settled, still misses the goal: no scale reaches it. Lowering the
         // resolution is worth it only while it buys frame time, so aim for a frame at most `band`
@@ -145,6 +170,7 @@ bool AutoScale::update(float frameMs) {
     // Not while the goal is raised: there the model chose the scale, and frames well over the
     // display's interval show any headroom.
     if (!raised && inBand_ >= probeWait_ && scale_ < config_.maxScale && sinceProbe_ < 0) {
+      observe();  // a settled point in the band: the model sees the scale that meets the goal
       move(config_.maxStepUp);
       sinceProbe_ = 0;
     }

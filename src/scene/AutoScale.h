@@ -4,7 +4,7 @@
 // unit tests a synthetic frame-cost model.
 //
 // Hysteresis keeps it from oscillating: the frame time is smoothed; the scale moves only after the
-// smoothed time has stayed outside a band around the target for a while (12 frames, or 2 s where
+// smoothed time has stayed outside a band around the target for a while (12 frames, or 3 s where
 // frames are slow); each move is a small factor, within the quality level's range, unless the frame
 // is far over the target; after a move it skips the frames in flight and starts the smoothed time
 // afresh from the median of the next few. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
@@ -13,10 +13,12 @@
 //
 // Where even the range's lowest scale misses the target (a machine whose frame is mostly fixed
 // cost, such as a software rasterizer), lowering the resolution would blur the picture and buy
-// little: the controller fits the frame's cost to `fixed + perPixel * scale^2` from the settled
-// frame times of two scales and, when that model says the target is out of reach, aims instead for
-// a frame at most `band` slower than the lowest scale's: the scale climbs back to where it still
-// buys frame time. A cheaper view, seen as frames well under that goal, brings the real target back.
+// little: the controller fits the frame's cost to `fixed + perPixel * scale^2` by least squares
+// through the settled frame times of the last three scales it left, and when that model says the
+// target is out of reach (measured at the lowest scale, or predicted from scales at least twice the
+// pixels apart), it aims instead for a frame at most `band` slower than the lowest scale's: the
+// scale climbs back to where it still buys frame time. A cheaper view, seen as frames well under
+// that goal, brings the real target back.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +31,7 @@ struct AutoScaleConfig {
   float band = 0.15f;                // within target x (1 +- band): leave the scale alone
   float smoothing = 0.1f;            // weight of each new frame in the smoothed frame time
   int settleFrames = 12;             // frames outside the band before the scale moves ...
-  float settleSeconds = 2.0f;        // ... or this long (at least 3 frames), where frames are slow
+  float settleSeconds = 3.0f;        // ... or this long (at least 3 frames), where frames are slow
   int coolDownFrames = 2;            // frames ignored after a move (the old scale's frames in flight)
   int warmFrames = 5;                // then frames whose median starts the smoothed time afresh
   float maxStepDown = 0.8f;          // the smallest factor of one move down (within 4x the goal;
@@ -66,18 +68,21 @@ class AutoScale {
   bool haveSample_ = false;
   float warm_[8] = {};
   int warmCount_ = 0;         // samples gathered towards the fresh start of the smoothed time
+  int sinceWarm_ = 0;         // samples since it
   int over_ = 0, under_ = 0, inBand_ = 0;  // consecutive frames above, below, within the band
   int coolDown_ = 0;
   int probeWait_ = 0;          // the current wait before a step up that headroom did not ask for
   int sinceProbe_ = -1;        // frames since such a step (-1: none pending)
   std::uint64_t changes_ = 0;
-  // The cost model, from the last two settled points at different scales.
+  // The cost model, from the last settled points at different scales.
   struct Point {
     float pixels, ms;  // scale^2 and the smoothed frame time there
   };
-  Point point_[2] = {};
+  static constexpr int kPoints = 3;
+  Point point_[kPoints] = {};
   int points_ = 0;
   bool haveModel_ = false;
+  float spread_ = 1.0f;  // the largest over the smallest pixel count among the points
   float fixedMs_ = 0.0f, pixelMs_ = 0.0f;  // frame ms = fixedMs_ + pixelMs_ * scale^2
   float goalMs_ = 0.0f;
 };

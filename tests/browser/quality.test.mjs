@@ -166,9 +166,9 @@ test('renderScale=auto converges to the target frame time and holds it without o
       const out = await p.page.evaluate(async (target) => {
         const g = window.grass;
         g.set({ renderScale: 'auto', targetFrameMs: target });
-        // From the top: steps of 0.8 down to the floor (seven on this range, about 17 frames each at
-        // the 2 s a move waits with frames this slow), one back.
-        await g.frames(170);
+        // From the top: steps of 0.8 down to the floor (seven on this range, about 19 frames each
+        // with frames this slow), one back.
+        await g.frames(190);
         g.frameTimes();
         await g.frames(30);
         const t = g.frameTimes().sort((a, b) => a - b);

@@ -108,7 +108,7 @@ TEST(AutoScale, ASlowMachineIsBackAtItsResolutionWithinSeconds) {
     a.update(cost(a.scale(), i));
   }
   EXPECT_FLOAT_EQ(a.scale(), 0.5f);
-  EXPECT_LE(belowTop, 12) << "frames drawn below the top of the range (6 s at 2 frames a second)";
+  EXPECT_LE(belowTop, 14) << "frames drawn below the top of the range (7 s at 2 frames a second)";
   EXPECT_EQ(run(a, cost, 200, 30).changes, 0u);
 }
 
