@@ -5,11 +5,11 @@
 //
 // Hysteresis keeps it from oscillating: the frame time is smoothed; the scale moves only after the
 // smoothed time has stayed outside a band around the target for a while (12 frames, or 3 s where
-// frames are slow); each move is a small factor, within the quality level's range, unless the frame
-// is far over the target; after a move it skips the frames in flight and starts the smoothed time
-// afresh from the median of the next few. Under vsync a frame never looks faster than the display's interval, so headroom cannot be
-// seen: after a long quiet spell in the band it tries one step up, and if that overshoots it steps
-// back and waits twice as long before trying again.
+// frames are slow); each move is a small factor, within the quality level's range, unless the
+// frame is far over the target; after a move it skips the frames in flight and starts the smoothed
+// time afresh from the median of the next few. Under vsync a frame never looks faster than the
+// display's interval, so headroom cannot be seen: after a long quiet spell in the band it tries
+// one step up, and if that overshoots it steps back and waits twice as long before trying again.
 //
 // Where even the range's lowest scale misses the target (a machine whose frame is mostly fixed
 // cost, such as a software rasterizer), lowering the resolution would blur the picture and buy
