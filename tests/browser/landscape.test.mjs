@@ -5,21 +5,13 @@
 //
 // Holes are found in the G-buffer (grass.capture({coverage: true})): a pixel of the lower half of the
 // frame that no geometry covered is sky seen through the terrain.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
+import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare, greenFraction } from '../lib/pixels.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
-let browser, server;
-before(async () => {
-  browser = await launchBrowser();
-  server = await startServer('/');
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 const W = 320, H = 180;
 
@@ -44,9 +36,9 @@ async function holes(page, from = 0.5) {
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
 
 async function open(settings, camera = GOLDEN.camera, extra = '') {
-  const url = `${server.url}?probe=false&benchmark=true&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}` +
+  const url = `${env.server.url}?probe=false&benchmark=true&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}` +
     `&camera=${camera.x},0,${camera.z},${camera.yaw},${camera.pitch}${extra}`;
-  return openPage(browser, url, { width: W, height: H });
+  return openPage(env.browser, url, { width: W, height: H });
 }
 
 // Moves the camera and draws `frames` frames; returns the capture and the frames' times.
@@ -255,8 +247,8 @@ test('beyond the last blades the ground wears the meadow: no line where the blad
   // The meadow's dry and lush patches (colorVariation, 12 to 32 m across) make two bands 10 m
   // apart differ on purpose, on the ground as on the blades: off here, so that what is compared is
   // the blades' end against the ground beyond.
-  const url = `${server.url}?probe=false&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}`;
-  const p = await openPage(browser, url, { width, height });
+  const url = `${env.server.url}?probe=false&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}`;
+  const p = await openPage(env.browser, url, { width, height });
   try {
     const { page } = p;
     const report = [];

@@ -1,23 +1,15 @@
 // What a visitor meets: the controls overlay (and walking with physical keys), the toolbar (copy
 // link, screenshot), settings kept across reloads, the start-up probe, the device pixel ratio, the
 // message where WebGL2 is missing, and the Content-Security-Policy the page runs under.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { PNG } from 'pngjs';
-import { launchBrowser, startServer, openPage, capture, WEB_DIR } from '../lib/harness.mjs';
+import { useBrowser, openPage, capture, WEB_DIR } from '../lib/harness.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
 
-let browser, server;
-before(async () => {
-  browser = await launchBrowser();
-  server = await startServer('/');
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 // Headless Chromium refuses pointer lock, so this stands in for the browser's side of it, in every
 // engine alike: the page's own code (click -> requestPointerLock -> pointerlockchange -> the
@@ -38,7 +30,7 @@ function fakePointerLock() {
 const visible = (page, id) => page.evaluate((i) => !document.getElementById(i).hidden, id);
 
 test('the controls overlay lists the controls, starts walking on click and comes back when the lock is released', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 640, height: 400, init: fakePointerLock });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 640, height: 400, init: fakePointerLock });
   try {
     const { page } = p;
     assert.ok(await visible(page, 'controls'), 'overlay shown before walking');
@@ -79,7 +71,7 @@ async function walk(page, init) {
 }
 
 test('arrow keys walk, and movement follows physical keys (AZERTY Z is KeyW)', async () => {
-  const p = await openPage(browser, server.url + '?time=1&ui=false', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1&ui=false', { width: 320, height: 180 });
   try {
     const { page } = p;
     const arrows = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'ArrowUp', key: 'ArrowUp' })));
@@ -97,7 +89,7 @@ test('arrow keys walk, and movement follows physical keys (AZERTY Z is KeyW)', a
 });
 
 test('settings are kept in localStorage, restored on reload, and the URL wins over them', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
     await page.evaluate(() => window.grass.set({ lightPitch: 50, skyColor: '#336699', shadows: false }));
@@ -113,7 +105,7 @@ test('settings are kept in localStorage, restored on reload, and the URL wins ov
     assert.equal(record.settings.lightPitch, '50');
     assert.ok(!('bladeCount' in record.settings), 'unchanged settings are not stored');
 
-    await page.goto(server.url + '?probe=false&time=1&lightPitch=20');
+    await page.goto(env.server.url + '?probe=false&time=1&lightPitch=20');
     await page.waitForFunction(() => window.grass && window.grass.ready);
     await page.evaluate(() => window.grass.ready);
     s = await page.evaluate(() => window.grass.settings());
@@ -135,7 +127,7 @@ test('settings are kept in localStorage, restored on reload, and the URL wins ov
 
 test('Copy link puts the changed settings and the camera in a URL that opens the same view', async () => {
   // Every engine's driver lets the page use the clipboard (tests/lib/drivers/).
-  const p = await openPage(browser, server.url + '?probe=false&time=2', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?probe=false&time=2', { width: 320, height: 180 });
   let p2 = null;
   try {
     const { page } = p;
@@ -157,7 +149,7 @@ test('Copy link puts the changed settings and the camera in a URL that opens the
     const cameraA = await page.evaluate(() => window.grass.camera());
 
     // Opened by another visitor (a page with its own storage).
-    p2 = await openPage(browser, link + '&probe=false&time=2', { width: 320, height: 180 });  // time: the same instant of the (still) clock
+    p2 = await openPage(env.browser, link + '&probe=false&time=2', { width: 320, height: 180 });  // time: the same instant of the (still) clock
     const cameraB = await p2.page.evaluate(() => window.grass.camera());
     for (const k of ['x', 'y', 'z', 'yaw', 'pitch']) assert.ok(Math.abs(cameraA[k] - cameraB[k]) < 0.01, `camera ${k}`);
     const s = await p2.page.evaluate(() => window.grass.settings());
@@ -174,7 +166,7 @@ test('Copy link puts the changed settings and the camera in a URL that opens the
 });
 
 test('the screenshot button downloads a PNG of the scene without the panel', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 640, height: 360 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 640, height: 360 });
   try {
     const { page } = p;
     const download = await p.download(() => page.click('#screenshot'));
@@ -201,7 +193,7 @@ test('the screenshot button downloads a PNG of the scene without the panel', asy
 // shadow detail before density, and turns renderScale=auto on; tests/browser/quality.test.mjs checks
 // the levels it picks on slow and fast machines and the density of its choice.
 test('the start-up probe picks a quality level, unless the URL or stored settings set it', async () => {
-  let p = await openPage(browser, server.url, { width: 320, height: 180, probe: true });
+  let p = await openPage(env.browser, env.server.url, { width: 320, height: 180, probe: true });
   try {
     const r = await p.page.evaluate(() => window.grass.probed);
     assert.equal(r.ran, true, JSON.stringify(r));
@@ -251,7 +243,7 @@ test('the start-up probe picks a quality level, unless the URL or stored setting
     await p.close();
   }
   for (const query of ['?bladeCount=90000', '?quality=low']) {
-    p = await openPage(browser, server.url + query, { width: 320, height: 180, probe: true });
+    p = await openPage(env.browser, env.server.url + query, { width: 320, height: 180, probe: true });
     try {
       const r = await p.page.evaluate(() => window.grass.probed);
       assert.deepEqual(r, { ran: false, reason: 'url' });
@@ -262,7 +254,7 @@ test('the start-up probe picks a quality level, unless the URL or stored setting
       await p.close();
     }
   }
-  p = await openPage(browser, server.url, {
+  p = await openPage(env.browser, env.server.url, {
     width: 320, height: 180, probe: true,
     init: () => localStorage.setItem('grass-renderer.settings', JSON.stringify({ version: 1, settings: { bladeCount: 70000 } })),
   });
@@ -289,7 +281,7 @@ function panelWidth(scene, withUi) {
 test('the canvas follows the device pixel ratio, and the panel scales with it', async () => {
   const widths = {};
   for (const dpr of [1, 2]) {
-    const p = await openPage(browser, server.url + '?time=1', { width: 800, height: 450, deviceScaleFactor: dpr });
+    const p = await openPage(env.browser, env.server.url + '?time=1', { width: 800, height: 450, deviceScaleFactor: dpr });
     try {
       await p.page.evaluate(() => window.grass.frames(2));
       const size = await p.page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
@@ -308,7 +300,7 @@ test('the canvas follows the device pixel ratio, and the panel scales with it', 
 });
 
 test('without WebGL2 the page says so instead of showing a blank canvas', async () => {
-  const p = await openPage(browser, server.url, {
+  const p = await openPage(env.browser, env.server.url, {
     wait: false,
     init: () => {
       const get = HTMLCanvasElement.prototype.getContext;
@@ -341,7 +333,7 @@ test('the page runs under its Content-Security-Policy, with no inline script and
   assert.doesNotMatch(html, /\son[a-z]+="/i, 'no inline event handlers');
   assert.doesNotMatch(html, /style="/, 'no inline styles');
 
-  const p = await openPage(browser, server.url + '?time=1', {
+  const p = await openPage(env.browser, env.server.url + '?time=1', {
     init: () => {
       window.__violations = [];
       document.addEventListener('securitypolicyviolation', (e) => window.__violations.push(e.violatedDirective + ' ' + e.blockedURI));
@@ -356,7 +348,7 @@ test('the page runs under its Content-Security-Policy, with no inline script and
     const origins = new Set(await p.page.evaluate(() =>
       [location.href, ...performance.getEntriesByType('resource').map((e) => e.name)].map((u) => new URL(u).origin)));
     assert.ok(origins.size >= 1);
-    for (const o of origins) assert.ok(o === new URL(server.url).origin || o === 'null', `request to ${o}`);
+    for (const o of origins) assert.ok(o === new URL(env.server.url).origin || o === 'null', `request to ${o}`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

@@ -1,20 +1,12 @@
 // What the page survives: hostile URL parameters and stored values, far too many blades, a GPU
 // allocation that fails, a lost WebGL context, tiny/huge/odd window sizes, a hidden (frozen) tab,
 // and settings changed every frame without the heap growing.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startServer, openPage, capture, caps } from '../lib/harness.mjs';
+import { useBrowser, openPage, capture, caps } from '../lib/harness.mjs';
 import { compare, lumaStdDev, greenFraction } from '../lib/pixels.mjs';
 
-let browser, server;
-before(async () => {
-  browser = await launchBrowser();
-  server = await startServer('/');
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser();
 
 const LONG = 'x'.repeat(5000);
 
@@ -48,7 +40,7 @@ const BAD_URL = [
 
 test('hostile URL parameters are clamped or ignored with at most one warning each, and the page renders', async () => {
   const query = BAD_URL.map(([n, v]) => encodeURIComponent(n) + '=' + encodeURIComponent(v)).join('&') + '&ui=false';
-  const p = await openPage(browser, `${server.url}?${query}`, { width: 320, height: 180 });
+  const p = await openPage(env.browser, `${env.server.url}?${query}`, { width: 320, height: 180 });
   try {
     const { page } = p;
     const s = await page.evaluate(() => window.grass.settings());
@@ -84,7 +76,7 @@ test('stored settings: bad values are judged like URL values, a record that does
       lightIntensity: 1e308, seed: 'abc', unknownThing: 5, lightColor: '#00ff00',
     },
   };
-  let p = await openPage(browser, server.url + '?ui=false', {
+  let p = await openPage(env.browser, env.server.url + '?ui=false', {
     init: (rec) => localStorage.setItem('grass-renderer.settings', JSON.stringify(rec)), initArg: badStored,
   });
   try {
@@ -100,7 +92,7 @@ test('stored settings: bad values are judged like URL values, a record that does
   }
   for (const record of ['{not json', JSON.stringify({ version: 99, settings: { lightPitch: 10 } }), '[1,2,3]', '"text"',
     JSON.stringify({ version: 1, settings: 'lightPitch=10' })]) {
-    p = await openPage(browser, server.url + '?ui=false', {
+    p = await openPage(env.browser, env.server.url + '?ui=false', {
       init: (rec) => localStorage.setItem('grass-renderer.settings', rec), initArg: record,
     });
     try {
@@ -117,7 +109,7 @@ test('stored settings: bad values are judged like URL values, a record that does
 });
 
 test('far too many blades are clamped; reference mode past its memory budget says so and keeps running', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
     let s = await page.evaluate(() => window.grass.set({ bladeCount: 1e12 }));
@@ -169,7 +161,7 @@ function failLargeUploads() {
 }
 
 test('a GPU allocation that fails leaves the page running with a message', async () => {
-  const p = await openPage(browser, server.url + '?time=1&reference=true&bladeCount=3000000', {
+  const p = await openPage(env.browser, env.server.url + '?time=1&reference=true&bladeCount=3000000', {
     width: 320, height: 180, init: failLargeUploads,
   });
   try {
@@ -190,7 +182,7 @@ test('a GPU allocation that fails leaves the page running with a message', async
 });
 
 test('a lost WebGL context is restored and draws the same scene again', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
     await page.evaluate(() => window.grass.frames(2));
@@ -216,7 +208,7 @@ test('a lost WebGL context is restored and draws the same scene again', async ()
 });
 
 test('tiny, huge and odd window sizes: no GL error, no console error', async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
     for (const [w, h] of [[1, 1], [2200, 1300], [333, 77], [77, 333], [1, 600], [320, 180]]) {
@@ -236,7 +228,7 @@ test('tiny, huge and odd window sizes: no GL error, no console error', async () 
 test('a hidden or frozen tab: coming back does not jump or break anything', {
   skip: !caps.background && 'this engine\'s driver cannot hide or freeze a page (classic WebDriver has no such command, and minimising a window needs a window manager)',
 }, async () => {
-  const p = await openPage(browser, server.url + '?time=1', { width: 320, height: 180 });
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 320, height: 180 });
   try {
     const { page } = p;
     await page.evaluate(() => window.grass.frames(2));
@@ -254,7 +246,7 @@ test('a hidden or frozen tab: coming back does not jump or break anything', {
 });
 
 test('settings changed every frame for 300 frames: no GL error, and the heap does not keep growing', async () => {
-  const p = await openPage(browser, server.url + '?time=1&bladeCount=5000&shadowMapSize=256&ui=false', { width: 96, height: 54 });
+  const p = await openPage(env.browser, env.server.url + '?time=1&bladeCount=5000&shadowMapSize=256&ui=false', { width: 96, height: 54 });
   try {
     const { page } = p;
     const result = await page.evaluate(async () => {
