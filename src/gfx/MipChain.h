@@ -1,7 +1,7 @@
 // A texture's mip levels computed on the CPU: each level a 2x2 box filter of the one above, down to
 // 1x1. glGenerateMipmap does the same on the GPU, but a software rasterizer (llvmpipe, and the
-// browsers' GL on it) builds a blit program for each format on the first call: about 50 ms for each
-// of the ground's four 256x256 maps, at start-up, before the first frame. Pure CPU, no GL, so the
+// browsers' GL on it) builds a blit program for each format on the first call: natively, about
+// 0.2 s for the ground's 256x256 maps at start-up, before the first frame. Pure CPU, no GL, so the
 // unit tests check it.
 #pragma once
 
