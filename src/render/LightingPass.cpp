@@ -61,7 +61,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   p.set("uNormal", 1);
   p.set("uMaterial", 2);
   p.set("uDepth", 3);
-  shadow.depth.bind(4);
+  shadow.sampled().bind(4);
   p.set(point ? "uShadowCube" : "uShadowMap", 4);
 
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));

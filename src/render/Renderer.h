@@ -87,6 +87,8 @@ class Renderer {
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
   std::uint64_t uiRedraws() const { return ui_.redraws(); }
+  // How many times the sun's kept terrain shadow map was drawn (ShadowPass.h).
+  std::uint64_t shadowTerrainRenders() const { return shadow_.terrainRenders(); }
   bool floatNormals() const { return floatNormals_; }
   const std::string& rendererName() const { return rendererName_; }
   const std::string& error() const { return error_; }

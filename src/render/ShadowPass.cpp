@@ -69,6 +69,7 @@ bool ShadowPass::prepare(const scene::Light& light, int cascades) {
   const int layers = type == scene::LightType::Point ? 1 : std::clamp(cascades, 1, scene::kMaxCascades);
   if (map_.depth && map_.type == type && map_.resolution == resolution && map_.layers == layers) return true;
   map_ = ShadowMap();
+  terrainKept_ = false;
   map_.type = type;
   map_.resolution = resolution;
   map_.layers = layers;
@@ -153,12 +154,10 @@ void ShadowPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) c
   out.push_back(&grassProgram(s, point));
 }
 
-void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass,
-                             const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
+void ShadowPass::drawTerrain(FrameContext& ctx, const glm::mat4& viewProj, bool point, const TerrainMesh& field,
+                             const ClipmapTerrain& clipmap) {
   const scene::Light& light = ctx.light;
   const bool reference = ctx.reference();
-  const scene::Frustum frustum(viewProj);
-
   // Two-sided for the clipmap, as in the G-buffer pass (GBufferPass.cpp: morphing slivers).
   if (reference) {
     glEnable(GL_CULL_FACE);
@@ -175,22 +174,34 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   }
   if (reference) {
     field.draw(ctx.counters);
-  } else {
-    // The morph follows the camera, as on screen, so the shadow's terrain is the drawn terrain.
-    tp.set("uCameraPos", ctx.camera.position());
-    clipmap.bind(tp, 2, ctx.clipmap, ctx.origin);
-    // Levels beyond the first one that holds every caster the map needs add nothing to it.
-    const scene::Aabb casters = casterBox(ctx, map_.coverDistance);
-    int last = 0;
-    while (last + 1 < scene::kClipmapLevels) {
-      const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin);
-      if (b.lo.x <= casters.lo.x && b.lo.z <= casters.lo.z && b.hi.x >= casters.hi.x && b.hi.z >= casters.hi.z) break;
-      ++last;
-    }
-    clipmap.draw(tp, ctx.clipmap, ctx.origin, frustum, ctx.counters, 0, point ? scene::kClipmapLevels - 1 : last);
+    return;
   }
-  if (!withGrass) return;
+  // The morph follows the camera, as on screen, so the shadow's terrain is the drawn terrain.
+  tp.set("uCameraPos", ctx.camera.position());
+  clipmap.bind(tp, 2, ctx.clipmap, ctx.origin);
+  // Levels beyond the first one that holds every caster the map needs add nothing to it.
+  const scene::Aabb casters = casterBox(ctx, map_.coverDistance);
+  int last = 0;
+  while (last + 1 < scene::kClipmapLevels) {
+    const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin);
+    if (b.lo.x <= casters.lo.x && b.lo.z <= casters.lo.z && b.hi.x >= casters.hi.x && b.hi.z >= casters.hi.z) break;
+    ++last;
+  }
+  clipmap.draw(tp, ctx.clipmap, ctx.origin, scene::Frustum(viewProj), ctx.counters, 0,
+               point ? scene::kClipmapLevels - 1 : last);
+}
 
+std::vector<scene::TileDraw> ShadowPass::grassTiles(const FrameContext& ctx, const glm::mat4& cull, bool point) const {
+  // Density follows the camera (what is thinned on screen is thinned in the shadow too).
+  const float reach = point ? std::min(ctx.light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
+  return scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, scene::Frustum(cull), ctx.camera.position(), reach,
+                          scene::kLodCount - 1, ctx.screenDensity);
+}
+
+void ShadowPass::drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool point,
+                           const std::vector<scene::TileDraw>& tiles, const ClipmapTerrain& clipmap,
+                           const GrassRenderer& grass) {
+  const scene::Light& light = ctx.light;
   glDisable(GL_CULL_FACE);  // blades are two-sided
   const gfx::Program& gp = grassProgram(ctx.settings, point);
   const bool multi = &gp == &grassSunMulti_ || &gp == &grassPointMulti_;
@@ -204,16 +215,52 @@ void ShadowPass::drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool 
   grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
   clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
   grass.bindMaterials(0, 1);
-  if (reference) {
+  if (ctx.reference()) {
     grass.drawReference(ctx.counters);
   } else {
-    // Density follows the camera (what is thinned on screen is thinned in the shadow too).
     grass.setPlacementUniforms(gp, ctx.layout, ctx.screenDensity);
-    const float reach = point ? std::min(light.range, scene::kGrassShadowDistance) : scene::kGrassShadowDistance;
-    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), reach,
-                                  scene::kLodCount - 1, ctx.screenDensity);
     grass.drawTiles(gp, ctx.layout, tiles, ctx.counters, multi);
   }
+}
+
+void ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
+                            const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
+  if (!map_.terrainDepth) {
+    gfx::TextureDesc d;
+    d.target = GL_TEXTURE_2D_ARRAY;
+    d.width = d.height = map_.resolution;
+    d.layers = 1;
+    d.internalFormat = GL_DEPTH_COMPONENT24;
+    d.format = GL_DEPTH_COMPONENT;
+    d.type = GL_UNSIGNED_INT;
+    d.shadowCompare = true;
+    map_.terrainDepth = gfx::Texture(d, "sun shadow map (terrain, kept)");
+    map_.terrainFace = gfx::Framebuffer("sun shadow map (terrain, kept)");
+    map_.terrainFace.attachDepthLayer(map_.terrainDepth, 0);
+    map_.terrainFace.setDrawBuffers(0);
+    map_.terrainFace.check();
+    terrainKept_ = false;
+  }
+  const TerrainKey key{map_.viewProj[0], ctx.origin, ctx.terrain.seed()};
+  if (!terrainKept_ || !(key == terrainKey_)) {
+    map_.terrainFace.bind();
+    glClear(GL_DEPTH_BUFFER_BIT);
+    drawTerrain(ctx, map_.viewProj[0], false, field, clipmap);
+    terrainKey_ = key;
+    terrainKept_ = true;
+    ++terrainRenders_;
+  }
+  const std::vector<scene::TileDraw> tiles = grassTiles(ctx, grassCull, false);
+  map_.terrainOnly = tiles.empty();
+  if (map_.terrainOnly) return;
+  // The blades over a copy of the terrain's depth (a blit obeys the scissor test).
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, map_.terrainFace.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, map_.faces[0].id());
+  glBlitFramebuffer(0, 0, map_.resolution, map_.resolution, 0, 0, map_.resolution, map_.resolution,
+                    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  map_.faces[0].bind();
+  drawGrass(ctx, map_.viewProj[0], false, tiles, clipmap, grass);
 }
 
 void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap,
@@ -237,6 +284,8 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
 
   const int faces = point ? 6 : map_.layers;
   bool grassIn[6] = {true, true, true, true, true, true};
+  map_.terrainOnly = false;
+  glm::mat4 grassCull(1.0f);
   if (point) {
     glm::mat4 proj = glm::perspective(glm::radians(90.0f), 1.0f, 0.05f, light.range);
     for (int f = 0; f < 6; ++f)
@@ -248,9 +297,13 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
     map_.splits[0] = 0.0f;
     map_.splits[1] = map_.coverDistance;
   } else if (map_.layers == 1) {
+    map_.viewProj[0] = scene::fitSunAroundEye(light.direction, ctx.camera.position(), kShadowDistance, kShadowCasterReach,
+                                              scene::Terrain::minHeight(), scene::Terrain::maxHeight() + scene::kBladeReach,
+                                              ctx.origin);
+    // The blades that cast are those a map fitted to the view's slice would hold.
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
-    map_.viewProj[0] = fitSunToSlice(light.direction, ctx.camera, aspect, 0.0f, kShadowDistance,
-                                     casterBox(ctx, kShadowDistance), map_.resolution, ctx.origin);
+    grassCull = fitSunToSlice(light.direction, ctx.camera, aspect, 0.0f, kShadowDistance,
+                              casterBox(ctx, kShadowDistance), map_.resolution, ctx.origin);
     map_.coverDistance = kShadowDistance;
     map_.splits[0] = 0.0f;
     map_.splits[1] = kShadowDistance;
@@ -270,10 +323,19 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
     map_.coverDistance = splits.back();
   }
 
-  for (int f = 0; f < faces; ++f) {
-    map_.faces[f].bind();
-    glClear(GL_DEPTH_BUFFER_BIT);
-    drawCasters(ctx, map_.viewProj[f], point, grassIn[f], field, clipmap, grass);
+  if (!point && !ctx.reference() && map_.layers == 1 && !ctx.settings.legacyPasses) {
+    renderKept(ctx, grassCull, field, clipmap, grass);
+  } else {
+    for (int f = 0; f < faces; ++f) {
+      map_.faces[f].bind();
+      glClear(GL_DEPTH_BUFFER_BIT);
+      drawTerrain(ctx, map_.viewProj[f], point, field, clipmap);
+      if (!grassIn[f]) continue;
+      const bool single = !point && !ctx.reference() && map_.layers == 1;
+      drawGrass(ctx, map_.viewProj[f], point,
+                ctx.reference() ? std::vector<scene::TileDraw>() : grassTiles(ctx, single ? grassCull : map_.viewProj[f], point),
+                clipmap, grass);
+    }
   }
 
   glDisable(GL_POLYGON_OFFSET_FILL);

@@ -4,11 +4,16 @@
 // polygon offset fights acne; the lighting pass adds a normal offset and PCF.
 //
 // Reference mode fits the sun's frustum around the whole field and draws every blade, as the
-// report does. Optimized mode fits it around the camera's view out to kShadowDistance (a sphere, so
-// its size is constant, its origin snapped to whole texels of the world's grid so shadows do not
-// shimmer as the camera moves), makes it deep enough for hills up to kShadowCasterReach away
-// towards the sun, culls terrain levels and grass tiles against it, and lets grass cast only near
-// the camera with its cheapest blade. The shadow follows the walker anywhere in the world.
+// report does. Optimized mode fits a single map around the camera: a square holding everything
+// within kShadowDistance of it whichever way it looks, its centre snapped to steps of 1/16 of the
+// square on the world's grid (whole texels, so shadows do not shimmer), deep enough for hills up to
+// kShadowCasterReach away towards the sun. The terrain is drawn into a map of its own, kept while
+// that matrix, the render origin and the terrain's seed stay (the walker crosses a step every 9 m
+// or so; the sun moving changes the matrix): each frame copies it into the sun's map and draws the
+// blades over it, and a frame without blades in the shadow samples the kept map itself. Grass tiles
+// are culled against the view's slice (as a map fitted to the view would hold them) and cast only
+// near the camera with their cheapest blade. The shadow follows the walker anywhere in the world.
+// legacyPasses draws the terrain again every frame.
 //
 // With shadowCascades > 1 (optimized mode) the sun renders one map per slice of the view frustum
 // (scene/Cascades.h: practical splits out to cascadeFar), each fitted around its slice's bounding
@@ -27,7 +32,9 @@
 #include "scene/Cascades.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace render {
 
@@ -47,6 +54,12 @@ struct ShadowMap {
   // Sun: the cascades' ranges along the view axis, splits[i]..splits[i + 1] (scene/Cascades.h).
   float splits[scene::kMaxCascades + 1] = {0.0f, 1e30f, 1e30f, 1e30f, 1e30f};
   float coverDistance = 1e30f;  // beyond this distance from the camera the map has no data
+  // The kept terrain-only map (single sun map, optimized mode) and whether the lighting samples it
+  // this frame (no blades were drawn into the shadow, so it is the whole map).
+  gfx::Texture terrainDepth{gfx::NoCreate};
+  gfx::Framebuffer terrainFace{gfx::NoCreate};
+  bool terrainOnly = false;
+  const gfx::Texture& sampled() const { return terrainOnly ? terrainDepth : depth; }
 };
 
 class ShadowPass {
@@ -63,6 +76,8 @@ class ShadowPass {
   // Renders the light's shadow map.
   void render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass);
   const ShadowMap& map() const { return map_; }
+  // How many times the kept terrain map was drawn since create() (stats: shadowTerrainRenders).
+  std::uint64_t terrainRenders() const { return terrainRenders_; }
 
   // The sun's light-space matrix fitted around the whole reference field.
   static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout);
@@ -74,8 +89,15 @@ class ShadowPass {
   static scene::Aabb casterBox(const FrameContext& ctx, float cover);
 
  private:
-  void drawCasters(FrameContext& ctx, const glm::mat4& viewProj, bool point, bool withGrass, const TerrainMesh& field,
-                   const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+  void drawTerrain(FrameContext& ctx, const glm::mat4& viewProj, bool point, const TerrainMesh& field,
+                   const ClipmapTerrain& clipmap);
+  // The grass tiles that cast into a map whose casters are culled by `cull` (optimized mode).
+  std::vector<scene::TileDraw> grassTiles(const FrameContext& ctx, const glm::mat4& cull, bool point) const;
+  void drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool point, const std::vector<scene::TileDraw>& tiles,
+                 const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+  // The single sun map of optimized mode: the kept terrain map, then the blades over a copy of it.
+  void renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
+                  const ClipmapTerrain& clipmap, const GrassRenderer& grass);
 
   // The variants a frame with these settings draws with (for the sun or the point light).
   const gfx::Program& terrainProgram(const scene::Settings& s, bool point) const;
@@ -87,6 +109,18 @@ class ShadowPass {
   gfx::Program grassSunPlaced_{gfx::NoCreate}, grassPointPlaced_{gfx::NoCreate};  // optimized
   gfx::Program grassSunMulti_{gfx::NoCreate}, grassPointMulti_{gfx::NoCreate};    // ... with multi-draw
   ShadowMap map_;
+  // What the kept terrain map was drawn for.
+  struct TerrainKey {
+    glm::mat4 viewProj{0.0f};
+    glm::dvec3 origin{0.0};
+    std::uint32_t seed = 0;
+    bool operator==(const TerrainKey& o) const {
+      return viewProj == o.viewProj && origin == o.origin && seed == o.seed;
+    }
+  };
+  TerrainKey terrainKey_;
+  bool terrainKept_ = false;
+  std::uint64_t terrainRenders_ = 0;
 };
 
 }  // namespace render

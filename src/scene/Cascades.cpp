@@ -73,4 +73,34 @@ glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const g
   return glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, -zMax - 1.0f, -zMin + 1.0f) * view;
 }
 
+glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float casterReach, float yMin,
+                          float yMax, const glm::dvec3& origin) {
+  // Rounded to the nearest step, the eye is at most half a step (radius / 16) from the centre, so a
+  // half-side of reach * 16 / 15 holds the disc of `reach` around it (a sphere seen along the light).
+  const double radius = static_cast<double>(reach) * 16.0 / 15.0;
+  const double step = radius / 8.0;  // resolution / 16 texels
+  const double side = static_cast<double>(reach) + static_cast<double>(casterReach);
+  const glm::mat4 view = sunView(lightDir, static_cast<float>(4.0 * side));
+  const glm::dmat3 rot = glm::dmat3(glm::dmat4(view));
+  // The window's centre on the light's grid of steps (world space, in double)...
+  const glm::dvec3 eyeWorld = glm::dvec3(eye) + origin;
+  const glm::dvec3 ls = rot * eyeWorld;
+  const glm::dvec2 centreWorld = glm::floor(glm::dvec2(ls) / step + 0.5) * step;
+  const glm::vec2 c = glm::vec2(centreWorld - glm::dvec2(rot * origin));
+  // ... and the casters' box around the eye's cell on the ground's grid, so its depth range changes
+  // only when the eye changes cells.
+  const glm::dvec2 cell = glm::floor(glm::dvec2(eyeWorld.x, eyeWorld.z) / step + 0.5) * step;
+  const glm::vec2 boxCentre = glm::vec2(cell - glm::dvec2(origin.x, origin.z));
+  const float half = static_cast<float>(side + step);
+  float zMin = 1e30f, zMax = -1e30f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p(boxCentre.x + ((i & 1) ? half : -half), (i & 2) ? yMax : yMin, boxCentre.y + ((i & 4) ? half : -half));
+    const float z = (view * glm::vec4(p, 1.0f)).z;
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  const float r = static_cast<float>(radius);
+  return glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -zMax - 1.0f, -zMin + 1.0f) * view;
+}
+
 }  // namespace scene

@@ -1,6 +1,7 @@
 // The fixed full-screen passes on the desktop: the new path (lighting only on geometry and the sky
-// apart, FXAA straight into the window, the panel from its cache) draws the picture of the old one
-// (--set legacyPasses=true), and the folded panel is drawn once, then only composited.
+// apart, FXAA straight into the window, the panel from its cache, the terrain's shadow map kept
+// across frames) draws the picture of the old one (--set legacyPasses=true), the folded panel is
+// drawn once, then only composited, and the kept terrain map is drawn again only when it must be.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
@@ -18,7 +19,10 @@ async function pair(settings, opts = size) {
 }
 
 test('the new passes draw the picture of the legacy passes', async (t) => {
-  for (const c of [{ antiAliasing: 'fxaa' }, { antiAliasing: 'fxaa', renderScale: 0.5 }, { antiAliasing: 'off', lightType: 'point' }]) {
+  // With no blades the sun's map is the kept terrain map itself (contact shadows off: legacyPasses
+  // marches them even then, see below).
+  for (const c of [{ antiAliasing: 'fxaa' }, { antiAliasing: 'fxaa', renderScale: 0.5 }, { antiAliasing: 'off', lightType: 'point' },
+    { antiAliasing: 'fxaa', bladeCount: 0, contactShadows: false, lightPitch: 7, lightYaw: 150 }]) {
     const { legacy, now } = await pair(c);
     const d = compare(legacy.image, now.image, 8);
     t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
@@ -51,4 +55,22 @@ test('a folded panel is drawn once, then only composited', async () => {
   const r = await runNative([...base, ...setArgs({ ui: true })], { ...size, frames: 8 });
   assert.equal(r.code, 0, r.stderr);
   assert.ok(r.stats.uiRedraws >= 1 && r.stats.uiRedraws <= 2, `uiRedraws ${r.stats.uiRedraws} over 8 frames`);
+});
+
+test('the terrain shadow map is kept while the walker and the sun stay, and drawn again when the sun moves', async () => {
+  const still = await runNative([...base, ...setArgs({ shadows: true })], { ...size, frames: 8 });
+  assert.equal(still.code, 0, still.stderr);
+  assert.equal(still.stats.shadowTerrainRenders, 1, 'drawn once for 8 frames at one place');
+  // The sun moving changes the light's matrix: the kept map is stale.
+  const sun = await runNative([...base, ...setArgs({ shadows: true }), '--change-at', '5', 'lightPitch=20'], { ...size, frames: 8 });
+  assert.equal(sun.code, 0, sun.stderr);
+  assert.equal(sun.stats.shadowTerrainRenders, 2, 'drawn again after the sun moved');
+  // Walking the benchmark's circle for 40 frames (1 m): at most a step or two of the 9 m grid.
+  const walk = await runNative([...base, ...setArgs({ shadows: true }), '--camera-path'], { ...size, frames: 40 });
+  assert.equal(walk.code, 0, walk.stderr);
+  assert.ok(walk.stats.shadowTerrainRenders >= 1 && walk.stats.shadowTerrainRenders <= 3,
+    `${walk.stats.shadowTerrainRenders} terrain shadow renders over 40 frames of walking`);
+  const legacy = await runNative([...base, ...setArgs({ shadows: true, legacyPasses: true })], { ...size, frames: 8 });
+  assert.equal(legacy.code, 0, legacy.stderr);
+  assert.equal(legacy.stats.shadowTerrainRenders, 0, 'legacyPasses draws the terrain into the sun map every frame');
 });
