@@ -27,11 +27,23 @@ const float kStepScale[kSearchSteps] = float[kSearchSteps](1.0, 1.0, 1.5, 2.0, 4
 
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 float lumaAt(vec2 uv) { return luma(textureLod(uImage, uv, 0.0).rgb); }
+#ifdef LEGACY_PASSES
 // Texel offsets must be constant expressions, hence a macro.
 #define LUMA_OFF(x, y) luma(textureLodOffset(uImage, vUV, 0.0, ivec2(x, y)).rgb)
+#define CENTRE() textureLod(uImage, vUV, 0.0).rgb
+#else
+// The pass runs at the image's size: this pixel and its neighbours are whole texels, read with
+// texelFetch (no filtering, the same values), clamped to the image's edge as the sampler would be.
+#define LUMA_OFF(x, y) luma(texelFetch(uImage, clamp(pixel + ivec2(x, y), ivec2(0), last), 0).rgb)
+#define CENTRE() texelFetch(uImage, pixel, 0).rgb
+#endif
 
 void main() {
-  vec3 centre = textureLod(uImage, vUV, 0.0).rgb;
+#ifndef LEGACY_PASSES
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  ivec2 last = textureSize(uImage, 0) - 1;
+#endif
+  vec3 centre = CENTRE();
   float lM = luma(centre);
   float lN = LUMA_OFF(0, 1), lS = LUMA_OFF(0, -1);
   float lE = LUMA_OFF(1, 0), lW = LUMA_OFF(-1, 0);

@@ -41,10 +41,20 @@ uniform mat4 uViewProj;        // the G-buffer's (jittered) view-projection
 uniform vec2 uNearFar;         // the camera's near and far planes
 #endif
 
+// The G-buffer at this pixel. The pass runs at the G-buffer's size, so this pixel's texel is
+// ivec2(gl_FragCoord.xy): texelFetch reads it without the filtering and level selection a sampled
+// read pays for (the same value). legacyPasses samples it.
+#ifdef LEGACY_PASSES
+#define GBUFFER_AT(map) texture(map, vUV)
+#else
+#define GBUFFER_AT(map) texelFetch(map, ivec2(gl_FragCoord.xy), 0)
+#endif
+
 // How much of the colour at distance d the air replaces with its own: slow up close, complete by
 // the terrain's farthest level (3.8 km), so the ground never shows an edge against the sky.
 float aerialHaze(float d) {
-  return max(1.0 - exp(-pow(d / 1300.0, 1.25)), smoothstep(2900.0, 3700.0, d));
+  float x = d / 1300.0;
+  return max(1.0 - exp(-x * sqrt(sqrt(x))), smoothstep(2900.0, 3700.0, d));
 }
 
 #ifndef POINT_LIGHT
@@ -139,7 +149,7 @@ float pointShadow(vec3 world, vec3 n, vec3 L) {
 #endif
 
 void main() {
-  float depth = texture(uDepth, vUV).r;
+  float depth = GBUFFER_AT(uDepth).r;
   vec4 clip = vec4(vUV * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
   vec4 w = uInvViewProj * clip;
   vec3 world = w.xyz / w.w;
@@ -153,11 +163,11 @@ void main() {
     return;
   }
 
-  vec3 albedo = decodeAlbedo(texture(uAlbedo, vUV).rgb);
-  vec4 nEnc = texture(uNormal, vUV);
+  vec3 albedo = decodeAlbedo(GBUFFER_AT(uAlbedo).rgb);
+  vec4 nEnc = GBUFFER_AT(uNormal);
   vec3 N = decodeNormal(nEnc);
   bool noIndirectSpecular = nEnc.w > 0.5;
-  vec3 mat = texture(uMaterial, vUV).rgb;
+  vec3 mat = GBUFFER_AT(uMaterial).rgb;
   float roughness = clamp(mat.r, 0.05, 1.0);
   float ao = mat.g;
   float translucency = mat.b;
@@ -187,7 +197,8 @@ void main() {
   if (noIndirectSpecular) specular = min(specular * 0.45, radiance * 0.1);
   vec3 direct = diffuse + specular;
   // Thin leaves let light through: seen against the light, lit blades glow in the colour of the leaf.
-  float back = pow(clamp(dot(-V, L), 0.0, 1.0), 3.0);
+  float back = clamp(dot(-V, L), 0.0, 1.0);
+  back = back * back * back;
   direct += albedo * translucency * radiance * (0.08 + 1.0 * back) * step(0.0, L.y);
   direct *= shadow;
 

@@ -18,11 +18,13 @@ float geometrySmith(float NdotV, float NdotL, float roughness) {
 }
 
 vec3 fresnelSchlick(float cosTheta, vec3 F0) {
-  return F0 + (1.0 - F0) * pow(clamp(1.0 - cosTheta, 0.0, 1.0), 5.0);
+  float x = clamp(1.0 - cosTheta, 0.0, 1.0), x2 = x * x;
+  return F0 + (1.0 - F0) * (x2 * x2 * x);
 }
 
 vec3 fresnelSchlickRoughness(float cosTheta, vec3 F0, float roughness) {
-  return F0 + (max(vec3(1.0 - roughness), F0) - F0) * pow(clamp(1.0 - cosTheta, 0.0, 1.0), 5.0);
+  float x = clamp(1.0 - cosTheta, 0.0, 1.0), x2 = x * x;
+  return F0 + (max(vec3(1.0 - roughness), F0) - F0) * (x2 * x2 * x);
 }
 
 // Radiance reflected towards V from a light of radiance `radiance` arriving from L, as its diffuse

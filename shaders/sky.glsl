@@ -11,7 +11,8 @@ uniform vec3 uLightDir;        // towards the light
 // Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
 float phaseHG(float cosTheta, float g) {
   float g2 = g * g;
-  return (1.0 - g2) / (4.0 * PI * pow(max(1.0 + g2 - 2.0 * g * cosTheta, 1e-4), 1.5));
+  float x = max(1.0 + g2 - 2.0 * g * cosTheta, 1e-4);
+  return (1.0 - g2) / (4.0 * PI * x * sqrt(x));
 }
 
 // The sky's radiance without the sun's disc, scaled so that after tone mapping the sky straight up
