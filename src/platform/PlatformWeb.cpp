@@ -201,6 +201,12 @@ int run(app::App& app, const app::CommandLine& cmd) {
   }
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  // The canvas only receives the finished picture (post pass, panel): no depth or stencil buffer for
+  // the browser to clear after every frame, and opaque, so the page's compositor copies it rather
+  // than blending it over the page.
+  glfwWindowHint(GLFW_ALPHA_BITS, 0);
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   g.window = glfwCreateWindow(cmd.width, cmd.height, "Grass", nullptr, nullptr);
   if (!g.window) {
     EM_ASM({ if (Module.onFatal) Module.onFatal("This browser could not create a WebGL2 context."); });

@@ -47,7 +47,8 @@ void TrailPass::release() {
 }
 
 void TrailPass::render(FrameContext& ctx) {
-  if (!ctx.settings.trampling || !program_) {
+  // With no blades nothing reads the trail.
+  if (!ctx.settings.trampling || !program_ || ctx.layout.count == 0) {
     active_ = false;
     return;
   }
