@@ -1,7 +1,7 @@
 // The fixed full-screen passes (render/Renderer.h): lighting only where there is geometry with the
-// sky drawn apart, FXAA straight into the window at render scale 1, and the settings panel from its
-// cache draw the same picture as the old passes (legacyPasses=true), and the cache really skips the
-// panel's redraw while the panel stays the same.
+// sky drawn apart, FXAA straight into the window at render scale 1, the settings panel from its
+// cache and the terrain's shadow map kept across frames draw the same picture as the old passes
+// (legacyPasses=true), and the cache really skips the panel's redraw while the panel stays the same.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture } from '../lib/harness.mjs';
@@ -33,7 +33,10 @@ test('the new passes draw the picture of the legacy passes (no panel)', async (t
     // fxaa at scale 1 (FXAA into the window), off, fxaa at 0.5 (FXAA, then the present), the point
     // light (its own sky variant); taa accumulates over its jitter cycle.
     const cases = [{ antiAliasing: 'fxaa' }, { antiAliasing: 'fxaa', renderScale: 0.5 },
-      { antiAliasing: 'off', lightType: 'point' }, { antiAliasing: 'taa' }];
+      { antiAliasing: 'off', lightType: 'point' }, { antiAliasing: 'taa' },
+      // Last (settings carry over): no blades under a low sun, where the lighting samples the kept
+      // terrain shadow map itself and the hills' shadows come from it.
+      { antiAliasing: 'fxaa', bladeCount: 0, contactShadows: false, lightPitch: 7, lightYaw: 150 }];
     for (const c of cases) {
       const taa = c.antiAliasing === 'taa';
       const o = taa ? { frames: 12, phase: 8 } : { frames: 2 };
