@@ -69,7 +69,7 @@ bool ShadowPass::prepare(const scene::Light& light, int cascades) {
   const int layers = type == scene::LightType::Point ? 1 : std::clamp(cascades, 1, scene::kMaxCascades);
   if (map_.depth && map_.type == type && map_.resolution == resolution && map_.layers == layers) return true;
   map_ = ShadowMap();
-  terrainKept_ = false;
+  terrainKept_ = keptFailed_ = false;
   map_.type = type;
   map_.resolution = resolution;
   map_.layers = layers;
@@ -223,9 +223,10 @@ void ShadowPass::drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool po
   }
 }
 
-void ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
+bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
                             const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
-  if (!map_.terrainDepth) {
+  if (keptFailed_) return false;
+  if (!map_.terrainFace.id()) {
     gfx::TextureDesc d;
     d.target = GL_TEXTURE_2D_ARRAY;
     d.width = d.height = map_.resolution;
@@ -238,8 +239,14 @@ void ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
     map_.terrainFace = gfx::Framebuffer("sun shadow map (terrain, kept)");
     map_.terrainFace.attachDepthLayer(map_.terrainDepth, 0);
     map_.terrainFace.setDrawBuffers(0);
-    map_.terrainFace.check();
     terrainKept_ = false;
+    if (!map_.terrainFace.check()) {
+      // (check() printed why.) Without the kept map, the terrain is drawn every frame.
+      map_.terrainFace = gfx::Framebuffer(gfx::NoCreate);
+      map_.terrainDepth = gfx::Texture(gfx::NoCreate);
+      keptFailed_ = true;
+      return false;
+    }
   }
   const TerrainKey key{map_.viewProj[0], ctx.origin, ctx.terrain.seed()};
   if (!terrainKept_ || !(key == terrainKey_)) {
@@ -252,7 +259,7 @@ void ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
   }
   const std::vector<scene::TileDraw> tiles = grassTiles(ctx, grassCull, false);
   map_.terrainOnly = tiles.empty();
-  if (map_.terrainOnly) return;
+  if (map_.terrainOnly) return true;
   // The blades over a copy of the terrain's depth (a blit obeys the scissor test).
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, map_.terrainFace.id());
@@ -261,6 +268,7 @@ void ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
                     GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   map_.faces[0].bind();
   drawGrass(ctx, map_.viewProj[0], false, tiles, clipmap, grass);
+  return true;
 }
 
 void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap,
@@ -323,18 +331,18 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
     map_.coverDistance = splits.back();
   }
 
-  if (!point && !ctx.reference() && map_.layers == 1 && !ctx.settings.legacyPasses) {
-    renderKept(ctx, grassCull, field, clipmap, grass);
-  } else {
+  // The single sun map of optimized mode keeps its terrain (legacyPasses draws it every frame).
+  const bool single = !point && !ctx.reference() && map_.layers == 1;
+  if (!(single && !ctx.settings.legacyPasses && renderKept(ctx, grassCull, field, clipmap, grass))) {
     for (int f = 0; f < faces; ++f) {
       map_.faces[f].bind();
       glClear(GL_DEPTH_BUFFER_BIT);
       drawTerrain(ctx, map_.viewProj[f], point, field, clipmap);
       if (!grassIn[f]) continue;
-      const bool single = !point && !ctx.reference() && map_.layers == 1;
-      drawGrass(ctx, map_.viewProj[f], point,
-                ctx.reference() ? std::vector<scene::TileDraw>() : grassTiles(ctx, single ? grassCull : map_.viewProj[f], point),
-                clipmap, grass);
+      // Reference mode draws its own buffer of every blade, no tiles.
+      const std::vector<scene::TileDraw> tiles =
+          ctx.reference() ? std::vector<scene::TileDraw>() : grassTiles(ctx, single ? grassCull : map_.viewProj[f], point);
+      drawGrass(ctx, map_.viewProj[f], point, tiles, clipmap, grass);
     }
   }
 

@@ -96,7 +96,8 @@ class ShadowPass {
   void drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool point, const std::vector<scene::TileDraw>& tiles,
                  const ClipmapTerrain& clipmap, const GrassRenderer& grass);
   // The single sun map of optimized mode: the kept terrain map, then the blades over a copy of it.
-  void renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
+  // False where the kept map's framebuffer cannot be made (then the caller draws the map itself).
+  bool renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
                   const ClipmapTerrain& clipmap, const GrassRenderer& grass);
 
   // The variants a frame with these settings draws with (for the sun or the point light).
@@ -120,6 +121,7 @@ class ShadowPass {
   };
   TerrainKey terrainKey_;
   bool terrainKept_ = false;
+  bool keptFailed_ = false;  // the kept map's framebuffer was incomplete at this size
   std::uint64_t terrainRenders_ = 0;
 };
 

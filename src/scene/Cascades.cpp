@@ -46,6 +46,20 @@ glm::mat4 sunView(const glm::vec3& lightDir, float back) {
   return glm::lookAt(lightDir * back, glm::vec3(0.0f), up);
 }
 
+namespace {
+// The smallest and largest view-space z of the box's corners.
+glm::vec2 depthRange(const glm::mat4& view, const Aabb& box) {
+  float zMin = 1e30f, zMax = -1e30f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z);
+    const float z = (view * glm::vec4(p, 1.0f)).z;
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  return {zMin, zMax};
+}
+}  // namespace
+
 glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const glm::vec3& forward, float tanX, float tanY,
                         float nearDist, float farDist, const Aabb& field, int resolution, const glm::dvec3& origin) {
   // The slice's bounding sphere: its size does not change as the camera turns, so snapping keeps
@@ -63,14 +77,8 @@ glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const g
   const glm::dvec2 world = glm::dvec2(cv) + glm::dvec2(ro);
   const glm::vec2 c = glm::vec2(glm::floor(world / texelD) * texelD - glm::dvec2(ro));
   // Depth: the whole field, so casters between the sun and the slice are in.
-  float zMin = 1e30f, zMax = -1e30f;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 p((i & 1) ? field.hi.x : field.lo.x, (i & 2) ? field.hi.y : field.lo.y, (i & 4) ? field.hi.z : field.lo.z);
-    const float z = (view * glm::vec4(p, 1.0f)).z;
-    zMin = std::min(zMin, z);
-    zMax = std::max(zMax, z);
-  }
-  return glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, -zMax - 1.0f, -zMin + 1.0f) * view;
+  const glm::vec2 z = depthRange(view, field);
+  return glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, -z.y - 1.0f, -z.x + 1.0f) * view;
 }
 
 glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float casterReach, float yMin,
@@ -92,15 +100,10 @@ glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float
   const glm::dvec2 cell = glm::floor(glm::dvec2(eyeWorld.x, eyeWorld.z) / step + 0.5) * step;
   const glm::vec2 boxCentre = glm::vec2(cell - glm::dvec2(origin.x, origin.z));
   const float half = static_cast<float>(side + step);
-  float zMin = 1e30f, zMax = -1e30f;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 p(boxCentre.x + ((i & 1) ? half : -half), (i & 2) ? yMax : yMin, boxCentre.y + ((i & 4) ? half : -half));
-    const float z = (view * glm::vec4(p, 1.0f)).z;
-    zMin = std::min(zMin, z);
-    zMax = std::max(zMax, z);
-  }
+  const glm::vec2 z = depthRange(view, {glm::vec3(boxCentre.x - half, yMin, boxCentre.y - half),
+                                        glm::vec3(boxCentre.x + half, yMax, boxCentre.y + half)});
   const float r = static_cast<float>(radius);
-  return glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -zMax - 1.0f, -zMin + 1.0f) * view;
+  return glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -z.y - 1.0f, -z.x + 1.0f) * view;
 }
 
 }  // namespace scene
