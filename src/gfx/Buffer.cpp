@@ -32,6 +32,16 @@ void Buffer::bind() const { glBindBuffer(target_, id_); }
 
 bool Buffer::setData(const void* data, std::size_t bytes, GLenum usage) {
   glBindBuffer(target_, id_);
+  // Only an allocation large enough to fail is checked. In a browser glGetError waits until the GPU
+  // process has done everything queued before it (shader compiles included), and the start-up
+  // uploads many small meshes while the programs compile.
+  constexpr std::size_t kCheckedBytes = std::size_t(1) << 20;
+  if (bytes < kCheckedBytes) {
+    glBufferData(target_, static_cast<GLsizeiptr>(bytes), data, usage);
+    GL_CHECK("glBufferData");
+    size_ = bytes;
+    return true;
+  }
   while (glGetError() != GL_NO_ERROR) {}  // only this upload's error is of interest
   glBufferData(target_, static_cast<GLsizeiptr>(bytes), data, usage);
   if (GLenum err = glGetError(); err != GL_NO_ERROR) {

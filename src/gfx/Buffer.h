@@ -23,7 +23,7 @@ class Buffer {
   Buffer& operator=(Buffer&& o) noexcept;
 
   // Uploads `bytes` bytes (data may be null to allocate). Returns false, with a message on stderr
-  // naming the buffer, if the driver could not allocate.
+  // naming the buffer, if the driver could not allocate; allocations under 1 MiB are not checked.
   bool setData(const void* data, std::size_t bytes, GLenum usage = GL_STATIC_DRAW);
   void setSubData(std::size_t offset, const void* data, std::size_t bytes);
   void bind() const;

@@ -46,6 +46,31 @@ void PostPass::release() {
   historyValid_ = false;
 }
 
+gfx::TextureDesc PostPass::targetDesc() const {
+  // Linear filtering: FXAA samples between texels, TAA reads the history at reprojected positions,
+  // and the present pass scales to the output size.
+  gfx::TextureDesc d;
+  d.width = width_;
+  d.height = height_;
+  d.minFilter = d.magFilter = GL_LINEAR;
+  return d;
+}
+
+bool PostPass::ensureTarget(gfx::Texture& tex, gfx::Framebuffer& fbo, const char* label) {
+  if (fbo.id()) return true;
+  if (!error_.empty()) return false;  // a target failed at this size: not tried again until resize()
+  tex = gfx::Texture(targetDesc(), label);
+  fbo = gfx::Framebuffer(label);
+  fbo.attachColor(0, tex);
+  fbo.setDrawBuffers(1);
+  gfx::Framebuffer::bindDefault();
+  if (fbo.check()) return true;
+  if (error_.empty()) error_ = fbo.error();
+  tex = gfx::Texture(gfx::NoCreate);
+  fbo = gfx::Framebuffer(gfx::NoCreate);
+  return false;
+}
+
 bool PostPass::resize(int width, int height) {
   if (width == width_ && height == height_ && sceneFbo_.id()) return error_.empty();
   width_ = width;
@@ -53,35 +78,27 @@ bool PostPass::resize(int width, int height) {
   historyValid_ = false;
   error_.clear();
 
-  // Linear filtering: FXAA samples between texels, TAA reads the history at reprojected positions,
-  // and the present pass scales to the output size.
-  gfx::TextureDesc d;
-  d.width = width;
-  d.height = height;
-  d.minFilter = d.magFilter = GL_LINEAR;
-  auto target = [&](gfx::Texture& tex, gfx::Framebuffer& fbo, const char* label) {
-    tex = gfx::Texture(d, label);
-    fbo = gfx::Framebuffer(label);
-    fbo.attachColor(0, tex);
-    fbo.setDrawBuffers(1);
-    if (!fbo.check() && error_.empty()) error_ = fbo.error();
-  };
   // The scene target's depth: never sampled, only tested against (render/LightingPass.h).
-  gfx::TextureDesc depth = d;
+  gfx::TextureDesc depth = targetDesc();
   depth.internalFormat = GL_DEPTH_COMPONENT24;
   depth.format = GL_DEPTH_COMPONENT;
   depth.type = GL_UNSIGNED_INT;
   depth.minFilter = depth.magFilter = GL_NEAREST;
   sceneDepth_ = gfx::Texture(depth, "scene depth (the G-buffer's, copied)");
-  scene_ = gfx::Texture(d, "scene colour");
+  scene_ = gfx::Texture(targetDesc(), "scene colour");
   sceneFbo_ = gfx::Framebuffer("scene colour");
   sceneFbo_.attachColor(0, scene_);
   sceneFbo_.attachDepth(sceneDepth_);
   sceneFbo_.setDrawBuffers(1);
   if (!sceneFbo_.check()) error_ = sceneFbo_.error();
-  target(post_, postFbo_, "post colour (FXAA)");
-  target(history_[0], historyFbo_[0], "TAA history 0");
-  target(history_[1], historyFbo_[1], "TAA history 1");
+  // The FXAA target and the TAA history are made when first drawn into (ensureTarget): at a render
+  // scale of 1 FXAA writes the window, and only TAA reads a history.
+  post_ = gfx::Texture(gfx::NoCreate);
+  postFbo_ = gfx::Framebuffer(gfx::NoCreate);
+  for (int i = 0; i < 2; ++i) {
+    history_[i] = gfx::Texture(gfx::NoCreate);
+    historyFbo_[i] = gfx::Framebuffer(gfx::NoCreate);
+  }
   gfx::Framebuffer::bindDefault();
   return error_.empty();
 }
@@ -96,9 +113,9 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
   const scene::AntiAliasing aa = ctx.settings.antiAliasing;
   if (aa != scene::AntiAliasing::Taa) historyValid_ = false;
   const gfx::Texture* image = &scene_;
-  if (aa == scene::AntiAliasing::Fxaa) {
-    // At a render scale of 1 the present would be an exact copy: FXAA writes the window instead.
-    const bool direct = !ctx.settings.legacyPasses && width_ == outWidth && height_ == outHeight;
+  // At a render scale of 1 the present would be an exact copy: FXAA writes the window instead.
+  const bool direct = !ctx.settings.legacyPasses && width_ == outWidth && height_ == outHeight;
+  if (aa == scene::AntiAliasing::Fxaa && (direct || ensureTarget(post_, postFbo_, "post colour (FXAA)"))) {
     if (direct) gfx::Framebuffer::bindDefault();
     else postFbo_.bind();
     glViewport(0, 0, width_, height_);
@@ -114,7 +131,8 @@ void PostPass::render(FrameContext& ctx, const GBuffer& gbuffer, int outWidth, i
       return;
     }
     image = &post_;
-  } else if (aa == scene::AntiAliasing::Taa) {
+  } else if (aa == scene::AntiAliasing::Taa && ensureTarget(history_[0], historyFbo_[0], "TAA history 0") &&
+             ensureTarget(history_[1], historyFbo_[1], "TAA history 1")) {
     image = &resolveTaa(ctx, gbuffer);
   }
   present(*image, outWidth, outHeight);

@@ -49,6 +49,10 @@ class PostPass {
  private:
   void present(const gfx::Texture& image, int outWidth, int outHeight);
   const gfx::Texture& resolveTaa(FrameContext& ctx, const GBuffer& gbuffer);
+  gfx::TextureDesc targetDesc() const;  // a colour target at the scene resolution
+  // Makes a colour target (the FXAA target, a TAA history) when first needed; false, with error()
+  // set, if its framebuffer is incomplete.
+  bool ensureTarget(gfx::Texture& tex, gfx::Framebuffer& fbo, const char* label);
 
   int width_ = 0, height_ = 0;
   // fxaaLegacy_: FXAA's longer edge search as it was, for legacyPasses' side-by-side runs.
