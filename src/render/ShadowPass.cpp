@@ -305,7 +305,7 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
     map_.splits[0] = 0.0f;
     map_.splits[1] = map_.coverDistance;
   } else if (map_.layers == 1) {
-    map_.viewProj[0] = scene::fitSunAroundEye(light.direction, ctx.camera.position(), kShadowDistance, kShadowCasterReach,
+    map_.viewProj[0] = scene::fitSunAroundEye(light.direction, ctx.camera.position(), kShadowDistance,
                                               scene::Terrain::minHeight(), scene::Terrain::maxHeight() + scene::kBladeReach,
                                               ctx.origin);
     // The blades that cast are those a map fitted to the view's slice would hold.

@@ -6,8 +6,9 @@
 // Reference mode fits the sun's frustum around the whole field and draws every blade, as the
 // report does. Optimized mode fits a single map around the camera: a square holding everything
 // within kShadowDistance of it whichever way it looks, its centre snapped to steps of 1/16 of the
-// square on the world's grid (whole texels, so shadows do not shimmer), deep enough for hills up to
-// kShadowCasterReach away towards the sun. The terrain is drawn into a map of its own, kept while
+// square on the world's grid (whole texels, so shadows do not shimmer), deep enough for the square's
+// whole column between the terrain's lowest ground and its highest blade tip (every caster whose
+// shadow can fall in it). The terrain is drawn into a map of its own, kept while
 // that matrix, the render origin and the terrain's seed stay (the walker crosses a step every 9 m
 // or so; the sun moving changes the matrix): each frame copies it into the sun's map and draws the
 // blades over it, and a frame without blades in the shadow samples the kept map itself. Grass tiles

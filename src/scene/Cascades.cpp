@@ -81,29 +81,41 @@ glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const g
   return glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, -z.y - 1.0f, -z.x + 1.0f) * view;
 }
 
-glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float casterReach, float yMin,
-                          float yMax, const glm::dvec3& origin) {
+glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float yMin, float yMax,
+                          const glm::dvec3& origin) {
   // Rounded to the nearest step, the eye is at most half a step (radius / 16) from the centre, so a
   // half-side of reach * 16 / 15 holds the disc of `reach` around it (a sphere seen along the light).
   const double radius = static_cast<double>(reach) * 16.0 / 15.0;
   const double step = radius / 8.0;  // resolution / 16 texels
-  const double side = static_cast<double>(reach) + static_cast<double>(casterReach);
-  const glm::mat4 view = sunView(lightDir, static_cast<float>(4.0 * side));
+  const glm::mat4 view = sunView(lightDir, 4.0f * reach);
   const glm::dmat3 rot = glm::dmat3(glm::dmat4(view));
-  // The window's centre on the light's grid of steps (world space, in double)...
-  const glm::dvec3 eyeWorld = glm::dvec3(eye) + origin;
-  const glm::dvec3 ls = rot * eyeWorld;
-  const glm::dvec2 centreWorld = glm::floor(glm::dvec2(ls) / step + 0.5) * step;
-  const glm::vec2 c = glm::vec2(centreWorld - glm::dvec2(rot * origin));
-  // ... and the casters' box around the eye's cell on the ground's grid, so its depth range changes
-  // only when the eye changes cells.
-  const glm::dvec2 cell = glm::floor(glm::dvec2(eyeWorld.x, eyeWorld.z) / step + 0.5) * step;
-  const glm::vec2 boxCentre = glm::vec2(cell - glm::dvec2(origin.x, origin.z));
-  const float half = static_cast<float>(side + step);
-  const glm::vec2 z = depthRange(view, {glm::vec3(boxCentre.x - half, yMin, boxCentre.y - half),
-                                        glm::vec3(boxCentre.x + half, yMax, boxCentre.y + half)});
+  // The window's centre on the light's grid of steps (world space, in double).
+  const glm::dvec3 originLs = rot * origin;
+  const glm::dvec2 centreWorld = glm::floor(glm::dvec2(rot * (glm::dvec3(eye) + origin)) / step + 0.5) * step;
+  const glm::vec2 c = glm::vec2(centreWorld - glm::dvec2(originLs));
+  // Depth: the window's column between the heights yMin and yMax. Whatever casts into the window
+  // lies in it (a caster and its shadow share their light-space x and y), and it depends on the
+  // window alone, so the matrix changes only when the window steps. At a point (x, y) of the light's
+  // plane, the world height is linear in the light-space depth z: h = rot[1][0] x + rot[1][1] y +
+  // rot[1][2] z. A sun at the horizon would make the column endless: it is cut as if the sun stood
+  // 3 degrees up.
+  double dz = static_cast<double>(rot[1][2]);
+  const double kFlattest = 0.05;
+  if (std::abs(dz) < kFlattest) dz = dz < 0.0 ? -kFlattest : kFlattest;
+  double zMin = 1e300, zMax = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const double x = centreWorld.x + ((i & 1) ? radius : -radius);
+    const double y = centreWorld.y + ((i & 2) ? radius : -radius);
+    const double h = (i & 4) ? static_cast<double>(yMax) : static_cast<double>(yMin);
+    const double z = (h - static_cast<double>(rot[1][0]) * x - static_cast<double>(rot[1][1]) * y) / dz;
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  // From the world's light space to this view's: the origin's offset and the view's own translation.
+  const double shift = static_cast<double>(view[3][2]) - originLs.z;
+  const float nearZ = static_cast<float>(zMax + shift), farZ = static_cast<float>(zMin + shift);
   const float r = static_cast<float>(radius);
-  return glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -z.y - 1.0f, -z.x + 1.0f) * view;
+  return glm::ortho(c.x - r, c.x + r, c.y - r, c.y + r, -nearZ - 1.0f, -farZ + 1.0f) * view;
 }
 
 }  // namespace scene

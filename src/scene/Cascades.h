@@ -53,11 +53,12 @@ glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const glm::vec3& eye, const g
 // The sun's light-space matrix for a single map that holds every point within `reach` of the eye,
 // wherever the camera looks: a square window of half-side reach * 16 / 15 whose centre is snapped to
 // steps of 1/16 of the window (whole texels of any map whose size is a multiple of 16, on the
-// world's grid), deep enough for every caster within reach + casterReach of the eye between
-// heights yMin and yMax. The matrix stays the same, bit for bit, while the eye walks within a step,
-// so a map of what does not move (the terrain) can be kept across frames (render/ShadowPass.cpp).
-glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float casterReach, float yMin,
-                          float yMax, const glm::dvec3& origin = glm::dvec3(0.0));
+// world's grid), deep enough for the window's whole column between the heights yMin and yMax (every
+// caster whose shadow can fall in the window). The matrix depends on the snapped window alone: it
+// stays the same, bit for bit, while the eye walks within a step, so a map of what does not move
+// (the terrain) can be kept across frames (render/ShadowPass.cpp).
+glm::mat4 fitSunAroundEye(const glm::vec3& lightDir, const glm::vec3& eye, float reach, float yMin, float yMax,
+                          const glm::dvec3& origin = glm::dvec3(0.0));
 
 // The width of the cross-fade band at the far end of a cascade [nearDist, farDist] (metres).
 inline float cascadeBlendBand(float nearDist, float farDist) { return 0.12f * (farDist - nearDist); }

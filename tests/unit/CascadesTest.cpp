@@ -139,11 +139,11 @@ TEST(Cascades, FittedWindowHoldsItsSlice) {
 }
 
 TEST(Cascades, WindowAroundTheEyeHoldsEverythingWithinReach) {
-  const float reach = 70.0f, casterReach = 250.0f;
+  const float reach = 70.0f, yMin = -4.0f, yMax = 8.0f;
   for (const glm::vec3 sun : {glm::normalize(glm::vec3(0.5f, 0.35f, -0.6f)), glm::normalize(glm::vec3(-0.2f, 0.9f, 0.1f)),
                               glm::normalize(glm::vec3(0.0f, 0.08f, 1.0f))})
     for (const glm::vec3 eye : {glm::vec3(0, 1.7f, 0), glm::vec3(4.3f, 2.0f, -9.1f), glm::vec3(-37.5f, 5.0f, 61.25f)}) {
-      const glm::mat4 m = fitSunAroundEye(sun, eye, reach, casterReach, -4.0f, 8.0f);
+      const glm::mat4 m = fitSunAroundEye(sun, eye, reach, yMin, yMax);
       for (int a = 0; a < 36; ++a)
         for (float elevation : {-0.2f, 0.0f, 0.3f}) {
           // Points at the reach in every direction, and the ground on the way to them.
@@ -154,11 +154,13 @@ TEST(Cascades, WindowAroundTheEyeHoldsEverythingWithinReach) {
             const glm::vec4 ndc = m * glm::vec4(p, 1.0f);
             EXPECT_LE(std::abs(ndc.x), 1.0f) << "point at " << d << " m, yaw " << 10 * a;
             EXPECT_LE(std::abs(ndc.y), 1.0f) << "point at " << d << " m, yaw " << 10 * a;
-            if (p.y >= -4.0f && p.y <= 8.0f) EXPECT_LE(std::abs(ndc.z), 1.0f);
+            if (p.y < yMin || p.y > yMax) continue;
+            EXPECT_LE(std::abs(ndc.z), 1.0f);
+            // The highest caster that can shade it: up the ray towards the sun, as high as yMax
+            // (a hill 2 to 21 m up: 25 to 250 m away at these suns).
+            const glm::vec3 caster = p + sun * ((yMax - p.y) / sun.y);
+            EXPECT_LE(std::abs((m * glm::vec4(caster, 1.0f)).z), 1.0f) << "caster " << glm::length(caster - p) << " m away";
           }
-          // Hills towards the sun within the casters' reach are inside the depth range.
-          const glm::vec3 caster(eye.x + sun.x * 200.0f, 8.0f, eye.z + sun.z * 200.0f);
-          EXPECT_LE(std::abs((m * glm::vec4(caster, 1.0f)).z), 1.0f);
         }
     }
 }
@@ -166,22 +168,25 @@ TEST(Cascades, WindowAroundTheEyeHoldsEverythingWithinReach) {
 TEST(Cascades, WindowAroundTheEyeStaysPutWithinAStepAndMovesByWholeTexels) {
   const glm::vec3 sun = glm::normalize(glm::vec3(0.5f, 0.35f, -0.6f));
   const int res = 2048;
-  glm::mat4 prev = fitSunAroundEye(sun, {0, 1.7f, 0}, 70.0f, 250.0f, -4.0f, 8.0f);
+  glm::mat4 prev = fitSunAroundEye(sun, {0, 1.7f, 0}, 70.0f, -4.0f, 8.0f);
   int changes = 0;
-  // 60 m in 1 cm steps: the window (149 m wide) steps every 9.3 m or so along each light axis.
+  // 60 m in 1 cm steps: the window (149 m wide) steps every 9.3 m along each light axis.
   for (int i = 1; i <= 6000; ++i) {
     const glm::vec3 eye(0.008f * i, 1.7f + 0.3f * std::sin(0.01f * i), -0.006f * i);
-    const glm::mat4 m = fitSunAroundEye(sun, eye, 70.0f, 250.0f, -4.0f, 8.0f);
+    const glm::mat4 m = fitSunAroundEye(sun, eye, 70.0f, -4.0f, 8.0f);
     if (m == prev) continue;
     ++changes;
     EXPECT_FLOAT_EQ(m[0][0], prev[0][0]);  // the same size
     const glm::vec2 steps = (originNdc(m) - originNdc(prev)) * (res * 0.5f);
     EXPECT_NEAR(steps.x, std::round(steps.x), 2e-2f) << "step " << i;
     EXPECT_NEAR(steps.y, std::round(steps.y), 2e-2f) << "step " << i;
+    // The depth range belongs to the window: the matrix changes only when the window steps.
+    EXPECT_GE(std::abs(std::round(steps.x)) + std::abs(std::round(steps.y)), 128.0f) << "step " << i;
     prev = m;
   }
-  EXPECT_GT(changes, 3) << "the window follows the walker";
-  EXPECT_LT(changes, 40) << "... but only step by step, so the terrain's map can be kept";
+  // The walk crosses about 2.5 steps of the window's grid (it runs mostly along the light's y).
+  EXPECT_GE(changes, 2) << "the window follows the walker";
+  EXPECT_LE(changes, 5) << "... but only step by step, so the terrain's map can be kept";
 }
 
 TEST(Cascades, WindowAroundTheEyeIsTheSameInTheWorldWhateverTheOrigin) {
@@ -192,7 +197,7 @@ TEST(Cascades, WindowAroundTheEyeIsTheSameInTheWorldWhateverTheOrigin) {
   for (int k = 0; k < 3; ++k) {
     const glm::dvec3 origin = k == 0 ? glm::dvec3(10240.0, 0.0, -5504.0) : k == 1 ? glm::dvec3(10176.0, 0.0, -5568.0)
                                                                           : glm::dvec3(10304.0, 0.0, -5440.0);
-    const glm::mat4 m = fitSunAroundEye(sun, glm::vec3(eyeWorld - origin), 70.0f, 250.0f, -4.0f, 8.0f, origin);
+    const glm::mat4 m = fitSunAroundEye(sun, glm::vec3(eyeWorld - origin), 70.0f, -4.0f, 8.0f, origin);
     const glm::vec4 ndc = m * glm::vec4(glm::vec3(worldPoint - origin), 1.0f);
     if (k == 0) first = ndc;
     EXPECT_NEAR(ndc.x, first.x, 1e-4f) << "origin " << k;
