@@ -190,8 +190,10 @@ bool App::frame(const FrameInput& in) {
   renderer_.beginUiFrame();
   ImGui::NewFrame();
   if (settings_.ui) {
-    const bool due = in.seconds - readoutSeconds_ >= kReadoutSeconds &&
-                     (stats_.frame >= readoutFrame_ + kReadoutFrames || readoutSeconds_ < -1.0e29);
+    // The first readout with a frame time in it comes at once, not a refresh later.
+    const bool first = readout_.frameMs <= 0.0f && stats_.frameMs > 0.0f;
+    const bool due = first || (in.seconds - readoutSeconds_ >= kReadoutSeconds &&
+                               (stats_.frame >= readoutFrame_ + kReadoutFrames || readoutSeconds_ < -1.0e29));
     if (settings_.legacyPasses || due) {
       readoutSeconds_ = in.seconds;
       readoutFrame_ = stats_.frame;

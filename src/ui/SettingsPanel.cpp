@@ -65,10 +65,17 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   }
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
               static_cast<unsigned long long>(view.verticesDrawn));
-  if (view.gpuTimers)
-    ImGui::Text("GPU ms: shadow %.1f  G-buffer %.1f\n        lighting %.1f  post %.1f  UI %.1f",
-                std::max(view.gpuMs[0], 0.0f), std::max(view.gpuMs[1], 0.0f), std::max(view.gpuMs[2], 0.0f),
-                std::max(view.gpuMs[4], 0.0f), std::max(view.gpuMs[3], 0.0f));
+  if (view.gpuTimers) {
+    // A pass not measured yet (the timers answer a few frames late) shows a dash.
+    char ms[5][16];
+    const int order[5] = {0, 1, 2, 4, 3};  // shadow, G-buffer, lighting, post, UI
+    for (int i = 0; i < 5; ++i) {
+      const float v = view.gpuMs[order[i]];
+      if (v < 0.0f) std::snprintf(ms[i], sizeof ms[i], "-");
+      else std::snprintf(ms[i], sizeof ms[i], "%.1f", v);
+    }
+    ImGui::Text("GPU ms: shadow %s  G-buffer %s\n        lighting %s  post %s  UI %s", ms[0], ms[1], ms[2], ms[3], ms[4]);
+  }
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
   const double walked = std::sqrt(view.x * view.x + view.z * view.z);
   ImGui::Text("At x %.0f m, z %.0f m (%.2f km out)%s", view.x, view.z, walked / 1000.0,
