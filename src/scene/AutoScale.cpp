@@ -138,9 +138,11 @@ bool AutoScale::update(float frameMs) {
   } else if (smoothedMs_ < goalMs_ * (1.0f - config_.band)) {
     over_ = inBand_ = 0;
     if (++under_ >= settle) {
-      if (raised) {
-        // Well under a goal that was raised for lack of reach: the view got cheaper. The real
-        // target again, and a new model from what follows.
+      if (raised && smoothedMs_ < goalMs_ * (1.0f - 2.0f * config_.band)) {
+        // Far under a goal that was raised for lack of reach (twice the band): the view got
+        // cheaper. The real target again, and a new model from what follows. Just under the band
+        // is noise around a frame that hardly follows the scale: dropping the goal there would
+        // start the climb down to the floor and the jump back up again.
         goalMs_ = target;
         haveModel_ = false;
         points_ = 0;

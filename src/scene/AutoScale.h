@@ -17,8 +17,8 @@
 // through the settled frame times of the last three scales it left, and when that model says the
 // target is out of reach (measured at the lowest scale, or predicted from scales at least twice the
 // pixels apart), it aims instead for a frame at most `band` slower than the lowest scale's: the
-// scale climbs back to where it still buys frame time. A cheaper view, seen as frames well under
-// that goal, brings the real target back.
+// scale climbs back to where it still buys frame time. A cheaper view, seen as frames under that
+// goal by twice the band (less is noise on such a machine), brings the real target back.
 #pragma once
 
 #include <cstdint>

@@ -152,7 +152,10 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
       // the frame time may not (measured once here: 685 ms at scale 1, 1308 ms at 0.25): then only
       // the absence of oscillation is checked, and the unit tests (AutoScaleTest) hold the rest.
-      if (range.bottom < 0.8 * range.top) {
+      // The scale must move only where the top of the range is clearly outside the controller's
+      // band (15 %) around the target, the geometric mean: top / target = sqrt(top / bottom) > 1.15
+      // needs bottom < 0.756 top; 0.7 leaves a margin.
+      if (range.bottom < 0.7 * range.top) {
         assert.ok(r.s1.renderScale > range.level.minAutoScale && r.s1.renderScale < range.level.renderScale,
           `between the ends of the range (${r.s1.renderScale})`);
         assert.ok(within >= 0.6, `${(within * 100).toFixed(0)} % of the frames within 20 % of ${targetMs.toFixed(1)} ms`);

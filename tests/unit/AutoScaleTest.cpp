@@ -96,6 +96,23 @@ TEST(AutoScale, ASoftwareRasterizerKeepsItsResolution) {
   EXPECT_EQ(run(a, cost, 2000, 600).changes, 0u);
 }
 
+TEST(AutoScale, AFrameThatHardlyFollowsTheScaleDoesNotCycleOnASwayingMachine) {
+  // A software rasterizer on a shared machine: the frame is mostly fixed cost (135 ms, 150 at full
+  // scale) and the machine's speed sways by 12 % over 300 frames. The target (118 ms) is out of
+  // reach, so the goal is raised and the scale kept high; the sway must not read as a cheaper view
+  // each time it dips (that dropped the goal, sent the scale down to the floor and back up).
+  AutoScale a;
+  a.reset(config(118.0f, 0.25f, 1.0f), 1.0f);
+  const CostModel base{135.0f, 15.0f};
+  const auto swaying = [&](float scale, int frame) {
+    return base(scale, frame) * (1.0f + 0.12f * std::sin(6.2831853f * static_cast<float>(frame) / 300.0f));
+  };
+  run(a, swaying, 900);
+  EXPECT_GT(a.goalMs(), 118.0f);
+  const RunResult held = run(a, swaying, 1800, 900);
+  EXPECT_LE(held.changes, 2u) << "scale " << a.scale() << ", goal " << a.goalMs();
+}
+
 TEST(AutoScale, ASlowMachineIsBackAtItsResolutionWithinSeconds) {
   // Two frames a second (the page's low level on this machine: about 500 ms at 480x270), almost
   // all of it fixed cost. The visitor must not watch a blurred meadow for half a minute.
