@@ -69,6 +69,7 @@ add_library(grass_scene STATIC
   src/scene/Terrain.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
+  src/scene/Controls.cpp
   src/scene/Materials.cpp
   src/scene/Culling.cpp
   src/scene/GrassLod.cpp
@@ -154,6 +155,7 @@ else()
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
+      tests/unit/ControlsTest.cpp
       tests/unit/MaterialsTest.cpp
       tests/unit/MipChainTest.cpp
       tests/unit/LodCullingTest.cpp

@@ -7,7 +7,8 @@
 set(WEB_EXPORTS
   _main _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
   _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
-  _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at _grass_frame_times _grass_gl_errors _grass_memory _grass_probe)
+  _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at _grass_frame_times _grass_gl_errors _grass_memory _grass_probe
+  _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   if (cmd.camera) application->setCamera(*cmd.camera);
   if (cmd.time) application->freeze(*cmd.time);
   application->setEagerShaders(cmd.eagerShaders);
+  application->setTouchUi(cmd.touch);
   application->setCameraPath(cmd.walkPath     ? app::App::CameraPath::Walk
                              : cmd.cameraPath ? app::App::CameraPath::Circle
                                               : app::App::CameraPath::None);

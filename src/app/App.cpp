@@ -64,9 +64,20 @@ void App::setUiScale(float scale) {
   scale = std::clamp(scale, 0.5f, 4.0f);
   if (scale == uiScale_) return;
   uiScale_ = scale;
-  ui::SettingsPanel::applyStyle(scale);
+  ui::SettingsPanel::applyStyle(scale, touchUi_);
   renderer_.uiFontsChanged();
 }
+
+void App::setTouchUi(bool touch) {
+  if (touch == touchUi_) return;
+  touchUi_ = touch;
+  if (uiScale_ > 0.0f && ImGui::GetCurrentContext()) {
+    ui::SettingsPanel::applyStyle(uiScale_, touchUi_);
+    renderer_.uiFontsChanged();
+  }
+}
+
+bool App::uiCovers(float x, float y) const { return settings_.ui && ui::SettingsPanel::covers(x, y); }
 
 void App::syncScene() {
   const bool seedChanged = settings_.seed != built_.seed;
@@ -180,9 +191,12 @@ bool App::frame(const FrameInput& in) {
 
   if (!graphicsReady_) return false;  // the context is lost: nothing to draw with until it is restored
 
-  // Input: look and walk.
-  if (in.cursorLocked) camera_.look(in.lookDx, in.lookDy, settings_.mouseSensitivity);
-  camera_.walk(in.move, dt, *terrain_, walkArea());
+  // Input: every device meets in one mapping (scene/Controls.h), then the camera turns and walks.
+  scene::DeviceInput devices = in.devices;
+  if (!in.cursorLocked) devices.mouseDx = devices.mouseDy = 0.0f;
+  const scene::ControlOutput control = scene::mapControls(devices, dt, settings_.mouseSensitivity);
+  camera_.turn(control.yawDegrees, control.pitchDegrees);
+  camera_.walk(control.move, dt, *terrain_, walkArea());
   if (cameraPath_ == CameraPath::Circle) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
   if (cameraPath_ == CameraPath::Walk) camera_.setPose(scene::walkingPose(pathFrame_++, *terrain_));
 
@@ -211,6 +225,8 @@ bool App::frame(const FrameInput& in) {
     view.renderer = renderer_.rendererName();
     view.error = errorText();
     view.cursorLocked = in.cursorLocked;
+    view.touch = in.touch;
+    view.gamepad = in.devices.gamepad.connected;
     view.x = camera_.pose.x;
     view.z = camera_.pose.z;
     view.endless = !settings_.reference;
@@ -223,6 +239,13 @@ bool App::frame(const FrameInput& in) {
     }
   }
   syncScene();
+  // What the settings were when the first frame was drawn (defaults, stored and URL settings) is
+  // the starting point; changes from then on move the version.
+  if (stats_.frame == 0) versioned_ = settings_;
+  if (!(settings_ == versioned_)) {
+    versioned_ = settings_;
+    ++settingsVersion_;
+  }
 
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
   // The scene resolution: the output size x renderScale (or the auto scale), within what a texture

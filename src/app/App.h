@@ -7,6 +7,7 @@
 #include "scene/AutoScale.h"
 #include "scene/Camera.h"
 #include "scene/Clipmap.h"
+#include "scene/Controls.h"
 #include "scene/GrassField.h"
 #include "scene/Meadow.h"
 #include "scene/Settings.h"
@@ -23,9 +24,12 @@ namespace app {
 struct FrameInput {
   int width = 1, height = 1;  // framebuffer pixels
   double seconds = 0.0;       // monotonic wall clock
-  scene::MoveInput move;
-  float lookDx = 0.0f, lookDy = 0.0f;  // pixels of mouse motion while the cursor is locked
+  // Every device's state this frame, as the platform translated it; scene::mapControls decides
+  // what it means. Mouse motion counts only while the cursor is locked (or dragging).
+  scene::DeviceInput devices;
   bool cursorLocked = false;
+  // How the panel's hint names the controls: a touch screen, a gamepad connected.
+  bool touch = false;
 };
 
 struct FrameStats {
@@ -55,6 +59,19 @@ class App {
   bool graphicsReady() const { return graphicsReady_; }
   // Interface scale (device pixel ratio): style sizes and the font atlas follow it.
   void setUiScale(float scale);
+  // The interface sized for fingers (ui::SettingsPanel::applyStyle's touch style); before the first
+  // frame, the panel also starts folded.
+  void setTouchUi(bool touch);
+  bool touchUi() const { return touchUi_; }
+  // Whether a point (interface pixels) is on the interface drawn last frame (a tap there is the
+  // panel's, not a look or a walk); the interface's windows and controls as JSON in CSS pixels.
+  bool uiCovers(float x, float y) const;
+  std::string uiLayoutJson(float pixelsPerCss) const { return panel_.layoutJson(pixelsPerCss); }
+  // Whether the panel is folded to its button, or hidden (ui=false).
+  bool panelFolded() const { return !settings_.ui || panel_.folded(); }
+  // Counts the frames at which the settings changed (the panel, the automation, a reset): the page
+  // stores them when it moves.
+  std::uint64_t settingsVersion() const { return settingsVersion_; }
   int maxFramebufferSize() const { return renderer_.maxFramebufferSize(); }
 
   // Draws a frame; false when nothing was drawn (the context is lost, or the first frame's shader
@@ -154,6 +171,9 @@ class App {
   double readoutSeconds_ = -1.0e30;
   std::uint64_t readoutFrame_ = 0;
   float uiScale_ = 0.0f;
+  bool touchUi_ = false;
+  std::uint64_t settingsVersion_ = 0;
+  scene::Settings versioned_;  // the settings when settingsVersion_ last moved
 };
 
 }  // namespace app

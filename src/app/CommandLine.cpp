@@ -62,6 +62,8 @@ const char* usageText() {
          "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
+         "  --touch               size the interface for fingers; the panel starts folded (the page\n"
+         "                        passes it on touch screens)\n"
          "  --help                this text\n";
 }
 
@@ -81,6 +83,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--benchmark") out.benchmark = true;
     else if (a == "--camera-path") out.cameraPath = true;
     else if (a == "--walk-path") out.walkPath = true;
+    else if (a == "--touch") out.touch = true;
     else if (a == "--shaders") {
       if (!value(v)) return false;
       if (v != "lazy" && v != "eager") {

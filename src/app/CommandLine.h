@@ -23,6 +23,7 @@ struct CommandLine {
   bool cameraPath = false;           // --camera-path: follow the benchmark's camera path (a circle)
   bool walkPath = false;             // --walk-path: the benchmark's straight run east (scene::walkingPose)
   bool eagerShaders = false;         // --shaders eager: build every shader program up front (default lazy)
+  bool touch = false;                // --touch: the interface sized for fingers, the panel starting folded
   struct TimedSet {
     int frame;
     std::string pair;  // name=value

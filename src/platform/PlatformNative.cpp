@@ -1,7 +1,9 @@
 // The desktop platform: a GLFW window with an OpenGL ES 3.0 context (Mesa or the driver provides
 // it), the same GL calls and shaders as WebGL2. Owns the `while` loop, keyboard (GLFW keys are
-// physical positions, so AZERTY walks too), mouse look with a disabled cursor, and the
-// --frames/--screenshot/--stats automation. ImGui's GLFW backend lives here.
+// physical positions, so AZERTY walks too), mouse look with a disabled cursor, gamepads (GLFW's
+// gamepad state, plugged in and out at any time), and the --frames/--screenshot/--stats
+// automation. ImGui's GLFW backend lives here. Every device is translated into
+// scene::DeviceInput; scene/Controls.h decides what it means.
 #include "platform/Platform.h"
 
 #include "platform/ImageWriter.h"
@@ -68,6 +70,41 @@ void terminateGlfw() {
   glfwTerminate();
 }
 
+// The first joystick GLFW knows as a gamepad (SDL's controller database maps it to the standard
+// layout), translated into the W3C standard mapping's terms. Says when one comes or goes.
+class GamepadPoll {
+ public:
+  scene::GamepadState poll() {
+    scene::GamepadState pad;
+    int found = -1;
+    GLFWgamepadstate st;
+    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST && found < 0; ++j)
+      if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) found = j;
+    if (found != current_) {
+      if (found >= 0) {
+        const char* name = glfwGetGamepadName(found);
+        std::fprintf(stderr, "grass: gamepad connected: %s (left stick walks, right stick looks, LB/RB runs)\n",
+                     name ? name : "unnamed");
+      } else {
+        std::fprintf(stderr, "grass: gamepad disconnected\n");
+      }
+      current_ = found;
+    }
+    if (found < 0) return pad;
+    pad.connected = true;
+    pad.leftStick = {st.axes[GLFW_GAMEPAD_AXIS_LEFT_X], st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y]};
+    pad.rightStick = {st.axes[GLFW_GAMEPAD_AXIS_RIGHT_X], st.axes[GLFW_GAMEPAD_AXIS_RIGHT_Y]};
+    pad.leftShoulder = st.buttons[GLFW_GAMEPAD_BUTTON_LEFT_BUMPER] == GLFW_PRESS;
+    pad.rightShoulder = st.buttons[GLFW_GAMEPAD_BUTTON_RIGHT_BUMPER] == GLFW_PRESS;
+    pad.leftStickClick = st.buttons[GLFW_GAMEPAD_BUTTON_LEFT_THUMB] == GLFW_PRESS;
+    pad.rightStickClick = st.buttons[GLFW_GAMEPAD_BUTTON_RIGHT_THUMB] == GLFW_PRESS;
+    return pad;
+  }
+
+ private:
+  int current_ = -1;
+};
+
 struct KeyEdge {
   bool down = false;
   bool pressed(GLFWwindow* w, int key) {
@@ -119,6 +156,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   double lastX = 0, lastY = 0;
   glfwGetCursorPos(window, &lastX, &lastY);
   KeyEdge fKey;
+  GamepadPoll gamepad;
 
   int exitCode = 0;
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
@@ -136,10 +174,13 @@ int run(app::App& app, const app::CommandLine& cmd) {
         glfwGetCursorPos(window, &lastX, &lastY);
       }
       auto key = [&](int a, int b) { return glfwGetKey(window, a) == GLFW_PRESS || glfwGetKey(window, b) == GLFW_PRESS; };
-      in.move.forward = (key(GLFW_KEY_W, GLFW_KEY_UP) ? 1.0f : 0.0f) - (key(GLFW_KEY_S, GLFW_KEY_DOWN) ? 1.0f : 0.0f);
-      in.move.right = (key(GLFW_KEY_D, GLFW_KEY_RIGHT) ? 1.0f : 0.0f) - (key(GLFW_KEY_A, GLFW_KEY_LEFT) ? 1.0f : 0.0f);
-      in.move.fast = key(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+      in.devices.forward = key(GLFW_KEY_W, GLFW_KEY_UP);
+      in.devices.back = key(GLFW_KEY_S, GLFW_KEY_DOWN);
+      in.devices.right = key(GLFW_KEY_D, GLFW_KEY_RIGHT);
+      in.devices.left = key(GLFW_KEY_A, GLFW_KEY_LEFT);
+      in.devices.run = key(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
     }
+    in.devices.gamepad = gamepad.poll();
     if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS && locked) {
       locked = false;
       glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_NORMAL);
@@ -147,8 +188,8 @@ int run(app::App& app, const app::CommandLine& cmd) {
     double x, y;
     glfwGetCursorPos(window, &x, &y);
     if (locked) {
-      in.lookDx = static_cast<float>(x - lastX);
-      in.lookDy = static_cast<float>(y - lastY);
+      in.devices.mouseDx = static_cast<float>(x - lastX);
+      in.devices.mouseDy = static_cast<float>(y - lastY);
     }
     lastX = x;
     lastY = y;

@@ -1,8 +1,11 @@
 // The browser platform: Emscripten's GLFW port with a WebGL2 context on <canvas id="canvas">, the
 // frame driven by emscripten_set_main_loop (requestAnimationFrame). Keyboard movement follows
-// KeyboardEvent.code (physical keys: AZERTY walks too), the mouse looks under pointer lock, and the
-// canvas follows its CSS size times the device pixel ratio. The C functions at the end are what
-// web/app.js calls to implement window.grass.
+// KeyboardEvent.code (physical keys: AZERTY walks too), the mouse looks under pointer lock, gamepads
+// are polled through the Gamepad API, and the canvas follows its CSS size times the device pixel
+// ratio. Pointers that are not locked (mouse, pen and touch alike) arrive from web/input.js, which
+// translates Pointer Events: the touch stick's push, look drags, and the pointer the interface
+// follows. Everything lands in scene::DeviceInput; scene/Controls.h decides what it means. The C
+// functions at the end are what web/app.js and web/input.js call.
 #include "platform/Platform.h"
 
 #include "gfx/Gl.h"
@@ -17,6 +20,7 @@
 #include <imgui_impl_glfw.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,9 +39,22 @@ struct WebState {
   app::App* app = nullptr;
   GLFWwindow* window = nullptr;
   std::set<std::string> keys;  // KeyboardEvent.code of keys held down
-  float lookDx = 0, lookDy = 0;
+  float lookDx = 0, lookDy = 0;          // mouse motion under pointer lock
+  float dragDx = 0, dragDy = 0;          // a mouse drag on the scene without the lock (web/input.js)
+  float touchDx = 0, touchDy = 0;        // look drags of fingers and pens, CSS pixels
+  float stickX = 0, stickY = 0;          // the touch stick's push
   bool locked = false;
   bool dragging = false;  // left button held on the scene: look without pointer lock
+  // The pointer the interface follows (CSS pixels): the mouse's hover and press, or a finger that
+  // landed on the panel. `pressed` holds a press until a frame has seen it (a tap may go down and
+  // up between two frames); `leave` drops a finger's position once its release was seen.
+  struct {
+    float x = 0, y = 0;
+    bool present = false, down = false, pressed = false, leave = false;
+  } ui;
+  float cssToPixels = 1.0f;  // canvas pixels per CSS pixel, last frame
+  bool gamepadConnected = false;
+  int panelFolded = -1;  // as last told to the page
   int width = 0, height = 0;
   std::uint64_t frame = 0;
   bool benchmark = false;
@@ -81,32 +98,42 @@ EM_BOOL onBlur(int, const EmscriptenFocusEvent*, void*) {
 }
 
 EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
-  // Under pointer lock, or dragging where the browser refuses the lock (embedded frames, some
-  // kiosks and headless browsers).
-  if (g.locked || g.dragging) {
+  // Under pointer lock the motion comes as mouse events; unlocked drags come from web/input.js.
+  if (g.locked) {
     g.lookDx += static_cast<float>(e->movementX);
     g.lookDy += static_cast<float>(e->movementY);
   }
   return EM_FALSE;
 }
 
-EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
-  if (!g.locked && e->button == 0 && !(ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse)) {
-    g.dragging = true;
-    emscripten_request_pointerlock("#canvas", 1);
+// The first gamepad the Gamepad API lists, in its standard mapping (a pad the browser does not
+// map is read the same way: most report their sticks as axes 0-3).
+scene::GamepadState pollGamepad() {
+  scene::GamepadState pad;
+  if (emscripten_sample_gamepad_data() != EMSCRIPTEN_RESULT_SUCCESS) return pad;
+  const int n = std::min(emscripten_get_num_gamepads(), 8);
+  EmscriptenGamepadEvent st;
+  for (int i = 0; i < n; ++i) {
+    if (emscripten_get_gamepad_status(i, &st) != EMSCRIPTEN_RESULT_SUCCESS || !st.connected || st.numAxes < 2) continue;
+    auto axis = [&](int a) { return a < st.numAxes && std::isfinite(st.axis[a]) ? static_cast<float>(st.axis[a]) : 0.0f; };
+    auto button = [&](int b) { return b < st.numButtons && (st.digitalButton[b] || st.analogButton[b] > 0.5); };
+    pad.connected = true;
+    pad.leftStick = {axis(0), axis(1)};
+    pad.rightStick = {axis(2), axis(3)};
+    pad.leftShoulder = button(4);
+    pad.rightShoulder = button(5);
+    pad.leftStickClick = button(10);
+    pad.rightStickClick = button(11);
+    break;
   }
-  return EM_FALSE;
-}
-
-EM_BOOL onMouseUp(int, const EmscriptenMouseEvent* e, void*) {
-  if (e->button == 0) g.dragging = false;
-  return EM_FALSE;
+  return pad;
 }
 
 EM_BOOL onPointerLock(int, const EmscriptenPointerlockChangeEvent* e, void*) {
   g.locked = e->isActive;
   g.dragging = false;
   g.lookDx = g.lookDy = 0;
+  g.dragDx = g.dragDy = 0;
   EM_ASM({ if (Module.onPointerLock) Module.onPointerLock($0); }, e->isActive ? 1 : 0);
   return EM_FALSE;
 }
@@ -146,6 +173,7 @@ void frame(void*) {
   const int maxSize = g.app->maxFramebufferSize();
   int w = std::clamp(static_cast<int>(std::lround(cssW * ratio)), 1, maxSize);
   int h = std::clamp(static_cast<int>(std::lround(cssH * ratio)), 1, maxSize);
+  g.cssToPixels = cssW > 0.0 ? static_cast<float>(w / cssW) : ratio;
   if (w != g.width || h != g.height) {
     // Not glfwSetWindowSize: Emscripten's GLFW turns a window the size of the screen into a
     // fullscreen request. This sets the canvas and tells GLFW through its resize listener.
@@ -158,17 +186,42 @@ void frame(void*) {
   }
 
   ImGui_ImplGlfw_NewFrame();
+  {
+    // The interface follows web/input.js's pointer rather than GLFW's, which knows no touch: a
+    // finger's position arrives with its press, in the same frame, so a tap lands where it is aimed.
+    ImGuiIO& io = ImGui::GetIO();
+    if (g.ui.present && !g.locked) io.MousePos = ImVec2(g.ui.x * g.cssToPixels, g.ui.y * g.cssToPixels);
+    else io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    io.MouseDown[0] = !g.locked && (g.ui.down || g.ui.pressed);
+    g.ui.pressed = false;
+    if (g.ui.leave && !g.ui.down) {
+      g.ui.present = false;
+      g.ui.leave = false;
+    }
+  }
   app::FrameInput in;
   in.width = w;
   in.height = h;
   in.seconds = emscripten_get_now() / 1000.0;
-  in.move.forward = (held("KeyW", "ArrowUp") ? 1.0f : 0.0f) - (held("KeyS", "ArrowDown") ? 1.0f : 0.0f);
-  in.move.right = (held("KeyD", "ArrowRight") ? 1.0f : 0.0f) - (held("KeyA", "ArrowLeft") ? 1.0f : 0.0f);
-  in.move.fast = held("ShiftLeft", "ShiftRight");
-  in.lookDx = g.lookDx;
-  in.lookDy = g.lookDy;
+  in.devices.forward = held("KeyW", "ArrowUp");
+  in.devices.back = held("KeyS", "ArrowDown");
+  in.devices.right = held("KeyD", "ArrowRight");
+  in.devices.left = held("KeyA", "ArrowLeft");
+  in.devices.run = held("ShiftLeft", "ShiftRight");
+  in.devices.mouseDx = g.lookDx + g.dragDx;
+  in.devices.mouseDy = g.lookDy + g.dragDy;
+  in.devices.touchDx = g.touchDx;
+  in.devices.touchDy = g.touchDy;
+  in.devices.stick = {g.stickX, g.stickY};
+  in.devices.gamepad = pollGamepad();
   in.cursorLocked = g.locked || g.dragging;
-  g.lookDx = g.lookDy = 0;
+  in.touch = g.app->touchUi();
+  g.lookDx = g.lookDy = g.dragDx = g.dragDy = g.touchDx = g.touchDy = 0;
+  if (in.devices.gamepad.connected != g.gamepadConnected) {
+    g.gamepadConnected = in.devices.gamepad.connected;
+    EM_ASM({ if (Module.onGamepad) Module.onGamepad($0); }, g.gamepadConnected ? 1 : 0);
+  }
+  const std::uint64_t settingsBefore = g.app->settingsVersion();
 
   if (!g.app->frame(in)) return;  // nothing drawn yet: the page keeps its status ('Preparing shaders')
   if (g.frame == 0 && !g.app->shaderError().empty()) {
@@ -187,6 +240,12 @@ void frame(void*) {
     if (g.probing && g.busyMs.size() < 1024) g.busyMs.push_back(static_cast<float>(emscripten_get_now() - start));
   }
   ++g.frame;
+  if (const int folded = g.app->panelFolded() ? 1 : 0; folded != g.panelFolded) {
+    g.panelFolded = folded;
+    EM_ASM({ if (Module.onPanel) Module.onPanel($0); }, folded);
+  }
+  // A changed setting is stored by the page at once (web/storage.js), not on a timer.
+  if (g.app->settingsVersion() != settingsBefore) EM_ASM({ if (Module.onSettingsChanged) Module.onSettingsChanged(); });
   EM_ASM({ if (Module.onFrame) Module.onFrame($0); }, static_cast<double>(g.frame));
 }
 
@@ -236,8 +295,6 @@ int run(app::App& app, const app::CommandLine& cmd) {
   emscripten_set_keyup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onKey);
   emscripten_set_blur_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onBlur);
   emscripten_set_mousemove_callback("#canvas", nullptr, EM_TRUE, onMouseMove);
-  emscripten_set_mousedown_callback("#canvas", nullptr, EM_TRUE, onMouseDown);
-  emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onMouseUp);
   emscripten_set_pointerlockchange_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, EM_TRUE, onPointerLock);
   emscripten_set_webglcontextlost_callback("#canvas", nullptr, EM_TRUE, onContextLost);
   emscripten_set_webglcontextrestored_callback("#canvas", nullptr, EM_TRUE, onContextRestored);
@@ -260,6 +317,49 @@ app::App& theApp() { return *platform::g.app; }
 }  // namespace
 
 extern "C" {
+
+// --- input from web/input.js (Pointer Events), CSS pixels ----------------------------------------
+
+// A look drag: kind 0 a mouse drag on the scene without pointer lock, 1 a finger or a pen.
+EMSCRIPTEN_KEEPALIVE void grass_input_look(int kind, double dx, double dy) {
+  if (!std::isfinite(dx) || !std::isfinite(dy)) return;
+  if (kind == 0) {
+    platform::g.dragDx += static_cast<float>(dx);
+    platform::g.dragDy += static_cast<float>(dy);
+  } else {
+    platform::g.touchDx += static_cast<float>(dx);
+    platform::g.touchDy += static_cast<float>(dy);
+  }
+}
+// Whether a mouse drag-look is under way (the panel's hint; mouse drags count only then).
+EMSCRIPTEN_KEEPALIVE void grass_input_drag(int on) { platform::g.dragging = on != 0; }
+// The touch stick's push (x right, y forward, 1 at the rim); 0, 0 when the thumb lifts.
+EMSCRIPTEN_KEEPALIVE void grass_input_stick(double x, double y) {
+  const bool ok = std::isfinite(x) && std::isfinite(y);
+  platform::g.stickX = ok ? static_cast<float>(std::clamp(x, -4.0, 4.0)) : 0.0f;
+  platform::g.stickY = ok ? static_cast<float>(std::clamp(y, -4.0, 4.0)) : 0.0f;
+}
+// The pointer the interface follows: present 0 when it left (or a touch ended: then `down` 0 and
+// `present` 1, and the position is dropped after the release was seen, `touch` 1).
+EMSCRIPTEN_KEEPALIVE void grass_input_ui(double x, double y, int down, int present, int touch) {
+  auto& ui = platform::g.ui;
+  if (std::isfinite(x) && std::isfinite(y)) {
+    ui.x = static_cast<float>(x);
+    ui.y = static_cast<float>(y);
+  }
+  if (down && !ui.down) ui.pressed = true;
+  ui.down = down != 0;
+  ui.present = present != 0;
+  ui.leave = touch != 0 && !down;
+}
+// Whether a point (CSS pixels) is on the interface drawn last frame.
+EMSCRIPTEN_KEEPALIVE int grass_ui_hit(double x, double y) {
+  const float k = platform::g.cssToPixels;
+  return theApp().uiCovers(static_cast<float>(x) * k, static_cast<float>(y) * k) ? 1 : 0;
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_ui_layout() { return out(theApp().uiLayoutJson(platform::g.cssToPixels)); }
+// The interface sized for fingers (a coarse pointer, or the first touch).
+EMSCRIPTEN_KEEPALIVE void grass_set_touch(int on) { theApp().setTouchUi(on != 0); }
 
 EMSCRIPTEN_KEEPALIVE void* grass_malloc(int bytes) { return std::malloc(static_cast<std::size_t>(std::max(bytes, 1))); }
 EMSCRIPTEN_KEEPALIVE void grass_free(void* p) { std::free(p); }

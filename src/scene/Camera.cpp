@@ -23,9 +23,12 @@ glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(kFovY), std::max(aspect, 1e-3f), kNear, kFar);
 }
 
-void Camera::look(float dx, float dy, float sensitivity) {
-  pose.yaw = std::remainder(pose.yaw + dx * sensitivity, 360.0f);
-  pose.pitch = std::clamp(pose.pitch - dy * sensitivity, -89.0f, 89.0f);
+void Camera::look(float dx, float dy, float sensitivity) { turn(dx * sensitivity, -dy * sensitivity); }
+
+void Camera::turn(float yawDegrees, float pitchDegrees) {
+  if (!std::isfinite(yawDegrees) || !std::isfinite(pitchDegrees)) return;
+  pose.yaw = std::remainder(pose.yaw + yawDegrees, 360.0f);
+  pose.pitch = std::clamp(pose.pitch + pitchDegrees, -89.0f, 89.0f);
 }
 
 Camera Camera::relativeTo(const glm::dvec3& origin) const {

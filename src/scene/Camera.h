@@ -50,6 +50,8 @@ class Camera {
 
   // Turns by a mouse delta (pixels) at `sensitivity` degrees per pixel; pitch stays within +-89.
   void look(float dxPixels, float dyPixels, float sensitivity);
+  // Turns by degrees (scene/Controls.h maps every device to these); pitch stays within +-89.
+  void turn(float yawDegrees, float pitchDegrees);
   // Walks for `dt` seconds, stays within `area` (the reference field, or the world) and puts the
   // eyes kEyeHeight above the ground.
   void walk(const MoveInput& in, float dt, const Terrain& terrain, const WalkArea& area = {});

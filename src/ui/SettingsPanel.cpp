@@ -3,6 +3,7 @@
 #include "scene/Quality.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,10 +13,16 @@ namespace ui {
 
 namespace {
 float g_scale = 1.0f;
+bool g_touch = false;
+// Fingers: text 1.35x the mouse's, and every hit target at least about 9 mm (ImGui's frames,
+// grabs, scrollbars, spacing) plus an invisible margin around each (TouchExtraPadding).
+constexpr float kTouchTextScale = 1.35f;
 }  // namespace
 
-void SettingsPanel::applyStyle(float scale) {
+void SettingsPanel::applyStyle(float scale, bool touch) {
   g_scale = scale;
+  g_touch = touch;
+  const float text = touch ? kTouchTextScale : 1.0f;
   ImGuiStyle st;
   ImGui::StyleColorsDark(&st);
   st.WindowRounding = 6.0f;
@@ -23,13 +30,21 @@ void SettingsPanel::applyStyle(float scale) {
   st.GrabRounding = 4.0f;
   st.WindowBorderSize = 0.0f;
   st.Colors[ImGuiCol_WindowBg].w = 0.82f;
-  st.ScaleAllSizes(scale);
+  if (touch) {
+    st.FramePadding = ImVec2(10.0f, 9.0f);
+    st.ItemSpacing = ImVec2(10.0f, 9.0f);
+    st.ItemInnerSpacing = ImVec2(8.0f, 6.0f);
+    st.GrabMinSize = 22.0f;
+    st.ScrollbarSize = 22.0f;
+    st.TouchExtraPadding = ImVec2(3.0f, 3.0f);
+  }
+  st.ScaleAllSizes(scale * text);
   ImGui::GetStyle() = st;
   // The built-in font rasterised at the scaled size: sharp text rather than a magnified atlas.
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
   ImFontConfig font;
-  font.SizePixels = std::round(13.0f * scale);
+  font.SizePixels = std::round(13.0f * scale * text);
   font.OversampleH = font.OversampleV = 1;
   font.PixelSnapH = true;
   io.Fonts->AddFontDefault(&font);
@@ -37,21 +52,108 @@ void SettingsPanel::applyStyle(float scale) {
 }
 
 float SettingsPanel::scale() { return g_scale; }
+bool SettingsPanel::touchStyle() { return g_touch; }
+
+bool SettingsPanel::covers(float x, float y) {
+  ImGuiContext* ctx = ImGui::GetCurrentContext();
+  if (!ctx) return false;
+  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return true;
+  for (ImGuiWindow* w : ctx->Windows)
+    if (w->Active && !w->Hidden && w->Rect().Contains(ImVec2(x, y))) return true;
+  return false;
+}
+
+std::string SettingsPanel::layoutJson(float pixelsPerCss) const {
+  const float k = pixelsPerCss > 0.0f ? 1.0f / pixelsPerCss : 1.0f;
+  auto rect = [k](float x0, float y0, float x1, float y1) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "\"x\":%.1f,\"y\":%.1f,\"w\":%.1f,\"h\":%.1f", x0 * k, y0 * k, (x1 - x0) * k,
+                  (y1 - y0) * k);
+    return std::string(buf);
+  };
+  auto quoted = [](const std::string& t) {
+    std::string q = "\"";
+    for (char c : t) {
+      if (c == '"' || c == '\\') q += '\\';
+      if (static_cast<unsigned char>(c) >= 0x20) q += c;
+    }
+    return q + "\"";
+  };
+  std::string out = "{\"windows\":[";
+  bool first = true;
+  if (ImGuiContext* ctx = ImGui::GetCurrentContext()) {
+    for (ImGuiWindow* w : ctx->Windows) {
+      if (!w->Active || w->Hidden) continue;
+      const ImRect r = w->Rect();
+      out += std::string(first ? "" : ",") + "{\"name\":" + quoted(w->Name) + "," + rect(r.Min.x, r.Min.y, r.Max.x, r.Max.y) + "}";
+      first = false;
+    }
+  }
+  out += "],\"folded\":" + std::string(folded_ ? "true" : "false") + ",\"items\":[";
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const PanelItem& it = items_[i];
+    out += std::string(i ? "," : "") + "{\"label\":" + quoted(it.label) + "," + rect(it.x0, it.y0, it.x1, it.y1) + "}";
+  }
+  return out + "]}";
+}
 
 PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   PanelAction action = PanelAction::None;
-  // The panel never covers more than about half the window; small windows start with it folded.
+  items_.clear();
+  // The last item's rectangle, under a label of its own (what automation looks for).
+  auto note = [this](const char* label) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    items_.push_back({label, a.x, a.y, b.x, b.y});
+  };
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float scale = SettingsPanel::scale();
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(220.0f * scale, display.x), 0),
-                                      ImVec2(std::max(display.x * 0.5f, 220.0f * scale), display.y - 20));
-  ImGui::SetNextWindowSize(ImVec2(std::min(380.0f * scale, display.x * 0.5f), 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowCollapsed(display.x < 640.0f || display.y < 400.0f, ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Grass settings")) {
+  if (!foldDecided_) {
+    folded_ = g_touch || display.x < 640.0f * scale || display.y < 400.0f * scale;
+    foldDecided_ = true;
+  }
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+  if (folded_) {
+    ImGui::SetNextWindowPos(ImVec2(10.0f * scale, 10.0f * scale), ImGuiCond_Always);
+    ImGui::Begin("Settings##folded", nullptr, fixed);
+    if (ImGui::Button("Settings")) folded_ = false;
+    note("Settings");
     ImGui::End();
     return action;
   }
+  // The panel covers at most about half a wide window; on a narrow one (a phone held upright) it
+  // may take the width, as the visitor opened it to use it.
+  const bool narrow = display.x < 700.0f * scale;
+  const float widest = narrow ? display.x - 20.0f * scale : std::max(display.x * 0.5f, 220.0f * scale);
+  ImGui::SetNextWindowPos(ImVec2(10.0f * scale, 10.0f * scale), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(220.0f * scale, display.x), 0),
+                                      ImVec2(std::max(widest, 100.0f), std::max(display.y - 20.0f * scale, 100.0f)));
+  ImGui::SetNextWindowSize(ImVec2(std::min(380.0f * scale * (g_touch ? kTouchTextScale : 1.0f), widest), 0),
+                           ImGuiCond_Appearing);
+  bool open = true;
+  const bool drawn = ImGui::Begin("Grass settings", &open, ImGuiWindowFlags_NoCollapse);
+  {
+    // The title bar's close button (ImGui draws it FontSize wide, FramePadding in from the right).
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const ImVec2 pos = ImGui::GetWindowPos();
+    const float right = pos.x + ImGui::GetWindowWidth() - st.FramePadding.x;
+    items_.push_back({"Close", right - ImGui::GetFontSize(), pos.y + st.FramePadding.y, right,
+                      pos.y + st.FramePadding.y + ImGui::GetFontSize()});
+  }
+  if (!open) folded_ = true;
+  if (!drawn) {
+    ImGui::End();
+    return action;
+  }
+  // Controls leave room for their labels at any width (ImGui's default gives them a fixed share of
+  // the window, which cuts labels off in a narrow one).
+  ImGui::PushItemWidth(-(ImGui::CalcTextSize("Ambient occlusion").x + ImGui::GetStyle().ItemInnerSpacing.x));
+  auto hint = [](const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+  };
 
   ImGui::Text("%.2f ms/frame (%.0f FPS)", view.frameMs, view.frameMs > 0 ? 1000.0f / view.frameMs : 0.0f);
   if (view.history && view.historyCount > 0) {
@@ -84,8 +186,12 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::SameLine();
     if (ImGui::SmallButton("Back to the start")) action = PanelAction::ReturnToStart;
   }
-  ImGui::TextDisabled(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
-                                        : "Click the scene (or press F) to walk and look");
+  if (view.touch)
+    hint("Left thumb: walk (push to the rim to run); drag elsewhere: look");
+  else
+    hint(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
+                           : "Click the scene (or press F) to walk and look");
+  if (view.gamepad) hint("Gamepad: left stick walks, right stick looks, LB/RB runs");
 
   // The quality level (the start-up probe's choice, or the visitor's): one combo over the settings
   // it fixes; 'custom' is listed only while one of them was changed by hand.
@@ -109,8 +215,11 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::RadioButton("Point light", &type, 1);
     s.lightType = static_cast<scene::LightType>(type);
     ImGui::SliderFloat("Pitch", &s.lightPitch, -10.0f, 90.0f, "%.1f deg");
+    note("Pitch");
     ImGui::SliderFloat("Yaw", &s.lightYaw, -180.0f, 180.0f, "%.1f deg");
+    note("Yaw");
     ImGui::SliderFloat("Intensity", &s.lightIntensity, 0.0f, 20.0f, "%.2f");
+    note("Intensity");
     ImGui::ColorEdit3("Colour", &s.lightColor.x);
     if (s.lightType == scene::LightType::Point) {
       ImGui::DragFloat3("Position (x, height, z)", &s.pointLightPosition.x, 0.1f);
@@ -141,6 +250,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   }
   if (ImGui::CollapsingHeader("Shadows and camera", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Checkbox("Shadow map", &s.shadows);
+    note("Shadow map");
     int size = static_cast<int>(s.shadowMapSize);
     if (ImGui::SliderInt("Shadow map size", &size, 256, 4096)) s.shadowMapSize = std::clamp(size, 256, 4096);
     int cascades = static_cast<int>(s.shadowCascades);
@@ -169,7 +279,9 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
                          ImGuiSliderFlags_Logarithmic);
   }
   if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;
-  ImGui::TextDisabled("%s", view.renderer.c_str());
+  note("Reset to defaults");
+  hint(view.renderer.c_str());
+  ImGui::PopItemWidth();
   ImGui::End();
   return action;
 }

@@ -6,6 +6,7 @@
 #include "scene/Settings.h"
 
 #include <string>
+#include <vector>
 
 namespace ui {
 
@@ -24,6 +25,15 @@ struct PanelView {
   double x = 0.0, z = 0.0;  // the walker's world position, metres
   bool endless = true;      // false in reference mode (the report's finite field)
   float sceneScale = 1.0f;  // the scene resolution's scale this frame (renderScale=auto's, when on)
+  bool touch = false;       // the controls to name: a touch screen's
+  bool gamepad = false;     // and a connected gamepad's
+};
+
+// Where a control of the panel was drawn last frame, in the panel's pixels (for automation: a test
+// taps "Pitch" where it is).
+struct PanelItem {
+  std::string label;
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
 enum class PanelAction { None, Reset, ReturnToStart };
@@ -33,9 +43,30 @@ class SettingsPanel {
   // Style sizes and the default font at `scale` (the device pixel ratio); starts from the base style
   // each time, so it can follow a window moving between screens. The font atlas must be rebuilt
   // on the GPU afterwards (render::UiPass::fontsChanged).
-  static void applyStyle(float scale);
+  // `touch`: hit targets, spacing and text sized for fingers (a coarse pointer).
+  static void applyStyle(float scale, bool touch = false);
   static float scale();  // the scale applyStyle was last given
+  static bool touchStyle();
   PanelAction draw(scene::Settings& s, const PanelView& view);
+
+  // Folded, the panel is one "Settings" button; a tap (or click) opens it, its close button folds
+  // it again. Until setFolded is called it starts folded on touch screens and in windows under
+  // 640x400 interface pixels (the window's pixels over the interface scale), open elsewhere.
+  void setFolded(bool folded) { folded_ = folded; foldDecided_ = true; }
+  bool folded() const { return folded_; }
+  const std::vector<PanelItem>& items() const { return items_; }
+
+  // Whether a point (the panel's pixels) lies on any window the interface drew last frame, or any
+  // popup is open (a tap anywhere then belongs to the interface: it closes the popup).
+  static bool covers(float x, float y);
+  // The interface's windows drawn last frame and the panel's controls, as JSON, in CSS pixels
+  // (`pixelsPerCss` of the panel's pixels each): {"windows":[{name,x,y,w,h}],"items":[{label,...}]}.
+  std::string layoutJson(float pixelsPerCss) const;
+
+ private:
+  bool folded_ = false;
+  bool foldDecided_ = false;
+  std::vector<PanelItem> items_;
 };
 
 }  // namespace ui

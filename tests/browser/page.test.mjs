@@ -166,14 +166,15 @@ test('Copy link puts the changed settings and the camera in a URL that opens the
 });
 
 test('the screenshot button downloads a PNG of the scene without the panel', async () => {
-  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 640, height: 360 });
+  // 640x400: the panel starts open (smaller windows fold it to a small button).
+  const p = await openPage(env.browser, env.server.url + '?time=1', { width: 640, height: 400 });
   try {
     const { page } = p;
     const download = await p.download(() => page.click('#screenshot'));
     assert.match(download.name, /^meadow-[\d-]+\.png$/);
     const png = PNG.sync.read(download.data);
     assert.equal(png.width, 640);
-    assert.equal(png.height, 360);
+    assert.equal(png.height, 400);
     const shot = { width: png.width, height: png.height, data: png.data };
     assert.ok(lumaStdDev(shot) > 10, 'not blank');
     const scene = await capture(page, { ui: false });

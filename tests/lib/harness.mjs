@@ -39,6 +39,7 @@ export async function launchBrowser(extraArgs = []) {
 // page errors ('warning: ...', 'error: ...', 'pageerror: ...'), so each test can assert there were
 // none. The start-up probe is off (probe=false) unless `probe` is true; `init` is a function run in
 // the page before its own scripts, on every load (addInitScript), called with `initArg`.
+// `mobile` (Chromium only): an emulated phone, with `touch(type, points)` and `cdp(method, params)`.
 // Each page has its own storage. Resolves {page, messages, close, download, background} (driver.mjs).
 // One browser and the static server for a whole test file: registers node:test's before and after
 // hooks and returns the object that holds them once before has run ({browser, server}).
@@ -56,11 +57,12 @@ export function useBrowser(prefix = '/') {
 }
 
 export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
-  init = null, initArg = undefined, deviceScaleFactor = 1, wait = true } = {}) {
+  init = null, initArg = undefined, deviceScaleFactor = 1, wait = true, mobile = false } = {}) {
+  if (mobile && engine !== 'chromium') throw new Error(`openPage: mobile emulation is Chromium's, not ${engine}'s`);
   const u = new URL(url);
   if (!probe && !u.searchParams.has('probe')) u.searchParams.set('probe', 'false');
   url = u.toString();
-  const p = await driver.newPage(browser, { url, width, height, deviceScaleFactor, init, initArg });
+  const p = await driver.newPage(browser, { url, width, height, deviceScaleFactor, init, initArg, ...(mobile ? { mobile } : {}) });
   try {
     await p.page.goto(url);
     if (wait) {

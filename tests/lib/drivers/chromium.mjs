@@ -29,8 +29,10 @@ export async function launch(extraArgs = []) {
   });
 }
 
-export async function newPage(browser, { url, width, height, deviceScaleFactor, init, initArg }) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
+// `mobile`: an emulated phone or tablet (a touch screen as the only pointer, `pointer: coarse`).
+export async function newPage(browser, { url, width, height, deviceScaleFactor, init, initArg, mobile = false }) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor,
+    ...(mobile ? { isMobile: true, hasTouch: true } : {}) });
   // Every engine lets the page use the clipboard (Copy link); here that is a permission.
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
   const page = await context.newPage();
@@ -41,6 +43,7 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
   });
   page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
   let cdp = null;
+  let touchCdp = null;
   return {
     page,
     context,  // playwright's BrowserContext: Chromium only
@@ -57,6 +60,16 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
       // Emulation lasts as long as the CDP session that set it: kept until the page closes.
       cdp ??= await context.newCDPSession(page);
       await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+    },
+    // Touch points through the DevTools protocol (every finger its own id): type is touchStart,
+    // touchMove or touchEnd; points [{x, y, id}] in CSS pixels, all fingers still down.
+    async touch(type, points) {
+      touchCdp ??= await context.newCDPSession(page);
+      await touchCdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+    },
+    async cdp(method, params) {
+      touchCdp ??= await context.newCDPSession(page);
+      return touchCdp.send(method, params);
     },
     async download(trigger) {
       const [d] = await Promise.all([page.waitForEvent('download'), trigger()]);

@@ -1,0 +1,131 @@
+// Devices besides the keyboard and mouse, in every engine: a gamepad (a stand-in for
+// navigator.getGamepads in the standard mapping, injected before the page loads: no engine's
+// driver has a real one) walks, looks, runs with a shoulder button and can be plugged in and out at
+// any time; the controls card then names it. The Fullscreen button shows where the Fullscreen API
+// exists and is hidden where it does not (iPhone Safari).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useBrowser, openPage } from '../lib/harness.mjs';
+
+const env = useBrowser();
+
+const QUERY = '?time=1&ui=false&bladeCount=5000&shadows=false&renderScale=0.5';
+
+// window.__pad: the pad's state, changed by the test between frames; __pad.present false unplugs
+// it. A standard-mapped pad: 4 axes, 17 buttons of {pressed, value}.
+function standInGamepad() {
+  const buttons = Array.from({ length: 17 }, () => ({ pressed: false, touched: false, value: 0 }));
+  const pad = { id: 'Test pad (standard)', index: 0, connected: true, mapping: 'standard', timestamp: 0,
+    axes: [0, 0, 0, 0], buttons };
+  window.__pad = { present: true, pad };
+  navigator.getGamepads = () => (window.__pad.present ? [window.__pad.pad, null, null, null] : [null, null, null, null]);
+}
+
+const camera = (page) => page.evaluate(() => window.grass.camera());
+const frames = (page, n) => page.evaluate((k) => window.grass.frames(k), n);
+const setPad = (page, patch) => page.evaluate((pt) => {
+  const pad = window.__pad.pad;
+  if (pt.axes) pad.axes = pt.axes;
+  for (const [i, on] of Object.entries(pt.buttons || {})) pad.buttons[i] = { pressed: on, touched: on, value: on ? 1 : 0 };
+  if ('present' in pt) window.__pad.present = pt.present;
+  pad.timestamp += 1;
+}, patch);
+
+// Metres walked over `n` frames with the pad as set, and the camera before and after.
+async function over(page, n) {
+  const a = await camera(page);
+  await frames(page, n);
+  const b = await camera(page);
+  return { a, b, walked: Math.hypot(b.x - a.x, b.z - a.z) };
+}
+
+test('a gamepad walks with the left stick, looks with the right, runs with a shoulder, and comes and goes', async () => {
+  const p = await openPage(env.browser, env.server.url + QUERY, { width: 480, height: 270, init: standInGamepad });
+  try {
+    const { page } = p;
+    await frames(page, 2);
+    assert.equal((await page.evaluate(() => window.grass.input())).gamepad, true, 'the pad is seen');
+    const card = await page.textContent('#controls');
+    assert.ok(card.includes('gamepad') && card.includes('left stick') && card.includes('right stick'), card);
+
+    // At rest: nothing moves.
+    let r = await over(page, 4);
+    assert.ok(r.walked < 1e-6 && r.a.yaw === r.b.yaw, JSON.stringify(r));
+    // A stick resting a little off centre (inside the dead zone) does not drift.
+    await setPad(page, { axes: [0.08, -0.1, 0.1, 0.05] });
+    r = await over(page, 4);
+    assert.ok(r.walked < 1e-6 && r.a.yaw === r.b.yaw && r.a.pitch === r.b.pitch, JSON.stringify(r));
+
+    // Left stick up: walks forward, along the view.
+    await setPad(page, { axes: [0, -1, 0, 0] });
+    await frames(page, 1);
+    await page.evaluate(() => window.grass.frameTimes());
+    r = await over(page, 8);
+    let times = await page.evaluate(() => window.grass.frameTimes());
+    const walkSeconds = times.slice(-8).reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+    assert.ok(r.walked > 0.05, `walked ${r.walked} m`);
+    const dir = Math.atan2(r.b.x - r.a.x, -(r.b.z - r.a.z)) * 180 / Math.PI;
+    assert.ok(Math.abs(((dir - r.a.yaw + 540) % 360) - 180) < 5, `forward: walked ${dir} deg facing ${r.a.yaw} deg`);
+    const walkSpeed = r.walked / walkSeconds;
+    // A shoulder button runs: about three times as fast.
+    await setPad(page, { buttons: { 5: true } });
+    await frames(page, 1);
+    await page.evaluate(() => window.grass.frameTimes());
+    r = await over(page, 8);
+    times = await page.evaluate(() => window.grass.frameTimes());
+    const runSeconds = times.slice(-8).reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+    const ratio = (r.walked / runSeconds) / walkSpeed;
+    assert.ok(ratio > 2.4 && ratio < 3.6, `running is ${ratio.toFixed(2)}x walking`);
+    await setPad(page, { axes: [0, 0, 0, 0], buttons: { 5: false } });
+
+    // Right stick to the right: turns right; down: looks down.
+    await setPad(page, { axes: [0, 0, 1, 0] });
+    r = await over(page, 4);
+    assert.ok(r.b.yaw > r.a.yaw + 1 && r.walked < 1e-6, `turned ${r.a.yaw} -> ${r.b.yaw}`);
+    await setPad(page, { axes: [0, 0, 0, 1] });
+    r = await over(page, 4);
+    assert.ok(r.b.pitch < r.a.pitch - 1, `looked down ${r.a.pitch} -> ${r.b.pitch}`);
+
+    // Unplugged while pushed: the walker stops, the card forgets the pad; plugged back in: it walks.
+    await setPad(page, { axes: [0, -1, 0, 0], present: false });
+    await frames(page, 2);
+    r = await over(page, 4);
+    assert.ok(r.walked < 1e-6, `an unplugged pad does not walk (${r.walked} m)`);
+    assert.equal((await page.evaluate(() => window.grass.input())).gamepad, false);
+    assert.ok(!(await page.textContent('#controls')).includes('gamepad'));
+    await setPad(page, { present: true });
+    await frames(page, 2);
+    r = await over(page, 4);
+    assert.ok(r.walked > 0.02, `plugged back in, it walks again (${r.walked} m)`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('the Fullscreen button shows where the Fullscreen API exists, and not where it is missing', async () => {
+  let p = await openPage(env.browser, env.server.url + QUERY, { width: 480, height: 270 });
+  try {
+    const api = await p.page.evaluate(() => typeof document.documentElement.requestFullscreen === 'function' && document.fullscreenEnabled === true);
+    const shown = await p.page.evaluate(() => !document.getElementById('fullscreen').hidden);
+    assert.equal(shown, api, `the API ${api ? 'exists' : 'is missing'} here; the button ${shown ? 'shows' : 'is hidden'}`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+  // As on iPhone Safari: no Fullscreen API at all.
+  p = await openPage(env.browser, env.server.url + QUERY, {
+    width: 480, height: 270,
+    init: () => {
+      delete Element.prototype.requestFullscreen;
+      delete Element.prototype.webkitRequestFullscreen;
+      Object.defineProperty(Document.prototype, 'fullscreenEnabled', { get: () => undefined, configurable: true });
+    },
+  });
+  try {
+    assert.equal(await p.page.evaluate(() => document.getElementById('fullscreen').hidden), true);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});

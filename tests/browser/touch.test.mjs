@@ -1,0 +1,279 @@
+// A visitor with a phone: an emulated 390x844 phone at device pixel ratio 3 with a touch screen
+// (Chromium; fingers sent through the DevTools protocol, one id each). A swipe looks around as far
+// as the mouse turns for the same distance, a thumb on the floating stick walks at the documented
+// speed and runs at the rim, both at once; the panel starts folded, opens and closes by a tap and
+// its sliders drag; a changed setting is stored at once; the page neither scrolls nor zooms; the
+// canvas follows rotation; folded, the overlays cover at most a sixth of the screen.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useBrowser, openPage } from '../lib/harness.mjs';
+
+const env = useBrowser();
+
+// Cheap frames (few blades, half resolution, no shadows): the walk is timed against the clock, and
+// the camera moves at most 0.25 s a frame (App::frame), so frames must stay under that.
+const QUERY = '?time=1&bladeCount=20000&renderScale=0.5&shadows=false&contactShadows=false';
+const PHONE = { width: 390, height: 844, deviceScaleFactor: 3, mobile: true, timeout: 90000 };
+
+// The touch stick (src/scene/Controls.h): dead zone 0.12 of the radius, walking speed growing to
+// 4 m/s at 0.9 of it, running (12 m/s) at the rim; the radius is 60 CSS px (web/input.js).
+const RADIUS = 60;
+const stickSpeed = (push) => (push >= 0.9 ? 12 : 4 * Math.max(0, push - 0.12) / (0.9 - 0.12));
+
+const camera = (page) => page.evaluate(() => window.grass.camera());
+const frames = (page, n) => page.evaluate((k) => window.grass.frames(k), n);
+
+// A finger dragged from (x, y) by (dx, dy) in `steps` moves, a frame apart.
+async function swipe(p, id, x, y, dx, dy, steps = 8) {
+  await p.touch('touchStart', [{ x, y, id }]);
+  for (let i = 1; i <= steps; ++i) {
+    await p.touch('touchMove', [{ x: x + (dx * i) / steps, y: y + (dy * i) / steps, id }]);
+    await frames(p.page, 1);
+  }
+  await p.touch('touchEnd', []);
+  await frames(p.page, 2);
+}
+
+// Holds a thumb on the stick, pushed `push` of the radius straight up, for `ms`; returns the metres
+// walked and those the documented speed gives for the frames' clamped time (frameTimes()).
+async function holdStick(p, push, ms) {
+  const x = 90, y = 640;
+  await p.touch('touchStart', [{ x, y, id: 7 }]);
+  await p.touch('touchMove', [{ x, y: y - push * RADIUS, id: 7 }]);
+  await frames(p.page, 1);
+  const before = await camera(p.page);
+  await p.page.evaluate(() => window.grass.frameTimes());  // forget the earlier frames
+  await new Promise((r) => setTimeout(r, ms));
+  const times = await p.page.evaluate(() => window.grass.frameTimes());
+  const after = await camera(p.page);
+  await p.touch('touchEnd', []);
+  await frames(p.page, 2);
+  const simSeconds = times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+  const wallSeconds = times.reduce((s, t) => s + t, 0) / 1000;
+  return { walked: Math.hypot(after.x - before.x, after.z - before.z), expected: stickSpeed(push) * simSeconds,
+    wallSeconds, yaw: [before.yaw, after.yaw], dir: Math.atan2(after.x - before.x, -(after.z - before.z)) * 180 / Math.PI };
+}
+
+test('a swipe turns the view as far as the mouse does; a thumb on the stick walks at the documented speed, runs at the rim, and both work at once', async () => {
+  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  try {
+    const { page } = p;
+    assert.deepEqual(await page.evaluate(() => window.grass.input()), { touch: true, gamepad: false });
+    const sensitivity = (await page.evaluate(() => window.grass.settings())).mouseSensitivity;
+
+    // Swipe 100 CSS px to the right on the right half: the view turns right.
+    let c0 = await camera(page);
+    await swipe(p, 1, 240, 420, 100, 0);
+    let c1 = await camera(page);
+    const touchTurn = c1.yaw - c0.yaw;
+    // The mouse dragging the same 100 px (headless Chromium refuses pointer lock: the drag looks).
+    c0 = c1;
+    await page.mouse.move(240, 420);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; ++i) {
+      await page.mouse.move(240 + (100 * i) / 8, 420);
+      await frames(page, 1);
+    }
+    await page.mouse.up();
+    await frames(page, 2);
+    c1 = await camera(page);
+    const mouseTurn = c1.yaw - c0.yaw;
+    // Where the browser granted the lock, the first touch ends it (and counts for nothing: under
+    // the lock every pointer reports the locked position).
+    if (await page.evaluate(() => !!document.pointerLockElement)) {
+      await p.touch('touchStart', [{ x: 300, y: 300, id: 2 }]);
+      await p.touch('touchEnd', []);
+      await page.waitForFunction(() => !document.pointerLockElement, null, { timeout: 5000 });
+      await frames(page, 1);
+      assert.equal((await camera(page)).yaw, c1.yaw, 'the touch that ended the lock did not turn');
+    }
+    assert.ok(Math.abs(mouseTurn - 100 * sensitivity) < 0.5, `the mouse turned ${mouseTurn} deg for 100 px`);
+    assert.ok(touchTurn > 0, `a swipe to the right turns right (${touchTurn} deg)`);
+    assert.ok(Math.abs(touchTurn - mouseTurn) <= 0.15 * mouseTurn, `swipe ${touchTurn} deg, mouse ${mouseTurn} deg`);
+    assert.ok(Math.abs(c1.pitch - c0.pitch) < 0.01, 'a level swipe keeps the pitch');
+
+    // A thumb at half the radius walks at the documented speed, in the view's direction.
+    const walk = await holdStick(p, 0.5, 2000);
+    assert.ok(walk.wallSeconds > 1.5, `frames for ${walk.wallSeconds} s`);
+    assert.ok(Math.abs(walk.walked - walk.expected) <= 0.3 * walk.expected,
+      `walked ${walk.walked.toFixed(2)} m; the documented ${stickSpeed(0.5).toFixed(2)} m/s gives ${walk.expected.toFixed(2)} m`);
+    const off = Math.abs(((walk.dir - walk.yaw[0] + 540) % 360) - 180);
+    assert.ok(off < 5, `walked ${walk.dir.toFixed(1)} deg, facing ${walk.yaw[0].toFixed(1)} deg`);
+    // Pushed to the rim (and past it): a run.
+    const run = await holdStick(p, 1.3, 1500);
+    assert.ok(Math.abs(run.walked - run.expected) <= 0.3 * run.expected,
+      `ran ${run.walked.toFixed(2)} m, expected ${run.expected.toFixed(2)} m`);
+    assert.ok(run.walked / run.expected > 0.7 && run.walked > 2 * walk.walked * (1.5 / 2),
+      `the rim runs: ${run.walked} m in 1.5 s against ${walk.walked} m in 2 s`);
+    // The stick shows where the thumb is while held, and goes when it lifts.
+    assert.equal(await page.evaluate(() => document.getElementById('stick').hidden), true);
+
+    // Two thumbs: the stick walks while the other finger looks.
+    c0 = await camera(page);
+    await p.touch('touchStart', [{ x: 90, y: 640, id: 3 }]);
+    await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }]);
+    await frames(page, 1);
+    assert.equal(await page.evaluate(() => document.getElementById('stick').hidden), false, 'the stick is drawn');
+    await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }, { x: 300, y: 400, id: 4 }]);
+    for (let i = 1; i <= 6; ++i) {
+      await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }, { x: 300 - 10 * i, y: 400, id: 4 }]);
+      await frames(page, 1);
+    }
+    await p.touch('touchEnd', []);
+    await frames(page, 2);
+    c1 = await camera(page);
+    assert.ok(Math.hypot(c1.x - c0.x, c1.z - c0.z) > 0.2, `walked while looking: ${JSON.stringify([c0, c1])}`);
+    assert.ok(c1.yaw - c0.yaw < -4, `and turned left: ${c0.yaw} -> ${c1.yaw}`);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+// The panel's layout in CSS px (window.grass.uiLayout) and a tap on a point.
+const layout = (page) => page.evaluate(() => window.grass.uiLayout());
+const item = (l, label) => l.items.find((i) => i.label === label);
+async function tap(p, x, y) {
+  await p.touch('touchStart', [{ x, y, id: 11 }]);
+  await p.touch('touchEnd', []);
+  await frames(p.page, 3);
+}
+
+test('the panel starts folded; a tap opens it, a slider drags by touch and is stored at once, a tap folds it', async () => {
+  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  try {
+    const { page } = p;
+    let l = await layout(page);
+    assert.equal(l.folded, true, 'folded on a phone');
+    const button = item(l, 'Settings');
+    assert.ok(button && button.w >= 44 && button.h >= 40, `a finger-sized button: ${JSON.stringify(button)}`);
+    await tap(p, button.x + button.w / 2, button.y + button.h / 2);
+    l = await layout(page);
+    assert.equal(l.folded, false, 'one tap opens it');
+    const panel = l.windows.find((w) => w.name === 'Grass settings');
+    assert.ok(panel && panel.w <= 390, JSON.stringify(l.windows));
+    // Text and targets for fingers: a slider at least 30 CSS px tall.
+    const pitch = item(l, 'Pitch');
+    assert.ok(pitch && pitch.h >= 30, JSON.stringify(pitch));
+    // The toolbar gives way to the open panel on a phone held upright.
+    assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'none');
+
+    // Drag the pitch slider from its left quarter to its right end: the value follows the finger.
+    const y = pitch.y + pitch.h / 2;
+    await p.touch('touchStart', [{ x: pitch.x + pitch.w * 0.25, y, id: 12 }]);
+    await frames(page, 2);
+    const low = (await page.evaluate(() => window.grass.settings())).lightPitch;
+    for (let i = 1; i <= 6; ++i) {
+      await p.touch('touchMove', [{ x: pitch.x + pitch.w * (0.25 + 0.12 * i), y, id: 12 }]);
+      await frames(page, 1);
+    }
+    await p.touch('touchEnd', []);
+    await frames(page, 2);
+    const high = (await page.evaluate(() => window.grass.settings())).lightPitch;
+    // The slider spans -10..90 degrees: a quarter in is about 15, the right end 90.
+    assert.ok(Math.abs(low - 15) < 8, `the first touch set ${low} deg where it landed`);
+    assert.ok(high > 80, `dragging right raised the pitch to ${high} deg`);
+    // Stored at once: within a second, with no reload or page hide.
+    await new Promise((r) => setTimeout(r, 1000));
+    const stored = JSON.parse(await page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    assert.equal(Number(stored.settings.lightPitch), high, JSON.stringify(stored));
+
+    // The title bar's close button folds it again.
+    l = await layout(page);
+    const close = item(l, 'Close');
+    await tap(p, close.x + close.w / 2, close.y + close.h / 2);
+    l = await layout(page);
+    assert.equal(l.folded, true, 'a tap on the close button folds it');
+    assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'flex');
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+// Every pixel of the viewport covered by one of the overlays: the interface's windows and the
+// page's visible overlay elements, as a fraction of the screen.
+function coveredFraction() {
+  const W = window.innerWidth, H = window.innerHeight;
+  const cells = new Uint8Array(W * H);
+  const fill = (x, y, w, h) => {
+    for (let j = Math.max(0, Math.floor(y)); j < Math.min(H, Math.ceil(y + h)); ++j)
+      for (let i = Math.max(0, Math.floor(x)); i < Math.min(W, Math.ceil(x + w)); ++i) cells[j * W + i] = 1;
+  };
+  for (const w of window.grass.uiLayout().windows) fill(w.x, w.y, w.w, w.h);
+  for (const id of ['toolbar', 'controls', 'notice', 'status', 'link-box', 'stick']) {
+    const e = document.getElementById(id);
+    if (!e || e.hidden || getComputedStyle(e).display === 'none') continue;
+    const r = e.getBoundingClientRect();
+    fill(r.x, r.y, r.width, r.height);
+  }
+  let n = 0;
+  for (const c of cells) n += c;
+  return n / (W * H);
+}
+
+test('folded, the overlays cover at most a sixth of the phone; the card names the touch controls', async () => {
+  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  try {
+    const { page } = p;
+    const text = await page.textContent('#controls');
+    for (const word of ['left thumb', 'walk', 'rim', 'run', 'drag', 'look'])
+      assert.ok(text.includes(word), `the touch card mentions '${word}': ${text}`);
+    assert.ok(!text.includes('Click to walk') && !text.includes('WASD'), text);
+    assert.equal(await page.evaluate(() => document.getElementById('controls').hidden), false);
+    const first = await page.evaluate(coveredFraction);
+    assert.ok(first <= 1 / 6, `the overlays cover ${(100 * first).toFixed(1)} % of the screen`);
+    // Landscape too.
+    await page.setViewportSize({ width: 844, height: 390 });
+    await frames(page, 3);
+    const wide = await page.evaluate(coveredFraction);
+    assert.ok(wide <= 1 / 6, `landscape: ${(100 * wide).toFixed(1)} %`);
+    // The first touch on the scene dismisses the card.
+    await swipe(p, 1, 600, 200, 20, 0, 2);
+    assert.equal(await page.evaluate(() => document.getElementById('controls').hidden), true);
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('swipes, a pinch and a double tap neither scroll nor zoom the page; rotation keeps the canvas the viewport\'s size', async () => {
+  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  try {
+    const { page } = p;
+    await swipe(p, 1, 200, 700, 0, -300);   // a swipe up (would scroll a document)
+    await swipe(p, 2, 200, 150, 0, 400);    // a swipe down from the top (pull to refresh)
+    // A pinch: two fingers moving apart, and the browser's own pinch gesture.
+    await p.touch('touchStart', [{ x: 180, y: 400, id: 5 }, { x: 210, y: 420, id: 6 }]);
+    for (let i = 1; i <= 6; ++i)
+      await p.touch('touchMove', [{ x: 180 - 20 * i, y: 400 - 20 * i, id: 5 }, { x: 210 + 20 * i, y: 420 + 20 * i, id: 6 }]);
+    await p.touch('touchEnd', []);
+    await p.cdp('Input.synthesizePinchGesture', { x: 195, y: 420, scaleFactor: 2.5, relativeSpeed: 800 });
+    // A double tap.
+    for (let i = 0; i < 2; ++i) {
+      await p.touch('touchStart', [{ x: 300, y: 500, id: 8 }]);
+      await p.touch('touchEnd', []);
+      await new Promise((r) => setTimeout(r, 80));
+    }
+    await frames(page, 3);
+    const view = await page.evaluate(() => ({ scale: window.visualViewport.scale, scrollX: window.scrollX, scrollY: window.scrollY,
+      top: window.visualViewport.offsetTop, selection: String(window.getSelection()) }));
+    assert.deepEqual(view, { scale: 1, scrollX: 0, scrollY: 0, top: 0, selection: '' });
+
+    // Upright, then turned to landscape: the canvas is the viewport's size and its pixels the
+    // size times the device pixel ratio (capped at 2), never stretched.
+    const size = () => page.evaluate(() => {
+      const c = document.getElementById('canvas');
+      return { css: [c.clientWidth, c.clientHeight], px: [c.width, c.height], view: [window.innerWidth, window.innerHeight] };
+    });
+    assert.deepEqual(await size(), { css: [390, 844], px: [780, 1688], view: [390, 844] });
+    await page.setViewportSize({ width: 844, height: 390 });
+    await frames(page, 3);
+    assert.deepEqual(await size(), { css: [844, 390], px: [1688, 780], view: [844, 390] });
+    const stats = await page.evaluate(() => window.grass.stats());
+    assert.deepEqual([stats.width, stats.height], [1688, 780], 'the frame is drawn at the new size');
+    assert.deepEqual(p.messages, []);
+  } finally {
+    await p.close();
+  }
+});
