@@ -62,8 +62,8 @@ function renderCard() {
   controls.classList.toggle('touch', card.touch);
   if (card.touch) {
     button.textContent = 'Start walking';
-    row(list, ['left thumb'], 'walk: push further to go faster, to the rim to run');
-    row(list, ['drag'], 'look around (anywhere else)');
+    row(list, ['left thumb'], 'walk; at the rim, run');
+    row(list, ['drag'], 'look around');
     hint.textContent = 'Tap Settings at the top left for the light, the grass and the shadows.';
   } else {
     button.textContent = 'Click to walk';

@@ -47,10 +47,13 @@ struct WebState {
   bool dragging = false;  // left button held on the scene: look without pointer lock
   // The pointer the interface follows (CSS pixels): the mouse's hover and press, or a finger that
   // landed on the panel. `pressed` holds a press until a frame has seen it (a tap may go down and
-  // up between two frames); `leave` drops a finger's position once its release was seen.
+  // up between two frames); `leave` counts down the frames until a lifted finger's position is
+  // dropped: the frame that sees the press, the frame that sees the release (over the same spot,
+  // or the button would not fire), then gone (no hover is left behind).
   struct {
     float x = 0, y = 0;
-    bool present = false, down = false, pressed = false, leave = false;
+    bool present = false, down = false, pressed = false;
+    int leave = 0;
   } ui;
   float cssToPixels = 1.0f;  // canvas pixels per CSS pixel, last frame
   bool gamepadConnected = false;
@@ -194,10 +197,7 @@ void frame(void*) {
     else io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     io.MouseDown[0] = !g.locked && (g.ui.down || g.ui.pressed);
     g.ui.pressed = false;
-    if (g.ui.leave && !g.ui.down) {
-      g.ui.present = false;
-      g.ui.leave = false;
-    }
+    if (g.ui.leave > 0 && !g.ui.down && --g.ui.leave == 0) g.ui.present = false;
   }
   app::FrameInput in;
   in.width = w;
@@ -350,7 +350,7 @@ EMSCRIPTEN_KEEPALIVE void grass_input_ui(double x, double y, int down, int prese
   if (down && !ui.down) ui.pressed = true;
   ui.down = down != 0;
   ui.present = present != 0;
-  ui.leave = touch != 0 && !down;
+  ui.leave = touch != 0 && !down ? 2 : 0;
 }
 // Whether a point (CSS pixels) is on the interface drawn last frame.
 EMSCRIPTEN_KEEPALIVE int grass_ui_hit(double x, double y) {

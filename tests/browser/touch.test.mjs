@@ -1,19 +1,30 @@
 // A visitor with a phone: an emulated 390x844 phone at device pixel ratio 3 with a touch screen
-// (Chromium; fingers sent through the DevTools protocol, one id each). A swipe looks around as far
+// (Chromium: fingers through the DevTools protocol, one id each), or a 390x844 window with fingers
+// through WebDriver BiDi (Firefox: no phone emulation, so the page learns of touch at the first
+// finger; tests/browser/engines.txt says which tests need the emulated phone). A swipe looks around as far
 // as the mouse turns for the same distance, a thumb on the floating stick walks at the documented
 // speed and runs at the rim, both at once; the panel starts folded, opens and closes by a tap and
 // its sliders drag; a changed setting is stored at once; the page neither scrolls nor zooms; the
 // canvas follows rotation; folded, the overlays cover at most a sixth of the screen.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage } from '../lib/harness.mjs';
+import { useBrowser, openPage, caps } from '../lib/harness.mjs';
 
 const env = useBrowser();
+
+// Firefox grants pointer lock to the driven mouse here, and its moves under the lock arrive as
+// motion far larger than the moves sent (97 degrees of turn for 100 px): there the mouse's turn is
+// measured by a drag without the lock (the path a browser that refuses the lock takes), which
+// Chromium measures under its lock.
+const noPointerLock = () => { HTMLCanvasElement.prototype.requestPointerLock = function () {}; };
+const OPEN = { ...(caps.mobile ? {} : { init: noPointerLock }) };
 
 // Cheap frames (few blades, half resolution, no shadows): the walk is timed against the clock, and
 // the camera moves at most 0.25 s a frame (App::frame), so frames must stay under that.
 const QUERY = '?time=1&bladeCount=20000&renderScale=0.5&shadows=false&contactShadows=false';
-const PHONE = { width: 390, height: 844, deviceScaleFactor: 3, mobile: true, timeout: 90000 };
+const PHONE = caps.mobile ? { width: 390, height: 844, deviceScaleFactor: 3, mobile: true, timeout: 90000 }
+  : { width: 390, height: 844, timeout: 90000 };
+const PIXEL_RATIO = Math.min(PHONE.deviceScaleFactor || 1, 2);  // the canvas's (capped at 2)
 
 // The touch stick (src/scene/Controls.h): dead zone 0.12 of the radius, walking speed growing to
 // 4 m/s at 0.9 of it, running (12 m/s) at the rim; the radius is 60 CSS px (web/input.js).
@@ -55,10 +66,11 @@ async function holdStick(p, push, ms) {
 }
 
 test('a swipe turns the view as far as the mouse does; a thumb on the stick walks at the documented speed, runs at the rim, and both work at once', async () => {
-  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  const p = await openPage(env.browser, env.server.url + QUERY, { ...PHONE, ...OPEN });
   try {
     const { page } = p;
-    assert.deepEqual(await page.evaluate(() => window.grass.input()), { touch: true, gamepad: false });
+    // An emulated phone has a coarse pointer from the start; elsewhere the first finger tells.
+    assert.deepEqual(await page.evaluate(() => window.grass.input()), { touch: !!caps.mobile, gamepad: false });
     const sensitivity = (await page.evaluate(() => window.grass.settings())).mouseSensitivity;
 
     // Swipe 100 CSS px to the right on the right half: the view turns right.
@@ -66,6 +78,7 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
     await swipe(p, 1, 240, 420, 100, 0);
     let c1 = await camera(page);
     const touchTurn = c1.yaw - c0.yaw;
+    assert.equal((await page.evaluate(() => window.grass.input())).touch, true, 'a finger makes the interface touch-sized');
     // The mouse dragging the same 100 px (headless Chromium refuses pointer lock: the drag looks).
     c0 = c1;
     await page.mouse.move(240, 420);
@@ -140,9 +153,10 @@ async function tap(p, x, y) {
 }
 
 test('the panel starts folded; a tap opens it, a slider drags by touch and is stored at once, a tap folds it', async () => {
-  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  const p = await openPage(env.browser, env.server.url + QUERY, { ...PHONE, ...OPEN });
   try {
     const { page } = p;
+    if (!caps.mobile) await swipe(p, 1, 300, 600, 10, 0, 2);  // the first finger: touch-sized interface
     let l = await layout(page);
     assert.equal(l.folded, true, 'folded on a phone');
     const button = item(l, 'Settings');
@@ -213,7 +227,7 @@ function coveredFraction() {
 }
 
 test('folded, the overlays cover at most a sixth of the phone; the card names the touch controls', async () => {
-  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  const p = await openPage(env.browser, env.server.url + QUERY, { ...PHONE, ...OPEN });
   try {
     const { page } = p;
     const text = await page.textContent('#controls');
@@ -238,7 +252,7 @@ test('folded, the overlays cover at most a sixth of the phone; the card names th
 });
 
 test('swipes, a pinch and a double tap neither scroll nor zoom the page; rotation keeps the canvas the viewport\'s size', async () => {
-  const p = await openPage(env.browser, env.server.url + QUERY, PHONE);
+  const p = await openPage(env.browser, env.server.url + QUERY, { ...PHONE, ...OPEN });
   try {
     const { page } = p;
     await swipe(p, 1, 200, 700, 0, -300);   // a swipe up (would scroll a document)
@@ -248,7 +262,7 @@ test('swipes, a pinch and a double tap neither scroll nor zoom the page; rotatio
     for (let i = 1; i <= 6; ++i)
       await p.touch('touchMove', [{ x: 180 - 20 * i, y: 400 - 20 * i, id: 5 }, { x: 210 + 20 * i, y: 420 + 20 * i, id: 6 }]);
     await p.touch('touchEnd', []);
-    await p.cdp('Input.synthesizePinchGesture', { x: 195, y: 420, scaleFactor: 2.5, relativeSpeed: 800 });
+    if (p.cdp) await p.cdp('Input.synthesizePinchGesture', { x: 195, y: 420, scaleFactor: 2.5, relativeSpeed: 800 });
     // A double tap.
     for (let i = 0; i < 2; ++i) {
       await p.touch('touchStart', [{ x: 300, y: 500, id: 8 }]);
@@ -266,12 +280,13 @@ test('swipes, a pinch and a double tap neither scroll nor zoom the page; rotatio
       const c = document.getElementById('canvas');
       return { css: [c.clientWidth, c.clientHeight], px: [c.width, c.height], view: [window.innerWidth, window.innerHeight] };
     });
-    assert.deepEqual(await size(), { css: [390, 844], px: [780, 1688], view: [390, 844] });
+    const k = PIXEL_RATIO;
+    assert.deepEqual(await size(), { css: [390, 844], px: [390 * k, 844 * k], view: [390, 844] });
     await page.setViewportSize({ width: 844, height: 390 });
     await frames(page, 3);
-    assert.deepEqual(await size(), { css: [844, 390], px: [1688, 780], view: [844, 390] });
+    assert.deepEqual(await size(), { css: [844, 390], px: [844 * k, 390 * k], view: [844, 390] });
     const stats = await page.evaluate(() => window.grass.stats());
-    assert.deepEqual([stats.width, stats.height], [1688, 780], 'the frame is drawn at the new size');
+    assert.deepEqual([stats.width, stats.height], [844 * k, 390 * k], 'the frame is drawn at the new size');
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

@@ -20,6 +20,9 @@
 //                      where caps.background is true (Chromium, Firefox)
 //   cpuThrottle(rate)  the page's CPU slowed down rate times (1: off): where caps.cpuThrottle is
 //                      true (Chromium)
+// caps.touch: whether the page has touch(type, points) (type touchStart, touchMove or touchEnd;
+// points [{x, y, id}], the fingers down after the call); caps.mobile: whether openPage's `mobile`
+// emulates a phone (a coarse pointer from the start).
 // caps.webglWarnings: whether `messages` also gets the warnings the browser's WebGL writes itself
 // (INVALID_OPERATION and the like), as Chromium's console does; WebKit's driver sees only what
 // scripts log, Firefox's not all of them (grass.glErrors() reports GL errors in every engine).

@@ -39,7 +39,8 @@ export async function launchBrowser(extraArgs = []) {
 // page errors ('warning: ...', 'error: ...', 'pageerror: ...'), so each test can assert there were
 // none. The start-up probe is off (probe=false) unless `probe` is true; `init` is a function run in
 // the page before its own scripts, on every load (addInitScript), called with `initArg`.
-// `mobile` (Chromium only): an emulated phone, with `touch(type, points)` and `cdp(method, params)`.
+// `mobile` (where caps.mobile): an emulated phone. Where caps.touch the result has `touch(type,
+// points)` (tests/lib/driver.mjs); in Chromium also `cdp(method, params)`.
 // Each page has its own storage. Resolves {page, messages, close, download, background} (driver.mjs).
 // One browser and the static server for a whole test file: registers node:test's before and after
 // hooks and returns the object that holds them once before has run ({browser, server}).
@@ -58,7 +59,7 @@ export function useBrowser(prefix = '/') {
 
 export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
   init = null, initArg = undefined, deviceScaleFactor = 1, wait = true, mobile = false } = {}) {
-  if (mobile && engine !== 'chromium') throw new Error(`openPage: mobile emulation is Chromium's, not ${engine}'s`);
+  if (mobile && !driver.caps.mobile) throw new Error(`openPage: the ${engine} driver emulates no phone (caps.mobile)`);
   const u = new URL(url);
   if (!probe && !u.searchParams.has('probe')) u.searchParams.set('probe', 'false');
   url = u.toString();

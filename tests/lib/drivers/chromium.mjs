@@ -9,6 +9,8 @@ export const caps = {
   background: true,   // Page.setWebLifecycleState over CDP freezes the page
   cpuThrottle: true,  // Emulation.setCPUThrottlingRate over CDP
   webglWarnings: true,      // WebGL's own warnings are console messages
+  touch: true,        // Input.dispatchTouchEvent over CDP, several fingers at once
+  mobile: true,       // a phone's viewport: isMobile, hasTouch (`pointer: coarse`)
 };
 
 // gl-egl: ANGLE on Mesa llvmpipe (fast here). GRASS_BROWSER_GL=swiftshader selects SwiftShader.

@@ -21,6 +21,8 @@ export const caps = {
   // every one is written: in the CI run a bad bindBuffer target on a fresh context wrote none, so
   // the driver test does not count on them here (grass.glErrors() reports GL errors everywhere).
   webglWarnings: false,
+  touch: true,         // touch pointers through WebDriver BiDi's input actions, several at once
+  mobile: false,       // no phone emulation: no coarse pointer, the page learns of touch at the first finger
 };
 
 // Firefox's WebGL notices that are not faults of the page. The shadow maps are sampled with
@@ -108,6 +110,28 @@ function wrapPage(p, state) {
   };
 }
 
+// Fingers as puppeteer's touch handles (BiDi input actions of pointer type touch), keyed by the
+// caller's ids: the same calls as the Chromium driver's DevTools touch events.
+function touchscreen(p) {
+  const fingers = new Map();  // id -> {handle, x, y}
+  return async (type, points) => {
+    if (type === 'touchEnd') {
+      const down = new Set(points.map((q) => q.id));
+      for (const [id, f] of [...fingers]) if (!down.has(id)) { await f.handle.end(); fingers.delete(id); }
+      return;
+    }
+    for (const q of points) {
+      const f = fingers.get(q.id);
+      if (!f) fingers.set(q.id, { handle: await p.touchscreen.touchStart(q.x, q.y), x: q.x, y: q.y });
+      else if (f.x !== q.x || f.y !== q.y) {
+        await f.handle.move(q.x, q.y);
+        f.x = q.x;
+        f.y = q.y;
+      }
+    }
+  };
+}
+
 export async function newPage(browser, { width, height, deviceScaleFactor, init, initArg }) {
   const context = await browser.puppeteer.createBrowserContext();
   const p = await context.newPage();
@@ -139,6 +163,7 @@ export async function newPage(browser, { width, height, deviceScaleFactor, init,
       await p.bringToFront();
     },
     async cpuThrottle() { throw new Error('firefox driver: no CPU throttling (caps.cpuThrottle is false)'); },
+    touch: touchscreen(p),
     async download(trigger) {
       return waitForDownload(browser.downloads, trigger);
     },

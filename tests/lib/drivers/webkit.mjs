@@ -30,6 +30,7 @@ import os from 'node:os';
 import path from 'node:path';
 import selenium from 'selenium-webdriver';
 import seleniumHttp from 'selenium-webdriver/http/index.js';
+import seleniumInput from 'selenium-webdriver/lib/input.js';
 import { waitForDownload } from './common.mjs';
 
 const { WebDriver, By, Key, Button, Origin } = selenium;
@@ -294,6 +295,7 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
   }
 
   const actions = () => driver.actions({ async: true });
+  const fingers = new Map();  // id -> {device, x, y}: touch pointers down
   const page = {
     evaluate,
     async waitForFunction(fn, arg, { timeout = 30000 } = {}) {
@@ -335,6 +337,32 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     reload: () => navigate('reload'),
     goto: (target) => navigate('goto', target),
     async setViewportSize({ width: w, height: h }) { await resize(w, h); await toFrame(); },
+  };
+  // Fingers as WebDriver pointer input sources of type touch, one per id.
+  async function touch(type, points) {
+      await toFrame();
+      const a = actions();
+      const down = new Set(points.map((q) => q.id));
+      if (type === 'touchEnd') {
+        for (const [id, f] of [...fingers]) if (!down.has(id)) { a.insert(f.device, f.device.release()); fingers.delete(id); }
+      } else {
+        for (const q of points) {
+          let f = fingers.get(q.id);
+          const move = (dev) => dev.move({ x: Math.round(q.x), y: Math.round(q.y), origin: Origin.VIEWPORT, duration: 0 });
+          if (!f) {
+            f = { device: new seleniumInput.Pointer('finger' + q.id, seleniumInput.Pointer.Type.TOUCH), x: q.x, y: q.y };
+            fingers.set(q.id, f);
+            a.insert(f.device, move(f.device), f.device.press());
+          } else if (f.x !== q.x || f.y !== q.y) {
+            a.insert(f.device, move(f.device));
+            f.x = q.x;
+            f.y = q.y;
+          }
+        }
+      }
+      await a.perform();
+  }
+  Object.assign(page, {
     keyboard: {
       async down(key) { await toFrame(); await actions().keyDown(keyValue(key)).perform(); },
       async up(key) { await toFrame(); await actions().keyUp(keyValue(key)).perform(); },
@@ -353,11 +381,12 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
       },
       async wheel(deltaX, deltaY) { await toFrame(); await actions().scroll(0, 0, Math.round(deltaX), Math.round(deltaY), Origin.VIEWPORT).perform(); },
     },
-  };
+  });
 
   handle = {
     page,
     messages,
+    touch,
     close,
     async background() { throw new Error('webkit driver: cannot hide a page (caps.background is false)'); },
     async cpuThrottle() { throw new Error('webkit driver: no CPU throttling (caps.cpuThrottle is false)'); },
