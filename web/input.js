@@ -146,7 +146,7 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
   for (const type of ['gesturestart', 'gesturechange', 'gestureend'])  // Safari's pinch
     document.addEventListener(type, (e) => e.preventDefault(), { passive: false });
   document.addEventListener('dblclick', (e) => { if (!editable(e.target)) e.preventDefault(); }, { passive: false });
-  document.addEventListener('contextmenu', (e) => { if (!editable(e.target)) e.preventDefault(); });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // a long press over the scene
   document.addEventListener('selectstart', (e) => { if (!editable(e.target)) e.preventDefault(); });
 
   // The canvas takes the visual viewport's size: on a phone it follows rotation and the address bar

@@ -110,7 +110,7 @@ std::string App::statsJson() const {
          ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
          ",\"uiRedraws\":" + std::to_string(renderer_.uiRedraws()) +
          ",\"shadowTerrainRenders\":" + std::to_string(renderer_.shadowTerrainRenders()) +
-         ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
+         ",\"camera\":" + cameraJson() + ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +
          ",\"sceneWidth\":" + std::to_string(sceneWidth_) + ",\"sceneHeight\":" + std::to_string(sceneHeight_) +
          ",\"renderScale\":" + num(sceneScale_) + ",\"autoScale\":" + (autoScaleOn_ ? "true" : "false") +
          ",\"autoScaleChanges\":" + std::to_string(autoScaleOn_ ? autoScale_.changes() : 0) +

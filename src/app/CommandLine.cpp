@@ -48,6 +48,27 @@ bool parseCameraPose(const std::string& text, scene::CameraPose& pose) {
   return true;
 }
 
+bool parseGamepad(const std::string& text, scene::GamepadState& pad) {
+  std::stringstream in(text);
+  std::string part;
+  double v[5] = {0, 0, 0, 0, 0};
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 5 || !parseDouble(part, v[n])) return false;
+    ++n;
+  }
+  if (n < 4) return false;
+  for (int i = 0; i < 4; ++i)
+    if (v[i] < -1.0 || v[i] > 1.0) return false;
+  if (v[4] != 0.0 && v[4] != 1.0) return false;
+  pad = scene::GamepadState{};
+  pad.connected = true;
+  pad.leftStick = {static_cast<float>(v[0]), static_cast<float>(v[1])};
+  pad.rightStick = {static_cast<float>(v[2]), static_cast<float>(v[3])};
+  pad.rightShoulder = v[4] == 1.0;
+  return true;
+}
+
 const char* usageText() {
   return "usage: grass [options]\n"
          "  --set name=value      change a setting (repeatable), e.g. --set bladeCount=500000\n"
@@ -64,6 +85,8 @@ const char* usageText() {
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
          "  --touch               size the interface for fingers; the panel starts folded (the page\n"
          "                        passes it on touch screens)\n"
+         "  --gamepad lx,ly,rx,ry[,run]  hold a stand-in gamepad's sticks (-1..1, +y down) and RB (run 1)\n"
+         "                        for the whole run, in place of a real one (tests)\n"
          "  --help                this text\n";
 }
 
@@ -84,6 +107,15 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--camera-path") out.cameraPath = true;
     else if (a == "--walk-path") out.walkPath = true;
     else if (a == "--touch") out.touch = true;
+    else if (a == "--gamepad") {
+      if (!value(v)) return false;
+      scene::GamepadState pad;
+      if (!parseGamepad(v, pad)) {
+        error = "--gamepad expects lx,ly,rx,ry or lx,ly,rx,ry,run (sticks -1..1, run 0 or 1), got '" + v + "'";
+        return false;
+      }
+      out.gamepad = pad;
+    }
     else if (a == "--shaders") {
       if (!value(v)) return false;
       if (v != "lazy" && v != "eager") {

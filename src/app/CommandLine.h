@@ -3,6 +3,7 @@
 #pragma once
 
 #include "scene/Camera.h"
+#include "scene/Controls.h"
 
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ struct CommandLine {
   bool walkPath = false;             // --walk-path: the benchmark's straight run east (scene::walkingPose)
   bool eagerShaders = false;         // --shaders eager: build every shader program up front (default lazy)
   bool touch = false;                // --touch: the interface sized for fingers, the panel starting folded
+  // --gamepad lx,ly,rx,ry[,run]: a stand-in gamepad held so for the whole run, in place of any GLFW
+  // finds (tests: the desktop's path from a pad to the camera); run 1 holds RB.
+  std::optional<scene::GamepadState> gamepad;
   struct TimedSet {
     int frame;
     std::string pair;  // name=value
@@ -36,6 +40,8 @@ struct CommandLine {
 bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, std::string& error);
 // "x,y,z,yaw,pitch" -> pose.
 bool parseCameraPose(const std::string& text, scene::CameraPose& pose);
+// "lx,ly,rx,ry" or "lx,ly,rx,ry,run" (sticks in -1..1, +y down; run 0 or 1) -> a connected pad.
+bool parseGamepad(const std::string& text, scene::GamepadState& pad);
 const char* usageText();
 
 }  // namespace app

@@ -180,7 +180,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
       in.devices.left = key(GLFW_KEY_A, GLFW_KEY_LEFT);
       in.devices.run = key(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
     }
-    in.devices.gamepad = gamepad.poll();
+    in.devices.gamepad = cmd.gamepad ? *cmd.gamepad : gamepad.poll();
     if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS && locked) {
       locked = false;
       glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_NORMAL);

@@ -93,7 +93,11 @@ test('settings are kept in localStorage, restored on reload, and the URL wins ov
   try {
     const { page } = p;
     await page.evaluate(() => window.grass.set({ lightPitch: 50, skyColor: '#336699', shadows: false }));
-    await page.reload();  // pagehide stores the settings
+    // Stored in the frame the change was drawn, not on a timer or at page hide.
+    await page.evaluate(() => window.grass.frames(1));
+    const atOnce = JSON.parse(await page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
+    assert.equal(atOnce?.settings?.lightPitch, '50', 'stored at once: ' + JSON.stringify(atOnce));
+    await page.reload();
     await page.waitForFunction(() => window.grass && window.grass.ready);
     await page.evaluate(() => window.grass.ready);
     let s = await page.evaluate(() => window.grass.settings());

@@ -1,5 +1,6 @@
 // The shared input mapping (scene/Controls.h): the touch stick's dead zone, walk and run at the rim,
 // the gamepad's dead zone, response curve and run buttons, and the look from mouse, touch and stick.
+#include "app/CommandLine.h"
 #include "scene/Controls.h"
 
 #include <gtest/gtest.h>
@@ -123,4 +124,24 @@ TEST(Controls, DevicesCombineWithinOneWalkingSpeed) {
   const ControlOutput out = mapControls(in, 0.016f, 0.12f);
   EXPECT_NEAR(out.move.forward, 1.0f, 1e-6);
   EXPECT_FALSE(out.move.fast);
+}
+
+TEST(Controls, CommandLineGamepadStandIn) {
+  scene::GamepadState pad;
+  ASSERT_TRUE(app::parseGamepad("0,-1,0.5,0", pad));
+  EXPECT_TRUE(pad.connected);
+  EXPECT_EQ(pad.leftStick, glm::vec2(0.0f, -1.0f));
+  EXPECT_EQ(pad.rightStick, glm::vec2(0.5f, 0.0f));
+  EXPECT_FALSE(pad.rightShoulder);
+  ASSERT_TRUE(app::parseGamepad("0,-1,0,0,1", pad));
+  EXPECT_TRUE(pad.rightShoulder);
+  for (const char* bad : {"", "0,0,0", "0,0,0,2", "0,0,0,0,0.5", "0,0,0,0,1,1", "a,0,0,0", "nan,0,0,0"})
+    EXPECT_FALSE(app::parseGamepad(bad, pad)) << bad;
+  app::CommandLine cmd;
+  std::string error;
+  EXPECT_FALSE(app::parseCommandLine({"--gamepad", "1,2"}, cmd, error));
+  EXPECT_NE(error.find("--gamepad expects"), std::string::npos) << error;
+  EXPECT_TRUE(app::parseCommandLine({"--gamepad", "0,-1,0,0", "--touch"}, cmd, error)) << error;
+  ASSERT_TRUE(cmd.gamepad.has_value());
+  EXPECT_TRUE(cmd.touch);
 }
