@@ -19,6 +19,8 @@
 // the way) at the default count and at 1,000,000 blades, at 640x360 so that both targets' four runs
 // take minutes rather than an hour on a software GPU; it reports the median, the 99th percentile
 // and the longest frame.
+// The fixed scenario times the frame with no blades at render scales 1, 0.5 and 0.25 and splits it
+// into what follows the pixels and what does not (the terrain's vertices, the passes' fixed work).
 // The cap scenario compares 16,777,216 blades with 1,000,000 on the same 100 m field (the screen's
 // caps on the drawn density, scene/ScreenDensity.h, bound what the larger count costs).
 // The auto-scale scenario runs renderScale=auto (high with 100,000 blades, 600 frames, 120 with --quick, 640x360) along
@@ -26,7 +28,7 @@
 // is the geometric mean of those two frame times, so that the scale has to settle inside the range.
 // It reports the share of frames within 20 % of the target and how often the scale changed.
 //   node scripts/bench.mjs [--target web|native|both] [--quick]
-//                          [--only image|features|passes|cap|startup|walking|auto]
+//                          [--only image|features|passes|fixed|cap|startup|walking|auto]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -80,6 +82,9 @@ const MODES = {
   // The fixed full-screen passes, old and new, with the settings panel shown (its cost is one of them).
   'passes=legacy': { legacyPasses: true, ui: true },
   'passes=new': { legacyPasses: false, ui: true },
+  // The frame with no blades at three render scales: what follows the pixels and what does not.
+  'scale=1': { renderScale: 1 },
+  'scale=0.25': { renderScale: 0.25 },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -93,6 +98,9 @@ const PASSES = [
   { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['passes=legacy', 'passes=new'] },
   { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['passes=legacy', 'passes=new'] },
 ];
+// The fixed cost: 0 blades at render scales 1, 0.5 and 0.25 (16x fewer pixels at the last). A
+// frame costs about fixed + pixels x scale^2; the fit through the ends splits the two.
+const FIXED = { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['scale=1', 'scale=0.5', 'scale=0.25'] };
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.
@@ -105,6 +113,7 @@ if (!only || only === 'image') scenarios.push(IMAGE);
 if (!only || only === 'features') scenarios.push(...FEATURES);
 if (!only || only === 'cap') scenarios.push(CAP);
 if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES);
+if (!only || only === 'fixed') scenarios.push(FIXED);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -405,6 +414,17 @@ function ratios(results) {
       if (old && now) console.log(`${t}: passes new / legacy at ${sc.bladeCount.toLocaleString('en')} blades: ` +
         `${(now.frameMsMedian / old.frameMsMedian).toFixed(2)}x (${old.frameMsMedian} -> ${now.frameMsMedian} ms; ` +
         ['lighting', 'post', 'ui'].map((k) => `${k} ${pass(old, k)} -> ${pass(now, k)} ms`).join(', ') + ')');
+    }
+    // frame = fixed + pixels * scale^2, through the scales 1 and 0.25.
+    const s1 = get('scale=1', 0), s05 = get('scale=0.5', 0), s025 = get('scale=0.25', 0);
+    if (s1 && s025) {
+      const perPixels = (s1.frameMsMedian - s025.frameMsMedian) / (1 - 0.0625);
+      const fixed = s1.frameMsMedian - perPixels;
+      const pass = (r, k) => (r?.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));
+      console.log(`${t}: 0 blades at scale 1 / 0.5 / 0.25: ${s1.frameMsMedian} / ${s05?.frameMsMedian ?? '-'} / ${s025.frameMsMedian} ms: ` +
+        `fixed ${fixed.toFixed(1)} ms (${(100 * fixed / s1.frameMsMedian).toFixed(0)} %), pixels ${perPixels.toFixed(1)} ms at scale 1; ` +
+        'G-buffer ' + [s1, s05, s025].map((r) => pass(r, 'gbuffer')).join(' / ') + ' ms, shadow ' +
+        [s1, s05, s025].map((r) => pass(r, 'shadow')).join(' / ') + ' ms, vertices ' + s1.verticesDrawn);
     }
   }
 }
