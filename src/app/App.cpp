@@ -225,7 +225,7 @@ bool App::frame(const FrameInput& in) {
     view.renderer = renderer_.rendererName();
     view.error = errorText();
     view.cursorLocked = in.cursorLocked;
-    view.touch = in.touch;
+    view.touch = touchUi_;
     view.gamepad = in.devices.gamepad.connected;
     view.x = camera_.pose.x;
     view.z = camera_.pose.z;

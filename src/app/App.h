@@ -28,8 +28,6 @@ struct FrameInput {
   // what it means. Mouse motion counts only while the cursor is locked (or dragging).
   scene::DeviceInput devices;
   bool cursorLocked = false;
-  // How the panel's hint names the controls: a touch screen, a gamepad connected.
-  bool touch = false;
 };
 
 struct FrameStats {
@@ -62,11 +60,12 @@ class App {
   // The interface sized for fingers (ui::SettingsPanel::applyStyle's touch style); before the first
   // frame, the panel also starts folded.
   void setTouchUi(bool touch);
-  bool touchUi() const { return touchUi_; }
   // Whether a point (interface pixels) is on the interface drawn last frame (a tap there is the
   // panel's, not a look or a walk); the interface's windows and controls as JSON in CSS pixels.
   bool uiCovers(float x, float y) const;
-  std::string uiLayoutJson(float pixelsPerCss) const { return panel_.layoutJson(pixelsPerCss); }
+  // {"windows":[{name,x,y,w,h}],"folded":bool,"items":[{label,x,y,w,h}]}, `pixelsPerCss`
+  // interface pixels to a CSS pixel.
+  std::string uiLayoutJson(float pixelsPerCss) const;
   // Whether the panel is folded to its button, or hidden (ui=false).
   bool panelFolded() const { return !settings_.ui || panel_.folded(); }
   // Counts the frames at which the settings changed (the panel, the automation, a reset): the page

@@ -83,6 +83,20 @@ std::string App::takeFrameTimesJson() {
   return out + "]";
 }
 
+std::string App::uiLayoutJson(float pixelsPerCss) const {
+  const double k = pixelsPerCss > 0.0f ? 1.0 / pixelsPerCss : 1.0;
+  auto list = [k](const std::vector<ui::PanelItem>& items, const char* key) {
+    std::string out = "[";
+    for (const ui::PanelItem& it : items) {
+      out += (out.size() > 1 ? ",{\"" : "{\"") + std::string(key) + "\":" + quoted(it.label) + ",\"x\":" + num(it.x0 * k) +
+             ",\"y\":" + num(it.y0 * k) + ",\"w\":" + num((it.x1 - it.x0) * k) + ",\"h\":" + num((it.y1 - it.y0) * k) + "}";
+    }
+    return out + "]";
+  };
+  return "{\"windows\":" + list(ui::SettingsPanel::windows(), "name") + ",\"folded\":" +
+         (panel_.folded() ? "true" : "false") + ",\"items\":" + list(panel_.items(), "label") + "}";
+}
+
 std::string App::statsJson() const {
   const auto& c = stats_.counters;
   std::string gpu = "null";

@@ -32,32 +32,30 @@ bool parseFloat(const std::string& s, float& out) {
   out = v;
   return true;
 }
+// Up to `max` comma-separated numbers into `v`; their count, or -1 for a part that is not one or
+// more than `max` parts.
+int parseNumbers(const std::string& text, int max, double* v) {
+  std::stringstream in(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == max || !parseDouble(part, v[n])) return -1;
+    ++n;
+  }
+  return n;
+}
 }  // namespace
 
 bool parseCameraPose(const std::string& text, scene::CameraPose& pose) {
-  std::stringstream in(text);
-  std::string part;
   double v[5];
-  int n = 0;
-  while (std::getline(in, part, ',')) {
-    if (n == 5 || !parseDouble(part, v[n])) return false;
-    ++n;
-  }
-  if (n != 5) return false;
+  if (parseNumbers(text, 5, v) != 5) return false;
   pose = {v[0], v[1], v[2], static_cast<float>(v[3]), static_cast<float>(v[4])};
   return true;
 }
 
 bool parseGamepad(const std::string& text, scene::GamepadState& pad) {
-  std::stringstream in(text);
-  std::string part;
   double v[5] = {0, 0, 0, 0, 0};
-  int n = 0;
-  while (std::getline(in, part, ',')) {
-    if (n == 5 || !parseDouble(part, v[n])) return false;
-    ++n;
-  }
-  if (n < 4) return false;
+  if (parseNumbers(text, 5, v) < 4) return false;
   for (int i = 0; i < 4; ++i)
     if (v[i] < -1.0 || v[i] > 1.0) return false;
   if (v[4] != 0.0 && v[4] != 1.0) return false;

@@ -215,7 +215,6 @@ void frame(void*) {
   in.devices.stick = {g.stickX, g.stickY};
   in.devices.gamepad = pollGamepad();
   in.cursorLocked = g.locked || g.dragging;
-  in.touch = g.app->touchUi();
   g.lookDx = g.lookDy = g.dragDx = g.dragDy = g.touchDx = g.touchDy = 0;
   if (in.devices.gamepad.connected != g.gamepadConnected) {
     g.gamepadConnected = in.devices.gamepad.connected;

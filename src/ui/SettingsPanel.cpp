@@ -52,49 +52,25 @@ void SettingsPanel::applyStyle(float scale, bool touch) {
 }
 
 float SettingsPanel::scale() { return g_scale; }
-bool SettingsPanel::touchStyle() { return g_touch; }
 
-bool SettingsPanel::covers(float x, float y) {
-  ImGuiContext* ctx = ImGui::GetCurrentContext();
-  if (!ctx) return false;
-  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return true;
-  for (ImGuiWindow* w : ctx->Windows)
-    if (w->Active && !w->Hidden && w->Rect().Contains(ImVec2(x, y))) return true;
-  return false;
-}
-
-std::string SettingsPanel::layoutJson(float pixelsPerCss) const {
-  const float k = pixelsPerCss > 0.0f ? 1.0f / pixelsPerCss : 1.0f;
-  auto rect = [k](float x0, float y0, float x1, float y1) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "\"x\":%.1f,\"y\":%.1f,\"w\":%.1f,\"h\":%.1f", x0 * k, y0 * k, (x1 - x0) * k,
-                  (y1 - y0) * k);
-    return std::string(buf);
-  };
-  auto quoted = [](const std::string& t) {
-    std::string q = "\"";
-    for (char c : t) {
-      if (c == '"' || c == '\\') q += '\\';
-      if (static_cast<unsigned char>(c) >= 0x20) q += c;
-    }
-    return q + "\"";
-  };
-  std::string out = "{\"windows\":[";
-  bool first = true;
+std::vector<PanelItem> SettingsPanel::windows() {
+  std::vector<PanelItem> out;
   if (ImGuiContext* ctx = ImGui::GetCurrentContext()) {
     for (ImGuiWindow* w : ctx->Windows) {
-      if (!w->Active || w->Hidden) continue;
+      if (!w->Active || w->Hidden) continue;  // Active: begun in the last frame
       const ImRect r = w->Rect();
-      out += std::string(first ? "" : ",") + "{\"name\":" + quoted(w->Name) + "," + rect(r.Min.x, r.Min.y, r.Max.x, r.Max.y) + "}";
-      first = false;
+      out.push_back({w->Name, r.Min.x, r.Min.y, r.Max.x, r.Max.y});
     }
   }
-  out += "],\"folded\":" + std::string(folded_ ? "true" : "false") + ",\"items\":[";
-  for (std::size_t i = 0; i < items_.size(); ++i) {
-    const PanelItem& it = items_[i];
-    out += std::string(i ? "," : "") + "{\"label\":" + quoted(it.label) + "," + rect(it.x0, it.y0, it.x1, it.y1) + "}";
-  }
-  return out + "]}";
+  return out;
+}
+
+bool SettingsPanel::covers(float x, float y) {
+  if (!ImGui::GetCurrentContext()) return false;
+  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return true;
+  for (const PanelItem& w : windows())
+    if (x >= w.x0 && x < w.x1 && y >= w.y0 && y < w.y1) return true;
+  return false;
 }
 
 PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {

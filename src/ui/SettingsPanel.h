@@ -46,7 +46,6 @@ class SettingsPanel {
   // `touch`: hit targets, spacing and text sized for fingers (a coarse pointer).
   static void applyStyle(float scale, bool touch = false);
   static float scale();  // the scale applyStyle was last given
-  static bool touchStyle();
   PanelAction draw(scene::Settings& s, const PanelView& view);
 
   // Folded, the panel is one "Settings" button; a tap (or click) opens it, its close button folds
@@ -59,9 +58,8 @@ class SettingsPanel {
   // Whether a point (the panel's pixels) lies on any window the interface drew last frame, or any
   // popup is open (a tap anywhere then belongs to the interface: it closes the popup).
   static bool covers(float x, float y);
-  // The interface's windows drawn last frame and the panel's controls, as JSON, in CSS pixels
-  // (`pixelsPerCss` of the panel's pixels each): {"windows":[{name,x,y,w,h}],"items":[{label,...}]}.
-  std::string layoutJson(float pixelsPerCss) const;
+  // The interface's windows drawn last frame (named by their ImGui names), in the panel's pixels.
+  static std::vector<PanelItem> windows();
 
  private:
   bool folded_ = false;
