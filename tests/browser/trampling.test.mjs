@@ -47,6 +47,14 @@ async function walkThePath() {
   await camera(VIEW);
 }
 
+// Stands for 3 s of wall time and at least 20 frames (a frame counts for at most 0.25 s: on a slow
+// machine the trail springs back per frame); the wind clock stays frozen.
+async function standStill() {
+  const t0 = Date.now();
+  let n = 0;
+  while (Date.now() - t0 < 3000 || n < 20) { await frames(5); n += 5; }
+}
+
 for (const reference of [false, true]) {
   const mode = reference ? 'reference' : 'optimized';
   test(`${mode}: the path bends, springs back in a few seconds, and trampling=false bends nothing`, async () => {
@@ -61,8 +69,11 @@ for (const reference of [false, true]) {
 
     await set({ trampling: true });
     await camera(VIEW);
-    await frames(2);
-    // Standing at the view with trampling on: the blades at the walker's feet bend there too.
+    // Standing at the view with trampling on: the blades at the walker's feet bend there too. The
+    // picture is taken once they have settled (as long as the spring back below), so that both
+    // sides of that comparison stand the same time; after 2 frames the feet's own trail was still
+    // moving and the comparison sat at its threshold (0.32 % of pixels against 0.3 % in one run).
+    await standStill();
     const standing = band(await shot());
     await walkThePath();
     const trampled = band(await shot());
@@ -72,12 +83,10 @@ for (const reference of [false, true]) {
     assert.ok(bent.meanAbs > 1.5 && bent.fractionOver > 0.02,
       `the path shows: mean difference ${bent.meanAbs.toFixed(2)}, ${(bent.fractionOver * 100).toFixed(1)} % of pixels`);
 
-    // Stand at the view for 3 s of wall time and at least 20 frames (a frame counts for at most
-    // 0.25 s: on a slow machine the trail springs back per frame); the wind clock stays frozen.
-    const t0 = Date.now();
-    let n = 0;
-    while (Date.now() - t0 < 3000 || n < 20) { await frames(5); n += 5; }
+    // Stand at the view until the path has sprung back.
+    await standStill();
     const recovered = compare(standing, band(await shot()));
+    console.log(`${mode}: recovered ${recovered.meanAbs.toFixed(3)} mean, ${(recovered.fractionOver * 100).toFixed(3)} %`);
     assert.ok(recovered.meanAbs < bent.meanAbs * 0.1 && recovered.fractionOver < 0.003,
       `sprung back: mean difference ${recovered.meanAbs.toFixed(3)}, ${(recovered.fractionOver * 100).toFixed(2)} % of pixels`);
     assert.deepEqual(p.messages, []);
