@@ -76,6 +76,7 @@ add_library(grass_scene STATIC
   src/scene/Cascades.cpp
   src/scene/Clipmap.cpp
   src/scene/Meadow.cpp
+  src/scene/BladePool.cpp
   src/scene/ScreenDensity.cpp
   src/scene/Clumps.cpp
   src/gfx/VertexFormat.cpp
@@ -112,6 +113,7 @@ set(APP_SOURCES
   src/render/TerrainMesh.cpp
   src/render/ClipmapTerrain.cpp
   src/render/GrassRenderer.cpp
+  src/render/BladeCache.cpp
   src/render/ShadowPass.cpp
   src/render/TrailPass.cpp
   src/render/GBufferPass.cpp
@@ -167,7 +169,8 @@ else()
       tests/unit/ScreenDensityTest.cpp
       tests/unit/TrailTest.cpp
       tests/unit/QualityTest.cpp
-      tests/unit/AutoScaleTest.cpp)
+      tests/unit/AutoScaleTest.cpp
+      tests/unit/BladePoolTest.cpp)
     target_link_libraries(unit_tests PRIVATE grass_scene GTest::gtest GTest::gtest_main)
     include(GoogleTest)
     gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

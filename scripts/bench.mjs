@@ -28,7 +28,7 @@
 // is the geometric mean of those two frame times, so that the scale has to settle inside the range.
 // It reports the share of frames within 20 % of the target and how often the scale changed.
 //   node scripts/bench.mjs [--target web|native|both] [--quick]
-//                          [--only image|features|passes|fixed|cap|startup|walking|auto]
+//                          [--only image|features|passes|fixed|cache|cap|startup|walking|auto]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -85,6 +85,9 @@ const MODES = {
   // The frame with no blades at three render scales: what follows the pixels and what does not.
   'scale=1': { renderScale: 1 },
   'scale=0.25': { renderScale: 0.25 },
+  // The per-blade cache (render/BladeCache.h): off is the placement computed per vertex, as before.
+  'cache=off': { bladeCache: false },
+  'cache=on': { bladeCache: true },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -101,6 +104,8 @@ const PASSES = [
 // The fixed cost: 0 blades at render scales 1, 0.5 and 0.25 (16x fewer pixels at the last). A
 // frame costs about fixed + pixels x scale^2; the fit through the ends splits the two.
 const FIXED = { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['scale=1', 'scale=0.5', 'scale=0.25'] };
+// The per-blade cache against placement per vertex, at 0, 250,000 and 1,000,000 blades.
+const CACHE = [0, 250000, 1000000].map((bladeCount) => ({ bladeCount, terrainSize: 100, shadows: true, modes: ['cache=off', 'cache=on'] }));
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.
@@ -114,6 +119,7 @@ if (!only || only === 'features') scenarios.push(...FEATURES);
 if (!only || only === 'cap') scenarios.push(CAP);
 if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES);
 if (!only || only === 'fixed') scenarios.push(FIXED);
+if (!only || only === 'cache') scenarios.push(...CACHE);
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -130,7 +136,7 @@ function row(targetName, sc, mode, times, stats) {
     frameMsMedian: +median(times).toFixed(2), frameMsP95: +p95(times).toFixed(2), frames: times.length,
     gpuMs: stats.gpuMs ?? null, bladesDrawn: stats.bladesDrawn, instancesDrawn: stats.instancesDrawn,
     verticesDrawn: stats.verticesDrawn, lodInstances: stats.lodInstances, drawCalls: stats.drawCalls,
-    bytesPerBlade: stats.bytesPerBlade, renderer: stats.renderer,
+    bytesPerBlade: stats.bytesPerBlade, renderer: stats.renderer, cpuMs: stats.cpuMs, bladeCache: stats.bladeCache,
   };
 }
 
@@ -414,6 +420,14 @@ function ratios(results) {
       if (old && now) console.log(`${t}: passes new / legacy at ${sc.bladeCount.toLocaleString('en')} blades: ` +
         `${(now.frameMsMedian / old.frameMsMedian).toFixed(2)}x (${old.frameMsMedian} -> ${now.frameMsMedian} ms; ` +
         ['lighting', 'post', 'ui'].map((k) => `${k} ${pass(old, k)} -> ${pass(now, k)} ms`).join(', ') + ')');
+    }
+    for (const sc of CACHE) {
+      const off = get('cache=off', sc.bladeCount), on = get('cache=on', sc.bladeCount);
+      const pass = (r, k) => (r.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));
+      if (off && on) console.log(`${t}: blade cache on / off at ${sc.bladeCount.toLocaleString('en')} blades: ` +
+        `${(on.frameMsMedian / off.frameMsMedian).toFixed(2)}x (${off.frameMsMedian} -> ${on.frameMsMedian} ms; ` +
+        ['shadow', 'gbuffer', 'lighting', 'post'].map((k) => `${k} ${pass(off, k)} -> ${pass(on, k)} ms`).join(', ') +
+        `; cpu ${off.cpuMs?.toFixed(1) ?? '-'} -> ${on.cpuMs?.toFixed(1) ?? '-'} ms; cache ${((on.bladeCache?.bytesUsed ?? 0) / 1048576).toFixed(1)} MiB)`);
     }
     // frame = fixed + pixels * scale^2, through the scales 1 and 0.25.
     const s1 = get('scale=1', 0), s05 = get('scale=0.5', 0), s025 = get('scale=0.25', 0);

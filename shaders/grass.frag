@@ -12,20 +12,12 @@
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 
-in vec2 vUV;
-in vec3 vUp;
-in vec3 vFace;
-in vec3 vWorld;
-in float vVariation;
-in float vCoverage;
-in float vAcross;
-in float vHalfWidth;
-in float vPixel;
-in vec3 vSide;
-in vec3 vTint;
-in vec4 vHead;
-in float vOcclusion;
-in float vDry;
+in vec4 vSurface;             // uv, across, half width (grass.vert)
+in vec4 vUpOcclusion;
+in vec4 vFaceHead;
+flat in vec4 vTintDry;
+flat in vec4 vSideCoverage;
+flat in vec4 vHeadPixel;
 
 uniform sampler2D uGrassAlbedo;
 uniform sampler2D uGrassMaterial;
@@ -39,6 +31,11 @@ float bayer4(ivec2 p) {
 }
 
 void main() {
+  vec2 vUV = vSurface.xy;
+  float vAcross = vSurface.z, vHalfWidth = vSurface.w, vPixel = vHeadPixel.w;
+  float vCoverage = vSideCoverage.w, vOcclusion = vUpOcclusion.w, vDry = vTintDry.w;
+  vec3 vUp = vUpOcclusion.xyz, vFace = vFaceHead.xyz, vSide = vSideCoverage.xyz, vTint = vTintDry.rgb;
+  vec4 vHead = vec4(vHeadPixel.rgb, vFaceHead.w);
   vec4 albedo = texture(uGrassAlbedo, vUV);
   if (uDither) {
     float outline = clamp((albedo.a - 0.5) / max(fwidth(albedo.a), 1e-3) + 0.5, 0.0, 1.0);

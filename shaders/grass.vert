@@ -7,6 +7,14 @@
 //    on the CPU. Positions are relative to the render origin (scene/WorldOrigin.h), so blades stand
 //    as still at 100 km as at the start. Far blades thin out by rank and widen to keep coverage, and
 //    fade out before the grass distance (scene/GrassLod.h).
+//  - BLADE_CACHE: GPU placement, with what belongs to the whole blade (where it stands, its kind,
+//    look and lean) computed once per blade into the blade cache (render/BladeCache.h) and read
+//    from it, four texels a blade; only its height on the drawn terrain, its thinning with distance
+//    and what moves are computed per vertex. BLADE_CACHE_BUILD is the program that fills the cache:
+//    one point per blade, drawn into its record's texel of the cache's four textures.
+// GPU placement draws BLADES_PER_INSTANCE blades an instance, each its own copy of the blade mesh
+// (its slot in aPosition.z): a software rasterizer pays for every instance whatever its vertices,
+// and a GPU packs a 3- or 15-vertex instance badly into its vertex waves.
 // Either way the blade then takes its look from where it stands (scene/Clumps.h): its clump (shared
 // facing, lean, height and hue), the patch of meadow (drier and yellower, lusher and taller) and the
 // terrain (valleys lusher, slopes and tops sparser), and its kind (meadow grass, fine short grass,
@@ -48,6 +56,23 @@ layout(location = LOC_INSTANCE_ROOT) in vec3 iRoot;
 layout(location = LOC_INSTANCE_ROTATION) in float iRotation;
 layout(location = LOC_INSTANCE_HEIGHT) in float iHeight;
 #endif
+#if defined(BLADE_CACHE) || defined(BLADE_CACHE_BUILD)
+// A blade's record (render/BladeCache.h), as float bits: see Blade below for what each holds.
+//   0: offset in the tile (x, z), the clump's pull (x, z)   1: rotation, index in the tile, height multiplier, dryness
+//   2: lean (x, z), variation, variation2                   3: clump hue, lushness, kept (0 or 1), kind
+// Record r is texel (r % CACHE_WIDTH, r / CACHE_WIDTH) of each of the four textures.
+ivec2 recordTexel(uint r) { return ivec2(int(r % uint(CACHE_WIDTH)), int(r / uint(CACHE_WIDTH))); }
+#endif
+#ifdef BLADE_CACHE
+uniform highp usampler2D uBlades0, uBlades1, uBlades2, uBlades3;
+#ifndef MULTI_DRAW
+uniform uint uRunFirst;        // the tile's first record
+#endif
+#endif
+#ifdef BLADE_CACHE_BUILD
+uniform uint uRunFirst;        // point i is record uRunFirst + i, blade i of the tile
+flat out uvec4 oBlade0, oBlade1, oBlade2, oBlade3;
+#endif
 
 uniform mat4 uViewProj;
 uniform vec3 uCameraPos;       // render space (the density, thickening and morph follow the camera)
@@ -60,63 +85,56 @@ uniform vec4 uMapOrigin;       // the render origin's phase in the clump map's (
 uniform vec3 uLook;            // clumping, flowers, colour variation (0..1 each)
 uniform float uCanopy;         // 0..1: how dense the meadow is, for the occlusion at the roots
 
+// What the fragment shaders read, packed four to a vector: a software rasterizer sets up every
+// vector of every triangle, and a GPU has a limited budget of them. Flat: the same for the whole blade.
+#ifdef SHADOW_PASS
 out vec2 vUV;
-out vec3 vUp;
-out vec3 vFace;
-out vec3 vWorld;
-out float vVariation;
-out float vCoverage;           // < 1 where the blade was widened to the minimum width
-out float vAcross;             // -1 / +1 on the drawn side edges, 0 on the midrib and at the tip
-out float vHalfWidth;          // the blade's own half width here, metres
-out float vPixel;              // metres per pixel at the blade (0: no soft edges)
-out vec3 vSide;                // the blade's across direction (for the rounded normal)
-out vec3 vTint;                // colour multiplier of the blade's albedo
-out vec4 vHead;                // rgb: the head's albedo (seed head or flower), a: how much of it here
-out float vOcclusion;          // canopy occlusion at this height of the blade
-out float vDry;                // 0..1: how far the blade has dried to straw
-
-void main() {
-#ifdef GPU_PLACEMENT
-#ifdef MULTI_DRAW
-  uvec4 draw = uDraws[gl_DrawID];
-  vec2 uTileOrigin = uintBitsToFloat(draw.xy);
-  uint uTileHash = draw.z;
-  float uTileBlades = float(draw.w >> 5u);
-  int uSubCell = int(draw.w & 31u) - 1;
-#endif
-  uint k = uSubCell < 0 ? uint(gl_InstanceID) : uint(gl_InstanceID) * 16u + uint(uSubCell);
-  uint cell = k % 16u, j = k / 16u;
-  uint n = hash32((uTileHash * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;
-  vec2 r2 = vec2(float((n * 3242174889u) >> 8), float((n * 2447445414u) >> 8)) * (1.0 / 16777216.0);
-  vec2 p = uTileOrigin + (vec2(float(cell % 4u), float(cell / 4u)) * kSubCell + r2 * kSubCell);
-  uint h = hash32(uTileHash * 65537u + k * 2654435761u + uSeed);
-  vec3 root = vec3(p.x, 0.0, p.y);  // its height once it has joined its clump (below)
-  float rotation = unitFloat(h) * 6.28318530718;
-  float heightMul = 0.6 + 0.8 * unitFloat(hash32(h));
-
-  // Thinning with distance: blades ranked past the density at their distance shrink away over the
-  // fade band; the survivors widen so the meadow keeps its coverage.
-  float dist = distance(root.xz, uCameraPos.xz);
-  float density = dist <= uDensity.x ? 1.0 : max(uDensity.x * uDensity.x / (dist * dist), uDensity.y);
-  // However dense the meadow, no more than the screen can show (scene/ScreenDensity.h).
-  float capDist = max(dist, 1.0);
-  density = min(density, min(uDensityCap.x / capDist, uDensityCap.y / (capDist * capDist * capDist)));
-  float rank = (float(k) + 0.5) / uTileBlades;
-  float keep = clamp((density * (1.0 + uDensity.z) - rank) / (density * uDensity.z), 0.0, 1.0);
-  // Width * count would keep the coverage, but wider blades read as cards: WIDEN_CAP is 1 (the
-  // blades keep their width, at least MIN_BLADE_PIXELS on screen) and the terrain takes on the
-  // grass's colour in the distance for the rest.
-  float widen = min(1.0 / density, WIDEN_CAP);
-  // Before the grass distance every blade shrinks away; the ground beyond wears the meadow's colour.
-  keep *= clamp((uDensity.w - dist) / uGrassFade, 0.0, 1.0);
+out vec3 vWorld;               // (point lights: the fragment's distance to the light)
 #else
-  vec3 root = iRoot;
-  float rotation = iRotation;
-  float heightMul = iHeight;
-  float keep = 1.0;
-  float widen = 1.0;
+out vec4 vSurface;             // uv, across (-1 / +1 on the drawn side edges, 0 on the midrib and at the
+                               // tip), the blade's own half width here (metres)
+out vec4 vUpOcclusion;         // the blade's axis here, canopy occlusion at this height
+out vec4 vFaceHead;            // the face normal, how much of the head's colour here
+flat out vec4 vTintDry;        // colour multiplier of the blade's albedo, how far it has dried to straw (0..1)
+flat out vec4 vSideCoverage;   // the across direction (for the rounded normal), coverage (< 1 where the
+                               // blade was widened to the minimum width)
+flat out vec4 vHeadPixel;      // the head's albedo (seed head or flower), metres per pixel at the
+                               // blade (0: no soft edges)
 #endif
 
+// What belongs to the whole blade: computed per vertex without the cache, once per blade with it.
+struct Blade {
+  vec2 p;           // where it stands (render space), before its clump pulls it
+  vec2 pull;        // the clump's pull on the root (the root is at p + pull)
+  float rootY;      // the terrain's height at the root (render space)
+  float rotation;   // about y, after turning towards its clump's facing
+  float k;          // its index in the tile (GPU placement: its rank in the thinning)
+  float heightMul;  // multiplier of the base height (its own, its clump's, the meadow's, its kind's)
+  float dryness;    // 0..1
+  vec2 lean;        // its own or its clump's lean, before wind and trampling
+  float variation, variation2;
+  float clumpHue;   // the clump's height-and-hue value
+  float lushness;
+  float kept;       // 0: dropped where the meadow is sparse
+  float kind;       // 0 meadow grass, 1 fine short grass, 2 tall grass with a seed head, 3 wildflower
+};
+
+#ifdef GPU_PLACEMENT
+// Blade k of the tile: its offset from the tile's corner (scene::bladeOffset), its rotation and
+// height from its hash.
+vec2 bladeOffset(uint tileHash, uint k) {
+  uint cell = k % 16u, j = k / 16u;
+  uint n = hash32((tileHash * 16u + cell) * 0x9E3779B9u ^ uSeed) + j;
+  vec2 r2 = vec2(float((n * 3242174889u) >> 8), float((n * 2447445414u) >> 8)) * (1.0 / 16777216.0);
+  return vec2(float(cell % 4u), float(cell / 4u)) * kSubCell + r2 * kSubCell;
+}
+#endif
+
+// The blade takes its look from where it stands: `root` (y: the reference mode's root height),
+// its own rotation and height multiplier.
+Blade bladeLook(vec3 root, float rotation, float heightMul) {
+  Blade b;
+  b.p = root.xz;
   // Per-blade variation from the bits of the rotation's hash the rotation hardly uses (the same in
   // both modes, wherever the render origin is).
   float variation = fract(rotation * 5.09295818);
@@ -124,7 +142,6 @@ void main() {
   float variation3 = fract(rotation * 327.011);
   float variation4 = fract(rotation * 2039.17);
 
-  // --- The meadow where the blade stands ---
   vec4 clump = textureLod(uClumpMap, (root.xz + uMapOrigin.xy) / CLUMP_METRES, 0.0);
   vec2 toCentre = (clump.xy - 0.5) * CLUMP_OFFSET_RANGE;  // from the root to its clump's centre, metres
   vec2 slope = terrainSlopeAt(root.xz, uCameraPos);       // dh/dx, dh/dz
@@ -155,7 +172,6 @@ void main() {
   float pFine = 0.12 + 0.45 * dry;
   int kind = pick < pFlower ? 3 : pick < pFlower + pTall ? 2 : pick < pFlower + pTall + pFine ? 1 : 0;
   float kindHeight = kind == 1 ? 0.6 : kind == 2 ? 1.7 : kind == 3 ? 1.25 : 1.0;
-  float kindWidth = kind == 1 ? 0.6 : kind == 2 ? 0.5 : kind == 3 ? 0.28 : 1.0;
 
   // The clump's share: its own height and facing, and a lean that its blades follow.
   float clumpHeight = 0.7 + 0.6 * clump.z;
@@ -167,9 +183,129 @@ void main() {
   // Density follows the meadow too: dry patches and steep slopes lose some of their blades (a
   // dropped blade collapses to nothing), so lush hollows read as thicker.
   float sparse = (0.25 * dryness + 0.25 * steep) * variety;
-  keep *= step(sparse, variation4);
 
-  float height = uBladeHeight * heightMul * keep;
+  // The blade's own lean, or with clumping its clump's lean and a lean out from the clump's centre
+  // (tufts open upwards).
+  vec2 facing = vec2(sin(rotation), cos(rotation));
+  vec2 ownLean = facing * (0.15 + 0.35 * variation);
+  float clumpAngle = clump.z * 17.0;
+  vec2 clumpLean = vec2(sin(clumpAngle), cos(clumpAngle)) * (0.1 + 0.25 * clump.w);
+  vec2 outward = -toCentre / max(length(toCentre), 0.05) * min(length(toCentre) * 0.6, 0.35);
+
+  b.pull = pull;
+  b.rootY = root.y;
+  b.rotation = rotation;
+  b.k = 0.0;
+  b.heightMul = heightMul;
+  b.dryness = dryness;
+  b.lean = mix(ownLean, clumpLean + outward, clumping);
+  b.variation = variation;
+  b.variation2 = variation2;
+  b.clumpHue = clump.z;
+  b.lushness = lushness;
+  b.kept = step(sparse, variation4);
+  b.kind = float(kind);
+  return b;
+}
+
+#ifdef GPU_PLACEMENT
+// Blade k of the tile with hash `tileHash` at `tileOrigin`, placed and given its look.
+Blade placedBlade(vec2 tileOrigin, uint tileHash, uint k) {
+  vec2 p = tileOrigin + bladeOffset(tileHash, k);
+  uint h = hash32(tileHash * 65537u + k * 2654435761u + uSeed);
+  float rotation = unitFloat(h) * 6.28318530718;
+  float heightMul = 0.6 + 0.8 * unitFloat(hash32(h));
+  Blade b = bladeLook(vec3(p.x, 0.0, p.y), rotation, heightMul);
+  b.k = float(k);
+  return b;
+}
+#endif
+
+#ifdef BLADE_CACHE_BUILD
+// The cache's build: point i is blade i of the tile, drawn into its record's texel.
+void main() {
+  uint k = uint(gl_VertexID);
+  Blade b = placedBlade(uTileOrigin, uTileHash, k);
+  // The offset again rather than b.p - uTileOrigin: the draw adds it to the corner as placement does.
+  oBlade0 = floatBitsToUint(vec4(bladeOffset(uTileHash, k), b.pull));
+  oBlade1 = floatBitsToUint(vec4(b.rotation, b.k, b.heightMul, b.dryness));
+  oBlade2 = floatBitsToUint(vec4(b.lean, b.variation, b.variation2));
+  oBlade3 = floatBitsToUint(vec4(b.clumpHue, b.lushness, b.kept, b.kind));
+  vec2 texel = vec2(recordTexel(uRunFirst + k)) + 0.5;
+  gl_Position = vec4(texel / vec2(float(CACHE_WIDTH), float(CACHE_HEIGHT)) * 2.0 - 1.0, 0.0, 1.0);
+  gl_PointSize = 1.0;
+}
+#else
+void main() {
+#ifdef GPU_PLACEMENT
+#ifdef MULTI_DRAW
+  uvec4 draw = uDraws[gl_DrawID];
+  vec2 uTileOrigin = uintBitsToFloat(draw.xy);
+#ifdef BLADE_CACHE
+  uint uRunFirst = draw.z;     // the cached variant: the tile's first record in place of its hash
+#else
+  uint uTileHash = draw.z;
+#endif
+  float uTileBlades = float(draw.w >> 5u);
+  int uSubCell = int(draw.w & 31u) - 1;
+#endif
+  uint blade = uint(gl_InstanceID) * uint(BLADES_PER_INSTANCE) + uint(aPosition.z);
+  uint k = uSubCell < 0 ? blade : blade * 16u + uint(uSubCell);
+#ifdef BLADE_CACHE
+  ivec2 texel = recordTexel(uRunFirst + k);
+  vec4 r0 = uintBitsToFloat(texelFetch(uBlades0, texel, 0));
+  vec4 r1 = uintBitsToFloat(texelFetch(uBlades1, texel, 0));
+  vec4 r2 = uintBitsToFloat(texelFetch(uBlades2, texel, 0));
+  vec4 r3 = uintBitsToFloat(texelFetch(uBlades3, texel, 0));
+  Blade b;
+  b.p = uTileOrigin + r0.xy;
+  b.pull = r0.zw;
+  b.rootY = terrainHeightAt(b.p + b.pull, uCameraPos, 2);
+  b.rotation = r1.x;
+  b.k = r1.y;
+  b.heightMul = r1.z;
+  b.dryness = r1.w;
+  b.lean = r2.xy;
+  b.variation = r2.z;
+  b.variation2 = r2.w;
+  b.clumpHue = r3.x;
+  b.lushness = r3.y;
+  b.kept = r3.z;
+  b.kind = r3.w;
+#else
+  Blade b = placedBlade(uTileOrigin, uTileHash, k);
+#endif
+  // The last instance's slots past the tile's blades draw nothing.
+  if (float(k) >= uTileBlades) b.kept = 0.0;
+
+  // Thinning with distance: blades ranked past the density at their distance shrink away over the
+  // fade band; the survivors widen so the meadow keeps its coverage.
+  float dist = distance(b.p, uCameraPos.xz);
+  float density = dist <= uDensity.x ? 1.0 : max(uDensity.x * uDensity.x / (dist * dist), uDensity.y);
+  // However dense the meadow, no more than the screen can show (scene/ScreenDensity.h).
+  float capDist = max(dist, 1.0);
+  density = min(density, min(uDensityCap.x / capDist, uDensityCap.y / (capDist * capDist * capDist)));
+  float rank = (b.k + 0.5) / uTileBlades;
+  float keep = clamp((density * (1.0 + uDensity.z) - rank) / (density * uDensity.z), 0.0, 1.0);
+  // Width * count would keep the coverage, but wider blades read as cards: WIDEN_CAP is 1 (the
+  // blades keep their width, at least MIN_BLADE_PIXELS on screen) and the terrain takes on the
+  // grass's colour in the distance for the rest.
+  float widen = min(1.0 / density, WIDEN_CAP);
+  // Before the grass distance every blade shrinks away; the ground beyond wears the meadow's colour.
+  keep *= clamp((uDensity.w - dist) / uGrassFade, 0.0, 1.0);
+#else
+  Blade b = bladeLook(iRoot, iRotation, iHeight);
+  float keep = 1.0;
+  float widen = 1.0;
+#endif
+  keep *= b.kept;
+  vec3 root = vec3(b.p.x + b.pull.x, b.rootY, b.p.y + b.pull.y);
+  int kind = int(b.kind);
+  float variation = b.variation, variation2 = b.variation2;
+  float clumping = uLook.x, variety = uLook.z;
+  float kindWidth = kind == 1 ? 0.6 : kind == 2 ? 0.5 : kind == 3 ? 0.28 : 1.0;
+
+  float height = uBladeHeight * b.heightMul * keep;
   float width = uBladeWidth * (0.75 + 0.5 * variation) * widen * keep * kindWidth;
   // Below the minimum width on screen the blade keeps that width and fades its coverage instead
   // (dithered in grass.frag), so thin far blades neither shimmer nor vanish between pixels.
@@ -180,16 +316,10 @@ void main() {
     width = MIN_BLADE_PIXELS * pixel;
   }
 
-  vec3 side = vec3(cos(rotation), 0.0, -sin(rotation));
-  vec2 facing = vec2(sin(rotation), cos(rotation));
+  vec3 side = vec3(cos(b.rotation), 0.0, -sin(b.rotation));
 
-  // Total bend: the blade's own lean, or with clumping its clump's lean and a lean out from the
-  // clump's centre (tufts open upwards), plus the wind and the walker's push.
-  vec2 ownLean = facing * (0.15 + 0.35 * variation);
-  float clumpAngle = clump.z * 17.0;
-  vec2 clumpLean = vec2(sin(clumpAngle), cos(clumpAngle)) * (0.1 + 0.25 * clump.w);
-  vec2 outward = -toCentre / max(length(toCentre), 0.05) * min(length(toCentre) * 0.6, 0.35);
-  vec2 bend = mix(ownLean, clumpLean + outward, clumping) + windBend(root.xz, variation) + trampleBend(root.xz);
+  // Total bend: the blade's lean plus the wind and the walker's push.
+  vec2 bend = b.lean + windBend(root.xz, variation) + trampleBend(root.xz);
   float phi = clamp(length(bend), 1e-4, 1.5);
   vec2 dir = bend / max(length(bend), 1e-4);
 
@@ -234,8 +364,8 @@ void main() {
 
   // Colour at three scales: the blade, its clump and the meadow's patch, then its kind.
   vec3 tint = mix(vec3(0.88, 1.0, 0.8), vec3(1.1, 1.02, 0.82), variation);
-  tint *= mix(vec3(1.0), mix(vec3(0.86, 1.04, 0.86), vec3(1.16, 1.04, 0.74), clump.z), 0.9 * variety * clumping);
-  tint = mix(tint, tint * vec3(0.78, 1.04, 0.72), lushness * 0.6);
+  tint *= mix(vec3(1.0), mix(vec3(0.86, 1.04, 0.86), vec3(1.16, 1.04, 0.74), b.clumpHue), 0.9 * variety * clumping);
+  tint = mix(tint, tint * vec3(0.78, 1.04, 0.72), b.lushness * 0.6);
   if (kind == 1) tint *= vec3(0.92, 1.0, 0.95);
   vec3 headColour = vec3(0.30, 0.22, 0.10);  // seed heads: straw-brown (linear)
   if (kind == 3) {
@@ -244,20 +374,19 @@ void main() {
                : hue == 2 ? vec3(0.30, 0.12, 0.62) : hue == 3 ? vec3(0.72, 0.16, 0.38) : vec3(0.62, 0.05, 0.03);
   }
 
-  vUp = tangent;
-  vFace = face;
-  vSide = side;
-  vTint = tint;
-  vHead = vec4(headColour, headAmount);
-  vDry = dryness * (0.55 + 0.35 * variation2);
-  // Canopy occlusion: roots in dense grass see little sky; tips see it all.
-  vOcclusion = mix(1.0, 0.35 + 0.65 * smoothstep(0.0, 0.8, t), uCanopy);
+#ifdef SHADOW_PASS
   vUV = aTexCoord;
   vWorld = world;
-  vVariation = variation;
-  vCoverage = coverage;
-  vAcross = sign(aPosition.x);
-  vHalfWidth = halfWidth;
-  vPixel = pixel;
+#else
+  // Canopy occlusion: roots in dense grass see little sky; tips see it all.
+  float occlusion = mix(1.0, 0.35 + 0.65 * smoothstep(0.0, 0.8, t), uCanopy);
+  vSurface = vec4(aTexCoord, sign(aPosition.x), halfWidth);
+  vUpOcclusion = vec4(tangent, occlusion);
+  vFaceHead = vec4(face, headAmount);
+  vTintDry = vec4(tint, b.dryness * (0.55 + 0.35 * variation2));
+  vSideCoverage = vec4(side, coverage);
+  vHeadPixel = vec4(headColour, pixel);
+#endif
   gl_Position = uViewProj * vec4(world, 1.0);
 }
+#endif

@@ -2,10 +2,7 @@
 #include "common.glsl"
 
 in vec2 vUV;
-in vec3 vUp;
-in vec3 vFace;
 in vec3 vWorld;
-in float vVariation;
 
 uniform sampler2D uGrassAlbedo;
 #ifdef POINT_SHADOW

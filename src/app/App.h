@@ -88,6 +88,7 @@ class App {
   // "x,y,z,yaw,pitch" or a JSON-like object; y is ignored (the camera stands on the ground).
   bool setCamera(const scene::CameraPose& pose);
   void freeze(std::optional<float> t);
+  std::string bladeCacheJson() const;
   std::string statsJson() const;
   // What the panel and stats().error show: a shader that failed to build, else the grass's error.
   const std::string& errorText() const;

@@ -97,6 +97,19 @@ std::string App::uiLayoutJson(float pixelsPerCss) const {
          (panel_.folded() ? "true" : "false") + ",\"items\":" + list(panel_.items(), "label") + "}";
 }
 
+// The blade cache (render/BladeCache.h): its pool, what this frame built and drew from it.
+std::string App::bladeCacheJson() const {
+  const render::BladeCache& c = renderer_.grass().cache();
+  const auto& pool = c.poolStats();
+  const auto& f = c.frameStats();
+  const auto u = [](std::uint64_t v) { return std::to_string(v); };
+  return std::string("{\"on\":") + (settings_.bladeCache && !settings_.reference && c.error().empty() ? "true" : "false") +
+         ",\"budgetBytes\":" + u(render::BladeCache::kBudgetBytes) + ",\"bytesUsed\":" + u(c.bytesUsed()) +
+         ",\"tiles\":" + u(pool.tiles) + ",\"builds\":" + u(pool.builds) + ",\"recordsBuilt\":" + u(pool.built) +
+         ",\"evictions\":" + u(pool.evictions) + ",\"frameBuilds\":" + u(f.builds) + ",\"frameRecordsBuilt\":" + u(f.built) +
+         ",\"cachedDraws\":" + u(f.cachedDraws) + ",\"directDraws\":" + u(f.directDraws) + "}";
+}
+
 std::string App::statsJson() const {
   const auto& c = stats_.counters;
   std::string gpu = "null";
@@ -122,6 +135,7 @@ std::string App::statsJson() const {
          ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
          std::to_string(c.lodInstances[2]) + "]" +
          ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
+         ",\"bladeCache\":" + bladeCacheJson() +
          ",\"uiRedraws\":" + std::to_string(renderer_.uiRedraws()) +
          ",\"shadowTerrainRenders\":" + std::to_string(renderer_.shadowTerrainRenders()) +
          ",\"camera\":" + cameraJson() + ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +

@@ -23,18 +23,24 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
     for (const auto& d : GrassRenderer::lookDefines()) clip.push_back(d);
     clipmap_ = gfx::Program("clipmap.vert", "terrain.frag", clip);
   }
+  auto cachedDefines = defines;
+  for (const auto& d : GrassRenderer::cachedDefines()) cachedDefines.push_back(d);
+  grassCached_ = gfx::Program("grass.vert", "grass.frag", cachedDefines);
   for (const auto& d : GrassRenderer::placementDefines()) defines.push_back(d);
   grassPlaced_ = gfx::Program("grass.vert", "grass.frag", defines);
   if (gfx::multiDrawAvailable()) {
     auto multi = defines;
     for (const auto& d : GrassRenderer::multiDrawDefines()) multi.push_back(d);
     grassMulti_ = gfx::Program("grass.vert", "grass.frag", multi);
+    auto cachedMulti = cachedDefines;
+    for (const auto& d : GrassRenderer::multiDrawDefines()) cachedMulti.push_back(d);
+    grassCachedMulti_ = gfx::Program("grass.vert", "grass.frag", cachedMulti);
     if (!grassMulti_) {
       error = grassMulti_.error();
       return false;
     }
   }
-  for (const gfx::Program* p : {&terrain_, &clipmap_, &grassReference_, &grassPlaced_})
+  for (const gfx::Program* p : {&terrain_, &clipmap_, &grassReference_, &grassPlaced_, &grassCached_})
     if (!*p) {
       error = p->error();
       return false;
@@ -48,6 +54,8 @@ void GBufferPass::release() {
   grassReference_ = gfx::Program(gfx::NoCreate);
   grassPlaced_ = gfx::Program(gfx::NoCreate);
   grassMulti_ = gfx::Program(gfx::NoCreate);
+  grassCached_ = gfx::Program(gfx::NoCreate);
+  grassCachedMulti_ = gfx::Program(gfx::NoCreate);
 }
 
 const gfx::Program& GBufferPass::grassProgram(const scene::Settings& s) const {
@@ -55,15 +63,20 @@ const gfx::Program& GBufferPass::grassProgram(const scene::Settings& s) const {
   return s.multiDraw && grassMulti_ ? grassMulti_ : grassPlaced_;
 }
 
+const gfx::Program& GBufferPass::cachedProgram(const scene::Settings& s) const {
+  return s.multiDraw && grassCachedMulti_ ? grassCachedMulti_ : grassCached_;
+}
+
 const gfx::Program& GBufferPass::terrainProgram(const scene::Settings& s) const { return s.reference ? terrain_ : clipmap_; }
 
 void GBufferPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
   out.push_back(&grassProgram(s));
+  if (s.bladeCache && !s.reference) out.push_back(&cachedProgram(s));
   out.push_back(&terrainProgram(s));
 }
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
-                         const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
+                         const ClipmapTerrain& clipmap, GrassRenderer& grass) {
   gbuffer.bindForWriting();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -80,31 +93,47 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
 
   // Grass first: it covers most of the near ground, so the terrain behind it fails the depth test.
   glDisable(GL_CULL_FACE);  // blades are two-sided
+  // What every grass program of the pass is given.
+  const auto setup = [&](const gfx::Program& g) {
+    g.use();
+    g.set("uViewProj", ctx.viewProj);
+    g.set("uGrassAlbedo", 0);
+    g.set("uGrassMaterial", 1);
+    grass.setUniforms(g, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
+    clipmap.bind(g, 2, ctx.clipmap, ctx.origin);
+    // bladeTransparency: dithered coverage (soft edges and tips) and, for thin far blades, a width of
+    // at least about a pixel whose coverage fades instead (geometric anti-aliasing, grass.vert).
+    const bool soft = ctx.settings.bladeTransparency;
+    g.set("uDither", soft ? 1 : 0);
+    g.set("uPixelScale", soft ? 2.0f / (ctx.projection[1][1] * static_cast<float>(ctx.height)) : 0.0f);
+    // With TAA the dither pattern moves every frame, so the history averages it into smooth coverage.
+    const bool taa = ctx.settings.antiAliasing == scene::AntiAliasing::Taa;
+    g.set("uDitherOffset", taa ? static_cast<float>(std::fmod(static_cast<double>(ctx.frameIndex) * 0.6180339887, 1.0)) : 0.0f);
+    grass.bindMaterials(0, 1);
+    if (!ctx.reference()) grass.setPlacementUniforms(g, ctx.layout, ctx.screenDensity);
+  };
   const gfx::Program& g = grassProgram(ctx.settings);
   const bool multi = &g == &grassMulti_;
   ctx.multiDraw = multi;
-  g.use();
-  g.set("uViewProj", ctx.viewProj);
-  g.set("uGrassAlbedo", 0);
-  g.set("uGrassMaterial", 1);
-  grass.setUniforms(g, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
-  clipmap.bind(g, 2, ctx.clipmap, ctx.origin);
-  // bladeTransparency: dithered coverage (soft edges and tips) and, for thin far blades, a width of
-  // at least about a pixel whose coverage fades instead (geometric anti-aliasing, grass.vert).
-  const bool soft = ctx.settings.bladeTransparency;
-  g.set("uDither", soft ? 1 : 0);
-  g.set("uPixelScale", soft ? 2.0f / (ctx.projection[1][1] * static_cast<float>(ctx.height)) : 0.0f);
-  // With TAA the dither pattern moves every frame, so the history averages it into smooth coverage.
-  const bool taa = ctx.settings.antiAliasing == scene::AntiAliasing::Taa;
-  g.set("uDitherOffset", taa ? static_cast<float>(std::fmod(static_cast<double>(ctx.frameIndex) * 0.6180339887, 1.0)) : 0.0f);
-  grass.bindMaterials(0, 1);
   if (ctx.reference()) {
+    setup(g);
     ctx.bladesDrawn += grass.drawReference(ctx.counters);
   } else {
-    grass.setPlacementUniforms(g, ctx.layout, ctx.screenDensity);
-    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
+    const auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
+    // The tiles the blade cache holds (or builds now) are drawn from it, the rest as placed.
+    std::vector<BladeCache::Draw> cached;
+    std::vector<scene::TileDraw> direct;
+    grass.cache().split(ctx, tiles, cached, direct);
     const std::uint64_t before = ctx.counters.instances;
-    grass.drawTiles(g, ctx.layout, tiles, ctx.counters, multi);
+    if (!cached.empty()) {
+      const gfx::Program& c = cachedProgram(ctx.settings);
+      setup(c);
+      grass.drawCached(c, cached, ctx.counters, &c == &grassCachedMulti_);
+    }
+    if (!direct.empty()) {
+      setup(g);
+      grass.drawTiles(g, ctx.layout, direct, ctx.counters, multi);
+    }
     ctx.bladesDrawn += ctx.counters.instances - before;
   }
 

@@ -46,9 +46,20 @@ void GrassRenderer::create() {
     scene::makeBlade(scene::kLodSegments[lod], v2, idx);
     std::vector<BladeVertex> v;
     for (const auto& p : v2) v.push_back({{p.x, p.y, 0.0f}, {p.u, p.v}});
-    lods_->addSubmesh(vertexFormat, v, idx);
     lodVertices_[lod] = static_cast<int>(v.size());
+    // kBladesPerInstance blades an instance, the blade's slot in its position's z.
+    std::vector<BladeVertex> bundle;
+    std::vector<std::uint16_t> bundleIdx;
+    for (int slot = 0; slot < kBladesPerInstance; ++slot) {
+      for (auto b : v) {
+        b.position.z = static_cast<float>(slot);
+        bundle.push_back(b);
+      }
+      for (auto i : idx) bundleIdx.push_back(static_cast<std::uint16_t>(i + slot * v.size()));
+    }
+    lods_->addSubmesh(vertexFormat, bundle, bundleIdx);
   }
+  cache_.create();
 
   scene::GrassMaterial m = scene::makeGrassMaterial(16, 64);
   gfx::TextureDesc d;
@@ -77,6 +88,7 @@ void GrassRenderer::setSeed(std::uint32_t seed) {
 }
 
 void GrassRenderer::release() {
+  cache_.release();
   clumpMap_ = gfx::Texture(gfx::NoCreate);
   patchMap_ = gfx::Texture(gfx::NoCreate);
   reference_.reset();
@@ -201,6 +213,7 @@ std::vector<std::string> GrassRenderer::lookDefines() {
 std::vector<std::string> GrassRenderer::placementDefines() {
   std::vector<std::string> d = lookDefines();
   d.insert(d.begin(), "GPU_PLACEMENT");
+  d.push_back("BLADES_PER_INSTANCE " + std::to_string(kBladesPerInstance));
   return d;
 }
 
@@ -211,12 +224,42 @@ std::size_t GrassRenderer::drawReference(DrawCounters& counters) const {
   return referenceBlades_;
 }
 
+std::vector<std::string> GrassRenderer::cachedDefines() {
+  std::vector<std::string> d = placementDefines();
+  d.push_back("BLADE_CACHE");
+  d.push_back("CACHE_WIDTH " + std::to_string(BladeCache::kWidth));
+  d.push_back("CACHE_HEIGHT " + std::to_string(BladeCache::kHeight));
+  return d;
+}
+
 std::vector<std::string> GrassRenderer::multiDrawDefines() {
   return {"#extension GL_ANGLE_multi_draw : require", "MULTI_DRAW " + std::to_string(kMultiDrawBatch)};
 }
 
 void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& layout,
                               const std::vector<scene::TileDraw>& tiles, DrawCounters& counters, bool multi) const {
+  std::vector<std::uint32_t> hashes;
+  hashes.reserve(tiles.size());
+  for (const auto& t : tiles) hashes.push_back(scene::tileHash(t.key, layout.seed));
+  drawBatch(p, tiles, hashes, false, counters, multi);
+}
+
+void GrassRenderer::drawCached(const gfx::Program& p, const std::vector<BladeCache::Draw>& draws,
+                               DrawCounters& counters, bool multi) const {
+  std::vector<scene::TileDraw> tiles;
+  std::vector<std::uint32_t> firsts;
+  tiles.reserve(draws.size());
+  firsts.reserve(draws.size());
+  for (const auto& d : draws) {
+    tiles.push_back(d.tile);
+    firsts.push_back(d.firstRecord);
+  }
+  cache_.bind(p);
+  drawBatch(p, tiles, firsts, true, counters, multi);
+}
+
+void GrassRenderer::drawBatch(const gfx::Program& p, const std::vector<scene::TileDraw>& tiles,
+                              const std::vector<std::uint32_t>& z, bool cached, DrawCounters& counters, bool multi) const {
   if (!lods_) return;
   if (multi) {
     const GLint table = p.uniform("uDraws");
@@ -234,14 +277,14 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
         draws.clear();
         instances.clear();
       };
-      for (const auto& t : tiles) {
+      for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const auto& t = tiles[i];
         if (t.lod != lod) continue;
         std::uint32_t ox, oz;
         std::memcpy(&ox, &t.origin.x, 4);
         std::memcpy(&oz, &t.origin.y, 4);
-        draws.emplace_back(ox, oz, scene::tileHash(t.key, layout.seed),
-                           static_cast<std::uint32_t>(t.tileBlades) * 32u + static_cast<std::uint32_t>(t.subCell + 1));
-        instances.push_back(static_cast<GLsizei>(t.count));
+        draws.emplace_back(ox, oz, z[i], static_cast<std::uint32_t>(t.tileBlades) * 32u + static_cast<std::uint32_t>(t.subCell + 1));
+        instances.push_back(static_cast<GLsizei>(instancesFor(t.count)));
         counters.instances += static_cast<std::uint64_t>(t.count);
         counters.vertices += static_cast<std::uint64_t>(t.count) * lodVertices_[lod];
         counters.lodInstances[lod] += static_cast<std::uint64_t>(t.count);
@@ -252,14 +295,15 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
     gfx::VertexArray::unbind();
     return;
   }
-  const GLint origin = p.uniform("uTileOrigin"), tile = p.uniform("uTileHash"), blades = p.uniform("uTileBlades");
-  const GLint subCell = p.uniform("uSubCell");
-  for (const auto& t : tiles) {
+  const GLint origin = p.uniform("uTileOrigin"), blades = p.uniform("uTileBlades"), subCell = p.uniform("uSubCell");
+  const GLint which = p.uniform(cached ? "uRunFirst" : "uTileHash");
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const auto& t = tiles[i];
     glUniform2f(origin, t.origin.x, t.origin.y);
-    glUniform1ui(tile, scene::tileHash(t.key, layout.seed));
+    glUniform1ui(which, z[i]);
     glUniform1f(blades, static_cast<float>(t.tileBlades));
     glUniform1i(subCell, t.subCell);
-    lods_->drawInstances(static_cast<std::size_t>(t.lod), static_cast<std::size_t>(t.count));
+    lods_->drawInstances(static_cast<std::size_t>(t.lod), static_cast<std::size_t>(instancesFor(t.count)));
     counters.add(static_cast<std::uint64_t>(t.count), static_cast<std::uint64_t>(t.count) * lodVertices_[t.lod]);
     counters.lodInstances[t.lod] += static_cast<std::uint64_t>(t.count);
   }

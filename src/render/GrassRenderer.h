@@ -5,10 +5,13 @@
 //  - Optimized (default): no per-blade data at all. A tile's blades come from gl_InstanceID, the
 //    tile's origin and a hash (see scene/GrassField.h), roots read from the terrain height texture;
 //    visible tiles only, each at its level of detail and density (scene/GrassLod.h). Changing the
-//    blade count changes uniforms, nothing else.
+//    blade count changes uniforms, nothing else. With the blade cache (render/BladeCache.h) what
+//    belongs to a whole blade is computed once per blade when its tile comes into reach, and the
+//    passes draw cached tiles from it (drawCached).
 #pragma once
 
 #include "gfx/Mesh.h"
+#include "render/BladeCache.h"
 #include "gfx/Program.h"
 #include "gfx/Texture.h"
 #include "render/FrameContext.h"
@@ -25,6 +28,10 @@ namespace render {
 class GrassRenderer {
  public:
   static constexpr int kReferenceVertices = 5;
+  // GPU placement draws this many blades an instance (one mesh holds that many copies of the blade):
+  // a software GPU pays for every instance, whatever its vertices.
+  static constexpr int kBladesPerInstance = 8;
+  static std::int64_t instancesFor(std::int64_t blades) { return (blades + kBladesPerInstance - 1) / kBladesPerInstance; }
 
   void create();
   void release();
@@ -62,10 +69,18 @@ class GrassRenderer {
   static constexpr int kMultiDrawBatch = 128;
   void drawTiles(const gfx::Program& p, const scene::GrassLayout& layout, const std::vector<scene::TileDraw>& tiles,
                  DrawCounters& counters, bool multi = false) const;
+  // Draws cached tiles (BladeCache::split) with `p`, a program built with cachedDefines() (and with
+  // `multi`, multiDrawDefines()), the cache's textures bound.
+  void drawCached(const gfx::Program& p, const std::vector<BladeCache::Draw>& draws, DrawCounters& counters,
+                  bool multi = false) const;
+  BladeCache& cache() { return cache_; }
+  const BladeCache& cache() const { return cache_; }
   // The defines of every grass program (the meadow maps' sizes, the clipmap's layout), and of a
   // GPU_PLACEMENT one.
   static std::vector<std::string> lookDefines();
   static std::vector<std::string> placementDefines();
+  // The defines of a program that draws from the blade cache.
+  static std::vector<std::string> cachedDefines();
   // The defines of a MULTI_DRAW program variant.
   static std::vector<std::string> multiDrawDefines();
 
@@ -76,7 +91,11 @@ class GrassRenderer {
  private:
   std::unique_ptr<gfx::Mesh> reference_;
   std::unique_ptr<gfx::Mesh> lods_;  // one plain submesh per level of detail
+  BladeCache cache_;
   int lodVertices_[scene::kLodCount] = {};
+  // Draws tiles; `z` is each draw's hash (placement) or first record (cached).
+  void drawBatch(const gfx::Program& p, const std::vector<scene::TileDraw>& tiles, const std::vector<std::uint32_t>& z,
+                 bool cached, DrawCounters& counters, bool multi) const;
   gfx::Texture albedo_{gfx::NoCreate}, material_{gfx::NoCreate};
   gfx::Texture clumpMap_{gfx::NoCreate}, patchMap_{gfx::NoCreate};
   std::uint32_t mapSeed_ = 0;

@@ -89,6 +89,7 @@ void Renderer::readBack(Capture& c, int w, int h) const {
 gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
   gfx::ProgramList programs;
   trail_.listPrograms(s, programs);
+  grass_.cache().listPrograms(s, programs);
   shadow_.listPrograms(s, programs);
   gbufferPass_.listPrograms(s, programs);
   lighting_.listPrograms(s, programs);
@@ -122,14 +123,21 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   trail_.render(ctx);
   grass_.setTrail(trail_.current(), trail_.origin());
 
-  // 1. Shadow map(s) of the light.
+  // 1. The blade cache: tiles coming into reach get their blades' placement and look computed once.
+  grass_.cache().update(ctx, [&](const gfx::Program& p) {
+    grass_.setUniforms(p, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
+    grass_.setPlacementUniforms(p, ctx.layout, ctx.screenDensity);
+    clipmap_.bind(p, 2, ctx.clipmap, ctx.origin);
+  });
+
+  // 2. Shadow map(s) of the light.
   if (ctx.settings.shadows) {
     timer_.begin(kPassShadow);
     shadow_.render(ctx, terrain_, clipmap_, grass_);
     timer_.end(kPassShadow);
   }
 
-  // 2. Geometry into the G-buffer.
+  // 3. Geometry into the G-buffer.
   timer_.begin(kPassGBuffer);
   gbufferPass_.render(ctx, gbuffer_, terrain_, clipmap_, grass_);
   timer_.end(kPassGBuffer);
@@ -139,18 +147,18 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
     gfx::Framebuffer::bindDefault();
   }
 
-  // 3. Deferred lighting into the scene target.
+  // 4. Deferred lighting into the scene target.
   timer_.begin(kPassLighting);
   lighting_.render(ctx, gbuffer_, shadow_.map(), post_.sceneTarget(), ctx.width, ctx.height);
   timer_.end(kPassLighting);
 
-  // 4. Anti-aliasing, then the present into the default framebuffer at the output size.
+  // 5. Anti-aliasing, then the present into the default framebuffer at the output size.
   timer_.begin(kPassPost);
   post_.render(ctx, gbuffer_, outWidth, outHeight);
   timer_.end(kPassPost);
   if (capture && capture->requested && !capture->withUi && !capture->coverage) readBack(*capture, outWidth, outHeight);
 
-  // 5. The settings panel (from its cache, redrawn only when it changed).
+  // 6. The settings panel (from its cache, redrawn only when it changed).
   timer_.begin(kPassUi);
   ui_.render(!ctx.settings.legacyPasses, outWidth, outHeight);
   timer_.end(kPassUi);

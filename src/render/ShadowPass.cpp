@@ -28,6 +28,9 @@ bool ShadowPass::create(std::string& error) {
   const std::vector<std::string> placedPoint = plus(placed, "POINT_SHADOW");
   grassSunPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placed);
   grassPointPlaced_ = gfx::Program("grass.vert", "grass_shadow.frag", placedPoint);
+  const std::vector<std::string> cached = plus(GrassRenderer::cachedDefines(), "SHADOW_PASS");
+  grassSunCached_ = gfx::Program("grass.vert", "grass_shadow.frag", cached);
+  grassPointCached_ = gfx::Program("grass.vert", "grass_shadow.frag", plus(cached, "POINT_SHADOW"));
   if (gfx::multiDrawAvailable()) {
     std::vector<std::string> sun = placed, point = placedPoint;
     for (const auto& d : GrassRenderer::multiDrawDefines()) {
@@ -36,6 +39,10 @@ bool ShadowPass::create(std::string& error) {
     }
     grassSunMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", sun);
     grassPointMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", point);
+    std::vector<std::string> cachedSun = cached;
+    for (const auto& d : GrassRenderer::multiDrawDefines()) cachedSun.push_back(d);
+    grassSunCachedMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", cachedSun);
+    grassPointCachedMulti_ = gfx::Program("grass.vert", "grass_shadow.frag", plus(cachedSun, "POINT_SHADOW"));
     for (const gfx::Program* p : {&grassSunMulti_, &grassPointMulti_})
       if (!*p) {
         error = p->error();
@@ -43,7 +50,7 @@ bool ShadowPass::create(std::string& error) {
       }
   }
   for (const gfx::Program* p : {&terrainSun_, &terrainPoint_, &clipmapSun_, &clipmapPoint_, &grassSun_, &grassPoint_,
-                                 &grassSunPlaced_, &grassPointPlaced_})
+                                 &grassSunPlaced_, &grassPointPlaced_, &grassSunCached_, &grassPointCached_})
     if (!*p) {
       error = p->error();
       return false;
@@ -53,7 +60,8 @@ bool ShadowPass::create(std::string& error) {
 
 void ShadowPass::release() {
   for (gfx::Program* p : {&terrainSun_, &terrainPoint_, &clipmapSun_, &clipmapPoint_, &grassSun_, &grassPoint_, &grassSunPlaced_, &grassPointPlaced_,
-                          &grassSunMulti_, &grassPointMulti_})
+                          &grassSunMulti_, &grassPointMulti_, &grassSunCached_, &grassPointCached_, &grassSunCachedMulti_,
+                          &grassPointCachedMulti_})
     *p = gfx::Program(gfx::NoCreate);
   map_ = ShadowMap();
 }
@@ -152,6 +160,12 @@ void ShadowPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) c
   const bool point = s.lightType == scene::LightType::Point;
   out.push_back(&terrainProgram(s, point));
   out.push_back(&grassProgram(s, point));
+  if (s.bladeCache && !s.reference) out.push_back(&cachedProgram(s, point));
+}
+
+const gfx::Program& ShadowPass::cachedProgram(const scene::Settings& s, bool point) const {
+  if (s.multiDraw && grassSunCachedMulti_) return point ? grassPointCachedMulti_ : grassSunCachedMulti_;
+  return point ? grassPointCached_ : grassSunCached_;
 }
 
 void ShadowPass::drawTerrain(FrameContext& ctx, const glm::mat4& viewProj, bool point, const TerrainMesh& field,
@@ -200,31 +214,45 @@ std::vector<scene::TileDraw> ShadowPass::grassTiles(const FrameContext& ctx, con
 
 void ShadowPass::drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool point,
                            const std::vector<scene::TileDraw>& tiles, const ClipmapTerrain& clipmap,
-                           const GrassRenderer& grass) {
+                           GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
   glDisable(GL_CULL_FACE);  // blades are two-sided
+  const auto setup = [&](const gfx::Program& gp) {
+    gp.use();
+    gp.set("uViewProj", viewProj);
+    gp.set("uGrassAlbedo", 0);
+    if (point) {
+      gp.set("uLightPos", light.position);
+      gp.set("uLightFar", light.range);
+    }
+    grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
+    clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
+    grass.bindMaterials(0, 1);
+    if (!ctx.reference()) grass.setPlacementUniforms(gp, ctx.layout, ctx.screenDensity);
+  };
   const gfx::Program& gp = grassProgram(ctx.settings, point);
   const bool multi = &gp == &grassSunMulti_ || &gp == &grassPointMulti_;
-  gp.use();
-  gp.set("uViewProj", viewProj);
-  gp.set("uGrassAlbedo", 0);
-  if (point) {
-    gp.set("uLightPos", light.position);
-    gp.set("uLightFar", light.range);
-  }
-  grass.setUniforms(gp, ctx.settings, ctx.time, ctx.origin, ctx.camera.position(), static_cast<float>(ctx.layout.density()));
-  clipmap.bind(gp, 2, ctx.clipmap, ctx.origin);
-  grass.bindMaterials(0, 1);
   if (ctx.reference()) {
+    setup(gp);
     grass.drawReference(ctx.counters);
-  } else {
-    grass.setPlacementUniforms(gp, ctx.layout, ctx.screenDensity);
-    grass.drawTiles(gp, ctx.layout, tiles, ctx.counters, multi);
+    return;
+  }
+  std::vector<BladeCache::Draw> cached;
+  std::vector<scene::TileDraw> direct;
+  grass.cache().split(ctx, tiles, cached, direct);
+  if (!cached.empty()) {
+    const gfx::Program& cp = cachedProgram(ctx.settings, point);
+    setup(cp);
+    grass.drawCached(cp, cached, ctx.counters, &cp == &grassSunCachedMulti_ || &cp == &grassPointCachedMulti_);
+  }
+  if (!direct.empty()) {
+    setup(gp);
+    grass.drawTiles(gp, ctx.layout, direct, ctx.counters, multi);
   }
 }
 
 bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
-                            const ClipmapTerrain& clipmap, const GrassRenderer& grass) {
+                            const ClipmapTerrain& clipmap, GrassRenderer& grass) {
   if (keptFailed_) return false;
   if (!map_.terrainFace.id()) {
     gfx::TextureDesc d;
@@ -272,7 +300,7 @@ bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
 }
 
 void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap,
-                        const GrassRenderer& grass) {
+                        GrassRenderer& grass) {
   const scene::Light& light = ctx.light;
   if (!prepare(light, cascadeCount(ctx.settings))) return;
   const bool point = light.type == scene::LightType::Point;

@@ -75,7 +75,7 @@ class ShadowPass {
   // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
   void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const;
   // Renders the light's shadow map.
-  void render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+  void render(FrameContext& ctx, const TerrainMesh& field, const ClipmapTerrain& clipmap, GrassRenderer& grass);
   const ShadowMap& map() const { return map_; }
   // How many times the kept terrain map was drawn since create() (stats: shadowTerrainRenders).
   std::uint64_t terrainRenders() const { return terrainRenders_; }
@@ -95,11 +95,11 @@ class ShadowPass {
   // The grass tiles that cast into a map whose casters are culled by `cull` (optimized mode).
   std::vector<scene::TileDraw> grassTiles(const FrameContext& ctx, const glm::mat4& cull, bool point) const;
   void drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool point, const std::vector<scene::TileDraw>& tiles,
-                 const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+                 const ClipmapTerrain& clipmap, GrassRenderer& grass);
   // The single sun map of optimized mode: the kept terrain map, then the blades over a copy of it.
   // False where the kept map's framebuffer cannot be made (then the caller draws the map itself).
   bool renderKept(FrameContext& ctx, const glm::mat4& grassCull, const TerrainMesh& field,
-                  const ClipmapTerrain& clipmap, const GrassRenderer& grass);
+                  const ClipmapTerrain& clipmap, GrassRenderer& grass);
 
   // The variants a frame with these settings draws with (for the sun or the point light).
   const gfx::Program& terrainProgram(const scene::Settings& s, bool point) const;
@@ -110,6 +110,9 @@ class ShadowPass {
   gfx::Program grassSun_{gfx::NoCreate}, grassPoint_{gfx::NoCreate};              // reference
   gfx::Program grassSunPlaced_{gfx::NoCreate}, grassPointPlaced_{gfx::NoCreate};  // optimized
   gfx::Program grassSunMulti_{gfx::NoCreate}, grassPointMulti_{gfx::NoCreate};    // ... with multi-draw
+  gfx::Program grassSunCached_{gfx::NoCreate}, grassPointCached_{gfx::NoCreate};  // ... from the blade cache
+  gfx::Program grassSunCachedMulti_{gfx::NoCreate}, grassPointCachedMulti_{gfx::NoCreate};
+  const gfx::Program& cachedProgram(const scene::Settings& s, bool point) const;
   ShadowMap map_;
   // What the kept terrain map was drawn for.
   struct TerrainKey {

@@ -17,6 +17,12 @@ Frustum::Frustum(const glm::mat4& m) {
   for (auto& p : planes_) p /= std::max(glm::length(glm::vec3(p)), 1e-12f);
 }
 
+Frustum Frustum::everything() {
+  Frustum f;
+  for (auto& p : f.planes_) p = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  return f;
+}
+
 bool Frustum::intersects(const Aabb& b) const {
   for (const auto& p : planes_) {
     // The box corner furthest along the plane normal.

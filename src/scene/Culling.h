@@ -15,6 +15,8 @@ class Frustum {
  public:
   Frustum() = default;
   explicit Frustum(const glm::mat4& viewProj);
+  // The frustum that holds everything (every box intersects it).
+  static Frustum everything();
   // False only if the box is entirely outside one plane (conservative: may keep a few boxes that
   // are outside near a corner).
   bool intersects(const Aabb& box) const;

@@ -18,7 +18,7 @@ bool Settings::operator==(const Settings& o) const {
          skyColor == o.skyColor && mouseSensitivity == o.mouseSensitivity && shadows == o.shadows &&
          windDirection == o.windDirection && windSpeed == o.windSpeed && seed == o.seed && lightType == o.lightType &&
          pointLightPosition == o.pointLightPosition && shadowMapSize == o.shadowMapSize && ui == o.ui &&
-         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw &&
+         terrainSize == o.terrainSize && reference == o.reference && multiDraw == o.multiDraw && bladeCache == o.bladeCache &&
          antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
          renderScaleAuto == o.renderScaleAuto && targetFrameMs == o.targetFrameMs &&
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
@@ -208,6 +208,7 @@ const std::vector<Field>& fields() {
       floatField("terrainSize", &Settings::terrainSize, kMinTerrainSize, kMaxTerrainSize),
       boolField("reference", &Settings::reference),
       boolField("multiDraw", &Settings::multiDraw),
+      boolField("bladeCache", &Settings::bladeCache),
       {"antiAliasing",
        [](Settings& s, const std::string& v, std::string& why) {
          std::string t = trim(v);

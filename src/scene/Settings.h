@@ -40,6 +40,7 @@ struct Settings {
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
   bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
+  bool bladeCache = true;                        // compute each blade's placement and look once (render/BladeCache.h)
   // Image quality.
   AntiAliasing antiAliasing = AntiAliasing::Fxaa;
   bool bladeTransparency = true;                 // dithered (screen-door) soft blade edges, tips and far fades

@@ -33,7 +33,7 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(stats.eager.error, null);
   // The default frame: trail, shadow terrain + grass, G-buffer grass + terrain, lighting, FXAA,
   // present; eager builds every variant (reference mode, point light, TAA, ...).
-  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 9, `lazy: ${stats.lazy.programsCompiled}`);
+  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 12, `lazy: ${stats.lazy.programsCompiled}`);
   assert.ok(stats.eager.programsCompiled >= 2 * stats.lazy.programsCompiled,
     `eager ${stats.eager.programsCompiled} vs lazy ${stats.lazy.programsCompiled}`);
   // The same programs draw the same frame: any difference is a bug, not noise (same seed, camera,

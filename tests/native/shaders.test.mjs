@@ -17,7 +17,7 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(lazy.stats.shaders, 'lazy');
   assert.equal(eager.stats.shaders, 'eager');
   assert.equal(lazy.stats.error, null);
-  assert.ok(lazy.stats.programsCompiled >= 6 && lazy.stats.programsCompiled <= 9, `lazy: ${lazy.stats.programsCompiled}`);
+  assert.ok(lazy.stats.programsCompiled >= 6 && lazy.stats.programsCompiled <= 12, `lazy: ${lazy.stats.programsCompiled}`);
   assert.ok(eager.stats.programsCompiled >= 2 * lazy.stats.programsCompiled,
     `eager ${eager.stats.programsCompiled} vs lazy ${lazy.stats.programsCompiled}`);
   const d = compare(lazy.image, eager.image, 8);
