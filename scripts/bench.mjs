@@ -27,7 +27,11 @@
 // the bench camera path after timing the path at the two ends of the level's scale range; its target
 // is the geometric mean of those two frame times, so that the scale has to settle inside the range.
 // It reports the share of frames within 20 % of the target and how often the scale changed.
-//   node scripts/bench.mjs [--target web|native|both] [--quick]
+// The cache scenario times the frame at 0, 250,000 and 1,000,000 blades with the per-blade cache
+// (render/BladeCache.h) on and off; with --baseline DIR (a checkout of an earlier commit, built with
+// scripts/build.sh web native) also that build's frame, in alternating blocks of fresh pages (web)
+// or processes (native), so the pair 'this build / the earlier one' comes from one run.
+//   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
 //                          [--only image|features|passes|fixed|cache|cap|startup|walking|auto]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
@@ -45,6 +49,7 @@ const quick = args.includes('--quick');
 // includes passes.
 const only = opt('--only', null);
 const outFile = path.resolve(ROOT, opt('--out', 'build/bench/bench.json'));
+const baselineDir = opt('--baseline', null) && path.resolve(opt('--baseline', null));
 const WIDTH = 1280, HEIGHT = 720;
 const WARMUP = quick ? 3 : 6;
 const ROUNDS = quick ? 1 : 2;
@@ -189,6 +194,14 @@ async function benchWeb() {
         print(results[results.length - 1]);
       }
     }
+    if (baselineDir && (!only || only === 'cache')) {
+      const baseServer = await startServer('/', path.join(baselineDir, 'build/web'));
+      try {
+        results.push(...await benchWebBaseline(browser, server, baseServer));
+      } finally {
+        await baseServer.close();
+      }
+    }
     if (!only || only === 'walking') results.push(...await benchWebWalking(browser, server));
     if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
@@ -288,10 +301,10 @@ function walkResult(targetName, bladeCount, times, metres) {
 }
 
 // --- native -------------------------------------------------------------------------------------------
-function runNative(settings, frames, extra = [], { path: cameraPath = '--camera-path', width = WIDTH, height = HEIGHT } = {}) {
+function runNative(settings, frames, extra = [], { path: cameraPath = '--camera-path', width = WIDTH, height = HEIGHT, root = ROOT } = {}) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-bench-'));
   const stats = path.join(dir, 'stats.json');
-  const a = ['-a', '-s', `-screen 0 ${WIDTH}x${HEIGHT}x24`, path.join(ROOT, 'build/native/grass'), '--benchmark',
+  const a = ['-a', '-s', `-screen 0 ${WIDTH}x${HEIGHT}x24`, path.join(root, 'build/native/grass'), '--benchmark',
     cameraPath, '--width', String(width), '--height', String(height), '--frames', String(frames), '--stats', stats,
     ...Object.entries(settings).flatMap(([k, v]) => ['--set', `${k}=${v}`]), ...extra];
   return new Promise((resolve, reject) => {
@@ -352,6 +365,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
+  if (baselineDir && (!only || only === 'cache')) results.push(...await benchNativeBaseline());
   if (!only || only === 'walking') results.push(...await benchNativeWalking());
   if (!only || only === 'auto') results.push(await benchNativeAuto());
   if (only) return results;
@@ -373,6 +387,57 @@ function changeResult(targetName, before, after) {
     `${c.frameMsMedianAfter} ms settled after; longest of the 2 frames after the change ${c.longestFrameMsAfterChange} ms ` +
     `(${c.ratioToSettled}x a settled frame)`);
   return c;
+}
+
+// --- against an earlier build (--baseline) ---------------------------------------------------------------
+// Modes 'baseline' (the earlier build, its defaults), 'cache=off' and 'cache=on' (this build), each
+// block in a fresh page or process so that no other page draws while one is timed.
+const BASELINE_MODES = ['baseline', 'cache=off', 'cache=on'];
+async function benchWebBaseline(browser, server, baseServer) {
+  const results = [];
+  for (const sc of CACHE) {
+    const times = {}, stats = {};
+    for (const m of BASELINE_MODES) times[m] = [];
+    for (let r = 0; r < ROUNDS; ++r)
+      for (const m of BASELINE_MODES) {
+        const settings = { ...settingsOf(sc, 'cache=on'), ...(m === 'baseline' ? {} : MODES[m]) };
+        if (m === 'baseline') delete settings.bladeCache;
+        const page = await openBenchPage(browser, m === 'baseline' ? baseServer : server, settings);
+        const probe = await webBlock(page, m === 'baseline' ? 'optimized' : m, 2);
+        await page.evaluate((w) => window.grass.frames(w), WARMUP);
+        const b = await webBlock(page, m === 'baseline' ? 'optimized' : m, blockFrames(median(probe.times)));
+        await page.close();
+        times[m].push(...b.times);
+        stats[m] = b.stats;
+      }
+    for (const m of BASELINE_MODES) {
+      results.push({ ...row('web', sc, m, times[m], stats[m]), kind: 'baseline' });
+      print(results[results.length - 1]);
+    }
+  }
+  return results;
+}
+
+async function benchNativeBaseline() {
+  const results = [];
+  for (const sc of CACHE) {
+    const times = {}, stats = {};
+    for (const m of BASELINE_MODES) times[m] = [];
+    const n = blockFrames(median((await runNative(settingsOf(sc, 'cache=on'), WARMUP + 2)).frameTimes.slice(-2)));
+    for (let r = 0; r < ROUNDS + 1; ++r)
+      for (const m of BASELINE_MODES) {
+        const settings = { ...settingsOf(sc, 'cache=on'), ...(m === 'baseline' ? {} : MODES[m]) };
+        if (m === 'baseline') delete settings.bladeCache;
+        const s = await runNative(settings, WARMUP + n, [], { root: m === 'baseline' ? baselineDir : ROOT });
+        times[m].push(...s.frameTimes.slice(WARMUP - 1));
+        stats[m] = s;
+      }
+    for (const m of BASELINE_MODES) {
+      results.push({ ...row('native', sc, m, times[m], stats[m]), kind: 'baseline' });
+      print(results[results.length - 1]);
+    }
+  }
+  return results;
 }
 
 // --- output -------------------------------------------------------------------------------------------
@@ -420,6 +485,16 @@ function ratios(results) {
       if (old && now) console.log(`${t}: passes new / legacy at ${sc.bladeCount.toLocaleString('en')} blades: ` +
         `${(now.frameMsMedian / old.frameMsMedian).toFixed(2)}x (${old.frameMsMedian} -> ${now.frameMsMedian} ms; ` +
         ['lighting', 'post', 'ui'].map((k) => `${k} ${pass(old, k)} -> ${pass(now, k)} ms`).join(', ') + ')');
+    }
+    for (const sc of CACHE) {
+      const base = (m) => results.find((r) => r.target === t && r.kind === 'baseline' && r.mode === m && r.bladeCount === sc.bladeCount);
+      const b = base('baseline'), bOff = base('cache=off'), bOn = base('cache=on');
+      const pass = (r, k) => (r.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));
+      if (b && bOn && bOff) console.log(`${t}: this build / the baseline at ${sc.bladeCount.toLocaleString('en')} blades: ` +
+        `cache on ${(bOn.frameMsMedian / b.frameMsMedian).toFixed(2)}x, cache off ${(bOff.frameMsMedian / b.frameMsMedian).toFixed(2)}x ` +
+        `(${b.frameMsMedian} -> ${bOn.frameMsMedian} / ${bOff.frameMsMedian} ms; ` +
+        ['shadow', 'gbuffer', 'lighting', 'post'].map((k) => `${k} ${pass(b, k)} -> ${pass(bOn, k)}`).join(', ') +
+        `; cpu ${b.cpuMs?.toFixed(1) ?? '-'} -> ${bOn.cpuMs?.toFixed(1) ?? '-'} ms)`);
     }
     for (const sc of CACHE) {
       const off = get('cache=off', sc.bladeCount), on = get('cache=on', sc.bladeCount);

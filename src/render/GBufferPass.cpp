@@ -119,7 +119,8 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     setup(g);
     ctx.bladesDrawn += grass.drawReference(ctx.counters);
   } else {
-    const auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
+    auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
+    scene::sortNearFirst(tiles, ctx.camera.position());
     // The tiles the blade cache holds (or builds now) are drawn from it, the rest as placed.
     std::vector<BladeCache::Draw> cached;
     std::vector<scene::TileDraw> direct;

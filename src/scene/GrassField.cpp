@@ -108,6 +108,24 @@ std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<Mea
   return out;
 }
 
+void sortNearFirst(std::vector<TileDraw>& draws, const glm::vec3& eye) {
+  const auto distance2 = [&](const TileDraw& t) {
+    const glm::vec2 centre = t.subCell < 0 ? t.origin + glm::vec2(kTileSize * 0.5f)
+                                           : t.origin + (glm::vec2(static_cast<float>(t.subCell % kSubCellsPerSide),
+                                                                   static_cast<float>(t.subCell / kSubCellsPerSide)) + 0.5f) * kSubCellSize;
+    const glm::vec2 d = centre - glm::vec2(eye.x, eye.z);
+    return glm::dot(d, d);
+  };
+  std::vector<std::pair<float, std::size_t>> order;
+  order.reserve(draws.size());
+  for (std::size_t i = 0; i < draws.size(); ++i) order.emplace_back(distance2(draws[i]), i);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<TileDraw> sorted;
+  sorted.reserve(draws.size());
+  for (const auto& [d, i] : order) sorted.push_back(draws[i]);
+  draws.swap(sorted);
+}
+
 void appendTileBlades(const GrassLayout& layout, const Terrain& terrain, int firstTile, int endTile,
                       std::vector<BladeInstance>& out) {
   for (int t = std::max(firstTile, 0); t < std::min(endTile, layout.fieldTileCount()); ++t) {

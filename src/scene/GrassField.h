@@ -114,6 +114,11 @@ std::vector<TileDraw> planTiles(const GrassLayout& layout, const std::vector<Mea
                                 const Frustum& frustum, const glm::vec3& eye, float maxDistance, int forceLod,
                                 const ScreenDensity& screen);
 
+// Orders draws nearest first (by the centre of the tile or sub-cell, horizontally from `eye`): the
+// camera pass draws them so, and a blade's fragments behind nearer blades fail the depth test
+// before they are shaded.
+void sortNearFirst(std::vector<TileDraw>& draws, const glm::vec3& eye);
+
 // Appends the blades of field tiles [firstTile, endTile) to `out`: the reference renderer uploads its
 // buffer a few tiles at a time, so the CPU never holds the whole field.
 void appendTileBlades(const GrassLayout& layout, const Terrain& terrain, int firstTile, int endTile,

@@ -1,5 +1,6 @@
 // Level of detail and culling: the policy the optimized grass path follows, tested without GL.
 #include "scene/Culling.h"
+#include "scene/GrassField.h"
 #include "scene/GrassLod.h"
 #include "scene/ScreenDensity.h"
 
@@ -75,4 +76,24 @@ TEST(Culling, DistanceToBox) {
   Aabb b{{0, 0, 0}, {10, 1, 10}};
   EXPECT_FLOAT_EQ(distanceToBox({5, 0.5f, 5}, b), 0.0f);
   EXPECT_FLOAT_EQ(distanceToBox({13, 0.5f, 14}, b), 5.0f);
+}
+
+TEST(Culling, EverythingHoldsEveryBox) {
+  const scene::Frustum f = scene::Frustum::everything();
+  EXPECT_TRUE(f.intersects({glm::vec3(-1e6f), glm::vec3(-1e6f + 1.0f)}));
+  EXPECT_TRUE(f.intersects({glm::vec3(5.0f, -3.0f, 1e5f), glm::vec3(6.0f, 9.0f, 1e5f + 1.0f)}));
+}
+
+TEST(GrassLod, DrawsSortNearestFirstBySubCellOrTileCentre) {
+  std::vector<scene::TileDraw> d(4);
+  d[0].origin = {30.0f, 0.0f};                  // tile centre (35, 5): 35.4 m
+  d[1].origin = {0.0f, 0.0f}, d[1].subCell = 15;  // sub-cell centre (8.75, 8.75): 12.4 m
+  d[2].origin = {0.0f, 0.0f}, d[2].subCell = 0;   // (1.25, 1.25): 1.8 m
+  d[3].origin = {-20.0f, 0.0f};                 // (-15, 5): 15.8 m
+  for (int i = 0; i < 4; ++i) d[i].count = i;
+  scene::sortNearFirst(d, glm::vec3(0.0f, 1.7f, 0.0f));
+  EXPECT_EQ(d[0].count, 2);
+  EXPECT_EQ(d[1].count, 1);
+  EXPECT_EQ(d[2].count, 3);
+  EXPECT_EQ(d[3].count, 0);
 }

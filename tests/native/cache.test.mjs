@@ -1,0 +1,65 @@
+// The blade cache natively (render/BladeCache.h): the picture it draws is the one placement per
+// vertex draws, standing and walking; its pool stays within its budget at the most blades.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { runNative } from '../lib/native.mjs';
+import { compare, greenFraction, lumaStdDev } from '../lib/pixels.mjs';
+import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+
+const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
+const size = { width: GOLDEN.width, height: GOLDEN.height };
+const pair = async (args, opts = size) => {
+  const on = await runNative([...base, ...args, '--set', 'bladeCache=true'], opts);
+  const off = await runNative([...base, ...args, '--set', 'bladeCache=false'], opts);
+  for (const r of [on, off]) {
+    assert.equal(r.code, 0, r.stderr);
+    assert.equal(r.stats.error, null);
+  }
+  return { on, off };
+};
+
+test('the cache draws the picture placement draws, at the default count and at 1,000,000 blades', async (t) => {
+  for (const count of [null, 1000000]) {
+    const { on, off } = await pair(count ? ['--set', `bladeCount=${count}`] : []);
+    const c = on.stats.bladeCache;
+    t.diagnostic(`${count ?? 'default'}: ${JSON.stringify(c)}`);
+    assert.equal(c.on, true);
+    assert.ok(c.cachedDraws > 0 && c.directDraws === 0, `every draw from the cache: ${JSON.stringify(c)}`);
+    assert.equal(off.stats.bladeCache.on, false);
+    assert.equal(off.stats.bladeCache.cachedDraws, 0);
+    assert.equal(on.stats.instancesDrawn, off.stats.instancesDrawn, 'the same blades drawn');
+    const d = compare(on.image, off.image, 8);
+    t.diagnostic(`${count ?? 'default'}: mean |diff| ${d.meanAbs.toFixed(4)}, over 8: ${(d.fractionOver * 100).toFixed(3)} %`);
+    // The same blades from the same numbers: measured 0.0002 mean and 0.001 % over 8 at 640x360.
+    assert.ok(d.meanAbs < 0.1 && d.fractionOver < 0.001, `cache vs placement: ${JSON.stringify(d)}`);
+    assert.ok(lumaStdDev(on.image) > 10, 'not blank');
+    // The near ground's coverage by blades (the lower third) is the same.
+    const near = { y0: 0.67, y1: 1.0 };
+    const g = [greenFraction(on.image, near), greenFraction(off.image, near)];
+    assert.ok(g[1] > 0.1 && Math.abs(g[0] - g[1]) <= 0.05 * g[1], `near-ground coverage ${g[0]} with the cache, ${g[1]} without`);
+  }
+});
+
+test('walking 60 m east, tiles entering and leaving the cache leave no hole: the same frames as placement', async (t) => {
+  // trampling off: its spring back follows the wall clock, which differs between two runs.
+  const { on, off } = await pair(['--walk-path', '--set', 'trampling=false'], { ...size, frames: 300 });
+  const c = on.stats.bladeCache;
+  t.diagnostic(JSON.stringify(c));
+  assert.ok(c.builds > c.tiles, `tiles were built as they came into reach: ${JSON.stringify(c)}`);
+  assert.ok(on.stats.camera.x - GOLDEN.camera.x > 50, `walked ${on.stats.camera.x - GOLDEN.camera.x} m`);
+  const d = compare(on.image, off.image, 8);
+  t.diagnostic(`after 300 frames: mean |diff| ${d.meanAbs.toFixed(4)}, over 8: ${(d.fractionOver * 100).toFixed(3)} %`);
+  assert.ok(d.meanAbs < 0.1 && d.fractionOver < 0.001, `cache vs placement after the walk: ${JSON.stringify(d)}`);
+});
+
+test('at 16,777,216 blades the pool stays within its budget and every tile within reach is held', async (t) => {
+  const r = await runNative([...base, '--set', 'bladeCount=16777216'], { ...size, frames: 6 });
+  assert.equal(r.code, 0, r.stderr);
+  assert.equal(r.stats.error, null);
+  const c = r.stats.bladeCache;
+  t.diagnostic(JSON.stringify(c));
+  assert.equal(c.budgetBytes, 64 * 1024 * 1024);
+  assert.ok(c.bytesUsed > 0 && c.bytesUsed <= c.budgetBytes, `${c.bytesUsed} bytes of ${c.budgetBytes}`);
+  assert.ok(c.directDraws === 0 && c.cachedDraws > 0, `every draw from the cache after 6 frames: ${JSON.stringify(c)}`);
+  assert.ok(lumaStdDev(r.image) > 10, 'not blank');
+});
