@@ -242,7 +242,7 @@ async function benchWebWalking(browser, server) {
       return { times: g.frameTimes(), start, end: g.camera(), stats: g.stats() };
     }, { warmup: WARMUP, frames: WALK.frames });
     await page.close();
-    results.push(walkResult('web', bladeCount, r.times, r.end.x - r.start.x));
+    results.push(walkResult('web', bladeCount, r.times, r.end.x - r.start.x, r.stats));
   }
   return results;
 }
@@ -290,13 +290,24 @@ function autoResult(targetName, level, top, bottom, targetMs, times, before, aft
   return a;
 }
 
-function walkResult(targetName, bladeCount, times, metres) {
+// `stats`: the last frame's; its blade cache counts cover the whole run (the walk's time is its
+// frames at 60 a second: 0.2 m a frame at 12 m/s).
+function walkResult(targetName, bladeCount, times, metres, stats) {
   const w = { target: targetName, kind: 'walking', mode: 'optimized', bladeCount, width: WALK.width, height: WALK.height,
     frames: times.length, metres: +metres.toFixed(1), frameMsMedian: +median(times).toFixed(2),
     frameMsP99: +p99(times).toFixed(2), frameMsMax: +Math.max(...times).toFixed(2) };
   w.maxToMedian = +(w.frameMsMax / w.frameMsMedian).toFixed(2);
+  const c = stats?.bladeCache;
+  if (c) {
+    const seconds = (WARMUP + times.length) / 60;
+    w.cacheMiB = +(c.bytesUsed / 1048576).toFixed(1);
+    w.cacheBuildsPerSecond = +(c.builds / seconds).toFixed(1);
+    w.cacheRecordsPerSecond = Math.round(c.recordsBuilt / seconds);
+    w.cacheEvictions = c.evictions;
+  }
   console.log(`${w.target.padEnd(7)} walking ${String(bladeCount).padStart(8)} blades, ${w.frames} frames over ${w.metres} m at ` +
-    `${w.width}x${w.height}: median ${w.frameMsMedian} ms, p99 ${w.frameMsP99} ms, longest ${w.frameMsMax} ms (${w.maxToMedian}x the median)`);
+    `${w.width}x${w.height}: median ${w.frameMsMedian} ms, p99 ${w.frameMsP99} ms, longest ${w.frameMsMax} ms (${w.maxToMedian}x the median)` +
+    (c ? `; blade cache ${w.cacheMiB} MiB, ${w.cacheBuildsPerSecond} tile builds (${w.cacheRecordsPerSecond} blades) a walked second, ${c.evictions} evictions` : ''));
   return w;
 }
 
@@ -322,7 +333,7 @@ async function benchNativeWalking() {
   for (const bladeCount of WALK.counts) {
     const s = await runNative({ ui: false, bladeCount }, WARMUP + WALK.frames, [], { path: '--walk-path', width: WALK.width, height: WALK.height });
     const times = s.frameTimes.slice(WARMUP - 1);
-    results.push(walkResult('native', bladeCount, times, (times.length * 12) / 60));
+    results.push(walkResult('native', bladeCount, times, (times.length * 12) / 60, s));
   }
   return results;
 }
