@@ -1,7 +1,7 @@
-// Grass blades. Two ways to know where a blade stands:
+// Grass blades. Three ways to know where a blade stands:
 //  - reference (the report's): per-instance attributes root, rotation about y and height multiplier,
 //    with attribute divisor 1;
-//  - GPU_PLACEMENT: nothing per blade. Blade k = gl_InstanceID of a tile stands at the k-th point of
+//  - GPU_PLACEMENT: nothing per blade. Blade k of a tile (from gl_InstanceID) stands at the k-th point of
 //    the tile's R2 sequence seeded by the tile's hash, its rotation and height from a hash, its root
 //    on the terrain read from the clipmap's heights: bit for bit what scene/GrassField.cpp computes
 //    on the CPU. Positions are relative to the render origin (scene/WorldOrigin.h), so blades stand

@@ -133,7 +133,7 @@ std::vector<BladeNeed> bladeNeeds(const std::vector<TileDraw>& plan, const glm::
 }
 
 std::vector<BladeBuild> BladePool::reserve(const std::vector<BladeNeed>& needs, std::uint64_t frame, std::uint64_t budget,
-                                           std::uint64_t* held) {
+                                           std::uint64_t* held, std::size_t maxRuns) {
   std::vector<BladeBuild> builds;
   std::uint64_t kept = 0;
   for (const BladeNeed& n : needs) {
@@ -145,7 +145,7 @@ std::vector<BladeBuild> BladePool::reserve(const std::vector<BladeNeed>& needs, 
       continue;
     }
     const std::uint32_t records = bladeRunSize(n.records, std::max(n.records, n.tileBlades));
-    if (records > budget) continue;
+    if (records > budget || builds.size() >= maxRuns) continue;
     run = allocate(n.key, records, frame);
     if (!run) continue;
     budget -= records;
@@ -153,6 +153,13 @@ std::vector<BladeBuild> BladePool::reserve(const std::vector<BladeNeed>& needs, 
     builds.push_back({n.key, n.origin, run->first, records});
   }
   if (held) *held = kept;
+  if (frame > kGraceFrames) {
+    for (auto it = runs_.begin(); it != runs_.end();) {
+      auto next = std::next(it);
+      if (it->second.lastUsed + kGraceFrames < frame) erase(it);
+      it = next;
+    }
+  }
   return builds;
 }
 

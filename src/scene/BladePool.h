@@ -64,10 +64,14 @@ class BladePool {
   // (and the tile has no run) when it cannot.
   BladeRun* allocate(TileKey key, std::uint32_t records, std::uint64_t frame);
   // Keeps the runs that hold what `needs` ask for and (re)allocates the others, nearest first, until
-  // the pool or `budget` records run out; returns the runs to build. `wanted` and `held` count the
-  // tiles asked for and those that have their run.
+  // the pool or `budget` records run out; returns the runs to build (`held`: the tiles that have
+  // their run). Runs of tiles no need has asked for in kGraceFrames frames (out of reach) are freed,
+  // so the books stay as small as the reach, however far the walk.
+  static constexpr std::uint64_t kGraceFrames = 10;
+  // At most `maxRuns` runs are (re)built a frame: after a jump every tile within reach is new, and
+  // building them over a few frames keeps any one frame from paying for them all.
   std::vector<BladeBuild> reserve(const std::vector<BladeNeed>& needs, std::uint64_t frame, std::uint64_t budget,
-                                  std::uint64_t* held = nullptr);
+                                  std::uint64_t* held = nullptr, std::size_t maxRuns = 64);
   // Forgets every run (what the blades look like has changed).
   void clear();
 

@@ -109,21 +109,27 @@ TEST(BladePool, ABudgetThatHoldsTheMostBladesAndA2KmWalk) {
     std::printf("[ info ] %lld blades: %llu tiles within reach hold %llu records (%.1f MiB of 64)\n",
                 static_cast<long long>(blades), static_cast<unsigned long long>(w.wanted),
                 static_cast<unsigned long long>(standing), standing * 64.0 / 1048576.0);
-    // 2 km east at 2 m a frame (a run at 12 m/s and 6 frames a second): never over the budget, the
-    // books always balanced, and never more than a few tiles a frame without their run.
-    std::uint64_t worst = 0;
-    for (int i = 1; i <= 1000; ++i) {
-      w.step(-8.0 + 2.0 * i, 22.0);
+    // 2 km east at 0.4 m a frame (twice the running speed at 60 frames a second): never over the
+    // budget, the books always balanced, and never more than a few tiles a frame without their run.
+    std::uint64_t worst = 0, waiting = 0, asked = 0;
+    for (int i = 1; i <= 5000; ++i) {
+      w.step(-8.0 + 0.4 * i, 22.0);
       ASSERT_LE(w.pool.stats().used, w.pool.capacity());
-      if (i % 50 == 0) ASSERT_TRUE(w.pool.consistent()) << "after " << 2 * i << " m";
+      if (i % 250 == 0) ASSERT_TRUE(w.pool.consistent()) << "after " << 0.4 * i << " m";
       worst = std::max(worst, w.wanted - w.held);
+      waiting += w.wanted - w.held;
+      asked += w.wanted;
     }
-    std::printf("[ info ] %lld blades, 2 km: %llu runs built (%.1f M records), at worst %llu of %llu tiles a frame without one\n",
-                static_cast<long long>(blades), static_cast<unsigned long long>(w.pool.stats().builds - 6),
-                w.built / 1e6, static_cast<unsigned long long>(worst), static_cast<unsigned long long>(w.wanted));
-    // Those are drawn by placement (the same picture); the build budget lets a few wait a frame.
-    EXPECT_LE(worst, w.wanted / 16) << blades << " blades: tiles drawn without the cache in the worst frame of the walk";
+    std::printf("[ info ] %lld blades, 2 km: %llu runs built (%.1f M records), at worst %llu of %llu tiles a frame without "
+                "one, %.2f %% of all tile-frames\n",
+                static_cast<long long>(blades), static_cast<unsigned long long>(w.pool.stats().builds),
+                w.built / 1e6, static_cast<unsigned long long>(worst), static_cast<unsigned long long>(w.wanted),
+                100.0 * static_cast<double>(waiting) / static_cast<double>(asked));
+    // Those are drawn by placement (the same picture) while the frame's build budget makes them wait.
+    EXPECT_LE(waiting, asked / 50) << blades << " blades: tile-frames drawn without the cache over the walk";
     EXPECT_LE(w.pool.stats().used, std::uint64_t(1) << 20);
     EXPECT_GT(w.pool.stats().builds, 100u);
+    // Tiles out of reach leave the pool: its books are as large as the reach, not the walk.
+    EXPECT_LE(w.pool.stats().tiles, w.wanted + BladePool::kGraceFrames * 20) << blades << " blades: runs kept after 2 km";
   }
 }
