@@ -8,7 +8,8 @@ import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
-const pair = async (args, opts = size) => {
+// 8 frames: the cache builds at most 64 tiles a frame, and the 296 within reach need five.
+const pair = async (args, opts = { ...size, frames: 8 }) => {
   const on = await runNative([...base, ...args, '--set', 'bladeCache=true'], opts);
   const off = await runNative([...base, ...args, '--set', 'bladeCache=false'], opts);
   for (const r of [on, off]) {
