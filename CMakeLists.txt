@@ -79,6 +79,8 @@ add_library(grass_scene STATIC
   src/scene/BladePool.cpp
   src/scene/ScreenDensity.cpp
   src/scene/Clumps.cpp
+  src/scene/Sky.cpp
+  src/scene/WeatherNoise.cpp
   src/gfx/VertexFormat.cpp
   src/gfx/MipChain.cpp
   src/app/CommandLine.cpp)
@@ -117,6 +119,7 @@ set(APP_SOURCES
   src/render/ShadowPass.cpp
   src/render/TrailPass.cpp
   src/render/GBufferPass.cpp
+  src/render/AtmospherePass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp
   src/render/UiCache.cpp
@@ -153,6 +156,7 @@ else()
     find_package(GTest REQUIRED)
     add_executable(unit_tests
       tests/unit/SettingsTest.cpp
+      tests/unit/SkyTest.cpp
       tests/unit/TerrainTest.cpp
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp

@@ -31,8 +31,10 @@
 // (render/BladeCache.h) on and off; with --baseline DIR (a checkout of an earlier commit, built with
 // scripts/build.sh web native) also that build's frame, in alternating blocks of fresh pages (web)
 // or processes (native), so the pair 'this build / the earlier one' comes from one run.
+// The sky scenario times the default view (250,000 blades) with the clouds and gusts off and on;
+// with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
-//                          [--only image|features|passes|fixed|cache|cap|startup|walking|auto]
+//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -93,6 +95,9 @@ const MODES = {
   // The per-blade cache (render/BladeCache.h): off is the placement computed per vertex, as before.
   'cache=off': { bladeCache: false },
   'cache=on': { bladeCache: true },
+  // The day's weather (scene/Sky.h): the clouds and the gusts off, and at their defaults.
+  'weather=off': { cloudCover: 0, gustiness: 0 },
+  'weather=on': { cloudCover: 0.35, gustiness: 0.6 },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -111,6 +116,9 @@ const PASSES = [
 const FIXED = { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['scale=1', 'scale=0.5', 'scale=0.25'] };
 // The per-blade cache against placement per vertex, at 0, 250,000 and 1,000,000 blades.
 const CACHE = [0, 250000, 1000000].map((bladeCount) => ({ bladeCount, terrainSize: 100, shadows: true, modes: ['cache=off', 'cache=on'] }));
+// The sky: the default view (250,000 blades) with the clouds and gusts off and on, and (with
+// --baseline) against the earlier build's frame, whose sky was the analytic dome.
+const SKY = [{ bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['weather=off', 'weather=on'] }];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.
@@ -125,6 +133,9 @@ if (!only || only === 'cap') scenarios.push(CAP);
 if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES);
 if (!only || only === 'fixed') scenarios.push(FIXED);
 if (!only || only === 'cache') scenarios.push(...CACHE);
+if (!only || only === 'sky') scenarios.push(...SKY);
+// What --baseline compares: each scenario's modes with the earlier build's frame beside them.
+const BASELINE = [...(!only || only === 'cache' ? CACHE : []), ...(!only || only === 'sky' ? SKY : [])];
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -194,7 +205,7 @@ async function benchWeb() {
         print(results[results.length - 1]);
       }
     }
-    if (baselineDir && (!only || only === 'cache')) {
+    if (baselineDir && BASELINE.length) {
       const baseServer = await startServer('/', path.join(baselineDir, 'build/web'));
       try {
         results.push(...await benchWebBaseline(browser, server, baseServer));
@@ -376,7 +387,7 @@ async function benchNative() {
       print(results[results.length - 1]);
     }
   }
-  if (baselineDir && (!only || only === 'cache')) results.push(...await benchNativeBaseline());
+  if (baselineDir && BASELINE.length) results.push(...await benchNativeBaseline());
   if (!only || only === 'walking') results.push(...await benchNativeWalking());
   if (!only || only === 'auto') results.push(await benchNativeAuto());
   if (only) return results;
@@ -401,18 +412,24 @@ function changeResult(targetName, before, after) {
 }
 
 // --- against an earlier build (--baseline) ---------------------------------------------------------------
-// Modes 'baseline' (the earlier build, its defaults), 'cache=off' and 'cache=on' (this build), each
-// block in a fresh page or process so that no other page draws while one is timed.
-const BASELINE_MODES = ['baseline', 'cache=off', 'cache=on'];
+// Mode 'baseline' (the earlier build, at the scenario's count with its own defaults) and the
+// scenario's modes (this build), each block in a fresh page or process so that no other page draws
+// while one is timed. Settings the earlier build lacks are left out of its run.
+const modesWithBaseline = (sc) => ['baseline', ...sc.modes];
+const baselineSettings = (sc) => {
+  const settings = settingsOf(sc, sc.modes[0]);
+  for (const m of sc.modes) for (const k of Object.keys(MODES[m])) delete settings[k];
+  return settings;
+};
 async function benchWebBaseline(browser, server, baseServer) {
   const results = [];
-  for (const sc of CACHE) {
+  for (const sc of BASELINE) {
     const times = {}, stats = {};
-    for (const m of BASELINE_MODES) times[m] = [];
+    const modes = modesWithBaseline(sc);
+    for (const m of modes) times[m] = [];
     for (let r = 0; r < ROUNDS; ++r)
-      for (const m of BASELINE_MODES) {
-        const settings = { ...settingsOf(sc, 'cache=on'), ...(m === 'baseline' ? {} : MODES[m]) };
-        if (m === 'baseline') delete settings.bladeCache;
+      for (const m of modes) {
+        const settings = m === 'baseline' ? baselineSettings(sc) : settingsOf(sc, m);
         const page = await openBenchPage(browser, m === 'baseline' ? baseServer : server, settings);
         const probe = await webBlock(page, m === 'baseline' ? 'optimized' : m, 2);
         await page.evaluate((w) => window.grass.frames(w), WARMUP);
@@ -421,7 +438,7 @@ async function benchWebBaseline(browser, server, baseServer) {
         times[m].push(...b.times);
         stats[m] = b.stats;
       }
-    for (const m of BASELINE_MODES) {
+    for (const m of modes) {
       results.push({ ...row('web', sc, m, times[m], stats[m]), kind: 'baseline' });
       print(results[results.length - 1]);
     }
@@ -431,19 +448,19 @@ async function benchWebBaseline(browser, server, baseServer) {
 
 async function benchNativeBaseline() {
   const results = [];
-  for (const sc of CACHE) {
+  for (const sc of BASELINE) {
     const times = {}, stats = {};
-    for (const m of BASELINE_MODES) times[m] = [];
-    const n = blockFrames(median((await runNative(settingsOf(sc, 'cache=on'), WARMUP + 2)).frameTimes.slice(-2)));
+    const modes = modesWithBaseline(sc);
+    for (const m of modes) times[m] = [];
+    const n = blockFrames(median((await runNative(settingsOf(sc, sc.modes[sc.modes.length - 1]), WARMUP + 2)).frameTimes.slice(-2)));
     for (let r = 0; r < ROUNDS + 1; ++r)
-      for (const m of BASELINE_MODES) {
-        const settings = { ...settingsOf(sc, 'cache=on'), ...(m === 'baseline' ? {} : MODES[m]) };
-        if (m === 'baseline') delete settings.bladeCache;
+      for (const m of modes) {
+        const settings = m === 'baseline' ? baselineSettings(sc) : settingsOf(sc, m);
         const s = await runNative(settings, WARMUP + n, [], { root: m === 'baseline' ? baselineDir : ROOT });
         times[m].push(...s.frameTimes.slice(WARMUP - 1));
         stats[m] = s;
       }
-    for (const m of BASELINE_MODES) {
+    for (const m of modes) {
       results.push({ ...row('native', sc, m, times[m], stats[m]), kind: 'baseline' });
       print(results[results.length - 1]);
     }

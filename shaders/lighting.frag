@@ -1,10 +1,12 @@
 // Deferred lighting: reads the G-buffer, reconstructs the world position from depth, and shades one
-// light (the sun, or a point light when POINT_LIGHT is defined) with Cook-Torrance, shadowed by its
-// shadow map with PCF (the sun's cascades, cross-faded at their borders). Indirect light (sky
-// ambient and, except on grass, sky specular) is scaled by ambient occlusion and is never shadowed.
-// Aerial perspective, ACES tone mapping and gamma end it. Aerial perspective fades distant ground
-// into the sky's colour (sky.glsl) along the view, halo included, so haze towards the sun glows; it
-// reaches the horizon colour before the terrain's last level ends.
+// light (the sun or at night the moon, or a point light when POINT_LIGHT is defined) with
+// Cook-Torrance, shadowed by its shadow map with PCF (the sun's cascades, cross-faded at their
+// borders) and by the clouds. Indirect light (the sky's, from the atmosphere's ambient texel, and
+// except on grass sky specular from the sky-view LUT) is scaled by ambient occlusion and is never
+// shadowed. Aerial perspective, ACES tone mapping and gamma end it: the air between the camera and
+// the point dims it and adds the air's own light, the sky just above the horizon in that direction
+// (the light of a long path through the same air), so far hills turn lighter and bluer and the haze
+// towards the sun glows; it reaches the horizon's colour before the terrain's last level ends.
 #include "common.glsl"
 #include "pbr.glsl"
 #include "sky.glsl"
@@ -18,7 +20,7 @@ uniform sampler2D uMaterial;
 uniform sampler2D uDepth;
 
 uniform mat4 uInvViewProj;
-uniform vec3 uCameraPos;
+uniform vec3 uLightColor;      // the light's radiance at the ground, exposed
 uniform float uAmbient;        // the ambientOcclusion setting: strength of the indirect light
 uniform bool uShadows;
 
@@ -27,6 +29,7 @@ uniform samplerCubeShadow uShadowCube;
 uniform vec3 uLightPos;
 uniform float uLightFar;
 #else
+uniform vec3 uLightDir;        // towards the light (the sun, or the moon at night)
 uniform highp sampler2DArrayShadow uShadowMap;  // one layer per cascade
 uniform mat4 uLightViewProj[4];
 uniform int uCascadeCount;     // 1..4
@@ -50,11 +53,21 @@ uniform vec2 uNearFar;         // the camera's near and far planes
 #define GBUFFER_AT(map) texelFetch(map, ivec2(gl_FragCoord.xy), 0)
 #endif
 
-// How much of the colour at distance d the air replaces with its own: slow up close, complete by
-// the terrain's farthest level (3.8 km), so the ground never shows an edge against the sky.
-float aerialHaze(float d) {
-  float x = d / 1300.0;
-  return max(1.0 - exp(-x * sqrt(sqrt(x))), smoothstep(2900.0, 3700.0, d));
+// Aerial perspective: the share of the colour at distance d (metres) that reaches the camera, per
+// channel, from the air's extinction at the ground (kHaze times the clear air's: the aerosol a
+// summer meadow's lowest air holds). The last kilometre of the terrain fades completely, so the
+// ground never shows an edge against the sky.
+const float kHaze = 8.0;
+vec3 airTransmittance(float d) {
+  vec3 extinction = uRayleigh + vec3(uMie.y);  // per km at the ground
+  return exp(-extinction * (kHaze * d / 1000.0)) * (1.0 - smoothstep(2900.0, 3700.0, d));
+}
+
+// The clouds' shadow on a point: the layer's density where the ray towards the light meets it.
+float cloudShadow(vec3 world, vec3 L) {
+  if (uCloudCover <= 0.0) return 1.0;
+  vec3 q = world + L * ((uCloudHeight - world.y) / max(L.y, 0.08));
+  return 1.0 - 0.8 * cloudDensity(q.xz, false);
 }
 
 #ifndef POINT_LIGHT
@@ -188,6 +201,8 @@ void main() {
   // Fade out before the edge of the area the shadow map covers, rather than cut.
   shadow = mix(shadow, 1.0, smoothstep(0.85 * uShadowCover, uShadowCover, length(toCamera)));
   if (uShadows) shadow *= contactShadow(world, N, length(toCamera));
+  float clouds = cloudShadow(world, L);
+  shadow *= clouds;
 #endif
 
   vec3 diffuse, specular;
@@ -202,22 +217,27 @@ void main() {
   direct += albedo * translucency * radiance * (0.08 + 1.0 * back) * step(0.0, L.y);
   direct *= shadow;
 
-  // Indirect: a sky/ground hemisphere for diffuse, the sky for specular; scaled by AO, unshadowed.
-  vec3 groundBounce = vec3(0.16, 0.16, 0.09);
-  vec3 hemi = mix(groundBounce, uSkyColor, N.y * 0.5 + 0.5);
+  // Indirect: the sky above and the lit meadow below for diffuse, the sky for specular; scaled by
+  // AO, unshadowed. Thin leaves pass the sky's light through too.
+  vec3 sky = skyAmbient();
+#ifdef POINT_LIGHT
+  vec3 groundLight = sky;
+#else
+  vec3 groundLight = sky + uLightColor * max(uLightDir.y, 0.0) * clouds / PI;
+#endif
+  vec3 hemi = mix(groundLight * vec3(0.16, 0.18, 0.08), sky, N.y * 0.5 + 0.5);
   float occlusion = ao * uAmbient;
-  vec3 indirect = albedo * hemi * occlusion;
+  vec3 indirect = albedo * (hemi + sky * translucency * 0.5) * occlusion;
   if (!noIndirectSpecular) {
     vec3 R = reflect(-V, N);
     vec3 F = fresnelSchlickRoughness(max(dot(N, V), 0.0), vec3(0.04), roughness);
-    indirect += F * skyRadiance(R) * (1.0 - roughness) * occlusion;
+    indirect += F * skyDome(R) * (1.0 - roughness) * occlusion;
   }
 
   vec3 color = direct + indirect;
-  // Aerial perspective: distant hills fade into the sky's colour just above the horizon in that
-  // direction (the halo included: the haze towards the sun glows in its colour).
-  float fog = aerialHaze(length(toCamera));
-  color = mix(color, skyDome(normalize(vec3(-V.x, 0.03, -V.z))), fog);
+  // Aerial perspective: what the air lets through, plus its own light.
+  vec3 through = airTransmittance(length(toCamera));
+  color = color * through + skyHorizon(-V.xz) * (1.0 - through);
   outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
 #ifndef POINT_LIGHT
   if (uShadowDebug) {

@@ -9,7 +9,6 @@ in vec2 vUV;
 out vec4 outColor;
 
 uniform mat4 uInvViewProj;
-uniform vec3 uCameraPos;
 
 void main() {
   vec4 w = uInvViewProj * vec4(vUV * 2.0 - 1.0, 1.0, 1.0);

@@ -1,12 +1,27 @@
-// The sky, shared by the lighting pass (its indirect specular and its aerial perspective read it)
-// and sky.frag (the sky's own pixels): an analytic dome around the chosen sky colour, paler and
-// brighter towards the horizon, a forward-scattering halo around the sun (Henyey-Greenstein) and the
-// sun's disc, tinted by the light's colour; then ACES tone mapping and gamma. Needs common.glsl (PI).
-uniform vec3 uLightColor;      // colour * intensity, linear
-uniform vec3 uSkyColor;        // linear
-#ifndef POINT_LIGHT
-uniform vec3 uLightDir;        // towards the light
-#endif
+// The sky as the frame sees it, from the atmosphere pass's LUTs (render/AtmospherePass.h): the
+// sky-view LUT for the air's own light, the sun's and the moon's discs, the stars turning about the
+// pole, and the cloud layer lit through the same air, drifting with the wind. Shared by sky.frag
+// (the sky's pixels) and the lighting pass (indirect light, the far hills' haze, cloud shadows).
+// Every radiance is already exposed (scene/Sky.h); skyPixel tone-maps. Needs common.glsl (PI).
+#define SKY_VIEW_HORIZON
+#include "atmosphere.glsl"
+
+uniform vec3 uCameraPos;       // render space
+uniform sampler2D uSkyView;    // exposed radiance (atmosphere_skyview.frag)
+uniform sampler2D uSkyAmbient; // 1 x 1: the sky's light on a level surface / pi, exposed
+uniform sampler2D uWeather;    // red: clouds, green: gusts (scene/WeatherNoise.h), tiling
+uniform vec3 uSunDir;          // towards the sun (it may be below the horizon)
+uniform vec3 uMoonDir;
+uniform vec3 uSunDisc;         // the sun's disc and the moon's, exposed
+uniform vec3 uMoonDisc;
+uniform float uStarGlow;       // a star's radiance, exposed
+uniform mat3 uStarTurn;        // the sky's directions to the stars' sphere (the hour's turn)
+uniform float uCloudCover;     // 0..1
+uniform vec2 uCloudOffset;     // the cloud map's place (scene::mapOffset)
+uniform vec3 uCloudLight;      // sunlight and moonlight at the cloud layer, exposed
+uniform float uCloudHeight;    // the layer's height in render space (metres)
+
+const float kCloudMetres = 9000.0;  // scene::kCloudMetres
 
 // Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
 float phaseHG(float cosTheta, float g) {
@@ -15,32 +30,88 @@ float phaseHG(float cosTheta, float g) {
   return (1.0 - g2) / (4.0 * PI * x * sqrt(x));
 }
 
-// The sky's radiance without the sun's disc, scaled so that after tone mapping the sky straight up
-// shows about the chosen sky colour; the horizon is paler and brighter, as haze makes it.
+vec3 skyAmbient() { return decodeLut(texelFetch(uSkyAmbient, ivec2(0), 0).rgb); }
+
+// The air's light seen in direction `dir` (no discs, stars or clouds). Below the horizon the
+// ground hides the air beyond (the endless terrain, or past the report's field the haze): the
+// horizon's colour in that direction.
 vec3 skyDome(vec3 dir) {
-  float up = clamp(dir.y, 0.0, 1.0);
-  vec3 zenith = uSkyColor * 1.6;
-  vec3 horizon = mix(uSkyColor * 1.6, vec3(1.45, 1.42, 1.36), 0.5);
-  vec3 sky = mix(horizon, zenith, pow(up, 0.45));
-#ifndef POINT_LIGHT
-  float mu = dot(dir, uLightDir);
-  // The halo: strongest around the sun, wider and warmer near the horizon (longer air path).
-  float airmass = 1.0 / (max(up, 0.0) + 0.15);
-  sky += uLightColor * (phaseHG(mu, 0.78) * 0.09 + phaseHG(mu, 0.3) * 0.05) * min(airmass, 4.0) * 0.5;
-#endif
-  return sky;
+  vec2 h = dir.xz, s = uSunDir.xz;
+  float lh = length(h), ls = length(s);
+  float azimuthCos = lh > 1e-4 && ls > 1e-4 ? dot(h, s) / (lh * ls) : 1.0;
+  return decodeLut(texture(uSkyView, skyViewUv(max(dir.y, 0.0), azimuthCos)).rgb);
+}
+
+// The sky just above the horizon (3 % up) towards the horizontal direction `h`: the light of a
+// long path through the air near the ground, which the aerial perspective of far hills takes on.
+// Its row of the sky-view LUT is the same for every pixel (uHorizonRow).
+uniform float uHorizonRow;
+vec3 skyHorizon(vec2 h) {
+  vec2 s = uSunDir.xz;
+  float lh = length(h), ls = length(s);
+  float azimuthCos = lh > 1e-4 && ls > 1e-4 ? dot(h, s) / (lh * ls) : 1.0;
+  return decodeLut(texture(uSkyView, vec2(sqrt(clamp(-azimuthCos * 0.5 + 0.5, 0.0, 1.0)), uHorizonRow)).rgb);
+}
+
+// The cloud layer's density at a point of the layer (render-space x, z): the map's fBm, detailed
+// (where `detail`) by a second, finer read, thresholded so that a share cloudCover of the sky is
+// cloud. Shadows on the ground, soft anyway, take the first read only.
+float cloudDensity(vec2 p, bool detail) {
+  if (uCloudCover <= 0.0) return 0.0;
+  vec2 uv = p / kCloudMetres + uCloudOffset;
+  float n = texture(uWeather, uv).r;
+  float edge = 1.0 - uCloudCover;
+  // The detail moves n by at most 0.11: clear sky well away from a cloud's edge stays clear.
+  if (n < edge - 0.16) return 0.0;
+  if (detail) n += (texture(uWeather, uv * 4.7 + vec2(0.37, 0.61)).r - 0.5) * 0.22;
+  return smoothstep(edge - 0.04, edge + 0.22, n) * smoothstep(0.0, 0.08, uCloudCover);
+}
+
+// The clouds in direction `dir` over the sky behind them (`behind`).
+vec3 withClouds(vec3 dir, vec3 behind) {
+  if (dir.y <= 0.005 || uCloudCover <= 0.0) return behind;
+  float t = uCloudHeight / dir.y;  // metres to the layer (the camera's height is small beside it)
+  vec2 p = dir.xz * t;
+  float d = cloudDensity(p + uCameraPos.xz, true);
+  // Far out the layer thins into the haze of the horizon.
+  float alpha = d * (1.0 - smoothstep(12000.0, 45000.0, t));
+  float mu = dot(dir, uSunDir);
+  // Lit by the sun through the air: a bright forward-scattering rim around the sun, thicker parts
+  // darker underneath; the sky lights them from all round.
+  vec3 lit = uCloudLight * (0.11 + 0.9 * phaseHG(mu, 0.5)) * (1.0 - 0.5 * d) + skyAmbient() * (1.4 - 0.6 * d);
+  vec3 cloud = mix(lit, behind, smoothstep(6000.0, 30000.0, t) * 0.6);
+  return mix(behind, cloud, alpha);
+}
+
+// The stars: a hashed cell grid on the turning sphere of the stars, about one pixel each, fading
+// towards the horizon (the air's extinction) and under the sky's light.
+vec3 stars(vec3 dir) {
+  // By day even the brightest (12.3 times uStarGlow) would not show: nothing to do.
+  if (uStarGlow < 2e-4 || dir.y <= 0.0) return vec3(0.0);
+  vec3 q = uStarTurn * dir * 220.0;
+  vec3 cell = floor(q);
+  uint h = hash32(uint(int(cell.x) + 4096) * 73856093u ^ hash32(uint(int(cell.y) + 4096) * 19349663u) ^
+                  hash32(uint(int(cell.z) + 4096) * 83492791u));
+  float u = unitFloat(h);
+  const float kShare = 0.022;  // of the cells hold a star
+  if (u > kShare) return vec3(0.0);
+  vec3 at = cell + 0.5 + (vec3(unitFloat(hash32(h)), unitFloat(hash32(h + 1u)), unitFloat(hash32(h + 2u))) - 0.5) * 0.6;
+  float core = exp(-dot(q - at, q - at) * 6.0);
+  float bright = pow(1.0 - u / kShare, 6.0) * 12.0 + 0.3;  // a few bright ones, many faint
+  vec3 tint = mix(vec3(1.0, 0.85, 0.7), vec3(0.75, 0.85, 1.0), unitFloat(hash32(h + 3u)));
+  return tint * (core * bright * uStarGlow * smoothstep(0.0, 0.25, dir.y));
 }
 
 vec3 skyRadiance(vec3 dir) {
   vec3 sky = skyDome(dir);
-#ifndef POINT_LIGHT
-  // The sun's disc (about half a degree across), with a soft rim.
-  float mu = dot(dir, uLightDir);
-  sky += uLightColor * smoothstep(0.99993, 0.99997, mu) * 12.0 * step(-0.02, uLightDir.y);
-#endif
-  return sky;
+  // The discs (about half a degree across) with soft rims; the moon's shows its round limb.
+  float mu = dot(dir, uSunDir);
+  sky += uSunDisc * smoothstep(0.99993, 0.99997, mu) * step(-0.02, uSunDir.y);
+  float muMoon = dot(dir, uMoonDir);
+  sky += uMoonDisc * smoothstep(0.99993, 0.99996, muMoon) * step(-0.02, uMoonDir.y);
+  sky += stars(dir);
+  return withClouds(dir, sky);
 }
-
 
 vec3 acesFilm(vec3 x) {
   return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);

@@ -3,9 +3,11 @@
 // breaks up visible tiling. With distance the ground takes on the meadow's look: its colour where
 // thinned grass no longer hides it, and past the grass distance also the grass's normal, roughness
 // and translucency, so the meadow seems to go on to the horizon. Positions are in render space;
-// uTexOrigin carries the origin's phase in each map's repeat, so the maps stay put in the world.
+// uTexOrigin carries the origin's phase in each map's repeat, so the maps stay put in the world. The
+// wind's gusts brighten the far meadow where they pass.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
+#include "wind.glsl"
 
 in vec3 vWorld;
 in vec3 vNormal;
@@ -63,10 +65,18 @@ void main() {
   albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * meadow);
   albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
 
+  // Gusts (wind.glsl) roll through the far meadow as patches of bent, paler grass: the blades lie
+  // over and show their sheen. Calm wind shows none.
+  float gust = gustAt(vWorld.xz) * uGustiness * smoothstep(0.5, 3.0, uWindSpeed) * meadow;
+  albedo *= 1.0 + 0.55 * gust;
+  mapped = normalize(mapped + vec3(uWindDir.x, 0.0, uWindDir.y) * (0.6 * gust * canopy));
+
   // Under the blades the floor sees less of the sky (denser meadow, darker floor).
   ao *= 1.0 - 0.3 * uGrassTint * (1.0 - canopy) * (1.0 - far);
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
-  outNormal = encodeNormal(mapped, step(0.5, canopy));
+  // The meadow's ground is grass seen from afar: like the blades it takes no indirect specular and
+  // only a capped sheen (lighting.frag), so it never glares towards a low sun.
+  outNormal = encodeNormal(mapped, step(0.5, max(far, canopy)));
   outMaterial = vec4(rough, ao, 0.35 * canopy, 1.0);
 }

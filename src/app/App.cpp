@@ -3,6 +3,7 @@
 #include "scene/Jitter.h"
 #include "scene/Light.h"
 #include "scene/Quality.h"
+#include "scene/Sky.h"
 #include "scene/Trail.h"
 #include "scene/WorldOrigin.h"
 
@@ -199,6 +200,16 @@ bool App::frame(const FrameInput& in) {
   camera_.walk(control.move, dt, *terrain_, walkArea());
   if (cameraPath_ == CameraPath::Circle) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
   if (cameraPath_ == CameraPath::Walk) camera_.setPose(scene::walkingPose(pathFrame_++, *terrain_));
+
+  // The day passes on the animation clock (a frozen clock stops it). The clock moving the sun is
+  // not a change of settings: nothing is stored or rebuilt for it.
+  if (settings_.daySpeed > 0.0f && !frozenTime_) {
+    settings_.timeOfDay = scene::advanceClock(settings_.timeOfDay, settings_.daySpeed, dt);
+    scene::placeSunOnPath(settings_);
+    versioned_.timeOfDay = settings_.timeOfDay;
+    versioned_.lightPitch = settings_.lightPitch;
+    versioned_.lightYaw = settings_.lightYaw;
+  }
 
   // The settings panel edits settings_ directly; what it changed is rebuilt below.
   renderer_.beginUiFrame();

@@ -89,6 +89,7 @@ class App {
   bool setCamera(const scene::CameraPose& pose);
   void freeze(std::optional<float> t);
   std::string bladeCacheJson() const;
+  std::string skyJson() const;
   std::string statsJson() const;
   // What the panel and stats().error show: a shader that failed to build, else the grass's error.
   const std::string& errorText() const;

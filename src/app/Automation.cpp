@@ -2,6 +2,8 @@
 // Everything crosses as strings (name=value pairs in, JSON out) so both targets share one parser.
 #include "app/App.h"
 
+#include "scene/Sky.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -110,6 +112,18 @@ std::string App::bladeCacheJson() const {
          ",\"cachedDraws\":" + u(f.cachedDraws) + ",\"directDraws\":" + u(f.directDraws) + "}";
 }
 
+// The sky (scene/Sky.h, render/AtmospherePass.h): where the sun stands, the light and exposure the
+// frame used, and how often the atmosphere's LUTs were drawn.
+std::string App::skyJson() const {
+  const scene::SkyLight sky = scene::skyLight(settings_);
+  const glm::vec2 sun = scene::pitchYawOf(sky.sunDirection);
+  const auto& counts = renderer_.atmosphere().counts();
+  return "{\"timeOfDay\":" + num(settings_.timeOfDay) + ",\"sunPitch\":" + num(sun.x) + ",\"sunYaw\":" + num(sun.y) +
+         ",\"exposure\":" + num(sky.exposure) + ",\"illuminance\":" + num(sky.illuminance) +
+         ",\"moonLights\":" + (sky.moonLights ? "true" : "false") + ",\"airLuts\":" + std::to_string(counts.air) +
+         ",\"skyLuts\":" + std::to_string(counts.sky) + "}";
+}
+
 std::string App::statsJson() const {
   const auto& c = stats_.counters;
   std::string gpu = "null";
@@ -135,7 +149,7 @@ std::string App::statsJson() const {
          ",\"lodInstances\":[" + std::to_string(c.lodInstances[0]) + "," + std::to_string(c.lodInstances[1]) + "," +
          std::to_string(c.lodInstances[2]) + "]" +
          ",\"multiDraw\":" + (stats_.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (renderer_.floatNormals() ? "true" : "false") + ",\"gpuMs\":" + gpu +
-         ",\"bladeCache\":" + bladeCacheJson() +
+         ",\"bladeCache\":" + bladeCacheJson() + ",\"sky\":" + skyJson() +
          ",\"uiRedraws\":" + std::to_string(renderer_.uiRedraws()) +
          ",\"shadowTerrainRenders\":" + std::to_string(renderer_.shadowTerrainRenders()) +
          ",\"camera\":" + cameraJson() + ",\"width\":" + std::to_string(stats_.width) + ",\"height\":" + std::to_string(stats_.height) +

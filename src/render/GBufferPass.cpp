@@ -1,5 +1,7 @@
 #include "render/GBufferPass.h"
 
+#include "render/AtmospherePass.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -165,6 +167,11 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
   field.bindMaterials();
   grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);
+  // The gusts over the far meadow (wind.glsl).
+  const float windAngle = glm::radians(ctx.settings.windDirection);
+  t.set("uWindDir", glm::vec2(std::sin(windAngle), -std::cos(windAngle)));
+  t.set("uWindSpeed", ctx.settings.windSpeed);
+  AtmospherePass::setGustUniforms(t, ctx.settings, ctx.time, ctx.origin);
   if (ctx.reference()) {
     field.draw(ctx.counters);
   } else {

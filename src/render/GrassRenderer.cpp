@@ -1,5 +1,7 @@
 #include "render/GrassRenderer.h"
 
+#include "render/AtmospherePass.h"
+
 #include "render/ClipmapTerrain.h"
 #include "scene/Clumps.h"
 #include "scene/Materials.h"
@@ -168,6 +170,7 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uWindPhase", glm::vec2(static_cast<float>(std::fmod(travel, twoPi)),
                                 static_cast<float>(std::fmod(travel * 0.41 + origin.x * 0.05, twoPi))));
   p.set("uWindSpeed", s.windSpeed);
+  AtmospherePass::setGustUniforms(p, s, time, origin);
   p.set("uBladeHeight", scene::kBladeBaseHeight);
   p.set("uBladeWidth", scene::kBladeBaseWidth);
   p.set("uTrail", kTrailUnit);

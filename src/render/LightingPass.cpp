@@ -4,16 +4,15 @@
 
 namespace render {
 
-namespace {
-// Colours are picked in sRGB; shading happens in linear light.
-glm::vec3 linearSky(const FrameContext& ctx) { return glm::pow(ctx.settings.skyColor, glm::vec3(2.2f)); }
-}  // namespace
-
 bool LightingPass::create(bool floatNormals, std::string& error) {
   // Both triangles lie on the far plane (fullscreen.vert), where the depth test sorts them.
   std::vector<std::string> defines{"AT_FAR_PLANE"};
+  // Without float targets the atmosphere's LUTs hold encoded values (AtmospherePass.h).
+  if (!floatNormals) defines.push_back("ATMOSPHERE_8BIT");
   skySun_ = gfx::Program("fullscreen.vert", "sky.frag", defines);
-  skyPoint_ = gfx::Program("fullscreen.vert", "sky.frag", {"AT_FAR_PLANE", "POINT_LIGHT"});
+  std::vector<std::string> skyPoint = defines;
+  skyPoint.push_back("POINT_LIGHT");
+  skyPoint_ = gfx::Program("fullscreen.vert", "sky.frag", skyPoint);
   if (!floatNormals) defines.push_back("NORMAL_8BIT");
   sun_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
   std::vector<std::string> legacy = defines;
@@ -38,7 +37,7 @@ void LightingPass::release() {
 }
 
 void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow,
-                          const gfx::Framebuffer& target, int width, int height) {
+                          const AtmospherePass& atmosphere, const gfx::Framebuffer& target, int width, int height) {
   const bool legacy = ctx.settings.legacyPasses;
   if (!legacy) gbuffer.copyDepthTo(target);
   target.bind();
@@ -67,7 +66,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));
   p.set("uCameraPos", ctx.camera.position());
   p.set("uLightColor", ctx.light.radiance);
-  p.set("uSkyColor", linearSky(ctx));
+  atmosphere.setSkyUniforms(p, ctx);
   p.set("uAmbient", ctx.settings.ambientOcclusion);
   p.set("uShadows", ctx.settings.shadows ? 1 : 0);
   if (point) {
@@ -96,22 +95,20 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
-  if (!legacy) drawSky(ctx);
+  if (!legacy) drawSky(ctx, atmosphere);
   glDisable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
 }
 
-void LightingPass::drawSky(FrameContext& ctx) const {
+void LightingPass::drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const {
   glDepthFunc(GL_LEQUAL);  // only where the depth is still the clear value 1.0
   const bool point = ctx.light.type == scene::LightType::Point;
   const gfx::Program& p = point ? skyPoint_ : skySun_;
   p.use();
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));
   p.set("uCameraPos", ctx.camera.position());
-  p.set("uLightColor", ctx.light.radiance);
-  p.set("uSkyColor", linearSky(ctx));
-  if (!point) p.set("uLightDir", ctx.light.direction);
+  atmosphere.setSkyUniforms(p, ctx);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
 }

@@ -1,5 +1,6 @@
-// The deferred lighting pass: a full-screen triangle that shades the G-buffer with the light and its
-// shadow map, and draws the sky, into the scene target (render/PostPass.h).
+// The deferred lighting pass: a full-screen triangle that shades the G-buffer with the light, its
+// shadow map and the sky's light (render/AtmospherePass.h), and draws the sky, into the scene target
+// (render/PostPass.h).
 // The sky is about a third of the default view, and the lighting shader is the frame's most costly
 // one, so only the geometry's pixels run it: the G-buffer's depth is copied (a depth blit) into the
 // scene target's own depth attachment (WebGL forbids sampling a texture attached to the framebuffer
@@ -11,6 +12,7 @@
 #pragma once
 
 #include "gfx/Program.h"
+#include "render/AtmospherePass.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
 #include "render/ShadowPass.h"
@@ -28,11 +30,11 @@ class LightingPass {
     out.push_back(&program(s));
     if (!s.legacyPasses) out.push_back(s.lightType == scene::LightType::Point ? &skyPoint_ : &skySun_);
   }
-  void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, const gfx::Framebuffer& target,
-              int width, int height);
+  void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, const AtmospherePass& atmosphere,
+              const gfx::Framebuffer& target, int width, int height);
 
  private:
-  void drawSky(FrameContext& ctx) const;
+  void drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const;
   const gfx::Program& program(const scene::Settings& s) const {
     if (s.lightType == scene::LightType::Point) return point_;
     return s.legacyPasses ? sunLegacy_ : sun_;

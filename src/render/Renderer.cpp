@@ -19,9 +19,9 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
   // RGBA16F normals need float colour rendering; without it the G-buffer stores 8-bit normals.
   floatNormals_ = gfx::hasExtension("EXT_color_buffer_float");
   if (!floatNormals_)
-    std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals fall back to RGBA8\n");
+    std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals and the atmosphere's LUTs fall back to RGBA8\n");
 
-  if (!trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
+  if (!atmosphere_.create(floatNormals_, error) || !trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
       !lighting_.create(floatNormals_, error) || !post_.create(error))
     return false;
   prepare(first);
@@ -39,6 +39,7 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
 void Renderer::release() {
   timer_.release();
   ui_.release();
+  atmosphere_.release();
   trail_.release();
   shadow_.release();
   gbufferPass_.release();
@@ -88,6 +89,7 @@ void Renderer::readBack(Capture& c, int w, int h) const {
 
 gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
   gfx::ProgramList programs;
+  atmosphere_.listPrograms(s, programs);
   trail_.listPrograms(s, programs);
   grass_.cache().listPrograms(s, programs);
   shadow_.listPrograms(s, programs);
@@ -119,7 +121,9 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   if (!post_.resize(ctx.width, ctx.height)) error_ = post_.error();
   shadow_.prepare(ctx.light, ShadowPass::cascadeCount(ctx.settings));
 
-  // 0. The trampling trail, read by the grass in every pass below.
+  // 0. The atmosphere's LUTs (when the sun, the air or the exposure moved) and the weather map, read
+  //    by the sky, the lighting and the wind; then the trampling trail, read by the grass below.
+  atmosphere_.render(ctx);
   trail_.render(ctx);
   grass_.setTrail(trail_.current(), trail_.origin());
 
@@ -149,7 +153,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
 
   // 4. Deferred lighting into the scene target.
   timer_.begin(kPassLighting);
-  lighting_.render(ctx, gbuffer_, shadow_.map(), post_.sceneTarget(), ctx.width, ctx.height);
+  lighting_.render(ctx, gbuffer_, shadow_.map(), atmosphere_, post_.sceneTarget(), ctx.width, ctx.height);
   timer_.end(kPassLighting);
 
   // 5. Anti-aliasing, then the present into the default framebuffer at the output size.

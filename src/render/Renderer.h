@@ -1,25 +1,32 @@
 // The frame, as a list of passes. This is the only place that knows their order:
-//   0. trail     the trampling trail around the camera (one small full-screen pass, untimed)
-//   1. shadow    depth from the light, into the light's shadow map(s)
-//   2. gbuffer   terrain and grass into albedo / normal / material / depth, at the scene
-//                resolution (output size x renderScale); the endless terrain is a clipmap whose
-//                heights are refreshed (only where the walker moved) before the passes
-//   3. lighting  deferred shading and fog where there is geometry (depth-tested against a copy of
-//                the G-buffer's depth), then the sky where there is none, into the offscreen scene
-//                target (LightingPass.h)
-//   4. post      anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
-//                present into the default framebuffer at the output size; at scale 1, FXAA writes
-//                the default framebuffer itself (PostPass.h)
-//   5. ui        the ImGui panel on top, at the output size, composited from a texture that is
-//                redrawn only when the panel changed (UiCache.h)
-// legacyPasses restores the old 3-5 (lighting over every pixel, FXAA then a present, the panel
+//   0. atmosphere the sky's LUTs (transmittance, multiple scattering, sky-view, the sky's ambient
+//                 light), redrawn only when the sun, the air or the exposure moved, and the weather
+//                 map the sky, the wind and the far meadow read (AtmospherePass.h); then the
+//                 trampling trail around the camera (one small full-screen pass, untimed)
+//   1. cache      tiles coming into reach get their blades' placement and look computed once
+//                 (BladeCache.h)
+//   2. shadow     depth from the light (the sun, or the moon at night), into its shadow map(s)
+//   3. gbuffer    terrain and grass into albedo / normal / material / depth, at the scene
+//                 resolution (output size x renderScale); the endless terrain is a clipmap whose
+//                 heights are refreshed (only where the walker moved) before the passes
+//   4. lighting   deferred shading, cloud shadows and aerial perspective where there is geometry
+//                 (depth-tested against a copy of the G-buffer's depth), then the sky, its discs,
+//                 stars and clouds where there is none, into the offscreen scene target
+//                 (LightingPass.h)
+//   5. post       anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
+//                 present into the default framebuffer at the output size; at scale 1, FXAA writes
+//                 the default framebuffer itself (PostPass.h)
+//   6. ui         the ImGui panel on top, at the output size, composited from a texture that is
+//                 redrawn only when the panel changed (UiCache.h)
+// legacyPasses restores the old 4-6 (lighting over every pixel, FXAA then a present, the panel
 // drawn every frame), the benchmark's yardstick.
-// A capture (for screenshots and tests) reads the default framebuffer back after pass 4 (scene
-// only) or pass 5 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
-// the G-buffer after pass 2.
+// A capture (for screenshots and tests) reads the default framebuffer back after pass 5 (scene
+// only) or pass 6 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
+// the G-buffer after pass 3.
 #pragma once
 
 #include "gfx/GpuTimer.h"
+#include "render/AtmospherePass.h"
 #include "render/ClipmapTerrain.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
@@ -86,6 +93,7 @@ class Renderer {
 
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
+  const AtmospherePass& atmosphere() const { return atmosphere_; }
   std::uint64_t uiRedraws() const { return ui_.redraws(); }
   // How many times the sun's kept terrain shadow map was drawn (ShadowPass.h).
   std::uint64_t shadowTerrainRenders() const { return shadow_.terrainRenders(); }
@@ -108,6 +116,7 @@ class Renderer {
   TerrainMesh terrain_;
   ClipmapTerrain clipmap_;
   GrassRenderer grass_;
+  AtmospherePass atmosphere_;
   TrailPass trail_;
   ShadowPass shadow_;
   GBufferPass gbufferPass_;

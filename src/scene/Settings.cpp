@@ -1,6 +1,7 @@
 #include "scene/Settings.h"
 
 #include "scene/Quality.h"
+#include "scene/Sky.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -23,7 +24,8 @@ bool Settings::operator==(const Settings& o) const {
          renderScaleAuto == o.renderScaleAuto && targetFrameMs == o.targetFrameMs &&
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
-         contactShadows == o.contactShadows && legacyPasses == o.legacyPasses;
+         contactShadows == o.contactShadows && legacyPasses == o.legacyPasses && timeOfDay == o.timeOfDay &&
+         latitude == o.latitude && daySpeed == o.daySpeed && cloudCover == o.cloudCover && gustiness == o.gustiness;
 }
 
 namespace {
@@ -137,6 +139,17 @@ Field colorField(const char* name, glm::vec3 Settings::*member) {
           [=](const Settings& s) { return quote(formatColor(s.*member)); }};
 }
 
+// A setting of the sun's path: once applied (clamped or not), the sun moves to the path's point.
+Field onPath(Field f) {
+  auto set = f.set;
+  f.set = [set](Settings& s, const std::string& v, std::string& why) {
+    const SetResult r = set(s, v, why);
+    if (r != SetResult::Invalid) placeSunOnPath(s);
+    return r;
+  };
+  return f;
+}
+
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = {
       // First: a stored record or a link applies the level before the settings changed after it.
@@ -151,7 +164,12 @@ const std::vector<Field>& fields() {
          return SetResult::Applied;
        },
        [](const Settings& s) { return quote(qualityName(qualityOf(s))); }},
-      floatField("lightPitch", &Settings::lightPitch, -10.0, 90.0),
+      // Before lightPitch and lightYaw: the clock places the sun, then a stored or linked pitch and
+      // yaw (the same values, or a sun moved off the path by hand) apply over it.
+      onPath(floatField("timeOfDay", &Settings::timeOfDay, 0.0, 24.0)),
+      onPath(floatField("latitude", &Settings::latitude, -89.0, 89.0)),
+      floatField("daySpeed", &Settings::daySpeed, 0.0, kMaxDaySpeed),
+      floatField("lightPitch", &Settings::lightPitch, -90.0, 90.0),
       floatField("lightYaw", &Settings::lightYaw, -180.0, 180.0),
       floatField("lightIntensity", &Settings::lightIntensity, 0.0, 20.0),
       colorField("lightColor", &Settings::lightColor),
@@ -162,6 +180,8 @@ const std::vector<Field>& fields() {
       boolField("shadows", &Settings::shadows),
       floatField("windDirection", &Settings::windDirection, -360.0, 360.0),
       floatField("windSpeed", &Settings::windSpeed, 0.0, 20.0),
+      floatField("gustiness", &Settings::gustiness, 0.0, 1.0),
+      floatField("cloudCover", &Settings::cloudCover, 0.0, 1.0),
       intField("seed", &Settings::seed, 0, kMaxSeed),
       {"lightType",
        [](Settings& s, const std::string& v, std::string& why) {

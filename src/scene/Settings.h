@@ -19,10 +19,13 @@ enum class Quality : int { Low = 0, Medium = 1, High = 2, Ultra = 3, Custom = 4 
 
 struct Settings {
   // Light (the report's menu).
-  float lightPitch = 32.0f;                      // degrees above the horizon
-  float lightYaw = -35.0f;                       // degrees, 0 = from +Z towards -Z, clockwise from above
+  // The sun's direction. timeOfDay and latitude place it on the day's path (scene/Sky.h) by setting
+  // these two; set directly they move the sun off the path until the clock moves it again. The
+  // defaults are the path's at the default time and latitude.
+  float lightPitch = 31.8166580f;                // degrees above the horizon (below it: night)
+  float lightYaw = -36.0446587f;                 // degrees, azimuth from south (-Z) towards west (+X)
   float lightIntensity = 3.2f;                   // multiplier of the light colour
-  glm::vec3 lightColor{1.0f, 0.95f, 0.86f};      // linear-ish RGB from #rrggbb
+  glm::vec3 lightColor{1.0f, 1.0f, 1.0f};        // the sun above the air (#rrggbb); the air colours it
   float ambientOcclusion = 0.75f;                // 0..1: strength of the AO-scaled indirect light
   std::int64_t bladeCount = 250000;
   glm::vec3 skyColor{0.45f, 0.64f, 0.90f};
@@ -36,6 +39,12 @@ struct Settings {
   glm::vec3 pointLightPosition{0.0f, 2.5f, -6.0f};  // x, height above the ground, z (metres)
   std::int64_t shadowMapSize = 2048;             // texels per side of each shadow map (face)
   bool ui = true;                                // show the settings panel
+  // The day (scene/Sky.h): the sun's path, the day passing, clouds and gusts.
+  float timeOfDay = 10.0f;                       // hours, local solar time, 0..24 (the equinox)
+  float latitude = 52.5f;                        // degrees north (negative: south)
+  float daySpeed = 0.0f;                         // hours of the day per minute (0: the clock stands)
+  float cloudCover = 0.35f;                      // 0..1: the share of the sky the cloud layer covers
+  float gustiness = 0.6f;                        // 0..1: how much the wind comes in travelling gusts
   // Scale.
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
@@ -75,6 +84,7 @@ inline constexpr float kMinRenderScale = 0.25f;
 inline constexpr float kMaxRenderScale = 2.0f;
 inline constexpr float kMinTargetFrameMs = 4.0f;
 inline constexpr float kMaxTargetFrameMs = 1000.0f;  // a software GPU may take that long
+inline constexpr float kMaxDaySpeed = 60.0f;         // hours a minute: a day in 24 seconds
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };
 

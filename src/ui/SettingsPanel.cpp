@@ -1,6 +1,7 @@
 #include "ui/SettingsPanel.h"
 
 #include "scene/Quality.h"
+#include "scene/Sky.h"
 
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -190,7 +191,23 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::SameLine();
     ImGui::RadioButton("Point light", &type, 1);
     s.lightType = static_cast<scene::LightType>(type);
-    ImGui::SliderFloat("Pitch", &s.lightPitch, -10.0f, 90.0f, "%.1f deg");
+    // The clock and the latitude place the sun on the day's path; pitch and yaw move it by hand.
+    const int minutes = static_cast<int>(std::lround(s.timeOfDay * 60.0f)) % (24 * 60);
+    char clock[32];
+    std::snprintf(clock, sizeof clock, "%02d:%02d", minutes / 60, minutes % 60);
+    if (ImGui::SliderFloat("Time of day", &s.timeOfDay, 0.0f, 24.0f, clock)) {
+      s.timeOfDay = std::clamp(s.timeOfDay, 0.0f, 24.0f);
+      scene::placeSunOnPath(s);
+    }
+    note("Time of day");
+    if (ImGui::SliderFloat("Latitude", &s.latitude, -89.0f, 89.0f, "%.1f deg")) {
+      s.latitude = std::clamp(s.latitude, -89.0f, 89.0f);
+      scene::placeSunOnPath(s);
+    }
+    ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, scene::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
+    s.daySpeed = std::clamp(s.daySpeed, 0.0f, scene::kMaxDaySpeed);
+    ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Pitch", &s.lightPitch, -90.0f, 90.0f, "%.1f deg");
     note("Pitch");
     ImGui::SliderFloat("Yaw", &s.lightYaw, -180.0f, 180.0f, "%.1f deg");
     note("Yaw");
@@ -211,6 +228,7 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
       s.bladeCount = std::clamp<std::int64_t>(blades, 0, scene::kMaxBlades);
     ImGui::SliderFloat("Wind direction", &s.windDirection, -180.0f, 180.0f, "%.0f deg");
     ImGui::SliderFloat("Wind speed", &s.windSpeed, 0.0f, 20.0f, "%.1f m/s");
+    ImGui::SliderFloat("Gustiness", &s.gustiness, 0.0f, 1.0f, "%.2f");
     // The meadow is endless; the blades are counted per square of this side (the density), and
     // reference mode draws a field of this size.
     if (ImGui::SliderFloat("Per square of", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",

@@ -145,9 +145,9 @@ test('dithered blade transparency leaves blade tips partly covered against the s
       `no AA, 2x2 blocks: ${pct(m['off false'].blocks)} -> ${pct(m['off true'].blocks)}; ` +
       `blade pixels ${m['fxaa false'].blades} -> ${m['fxaa true'].blades}`;
     t.diagnostic(msg);
-    // Measured in the report's field (SKYLINE), with the meadow's kinds (fine grass, seed stems):
-    // with FXAA 1.01 % -> 1.11 % mixed pixels (1.10x); without AA, 2x2 blocks 2.56 % -> 2.71 %
-    // (1.06x); blade pixels 879 -> 909 (+3.4 %; the count of green-dominant pixels only stands in
+    // Measured in the report's field (SKYLINE), with the meadow's kinds (fine grass, seed stems),
+    // under the atmosphere's clear sky: with FXAA 0.73 % -> 0.94 % mixed pixels (1.29x); without
+    // AA, 2x2 blocks 1.84 % -> 2.19 % (1.19x); blade pixels 906 -> 909 (+0.3 %; the count of green-dominant pixels only stands in
     // for coverage: partly covered pixels cross its line either way). The effect is about one pixel
     // at each edge and tip, so it is modest; both pictures are deterministic (were the soft edges
     // lost, the two would be the same picture), so thresholds 1.05x and 1.03x, and blade pixels
@@ -158,7 +158,7 @@ test('dithered blade transparency leaves blade tips partly covered against the s
     assert.ok(Math.abs(m['fxaa true'].blades / m['fxaa false'].blades - 1) < 0.08, msg);
   } finally {
     await p.page.evaluate(() => window.grass.set({ bladeTransparency: true, antiAliasing: 'fxaa', reference: false,
-      clumping: 0.7, colorVariation: 0.7, flowers: 0.4 }));
+      clumping: 0.7, colorVariation: 0.7, flowers: 0.4, cloudCover: 0.35 }));
   }
 });
 

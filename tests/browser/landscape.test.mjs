@@ -246,8 +246,9 @@ test('beyond the last blades the ground wears the meadow: no line where the blad
   const width = 640, height = 360;
   // The meadow's dry and lush patches (colorVariation, 12 to 32 m across) make two bands 10 m
   // apart differ on purpose, on the ground as on the blades: off here, so that what is compared is
-  // the blades' end against the ground beyond.
-  const url = `${env.server.url}?probe=false&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}`;
+  // the blades' end against the ground beyond. Cloud shadows and gusts (patches of shade and of
+  // bent grass, tens of metres across) would too: also off.
+  const url = `${env.server.url}?probe=false&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0, cloudCover: 0, gustiness: 0 })}`;
   const p = await openPage(env.browser, url, { width, height });
   try {
     const { page } = p;

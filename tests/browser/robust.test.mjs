@@ -60,6 +60,9 @@ test('hostile URL parameters are clamped or ignored with at most one warning eac
     assert.equal(p.messages.filter((m) => m.includes('camera')).length, 2);
     assert.equal(p.messages.filter((m) => m.includes('time')).length, 1);
     await page.evaluate(() => window.grass.frames(2));
+    // lightIntensity -5 was clamped to 0: no sunlight, a dark sky and meadow. With light again the
+    // page draws its scene.
+    await page.evaluate(async () => { window.grass.set({ lightIntensity: 3.2 }); await window.grass.frames(2); });
     const img = await capture(page);
     assert.ok(lumaStdDev(img) > 10, 'still renders');
     assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), []);

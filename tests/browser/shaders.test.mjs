@@ -31,10 +31,11 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(stats.eager.shaders, 'eager');
   assert.equal(stats.lazy.error, null);
   assert.equal(stats.eager.error, null);
-  // The default frame: trail, shadow terrain + grass, G-buffer grass + terrain, lighting, FXAA,
-  // present; eager builds every variant (reference mode, point light, TAA, ...).
-  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 12, `lazy: ${stats.lazy.programsCompiled}`);
-  assert.ok(stats.eager.programsCompiled >= 2 * stats.lazy.programsCompiled,
+  // The default frame: the atmosphere's four LUTs, trail, the blade cache's build, shadow terrain
+  // + grass, G-buffer grass + terrain, lighting, the sky, FXAA, present; eager builds every variant (reference mode, point light, TAA, ...).
+  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 16, `lazy: ${stats.lazy.programsCompiled}`);
+  // Eager builds every variant the frame does not draw with (measured natively: 31 against 16).
+  assert.ok(stats.eager.programsCompiled >= stats.lazy.programsCompiled + 10,
     `eager ${stats.eager.programsCompiled} vs lazy ${stats.lazy.programsCompiled}`);
   // The same programs draw the same frame: any difference is a bug, not noise (same seed, camera,
   // frozen time, size); a few pixels' rounding at most.

@@ -39,8 +39,8 @@ export const FAR_BLADES = { x0: 0.0, y0: 0.42, x1: 1.0, y1: 0.6 };
 export const SKYLINE = {
   camera: { x: 48.6, y: 0, z: -8, yaw: 90, pitch: -30 },
   // Evenly spread blades of one colour family (the meadow's clumps, patches and flowers off): what
-  // is measured here is the blades' edges against the sky.
-  settings: { seed: 1337, ui: false, reference: true, clumping: 0, colorVariation: 0, flowers: 0 },
+  // is measured here is the blades' edges against the sky, a clear one (no clouds behind them).
+  settings: { seed: 1337, ui: false, reference: true, clumping: 0, colorVariation: 0, flowers: 0, cloudCover: 0 },
   region: { x0: 0.0, y0: 0.35, x1: 1.0, y1: 0.7 },  // blade tips over the sky
   sky: { x0: 0.0, y0: 0.05, x1: 1.0, y1: 0.2 },
 };

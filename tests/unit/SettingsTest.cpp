@@ -37,7 +37,7 @@ TEST(Settings, ClampsOutOfRange) {
   EXPECT_EQ(setSetting(s, "bladeCount", "-5", &w), SetResult::Clamped);
   EXPECT_EQ(s.bladeCount, 0);
   EXPECT_EQ(setSetting(s, "lightPitch", "-1e300", &w), SetResult::Clamped);
-  EXPECT_FLOAT_EQ(s.lightPitch, -10.0f);
+  EXPECT_FLOAT_EQ(s.lightPitch, -90.0f);  // below the horizon: the sun at night
 }
 
 TEST(Settings, InvalidValuesLeaveTheSettingUnchanged) {

@@ -1,0 +1,206 @@
+#include "render/AtmospherePass.h"
+
+#include "scene/Sky.h"
+#include "scene/WeatherNoise.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+namespace {
+constexpr int kTransmittanceW = 256, kTransmittanceH = 64;
+constexpr int kMultiScatterSize = 32;
+constexpr int kSkyViewW = 192, kSkyViewH = 108;
+// The stars' radiance (relative to the sun above the air): they show once the exposure of dusk
+// lifts them over the sky's own light.
+constexpr float kStarRadiance = 1.2e-5f;
+}  // namespace
+
+bool AtmospherePass::create(bool floatTargets, std::string& error) {
+  float_ = floatTargets;
+  std::vector<std::string> defines;
+  if (!float_) defines.push_back("ATMOSPHERE_8BIT");
+  transmittance_ = gfx::Program("fullscreen.vert", "atmosphere_transmittance.frag", defines);
+  multiScatter_ = gfx::Program("fullscreen.vert", "atmosphere_multiscatter.frag", defines);
+  skyView_ = gfx::Program("fullscreen.vert", "atmosphere_skyview.frag", defines);
+  ambient_ = gfx::Program("fullscreen.vert", "atmosphere_ambient.frag", defines);
+  for (const gfx::Program* p : {&transmittance_, &multiScatter_, &skyView_, &ambient_})
+    if (!*p) {
+      error = p->error();
+      return false;
+    }
+
+  gfx::TextureDesc d;
+  d.internalFormat = float_ ? GL_RGBA16F : GL_RGBA8;
+  d.type = float_ ? GL_HALF_FLOAT : GL_UNSIGNED_BYTE;
+  auto make = [&](gfx::Texture& tex, gfx::Framebuffer& target, int w, int h, const char* name) {
+    d.width = w;
+    d.height = h;
+    tex = gfx::Texture(d, name);
+    target = gfx::Framebuffer(name);
+    target.bind();
+    target.attachColor(0, tex);
+    target.setDrawBuffers(1);
+    const bool ok = target.check();
+    gfx::Framebuffer::bindDefault();
+    if (!ok) error = target.error();
+    return ok;
+  };
+  if (!make(transmittanceLut_, transmittanceTarget_, kTransmittanceW, kTransmittanceH, "transmittance LUT") ||
+      !make(multiScatterLut_, multiScatterTarget_, kMultiScatterSize, kMultiScatterSize, "multiple scattering LUT") ||
+      !make(skyViewLut_, skyViewTarget_, kSkyViewW, kSkyViewH, "sky-view LUT") ||
+      !make(ambientLut_, ambientTarget_, 1, 1, "sky ambient"))
+    return false;
+
+  // The weather's noise tiles: repeat, filtered, mipmapped (far clouds and the far meadow read it
+  // minified).
+  const std::vector<std::uint8_t> noise = scene::weatherNoise(kWeatherSize);
+  gfx::TextureDesc w;
+  w.width = w.height = kWeatherSize;
+  w.internalFormat = GL_RG8;
+  w.format = GL_RG;
+  w.wrap = GL_REPEAT;
+  w.minFilter = GL_LINEAR_MIPMAP_LINEAR;
+  w.mipmaps = true;
+  weather_ = gfx::Texture(w, "weather noise", noise.data());
+  empty_ = gfx::VertexArray("atmosphere");
+  airKey_ = glm::vec3(-1.0f);
+  haveSky_ = false;
+  return true;
+}
+
+void AtmospherePass::release() {
+  for (gfx::Program* p : {&transmittance_, &multiScatter_, &skyView_, &ambient_}) *p = gfx::Program(gfx::NoCreate);
+  for (gfx::Texture* t : {&transmittanceLut_, &multiScatterLut_, &skyViewLut_, &ambientLut_, &weather_})
+    *t = gfx::Texture(gfx::NoCreate);
+  for (gfx::Framebuffer* f : {&transmittanceTarget_, &multiScatterTarget_, &skyViewTarget_, &ambientTarget_})
+    *f = gfx::Framebuffer(gfx::NoCreate);
+  empty_ = gfx::VertexArray(gfx::NoCreate);
+}
+
+void AtmospherePass::listPrograms(const scene::Settings&, gfx::ProgramList& out) const {
+  out.push_back(&transmittance_);
+  out.push_back(&multiScatter_);
+  out.push_back(&skyView_);
+  out.push_back(&ambient_);
+}
+
+void AtmospherePass::setAirUniforms(const gfx::Program& p, const scene::Atmosphere& a) const {
+  p.set("uRayleigh", a.rayleighScattering);
+  p.set("uMie", glm::vec2(a.mieScattering, a.mieExtinction));
+  p.set("uOzone", a.ozoneAbsorption);
+  p.set("uHeights", glm::vec4(a.rayleighHeight, a.mieHeight, a.ozoneCentre, a.ozoneHalfWidth));
+  p.set("uRadii", glm::vec2(a.groundRadius, a.topRadius));
+  p.set("uMieG", a.mieG);
+  p.set("uGroundAlbedo", a.groundAlbedo);
+}
+
+void AtmospherePass::draw(const gfx::Program& p, const gfx::Framebuffer& target, int width, int height) const {
+  (void)p;
+  target.bind();
+  glViewport(0, 0, width, height);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void AtmospherePass::render(FrameContext& ctx) {
+  const scene::Settings& s = ctx.settings;
+  const scene::SkyLight& sky = ctx.light.sky;
+  const scene::Atmosphere air = scene::atmosphereFor(s);
+  const bool airChanged = air.rayleighScattering != airKey_;
+  // The sky-view LUT depends on the sun and the moon (direction, exposed colour) and the air.
+  const glm::vec4 key[3] = {glm::vec4(sky.sunDirection, sky.exposure), glm::vec4(sky.sunTop, 0.0f),
+                            glm::vec4(sky.moonTop, 0.0f)};
+  const bool skyChanged = airChanged || !haveSky_ || key[0] != skyKey_[0] || key[1] != skyKey_[1] || key[2] != skyKey_[2];
+
+  if (airChanged || skyChanged) {
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_FALSE);
+    empty_.bind();
+    if (airChanged) {
+      transmittance_.use();
+      setAirUniforms(transmittance_, air);
+      draw(transmittance_, transmittanceTarget_, kTransmittanceW, kTransmittanceH);
+      multiScatter_.use();
+      setAirUniforms(multiScatter_, air);
+      transmittanceLut_.bind(0);
+      multiScatter_.set("uTransmittance", 0);
+      draw(multiScatter_, multiScatterTarget_, kMultiScatterSize, kMultiScatterSize);
+      airKey_ = air.rayleighScattering;
+      counts_.air += 1;
+      ctx.counters.add(0, 6);
+    }
+    skyView_.use();
+    setAirUniforms(skyView_, air);
+    transmittanceLut_.bind(0);
+    multiScatterLut_.bind(1);
+    skyView_.set("uTransmittance", 0);
+    skyView_.set("uMultiScatter", 1);
+    skyView_.set("uSunDir", sky.sunDirection);
+    skyView_.set("uSunTop", sky.sunTop * sky.exposure);
+    skyView_.set("uMoonDir", sky.moonDirection);
+    skyView_.set("uMoonTop", sky.moonTop * sky.exposure);
+    skyView_.set("uNightGlow", glm::vec3(0.35f, 0.45f, 0.9f) * (scene::kAirglow * s.lightIntensity * sky.exposure));
+    draw(skyView_, skyViewTarget_, kSkyViewW, kSkyViewH);
+    ambient_.use();
+    setAirUniforms(ambient_, air);
+    skyViewLut_.bind(0);
+    ambient_.set("uSkyView", 0);
+    draw(ambient_, ambientTarget_, 1, 1);
+    for (int i = 0; i < 3; ++i) skyKey_[i] = key[i];
+    haveSky_ = true;
+    counts_.sky += 1;
+    ctx.counters.add(0, 6);
+    gfx::VertexArray::unbind();
+    gfx::Framebuffer::bindDefault();
+    glDepthMask(GL_TRUE);
+  }
+  weather_.bind(kWeatherUnit);
+  skyViewLut_.bind(kSkyViewUnit);
+  ambientLut_.bind(kAmbientUnit);
+}
+
+void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& ctx) const {
+  const scene::Settings& s = ctx.settings;
+  const scene::SkyLight& sky = ctx.light.sky;
+  const scene::Atmosphere air = scene::atmosphereFor(s);
+  setAirUniforms(p, air);
+  const float r = air.groundRadius + 0.05f;  // atmosphere.glsl's kViewAltitude
+  const float beta = std::acos(std::sqrt(r * r - air.groundRadius * air.groundRadius) / r);
+  const float zenithHorizon = 3.14159265f - beta;
+  p.set("uSkyViewHorizon", glm::vec2(zenithHorizon, beta));
+  // The sky-view LUT's row 3 % above the horizon (atmosphere.glsl: skyViewUv).
+  const float above = 1.0f - std::acos(0.03f) / zenithHorizon;
+  p.set("uHorizonRow", (1.0f - std::sqrt(std::max(above, 0.0f))) * 0.5f);
+  p.set("uSkyView", kSkyViewUnit);
+  p.set("uSkyAmbient", kAmbientUnit);
+  p.set("uWeather", kWeatherUnit);
+  p.set("uSunDir", sky.sunDirection);
+  p.set("uMoonDir", sky.moonDirection);
+  // The discs: far brighter than anything else in the sky, as they are.
+  p.set("uSunDisc", sky.sunGround * (sky.exposure * 40.0f));
+  p.set("uMoonDisc", sky.moonGround * (sky.exposure * 900.0f));
+  p.set("uStarGlow", kStarRadiance * s.lightIntensity * sky.exposure);
+  // The stars turn about the celestial pole (north, at the latitude's height) 15 degrees an hour.
+  const float phi = glm::radians(s.latitude);
+  const glm::vec3 pole(0.0f, std::sin(phi), std::cos(phi));
+  p.set("uStarTurn", glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(15.0f * s.timeOfDay), pole)));
+  p.set("uCloudCover", s.cloudCover);
+  p.set("uCloudOffset", scene::mapOffset(ctx.origin, s, ctx.time, scene::kCloudMetres, scene::kCloudDrift));
+  p.set("uCloudLight", (sky.sunClouds + sky.moonClouds) * sky.exposure);
+  p.set("uCloudHeight", scene::kCloudHeight - static_cast<float>(ctx.origin.y));
+}
+
+void AtmospherePass::setGustUniforms(const gfx::Program& p, const scene::Settings& s, float time,
+                                     const glm::dvec3& origin) {
+  p.set("uWeather", kWeatherUnit);
+  p.set("uGustiness", s.gustiness);
+  p.set("uGustOffset", scene::mapOffset(origin, s, time, scene::kGustMetres, 1.0));
+}
+
+}  // namespace render
