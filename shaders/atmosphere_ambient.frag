@@ -20,5 +20,5 @@ void main() {
       sum += decodeLut(texture(uSkyView, skyViewUv(c, az)).rgb);
     }
   }
-  outColor = vec4(sum / float(kEl * kAz), 1.0);
+  outColor = encodeLut(sum / float(kEl * kAz));
 }

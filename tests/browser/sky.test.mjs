@@ -208,7 +208,7 @@ test('the LUTs are redrawn when the sun moves, not every frame', async () => {
   await p.page.evaluate(() => window.grass.set({ daySpeed: 0 }));
 });
 
-test('without float render targets the LUTs fall back to 8 bits: the same sky, not a black one', async () => {
+test('without float render targets the LUTs fall back to 8 bits: the same sky, not a black one', async (t) => {
   // The page as on a GPU without EXT_color_buffer_float: the extension is hidden from it.
   const hide = () => {
     const C = WebGL2RenderingContext.prototype;
@@ -231,11 +231,14 @@ test('without float render targets the LUTs fall back to 8 bits: the same sky, n
   try {
     assert.equal((await q.page.evaluate(() => window.grass.stats())).floatNormals, false, 'the extension was not hidden');
     const eight = await shoot(q.page);
+    t.diagnostic(`8-bit zenith ${eight.zenith.map((v) => v.toFixed(1))}, view luma ${eight.view.luma.toFixed(2)}; float ${full.zenith.map((v) => v.toFixed(1))}, ${full.view.luma.toFixed(2)}`);
     const h = hue(eight.zenith);
     assert.ok(h >= 195 && h <= 235 && luma(eight.zenith) > 25, `8-bit zenith ${eight.zenith.map((v) => v.toFixed(0))}`);
+    // Measured in Chromium: the zenith within 0.2 per channel, the view's luma within 0.06 (1.35
+    // when the ambient texel was stored unencoded).
     for (let i = 0; i < 3; ++i)
-      assert.ok(Math.abs(eight.zenith[i] - full.zenith[i]) < 12, `zenith ${eight.zenith} against ${full.zenith} with float targets`);
-    assert.ok(Math.abs(eight.view.luma - full.view.luma) < 10, `the view's luma ${eight.view.luma.toFixed(1)} against ${full.view.luma.toFixed(1)}`);
+      assert.ok(Math.abs(eight.zenith[i] - full.zenith[i]) < 4, `zenith ${eight.zenith} against ${full.zenith} with float targets`);
+    assert.ok(Math.abs(eight.view.luma - full.view.luma) < 0.6, `the view's luma ${eight.view.luma.toFixed(1)} against ${full.view.luma.toFixed(1)}`);
     assert.deepEqual(q.messages.filter((m) => m.startsWith('error')), []);
   } finally {
     await q.close();
