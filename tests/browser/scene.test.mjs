@@ -70,10 +70,13 @@ test('lightColor tints the lit ground', async () => {
   assert.ok(red.r / red.b > (white.r / white.b) * 1.15, `r/b ${(white.r / white.b).toFixed(2)} -> ${(red.r / red.b).toFixed(2)}`);
   assert.ok(red.r / red.g > (white.r / white.g) * 1.15, `r/g ${(white.r / white.g).toFixed(2)} -> ${(red.r / red.g).toFixed(2)}`);
   assert.ok(red.g < white.g, 'less green light');
+  // The sun above the air lights the sky too: back to white for the tests after this one.
+  await set({ lightColor: '#ffffff' });
 });
 
 test('skyColor changes the sky', async () => {
   const skyRegion = { y0: 0.0, y1: 0.2 };
+  await set({ lightColor: '#ffffff' });
   const before = meanColor(await shot(), skyRegion);
   await set({ skyColor: '#ff8800' });
   const after = meanColor(await shot(), skyRegion);
