@@ -142,17 +142,23 @@ test('clouds change the sky and the ground, and their shadows move with the wind
   const sky = { x0: 0, y0: 0, x1: 1, y1: 0.3 };
   assert.ok(lumaDiff(clear, cloudy, sky) > 12, `the sky changed by ${lumaDiff(clear, cloudy, sky).toFixed(2)}`);
   assert.ok(lumaDiff(clear, cloudy, NEAR) > 2, `the ground changed by ${lumaDiff(clear, cloudy, NEAR).toFixed(2)}`);
-  // No blades and no gusts: the ground changes in time only where cloud shadows cross it.
+  // No blades and no gusts: the ground changes in time only where cloud shadows cross it. The
+  // layer's clouds are kilometres wide, so over the few hundred metres of ground in view a shadow
+  // comes and goes as a whole: the ground's mean luma, every 20 s for 4 minutes of a wind of 8 m/s
+  // (the layer drifts 24 m/s, 5.8 km in all), must swing between lit and shadowed. Measured in
+  // Chromium: 29.0 to 74.2.
   const still = { bladeCount: 0, gustiness: 0 };
   const ground = { x0: 0, y0: 0.45, x1: 1, y1: 1 };
-  const a = await shot({ ...still, cloudCover: 0.6, windSpeed: 8 }, { time: 1.5 });
-  const b = await shot({ ...still, cloudCover: 0.6, windSpeed: 8 }, { time: 41.5 });
-  const moved = lumaDiff(a, b, ground);
-  const c = await shot({ ...still, cloudCover: 0, windSpeed: 0 }, { time: 1.5 });
-  const d = await shot({ ...still, cloudCover: 0, windSpeed: 0 }, { time: 41.5 });
-  const calm = lumaDiff(c, d, ground);
-  assert.ok(moved > 2, `cloud shadows moved the ground's luma by ${moved.toFixed(2)} in 40 s`);
-  assert.ok(calm < 0.05, `with no clouds and no wind the ground changed by ${calm.toFixed(3)}`);
+  const series = async (settings) => {
+    const out = [];
+    for (let k = 0; k <= 12; ++k) out.push(luma(meanColor(await shot({ ...still, ...settings }, { time: 1.5 + 20 * k }), ground)));
+    return out;
+  };
+  const swing = (v) => Math.max(...v) - Math.min(...v);
+  const moving = await series({ cloudCover: 0.6, windSpeed: 8 });
+  assert.ok(swing(moving) > 20, `cloud shadows moved the ground's luma only between ${moving.map((v) => v.toFixed(1)).join(', ')}`);
+  const calm = (await series({ cloudCover: 0, windSpeed: 0 })).map((v, i, a) => Math.abs(v - a[0]));
+  assert.ok(Math.max(...calm) < 0.05, `with no clouds and no wind the ground's luma changed by up to ${Math.max(...calm).toFixed(3)}`);
 });
 
 test('gusts roll through the far meadow; without gustiness it stands still', async (t) => {

@@ -184,8 +184,9 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     await p.touch('touchEnd', []);
     await frames(page, 2);
     const high = (await page.evaluate(() => window.grass.settings())).lightPitch;
-    // The slider spans -10..90 degrees: a quarter in is about 15, the right end 90.
-    assert.ok(Math.abs(low - 15) < 8, `the first touch set ${low} deg where it landed`);
+    // The slider spans -90..90 degrees: a quarter in is about -45 (less the grab's half width at
+    // each end, within 8 % of the span), the right end 90.
+    assert.ok(Math.abs(low - -45) < 0.08 * 180, `the first touch set ${low} deg where it landed`);
     assert.ok(high > 80, `dragging right raised the pitch to ${high} deg`);
     // Stored at once: within a second, with no reload or page hide.
     await new Promise((r) => setTimeout(r, 1000));

@@ -108,7 +108,9 @@ test('trampling off after TAA still draws the grass, with no GL error', async ()
   await frames(2);
   const after = greenFraction(await shot());
   assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
-  assert.ok(grass > 0.2 && after > grass * 0.8, `grass-green pixels ${(grass * 100).toFixed(1)} % -> ${(after * 100).toFixed(1)} %`);
+  // Measured in Chromium under the default sky (10:00): 19.7 % -> 17.4-18.4 %; a lost grass pass
+  // leaves none.
+  assert.ok(grass > 0.12 && after > grass * 0.8, `grass-green pixels ${(grass * 100).toFixed(1)} % -> ${(after * 100).toFixed(1)} %`);
   await set({ antiAliasing: 'fxaa' });
   assert.deepEqual(p.messages, []);
 });

@@ -73,6 +73,11 @@ function tintCounts(debug, plain) {
   const counts = [0, 0, 0, 0];
   const n = debug.width * debug.height;
   for (let i = 0; i < n; ++i) {
+    // Untinted pixels (the sky, ground past the shadows' reach) are left out: a deep blue sky is
+    // near the third cascade's tint.
+    let moved = 0;
+    for (let c = 0; c < 3; ++c) moved += Math.abs(debug.data[i * 4 + c] - plain.data[i * 4 + c]);
+    if (moved < 12) continue;
     // debug = plain * 0.55 + tint * 0.45: recover the tint and find the nearest.
     const t = [0, 1, 2].map((c) => (debug.data[i * 4 + c] - 0.55 * plain.data[i * 4 + c]) / 0.45);
     let best = -1, bestD = 60 * 60 * 3;
