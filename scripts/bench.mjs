@@ -524,6 +524,15 @@ function ratios(results) {
         ['shadow', 'gbuffer', 'lighting', 'post'].map((k) => `${k} ${pass(b, k)} -> ${pass(bOn, k)}`).join(', ') +
         `; cpu ${b.cpuMs?.toFixed(1) ?? '-'} -> ${bOn.cpuMs?.toFixed(1) ?? '-'} ms)`);
     }
+    for (const sc of SKY) {
+      const base = (m) => results.find((r) => r.target === t && r.kind === 'baseline' && r.mode === m && r.bladeCount === sc.bladeCount);
+      const b = base('baseline'), bOff = base('weather=off'), bOn = base('weather=on');
+      const pass = (r, k) => (r.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));
+      if (b && bOn && bOff) console.log(`${t}: the sky against the baseline at ${sc.bladeCount.toLocaleString('en')} blades: ` +
+        `weather on ${(bOn.frameMsMedian / b.frameMsMedian).toFixed(2)}x, off ${(bOff.frameMsMedian / b.frameMsMedian).toFixed(2)}x ` +
+        `(${b.frameMsMedian} -> ${bOn.frameMsMedian} / ${bOff.frameMsMedian} ms; ` +
+        ['shadow', 'gbuffer', 'lighting', 'post'].map((k) => `${k} ${pass(b, k)} -> ${pass(bOn, k)}`).join(', ') + ')');
+    }
     for (const sc of CACHE) {
       const off = get('cache=off', sc.bladeCount), on = get('cache=on', sc.bladeCount);
       const pass = (r, k) => (r.gpuMs?.[k] == null ? '-' : r.gpuMs[k].toFixed(1));

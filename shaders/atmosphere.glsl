@@ -86,48 +86,15 @@ void transmittanceRMu(vec2 uv, out float r, out float mu) {
 }
 
 // The sky-view LUT: x the azimuth from the sun (0 towards it, 1 away, square-root spaced so the
-// sun's halo gets texels), y the angle from the zenith, square-root spaced on both sides of the
-// horizon so it stays sharp.
-// The horizon's angle from the zenith at the viewer's height, and the ground's angular size below
-// it: fixed by the radii, so the sky pass and the lighting pass get them as a uniform.
-#ifdef SKY_VIEW_HORIZON
-uniform vec2 uSkyViewHorizon;  // (zenith to horizon, horizon to nadir), radians
-#endif
-vec2 skyViewHorizon() {
-#ifdef SKY_VIEW_HORIZON
-  return uSkyViewHorizon;
-#else
-  float r = uRadii.x + kViewAltitude;
-  float beta = acos(sqrt(r * r - uRadii.x * uRadii.x) / r);
-  return vec2(PI - beta, beta);
-#endif
-}
+// sun's halo gets texels), y the sky from the horizon (0) to the zenith (1), spaced as the square
+// root of the view's height (its cosine to the zenith), so the horizon, where the light changes
+// fastest, gets the most rows. Only the sky above the horizon: below it the frame shows ground
+// (sky.glsl's skyDome holds the horizon's colour there). No inverse trigonometry on either side.
 vec2 skyViewUv(float viewZenithCos, float azimuthCos) {
-  vec2 horizon = skyViewHorizon();
-  float zenithHorizon = horizon.x, beta = horizon.y;
-  float a = acos(clamp(viewZenithCos, -1.0, 1.0));
-  float y;
-  if (a < zenithHorizon) {
-    float c = 1.0 - a / zenithHorizon;
-    y = (1.0 - sqrt(max(c, 0.0))) * 0.5;
-  } else {
-    float c = (a - zenithHorizon) / beta;
-    y = sqrt(clamp(c, 0.0, 1.0)) * 0.5 + 0.5;
-  }
-  return vec2(sqrt(clamp(-azimuthCos * 0.5 + 0.5, 0.0, 1.0)), y);
+  return vec2(sqrt(clamp(-azimuthCos * 0.5 + 0.5, 0.0, 1.0)), sqrt(clamp(viewZenithCos, 0.0, 1.0)));
 }
 void skyViewDirection(vec2 uv, out float viewZenithCos, out float azimuthCos) {
-  vec2 horizon = skyViewHorizon();
-  float zenithHorizon = horizon.x, beta = horizon.y;
-  float a;
-  if (uv.y < 0.5) {
-    float c = 1.0 - 2.0 * uv.y;
-    a = zenithHorizon * (1.0 - c * c);
-  } else {
-    float c = uv.y * 2.0 - 1.0;
-    a = zenithHorizon + beta * c * c;
-  }
-  viewZenithCos = cos(a);
+  viewZenithCos = uv.y * uv.y;
   float x = uv.x * uv.x;
   azimuthCos = -(x * 2.0 - 1.0);
 }

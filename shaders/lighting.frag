@@ -65,6 +65,9 @@ vec3 airTransmittance(float d) {
 
 // The clouds' shadow on a point: the layer's density where the ray towards the light meets it.
 float cloudShadow(vec3 world, vec3 L) {
+#ifndef SKY_CLOUDS
+  return 1.0;
+#endif
   if (uCloudCover <= 0.0) return 1.0;
   vec3 q = world + L * ((uCloudHeight - world.y) / max(L.y, 0.08));
   return 1.0 - 0.8 * cloudDensity(q.xz, false);

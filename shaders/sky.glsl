@@ -3,14 +3,23 @@
 // pole, and the cloud layer lit through the same air, drifting with the wind. Shared by sky.frag
 // (the sky's pixels) and the lighting pass (indirect light, the far hills' haze, cloud shadows).
 // Every radiance is already exposed (scene/Sky.h); skyPixel tone-maps. Needs common.glsl (PI).
+// The stars and the clouds are compiled in only with SKY_STARS and SKY_CLOUDS: a rasteriser that
+// runs both sides of a branch (llvmpipe) pays for them in every sky pixel, shown or not, so the
+// lighting pass uses the programs with them only at night and under a cloud cover.
 #define SKY_VIEW_HORIZON
 #include "atmosphere.glsl"
 
 uniform vec3 uCameraPos;       // render space
 uniform sampler2D uSkyView;    // exposed radiance (atmosphere_skyview.frag)
+#ifdef SKY_AMBIENT_VARYING
+flat in vec3 vSkyAmbient;      // the 1 x 1 ambient texel, read by fullscreen.vert
+#else
 uniform sampler2D uSkyAmbient; // 1 x 1: the sky's light on a level surface / pi, exposed
+#endif
 uniform sampler2D uWeather;    // red: clouds, green: gusts (scene/WeatherNoise.h), tiling
+uniform sampler2D uClouds;     // the clouds with their detail (scene::cloudMap), tiling
 uniform vec3 uSunDir;          // towards the sun (it may be below the horizon)
+uniform vec2 uSunAzimuth;      // the sun's direction along the ground (x, z), unit length
 uniform vec3 uMoonDir;
 uniform vec3 uSunDisc;         // the sun's disc and the moon's, exposed
 uniform vec3 uMoonDisc;
@@ -22,6 +31,7 @@ uniform vec3 uCloudLight;      // sunlight and moonlight at the cloud layer, exp
 uniform float uCloudHeight;    // the layer's height in render space (metres)
 
 const float kCloudMetres = 9000.0;  // scene::kCloudMetres
+const float kCloudMapLow = 0.11, kCloudMapRange = 1.22;  // scene::cloudMap's encoding
 
 // Henyey-Greenstein phase function (forward scattering for g > 0), normalised over the sphere.
 float phaseHG(float cosTheta, float g) {
@@ -30,40 +40,42 @@ float phaseHG(float cosTheta, float g) {
   return (1.0 - g2) / (4.0 * PI * x * sqrt(x));
 }
 
-vec3 skyAmbient() { return decodeLut(texelFetch(uSkyAmbient, ivec2(0), 0).rgb); }
+vec3 skyAmbient() {
+#ifdef SKY_AMBIENT_VARYING
+  return decodeLut(vSkyAmbient);
+#else
+  return decodeLut(texelFetch(uSkyAmbient, ivec2(0), 0).rgb);
+#endif
+}
+
+// The cosine of the angle along the ground between the horizontal direction `h` and the sun.
+float azimuthCosTo(vec2 h) {
+  float lh = length(h);
+  return lh > 1e-4 ? dot(h, uSunAzimuth) / lh : 1.0;
+}
 
 // The air's light seen in direction `dir` (no discs, stars or clouds). Below the horizon the
 // ground hides the air beyond (the endless terrain, or past the report's field the haze): the
 // horizon's colour in that direction.
 vec3 skyDome(vec3 dir) {
-  vec2 h = dir.xz, s = uSunDir.xz;
-  float lh = length(h), ls = length(s);
-  float azimuthCos = lh > 1e-4 && ls > 1e-4 ? dot(h, s) / (lh * ls) : 1.0;
-  return decodeLut(texture(uSkyView, skyViewUv(max(dir.y, 0.0), azimuthCos)).rgb);
+  return decodeLut(texture(uSkyView, skyViewUv(dir.y, azimuthCosTo(dir.xz))).rgb);
 }
 
 // The sky just above the horizon (3 % up) towards the horizontal direction `h`: the light of a
 // long path through the air near the ground, which the aerial perspective of far hills takes on.
-// Its row of the sky-view LUT is the same for every pixel (uHorizonRow).
-uniform float uHorizonRow;
 vec3 skyHorizon(vec2 h) {
-  vec2 s = uSunDir.xz;
-  float lh = length(h), ls = length(s);
-  float azimuthCos = lh > 1e-4 && ls > 1e-4 ? dot(h, s) / (lh * ls) : 1.0;
-  return decodeLut(texture(uSkyView, vec2(sqrt(clamp(-azimuthCos * 0.5 + 0.5, 0.0, 1.0)), uHorizonRow)).rgb);
+  return decodeLut(texture(uSkyView, skyViewUv(0.03, azimuthCosTo(h))).rgb);
 }
 
-// The cloud layer's density at a point of the layer (render-space x, z): the map's fBm, detailed
-// (where `detail`) by a second, finer read, thresholded so that a share cloudCover of the sky is
-// cloud. Shadows on the ground, soft anyway, take the first read only.
+// The cloud layer's density at a point of the layer (render-space x, z), thresholded so that a share
+// cloudCover of the sky is cloud: for the sky (`detail`) from the cloud map, whose texels hold the
+// fBm with a finer copy over it for the edges (scene::cloudMap); shadows on the ground, soft anyway,
+// from the fBm alone, read magnified (a texel is 35 m), at its base level.
 float cloudDensity(vec2 p, bool detail) {
   if (uCloudCover <= 0.0) return 0.0;
   vec2 uv = p / kCloudMetres + uCloudOffset;
-  float n = texture(uWeather, uv).r;
+  float n = detail ? texture(uClouds, uv).r * kCloudMapRange - kCloudMapLow : textureLod(uWeather, uv, 0.0).r;
   float edge = 1.0 - uCloudCover;
-  // The detail moves n by at most 0.11: clear sky well away from a cloud's edge stays clear.
-  if (n < edge - 0.16) return 0.0;
-  if (detail) n += (texture(uWeather, uv * 4.7 + vec2(0.37, 0.61)).r - 0.5) * 0.22;
   return smoothstep(edge - 0.04, edge + 0.22, n) * smoothstep(0.0, 0.08, uCloudCover);
 }
 
@@ -87,7 +99,7 @@ vec3 withClouds(vec3 dir, vec3 behind) {
 // towards the horizon (the air's extinction) and under the sky's light.
 vec3 stars(vec3 dir) {
   // By day even the brightest (12.3 times uStarGlow) would not show: nothing to do.
-  if (uStarGlow < 2e-4 || dir.y <= 0.0) return vec3(0.0);
+  if (uStarGlow < 2e-4 || dir.y <= 0.0) return vec3(0.0);  // 2e-4: AtmospherePass kStarsShow
   vec3 q = uStarTurn * dir * 220.0;
   vec3 cell = floor(q);
   uint h = hash32(uint(int(cell.x) + 4096) * 73856093u ^ hash32(uint(int(cell.y) + 4096) * 19349663u) ^
@@ -109,8 +121,14 @@ vec3 skyRadiance(vec3 dir) {
   sky += uSunDisc * smoothstep(0.99993, 0.99997, mu) * step(-0.02, uSunDir.y);
   float muMoon = dot(dir, uMoonDir);
   sky += uMoonDisc * smoothstep(0.99993, 0.99996, muMoon) * step(-0.02, uMoonDir.y);
+#ifdef SKY_STARS
   sky += stars(dir);
+#endif
+#ifdef SKY_CLOUDS
   return withClouds(dir, sky);
+#else
+  return sky;
+#endif
 }
 
 vec3 acesFilm(vec3 x) {

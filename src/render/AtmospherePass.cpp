@@ -17,7 +17,13 @@ constexpr int kSkyViewW = 192, kSkyViewH = 108;
 // The stars' radiance (relative to the sun above the air): they show once the exposure of dusk
 // lifts them over the sky's own light.
 constexpr float kStarRadiance = 1.2e-5f;
+// A star's radiance, exposed; below kStarsShow even the brightest (12.3 times it) is hidden
+// (sky.glsl's stars()).
+float starGlow(const scene::Settings& s, const scene::SkyLight& sky) { return kStarRadiance * s.lightIntensity * sky.exposure; }
+constexpr float kStarsShow = 2e-4f;
 }  // namespace
+
+bool AtmospherePass::starsShow(const scene::Settings& s, const scene::SkyLight& sky) { return starGlow(s, sky) >= kStarsShow; }
 
 bool AtmospherePass::create(bool floatTargets, std::string& error) {
   float_ = floatTargets;
@@ -66,6 +72,12 @@ bool AtmospherePass::create(bool floatTargets, std::string& error) {
   w.minFilter = GL_LINEAR_MIPMAP_LINEAR;
   w.mipmaps = true;
   weather_ = gfx::Texture(w, "weather noise", noise.data());
+  // The sky's clouds, detail and all, in one read (scene::cloudMap).
+  const std::vector<std::uint8_t> clouds = scene::cloudMap(noise, kWeatherSize, kCloudMapScale);
+  w.width = w.height = kWeatherSize * kCloudMapScale;
+  w.internalFormat = GL_R8;
+  w.format = GL_RED;
+  clouds_ = gfx::Texture(w, "cloud map", clouds.data());
   empty_ = gfx::VertexArray("atmosphere");
   airKey_ = glm::vec3(-1.0f);
   haveSky_ = false;
@@ -74,7 +86,7 @@ bool AtmospherePass::create(bool floatTargets, std::string& error) {
 
 void AtmospherePass::release() {
   for (gfx::Program* p : {&transmittance_, &multiScatter_, &skyView_, &ambient_}) *p = gfx::Program(gfx::NoCreate);
-  for (gfx::Texture* t : {&transmittanceLut_, &multiScatterLut_, &skyViewLut_, &ambientLut_, &weather_})
+  for (gfx::Texture* t : {&transmittanceLut_, &multiScatterLut_, &skyViewLut_, &ambientLut_, &weather_, &clouds_})
     *t = gfx::Texture(gfx::NoCreate);
   for (gfx::Framebuffer* f : {&transmittanceTarget_, &multiScatterTarget_, &skyViewTarget_, &ambientTarget_})
     *f = gfx::Framebuffer(gfx::NoCreate);
@@ -161,6 +173,7 @@ void AtmospherePass::render(FrameContext& ctx) {
     glDepthMask(GL_TRUE);
   }
   weather_.bind(kWeatherUnit);
+  clouds_.bind(kCloudUnit);
   skyViewLut_.bind(kSkyViewUnit);
   ambientLut_.bind(kAmbientUnit);
 }
@@ -170,22 +183,19 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   const scene::SkyLight& sky = ctx.light.sky;
   const scene::Atmosphere air = scene::atmosphereFor(s);
   setAirUniforms(p, air);
-  const float r = air.groundRadius + 0.05f;  // atmosphere.glsl's kViewAltitude
-  const float beta = std::acos(std::sqrt(r * r - air.groundRadius * air.groundRadius) / r);
-  const float zenithHorizon = 3.14159265f - beta;
-  p.set("uSkyViewHorizon", glm::vec2(zenithHorizon, beta));
-  // The sky-view LUT's row 3 % above the horizon (atmosphere.glsl: skyViewUv).
-  const float above = 1.0f - std::acos(0.03f) / zenithHorizon;
-  p.set("uHorizonRow", (1.0f - std::sqrt(std::max(above, 0.0f))) * 0.5f);
   p.set("uSkyView", kSkyViewUnit);
   p.set("uSkyAmbient", kAmbientUnit);
   p.set("uWeather", kWeatherUnit);
+  p.set("uClouds", kCloudUnit);
   p.set("uSunDir", sky.sunDirection);
+  // With the sun straight up every azimuth sees the same sky: any will do.
+  const glm::vec2 along(sky.sunDirection.x, sky.sunDirection.z);
+  p.set("uSunAzimuth", glm::length(along) > 1e-6f ? glm::normalize(along) : glm::vec2(1.0f, 0.0f));
   p.set("uMoonDir", sky.moonDirection);
   // The discs: far brighter than anything else in the sky, as they are.
   p.set("uSunDisc", sky.sunGround * (sky.exposure * 40.0f));
   p.set("uMoonDisc", sky.moonGround * (sky.exposure * 900.0f));
-  p.set("uStarGlow", kStarRadiance * s.lightIntensity * sky.exposure);
+  p.set("uStarGlow", starGlow(s, sky));
   // The stars turn about the celestial pole (north, at the latitude's height) 15 degrees an hour.
   const float phi = glm::radians(s.latitude);
   const glm::vec3 pole(0.0f, std::sin(phi), std::cos(phi));

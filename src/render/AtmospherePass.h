@@ -27,8 +27,9 @@ namespace render {
 
 class AtmospherePass {
  public:
-  static constexpr int kWeatherUnit = 12, kSkyViewUnit = 13, kAmbientUnit = 14;
+  static constexpr int kWeatherUnit = 12, kSkyViewUnit = 13, kAmbientUnit = 14, kCloudUnit = 15;
   static constexpr int kWeatherSize = 256;
+  static constexpr int kCloudMapScale = 4;  // the cloud map's texels to one of the weather noise's, across
 
   bool create(bool floatTargets, std::string& error);
   void release();
@@ -37,6 +38,8 @@ class AtmospherePass {
   void render(FrameContext& ctx);
   // The uniforms of sky.glsl (the sky's pixels, the indirect light, the haze, the clouds).
   void setSkyUniforms(const gfx::Program& p, const FrameContext& ctx) const;
+  // Whether the stars can show in a sky under this light (sky.glsl's stars(): at dusk and night).
+  static bool starsShow(const scene::Settings& s, const scene::SkyLight& sky);
   // The gusts' uniforms of wind.glsl (the weather map and where it stands).
   static void setGustUniforms(const gfx::Program& p, const scene::Settings& s, float time, const glm::dvec3& origin);
   // How many times each LUT was drawn (stats, tests).
@@ -53,7 +56,7 @@ class AtmospherePass {
   gfx::Program transmittance_{gfx::NoCreate}, multiScatter_{gfx::NoCreate}, skyView_{gfx::NoCreate},
       ambient_{gfx::NoCreate};
   gfx::Texture transmittanceLut_{gfx::NoCreate}, multiScatterLut_{gfx::NoCreate}, skyViewLut_{gfx::NoCreate},
-      ambientLut_{gfx::NoCreate}, weather_{gfx::NoCreate};
+      ambientLut_{gfx::NoCreate}, weather_{gfx::NoCreate}, clouds_{gfx::NoCreate};
   gfx::Framebuffer transmittanceTarget_{gfx::NoCreate}, multiScatterTarget_{gfx::NoCreate},
       skyViewTarget_{gfx::NoCreate}, ambientTarget_{gfx::NoCreate};
   gfx::VertexArray empty_{gfx::NoCreate};

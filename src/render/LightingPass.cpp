@@ -1,39 +1,67 @@
 #include "render/LightingPass.h"
 
+#include "scene/Sky.h"
+
 #include <algorithm>
 
 namespace render {
 
 bool LightingPass::create(bool floatNormals, std::string& error) {
-  // Both triangles lie on the far plane (fullscreen.vert), where the depth test sorts them.
-  std::vector<std::string> defines{"AT_FAR_PLANE"};
+  release();
+  // Both triangles lie on the far plane (fullscreen.vert), where the depth test sorts them; the
+  // atmosphere's ambient texel comes through the vertex shader.
+  std::vector<std::string> base{"AT_FAR_PLANE", "SKY_AMBIENT_VARYING"};
   // Without float targets the atmosphere's LUTs hold encoded values (AtmospherePass.h).
-  if (!floatNormals) defines.push_back("ATMOSPHERE_8BIT");
-  skySun_ = gfx::Program("fullscreen.vert", "sky.frag", defines);
-  std::vector<std::string> skyPoint = defines;
-  skyPoint.push_back("POINT_LIGHT");
-  skyPoint_ = gfx::Program("fullscreen.vert", "sky.frag", skyPoint);
-  if (!floatNormals) defines.push_back("NORMAL_8BIT");
-  sun_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
-  std::vector<std::string> legacy = defines;
-  legacy.push_back("LEGACY_PASSES");
-  sunLegacy_ = gfx::Program("fullscreen.vert", "lighting.frag", legacy);
-  defines.push_back("POINT_LIGHT");
-  point_ = gfx::Program("fullscreen.vert", "lighting.frag", defines);
-  for (const gfx::Program* p : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})
-    if (!*p) {
-      error = p->error();
-      return false;
-    }
+  if (!floatNormals) base.push_back("ATMOSPHERE_8BIT");
+  std::vector<std::string> lit = base;
+  if (!floatNormals) lit.push_back("NORMAL_8BIT");
+  const auto with = [](std::vector<std::string> d, int variant, const char* extra) {
+    if (variant & kClouds) d.push_back("SKY_CLOUDS");
+    if (variant & kStars) d.push_back("SKY_STARS");
+    if (extra) d.push_back(extra);
+    return d;
+  };
+  for (int v = 0; v < kSkyVariants; ++v) {
+    skySun_.emplace_back("fullscreen.vert", "sky.frag", with(base, v, nullptr));
+    skyPoint_.emplace_back("fullscreen.vert", "sky.frag", with(base, v, "POINT_LIGHT"));
+    sunLegacy_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "LEGACY_PASSES"));
+    if (v & kStars) continue;
+    sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, nullptr));
+    point_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "POINT_LIGHT"));
+  }
+  for (const auto* list : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})
+    for (const gfx::Program& p : *list)
+      if (!p) {
+        error = p.error();
+        return false;
+      }
   return true;
 }
 
 void LightingPass::release() {
-  sun_ = gfx::Program(gfx::NoCreate);
-  sunLegacy_ = gfx::Program(gfx::NoCreate);
-  point_ = gfx::Program(gfx::NoCreate);
-  skySun_ = gfx::Program(gfx::NoCreate);
-  skyPoint_ = gfx::Program(gfx::NoCreate);
+  for (auto* list : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_}) list->clear();
+}
+
+int LightingPass::skyVariant(const scene::Settings& s) {
+  int v = s.cloudCover > 0.0f ? kClouds : 0;
+  if (AtmospherePass::starsShow(s, scene::skyLight(s))) v |= kStars;
+  return v;
+}
+
+const gfx::Program& LightingPass::program(const scene::Settings& s) const {
+  const int v = skyVariant(s);
+  if (s.lightType == scene::LightType::Point) return point_[v & kClouds];
+  return s.legacyPasses ? sunLegacy_[v] : sun_[v & kClouds];
+}
+
+const gfx::Program& LightingPass::skyProgram(const scene::Settings& s) const {
+  const int v = skyVariant(s);
+  return s.lightType == scene::LightType::Point ? skyPoint_[v] : skySun_[v];
+}
+
+void LightingPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
+  out.push_back(&program(s));
+  if (!s.legacyPasses) out.push_back(&skyProgram(s));
 }
 
 void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow,
@@ -103,8 +131,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
 
 void LightingPass::drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const {
   glDepthFunc(GL_LEQUAL);  // only where the depth is still the clear value 1.0
-  const bool point = ctx.light.type == scene::LightType::Point;
-  const gfx::Program& p = point ? skyPoint_ : skySun_;
+  const gfx::Program& p = skyProgram(ctx.settings);
   p.use();
   p.set("uInvViewProj", glm::inverse(ctx.viewProj));
   p.set("uCameraPos", ctx.camera.position());

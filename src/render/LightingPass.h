@@ -18,6 +18,7 @@
 #include "render/ShadowPass.h"
 
 #include <string>
+#include <vector>
 
 namespace render {
 
@@ -26,24 +27,25 @@ class LightingPass {
   bool create(bool floatNormals, std::string& error);
   void release();
   // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
-  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
-    out.push_back(&program(s));
-    if (!s.legacyPasses) out.push_back(s.lightType == scene::LightType::Point ? &skyPoint_ : &skySun_);
-  }
+  void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const;
   void render(FrameContext& ctx, const GBuffer& gbuffer, const ShadowMap& shadow, const AtmospherePass& atmosphere,
               const gfx::Framebuffer& target, int width, int height);
 
  private:
+  // What of the sky a program draws (sky.glsl): the cloud layer (and its shadows) where cloudCover
+  // is above 0, the stars where they can show. Each costs every pixel it is compiled into.
+  enum Sky { kClouds = 1, kStars = 2, kSkyVariants = 4 };
+  static int skyVariant(const scene::Settings& s);
   void drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const;
-  const gfx::Program& program(const scene::Settings& s) const {
-    if (s.lightType == scene::LightType::Point) return point_;
-    return s.legacyPasses ? sunLegacy_ : sun_;
-  }
+  const gfx::Program& program(const scene::Settings& s) const;
+  const gfx::Program& skyProgram(const scene::Settings& s) const;
 
   // sunLegacy_: the sun's lighting as it was before the fixed passes were made cheaper (9 shadow
-  // taps, contact shadows marched with no blades drawn), for legacyPasses' side-by-side runs.
-  gfx::Program sun_{gfx::NoCreate}, sunLegacy_{gfx::NoCreate}, point_{gfx::NoCreate};
-  gfx::Program skySun_{gfx::NoCreate}, skyPoint_{gfx::NoCreate};
+  // taps, contact shadows marched with no blades drawn), for legacyPasses' side-by-side runs. It
+  // draws the sky itself, so it comes in every sky variant; the others in kClouds' two (their sky
+  // is only the indirect light and the haze).
+  std::vector<gfx::Program> sun_, sunLegacy_, point_;  // by skyVariant (sun_, point_: & kClouds)
+  std::vector<gfx::Program> skySun_, skyPoint_;
 };
 
 }  // namespace render

@@ -4,6 +4,7 @@
 #include <glm/gtc/noise.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace scene {
@@ -43,6 +44,33 @@ std::vector<std::uint8_t> weatherNoise(int size) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(size) * size * 2);
   equalise(fbm(size, 6, 4.0f, 3.1f), out, 0);
   equalise(fbm(size, 4, 4.0f, 41.7f), out, 1);
+  return out;
+}
+
+std::vector<std::uint8_t> cloudMap(const std::vector<std::uint8_t>& noise, int size, int scale) {
+  // The red channel at uv (texture coordinates), filtered as GL_LINEAR with GL_REPEAT.
+  const auto red = [&](float u, float v) {
+    const float x = u * static_cast<float>(size) - 0.5f, y = v * static_cast<float>(size) - 0.5f;
+    const float fx = std::floor(x), fy = std::floor(y);
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+    const auto at = [&](int i, int j) {
+      i = ((i % size) + size) % size;
+      j = ((j % size) + size) % size;
+      return noise[(static_cast<std::size_t>(j) * size + i) * 2] / 255.0f;
+    };
+    const float ax = x - fx, ay = y - fy;
+    return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), ax), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), ax), ay);
+  };
+  const int n = size * scale;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const float u = (static_cast<float>(i) + 0.5f) / static_cast<float>(n);
+      const float v = (static_cast<float>(j) + 0.5f) / static_cast<float>(n);
+      const float c = red(u, v) + 0.22f * (red(u * scale + 0.37f, v * scale + 0.61f) - 0.5f);
+      const float q = std::clamp((c + kCloudMapLow) / kCloudMapRange, 0.0f, 1.0f);
+      out[static_cast<std::size_t>(j) * n + i] = static_cast<std::uint8_t>(std::lround(q * 255.0f));
+    }
   return out;
 }
 

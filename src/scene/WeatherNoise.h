@@ -12,4 +12,12 @@ namespace scene {
 // size x size RG8 texels, row by row.
 std::vector<std::uint8_t> weatherNoise(int size);
 
+// The cloud layer as the sky shows it, in one read: the clouds' fBm (the red channel of `noise`, a
+// weatherNoise of `size`) with a copy `scale` times finer laid over it for the edges,
+// n + 0.22 (finer - 0.5), both read bilinearly and wrapping as a GPU reads them, on a map `scale`
+// times as wide that tiles with the noise. R8 texels, row by row, holding
+// (n + kCloudMapLow) / kCloudMapRange.
+constexpr float kCloudMapLow = 0.11f, kCloudMapRange = 1.22f;
+std::vector<std::uint8_t> cloudMap(const std::vector<std::uint8_t>& noise, int size, int scale);
+
 }  // namespace scene

@@ -182,3 +182,38 @@ TEST(Weather, NoiseIsEqualisedAndTiles) {
     EXPECT_LT(edgeStep / n, 2.5 * innerStep / (n * (n - 1))) << c;
   }
 }
+
+TEST(Weather, CloudMapKeepsTheCoverAndTiles) {
+  const int n = 64, scale = 4, m = n * scale;
+  const auto noise = weatherNoise(n);
+  const auto map = cloudMap(noise, n, scale);
+  ASSERT_EQ(map.size(), static_cast<std::size_t>(m * m));
+  const auto at = [&](int x, int y) { return map[static_cast<std::size_t>(y) * m + x] / 255.0 * kCloudMapRange - kCloudMapLow; };
+  // The detail moves a value by at most 0.11 either way and averages out: thresholds still cover
+  // the share they did (sky.glsl's clouds start at 1 - cloudCover).
+  for (const double cover : {0.2, 0.35, 0.6}) {
+    int above = 0;
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) above += at(x, y) >= 1.0 - cover;
+    EXPECT_NEAR(above / static_cast<double>(m * m), cover, 0.04) << cover;
+  }
+  // Each texel lies within the detail's reach of the noise beneath it.
+  for (int y = 0; y < m; y += 7)
+    for (int x = 0; x < m; x += 5) {
+      const int nx = x / scale, ny = y / scale;
+      double lo = 1.0, hi = 0.0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const double v = noise[(((ny + dy + n) % n) * n + (nx + dx + n) % n) * 2] / 255.0;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+      EXPECT_GE(at(x, y), lo - 0.11 - 0.01) << x << "," << y;
+      EXPECT_LE(at(x, y), hi + 0.11 + 0.01) << x << "," << y;
+    }
+  // The wrap from the last column to the first is no bigger a step than any other.
+  double edgeStep = 0.0, innerStep = 0.0;
+  for (int y = 0; y < m; ++y)
+    for (int x = 0; x < m; ++x) (x == m - 1 ? edgeStep : innerStep) += std::abs(at((x + 1) % m, y) - at(x, y));
+  EXPECT_LT(edgeStep / m, 2.5 * innerStep / (m * (m - 1)));
+}
