@@ -168,8 +168,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   field.bindMaterials();
   grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);
   // The gusts over the far meadow (wind.glsl).
-  const float windAngle = glm::radians(ctx.settings.windDirection);
-  t.set("uWindDir", glm::vec2(std::sin(windAngle), -std::cos(windAngle)));
+  t.set("uWindDir", glm::vec2(scene::windHeading(ctx.settings)));
   t.set("uWindSpeed", ctx.settings.windSpeed);
   AtmospherePass::setGustUniforms(t, ctx.settings, ctx.time, ctx.origin);
   if (ctx.reference()) {

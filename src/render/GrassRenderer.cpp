@@ -160,8 +160,7 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uCameraPos", eye);
   // Dense meadows shade their own roots (about 60 blades per square metre and up: fully).
   p.set("uCanopy", std::clamp(density / 60.0f, 0.0f, 1.0f) * 0.8f);
-  float dir = glm::radians(s.windDirection);
-  const glm::dvec2 windDir(std::sin(static_cast<double>(dir)), -std::cos(static_cast<double>(dir)));
+  const glm::dvec2 windDir = scene::windHeading(s);
   p.set("uTime", time);
   p.set("uWindDir", glm::vec2(windDir));
   // The origin's share of the gust phases (shaders/wind.glsl), in double and wrapped to a period.

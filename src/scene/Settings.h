@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -74,6 +75,14 @@ struct Settings {
   bool operator==(const Settings& o) const;
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
+
+// The way the wind blows along the ground (x, z), unit length: windDirection 0 blows towards -Z,
+// 90 towards +X (the camera's yaw turns the same way). In double: the gusts' and the clouds' maps
+// scroll by it over hours of wind.
+inline glm::dvec2 windHeading(const Settings& s) {
+  const double a = glm::radians(static_cast<double>(s.windDirection));
+  return glm::dvec2(std::sin(a), -std::cos(a));
+}
 
 // Limits shared by the parser, the panel and the renderer.
 inline constexpr std::int64_t kMaxBlades = 16777216;  // 2^24

@@ -148,8 +148,7 @@ glm::vec3 transmittanceAlong(const Atmosphere& a, float r, float mu) {
 }
 
 glm::vec2 mapOffset(const glm::dvec3& origin, const Settings& s, double time, double period, double drift) {
-  const double dir = glm::radians(static_cast<double>(s.windDirection));
-  const glm::dvec2 wind(std::sin(dir), -std::cos(dir));
+  const glm::dvec2 wind = windHeading(s);
   const glm::dvec2 p = (glm::dvec2(origin.x, origin.z) - wind * (static_cast<double>(s.windSpeed) * drift * time)) / period;
   return glm::vec2(p - glm::floor(p));
 }

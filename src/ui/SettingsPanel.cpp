@@ -153,7 +153,16 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
       if (v < 0.0f) std::snprintf(ms[i], sizeof ms[i], "-");
       else std::snprintf(ms[i], sizeof ms[i], "%.1f", v);
     }
-    ImGui::Text("GPU ms: shadow %s  G-buffer %s\n        lighting %s  post %s  UI %s", ms[0], ms[1], ms[2], ms[3], ms[4]);
+    // As many passes a line as the panel's width holds (a phone's takes three lines), each whole.
+    static const char* const names[5] = {"shadow", "G-buffer", "lighting", "post", "UI"};
+    ImGui::TextUnformatted("GPU ms:");
+    for (int i = 0; i < 5; ++i) {
+      char item[32];
+      std::snprintf(item, sizeof item, "%s %s", names[i], ms[i]);
+      ImGui::SameLine();
+      if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(item).x) ImGui::NewLine();
+      ImGui::TextUnformatted(item);
+    }
   }
   if (!view.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", view.error.c_str());
   const double walked = std::sqrt(view.x * view.x + view.z * view.z);
