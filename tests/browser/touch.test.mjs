@@ -162,6 +162,10 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     const button = item(l, 'Settings');
     assert.ok(button && button.w >= 44 && button.h >= 40, `a finger-sized button: ${JSON.stringify(button)}`);
     await tap(p, button.x + button.w / 2, button.y + button.h / 2);
+    // The panel shows a frame after the tap that unfolds it (a new window is hidden for its first
+    // frame), and a loaded engine may draw those frames late: wait for it, not for a frame count.
+    await page.waitForFunction(() => window.grass.uiLayout().windows.some((w) => w.name === 'Grass settings'), null, { timeout: 20000 })
+      .catch(() => {});
     l = await layout(page);
     assert.equal(l.folded, false, 'one tap opens it');
     const panel = l.windows.find((w) => w.name === 'Grass settings');
