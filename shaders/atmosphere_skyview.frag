@@ -37,9 +37,8 @@ void main() {
   vec3 moon = normalize(vec3(-sqrt(max(1.0 - uMoonDir.y * uMoonDir.y, 0.0)), uMoonDir.y, 0.0));
 
   float r = uRadii.x + kViewAltitude;
-  float ground = hitsGround(r, dir.y) ? raySphere(r, dir.y, uRadii.x) : -1.0;
-  float len = ground > 0.0 ? ground : max(raySphere(r, dir.y, uRadii.y), 0.0);
-  len = min(len, 600.0);
+  // Every row looks above the horizon (atmosphere.glsl: skyViewUv): the ray leaves through the top.
+  float len = min(max(raySphere(r, dir.y, uRadii.y), 0.0), 600.0);
   float cSun = dot(dir, sun), cMoon = dot(dir, moon);
   float phaseRS = rayleighPhase(cSun), phaseMS = miePhase(cSun);
   float phaseRM = rayleighPhase(cMoon), phaseMM = miePhase(cMoon);

@@ -6,7 +6,6 @@
 // The stars and the clouds are compiled in only with SKY_STARS and SKY_CLOUDS: a rasteriser that
 // runs both sides of a branch (llvmpipe) pays for them in every sky pixel, shown or not, so the
 // lighting pass uses the programs with them only at night and under a cloud cover.
-#define SKY_VIEW_HORIZON
 #include "atmosphere.glsl"
 
 uniform vec3 uCameraPos;       // render space
