@@ -109,6 +109,11 @@ float sunShadow(vec3 world, vec3 n, float viewDepth) {
   float NdotL = clamp(dot(n, uLightDir), 0.0, 1.0);
   // Normal offset grows at grazing angles; the shadow pass also applies slope-scaled polygon offset.
   vec3 p = world + n * (0.03 + 0.06 * (1.0 - NdotL));
+#ifdef ONE_CASCADE
+  // One map (shadowCascades 1): no cascade to choose and no border to cross-fade, so neither is
+  // compiled in (a rasteriser that runs both sides of a branch would take the second lookup always).
+  return cascadeShadow(p, 0);
+#else
   int i = min(cascadeAt(viewDepth), uCascadeCount - 1);
   float s = cascadeShadow(p, i);
   // Just past a cascade's end the previous cascade still holds the point (the shadow pass fits each
@@ -119,13 +124,14 @@ float sunShadow(vec3 world, vec3 n, float viewDepth) {
     if (into < band) s = mix(cascadeShadow(p, i - 1), s, clamp(into / band, 0.0, 1.0));
   }
   return s;
+#endif
 }
 // Contact shadows: a short march from the point towards the sun through the G-buffer's depth. A
 // step that lands behind what the camera saw there, by less than a blade's thickness, is in the
 // shadow of that blade: the fine shadows of blades on each other and on the ground that a shadow
 // map's texels are too coarse for. Only near the camera, where they show.
-float viewDepthAt(vec2 uv) {
-  float z = texture(uDepth, uv).r * 2.0 - 1.0;
+float viewDepthAt(ivec2 texel) {
+  float z = texelFetch(uDepth, texel, 0).r * 2.0 - 1.0;
   return 2.0 * uNearFar.x * uNearFar.y / (uNearFar.y + uNearFar.x - z * (uNearFar.y - uNearFar.x));
 }
 
@@ -136,12 +142,17 @@ float contactShadow(vec3 world, vec3 n, float dist) {
   // Interleaved gradient noise: a different start in neighbouring pixels, which FXAA/TAA smooth.
   float jitter = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
   vec3 start = world + n * 0.02;
+  // The march is a straight line, so it steps in clip space: the start's clip position plus a
+  // multiple of the step's (one matrix product for the whole march, not one a step). The depth it
+  // compares with is the G-buffer's texel under each step (the texel a nearest-filtered read gives).
+  vec4 c0 = uViewProj * vec4(start, 1.0);
+  vec4 dc = uViewProj * vec4(uLightDir * stepLen, 0.0);
+  vec2 size = vec2(textureSize(uDepth, 0));
   for (int i = 0; i < 12; ++i) {
-    vec3 q = start + uLightDir * (stepLen * (float(i) + jitter + 0.5));
-    vec4 c = uViewProj * vec4(q, 1.0);
+    vec4 c = c0 + dc * (float(i) + jitter + 0.5);
     vec2 uv = c.xy / c.w * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) break;
-    float dz = c.w - viewDepthAt(uv);
+    float dz = c.w - viewDepthAt(min(ivec2(uv * size), ivec2(size) - 1));
     if (dz > 0.015 && dz < 0.3) return 1.0 - 0.6 * fade;
   }
   return 1.0;
@@ -172,12 +183,16 @@ void main() {
   vec3 toCamera = uCameraPos - world;
   vec3 V = normalize(toCamera);
 
-  // Where the lighting pass runs depth-tested (the default) the sky's pixels never get here: sky.frag
-  // draws them. With legacyPasses this one pass shades every pixel, the sky's too.
+#if defined(LEGACY_PASSES) || defined(POINT_LIGHT)
+  // legacyPasses shades every pixel in this one pass, the sky's too (the point light's programs
+  // serve both paths, so they keep it). Otherwise the pass runs depth-tested and the sky's pixels
+  // never get here (sky.frag draws them): the sky is not compiled in at all, since a rasteriser
+  // that runs both sides of a branch (llvmpipe) would pay for it in every lit pixel.
   if (depth >= 1.0) {
     outColor = skyPixel(-V);
     return;
   }
+#endif
 
   vec3 albedo = decodeAlbedo(GBUFFER_AT(uAlbedo).rgb);
   vec4 nEnc = GBUFFER_AT(uNormal);

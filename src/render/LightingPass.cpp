@@ -26,9 +26,11 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
     skyPoint_.emplace_back("fullscreen.vert", "sky.frag", with(base, v, "POINT_LIGHT"));
     sunLegacy_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "LEGACY_PASSES"));
     if (v & kStars) continue;
-    sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, nullptr));
     point_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "POINT_LIGHT"));
   }
+  // The sun's lit programs by litVariant: kClouds, and one shadow map or cascades.
+  for (int v = 0; v < kLitVariants; ++v)
+    sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v & kClouds, (v & kOneCascade) ? "ONE_CASCADE" : nullptr));
   for (const auto* list : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})
     for (const gfx::Program& p : *list)
       if (!p) {
@@ -51,7 +53,8 @@ int LightingPass::skyVariant(const scene::Settings& s) {
 const gfx::Program& LightingPass::program(const scene::Settings& s) const {
   const int v = skyVariant(s);
   if (s.lightType == scene::LightType::Point) return point_[v & kClouds];
-  return s.legacyPasses ? sunLegacy_[v] : sun_[v & kClouds];
+  if (s.legacyPasses) return sunLegacy_[v];
+  return sun_[(v & kClouds) | (ShadowPass::cascadeCount(s) == 1 ? kOneCascade : 0)];
 }
 
 const gfx::Program& LightingPass::skyProgram(const scene::Settings& s) const {

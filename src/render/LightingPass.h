@@ -35,6 +35,9 @@ class LightingPass {
   // What of the sky a program draws (sky.glsl): the cloud layer (and its shadows) where cloudCover
   // is above 0, the stars where they can show. Each costs every pixel it is compiled into.
   enum Sky { kClouds = 1, kStars = 2, kSkyVariants = 4 };
+  // The sun's lit programs also come with one shadow map (ONE_CASCADE: no cascade choice or
+  // cross-fade compiled in) and with cascades.
+  enum Lit { kOneCascade = 2, kLitVariants = 4 };
   static int skyVariant(const scene::Settings& s);
   void drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const;
   const gfx::Program& program(const scene::Settings& s) const;
@@ -44,7 +47,7 @@ class LightingPass {
   // taps, contact shadows marched with no blades drawn), for legacyPasses' side-by-side runs. It
   // draws the sky itself, so it comes in every sky variant; the others in kClouds' two (their sky
   // is only the indirect light and the haze).
-  std::vector<gfx::Program> sun_, sunLegacy_, point_;  // by skyVariant (sun_, point_: & kClouds)
+  std::vector<gfx::Program> sun_, sunLegacy_, point_;  // sun_: by kClouds | kOneCascade; point_: by & kClouds
   std::vector<gfx::Program> skySun_, skyPoint_;
 };
 
