@@ -5,6 +5,13 @@
 // and translucency, so the meadow seems to go on to the horizon. Positions are in render space;
 // uTexOrigin carries the origin's phase in each map's repeat, so the maps stay put in the world. The
 // wind's gusts brighten the far meadow where they pass.
+// Two variants leave out what cannot show (a rasteriser that runs both sides of a branch, llvmpipe,
+// pays for every term in every pixel), each giving exactly the full shader's result where it is used:
+//  - TERRAIN_BARE, for ground with no meadow tint at all (uGrassTint 0: no blades drawn): the soil
+//    alone, without the patch and gust reads;
+//  - TERRAIN_MEADOW, for ground wholly past the blades (at least uGrassDistance - 5 m away) under a
+//    full tint (uGrassTint 1): there the meadow's colour, normal, roughness and AO replace the soil's
+//    entirely, so the soil's maps are not read.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 #include "wind.glsl"
@@ -25,6 +32,15 @@ uniform float uVariety;        // the colorVariation setting
 const float kTileMetres = 3.0;
 
 void main() {
+  float d = distance(vWorld.xz, uCameraPos.xz);
+  vec3 n = normalize(vNormal);
+#ifdef TERRAIN_MEADOW
+  // What the lines below give with far = canopy = 1.
+  vec3 albedo = vec3(0.1, 0.18, 0.06);
+  vec3 mapped = normalize(n + vec3(0.0, 1.5, 0.0));
+  float rough = 0.42, ao = 0.7;
+  float far = 1.0, canopy = 1.0;
+#else
   vec2 uv = vWorld.xz / kTileMetres + uTexOrigin.xy;
   vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + uTexOrigin.zw + 0.31;
   vec4 albedoAo = texture(uAlbedoMap, uv);
@@ -35,15 +51,15 @@ void main() {
   float ao = albedoAo.a;
 
   // Tangent frame of a heightfield whose texture u runs along +x and v along +z.
-  vec3 n = normalize(vNormal);
   vec3 t = normalize(vec3(n.y, -n.x, 0.0));
   vec3 b = normalize(cross(t, n));
   b = -b;  // v grows towards +z
   vec3 mapped = normalize(t * tn.x + b * tn.y + n * tn.z);
-
+#ifdef TERRAIN_BARE
+  float far = 0.0, canopy = 0.0;
+#else
   // Far away the thinned grass no longer hides the soil; tint the soil towards the meadow's mean
   // colour there, so the hills stay green.
-  float d = distance(vWorld.xz, uCameraPos.xz);
   float far = smoothstep(14.0, 45.0, d) * uGrassTint;
   albedo = mix(albedo, vec3(0.085, 0.16, 0.03), far);
   rough = mix(rough, 0.6, far);
@@ -55,6 +71,9 @@ void main() {
   // ... and the blades' sheen and lighter tips, as a far field of blades shows them on average.
   albedo = mix(albedo, vec3(0.1, 0.18, 0.06), canopy);
   rough = mix(rough, 0.42, canopy);
+#endif
+#endif
+#ifndef TERRAIN_BARE
   // The meadow's patches tint the far ground as they tint the blades (grass.vert: the same map and
   // the same lie-of-the-land terms), so drier and lusher patches carry on past the blades.
   vec2 patchTexel = texture(uPatchMap, (vWorld.xz + uMapOrigin.zw) / PATCH_METRES).rg;
@@ -70,9 +89,12 @@ void main() {
   float gust = gustAt(vWorld.xz) * uGustiness * smoothstep(0.5, 3.0, uWindSpeed) * meadow;
   albedo *= 1.0 + 0.55 * gust;
   mapped = normalize(mapped + vec3(uWindDir.x, 0.0, uWindDir.y) * (0.6 * gust * canopy));
+#endif
 
+#ifndef TERRAIN_MEADOW
   // Under the blades the floor sees less of the sky (denser meadow, darker floor).
   ao *= 1.0 - 0.3 * uGrassTint * (1.0 - canopy) * (1.0 - far);
+#endif
 
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   // The meadow's ground is grass seen from afar: like the blades it takes no indirect specular and

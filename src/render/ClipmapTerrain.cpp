@@ -154,8 +154,15 @@ scene::Aabb ClipmapTerrain::levelBox(const scene::Clipmap& clipmap, int level, c
           glm::vec3(static_cast<float>(lo.x) + f, scene::Terrain::maxHeight(), static_cast<float>(lo.y) + f)};
 }
 
+bool ClipmapTerrain::Band::takes(const scene::Aabb& box) const {
+  const float dx = std::max({box.lo.x - eye.x, eye.x - box.hi.x, 0.0f});
+  const float dz = std::max({box.lo.z - eye.y, eye.y - box.hi.z, 0.0f});
+  return (dx * dx + dz * dz >= from * from) == beyond;
+}
+
 int ClipmapTerrain::draw(const gfx::Program& p, const scene::Clipmap& clipmap, const glm::dvec3& origin,
-                         const scene::Frustum& frustum, DrawCounters& counters, int firstLevel, int lastLevel) const {
+                         const scene::Frustum& frustum, DrawCounters& counters, int firstLevel, int lastLevel,
+                         const Band* band) const {
   if (!grid_ || !clipmap.valid()) return 0;
   const GLint level = p.uniform("uLevel");
   int drawn = 0;
@@ -164,7 +171,8 @@ int ClipmapTerrain::draw(const gfx::Program& p, const scene::Clipmap& clipmap, c
     const int shape = l == 0 ? 0 : 1 + clipmap.holeVariant(l);
     glUniform1i(level, l);
     for (int b = 0; b < kBlocks * kBlocks; ++b) {
-      if (count_[shape][b] == 0 || !frustum.intersects(levelBox(clipmap, l, origin, b))) continue;
+      const scene::Aabb box = levelBox(clipmap, l, origin, b);
+      if (count_[shape][b] == 0 || !frustum.intersects(box) || (band && !band->takes(box))) continue;
       grid_->drawRange(0, first_[shape][b], count_[shape][b]);
       counters.drawCalls += 1;  // not instances: those count grass
       counters.vertices += count_[shape][b];

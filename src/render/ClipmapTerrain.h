@@ -37,10 +37,20 @@ class ClipmapTerrain {
   // Binds the corner heights to `unit` and the vertex heights and slopes to `unit` + 1, and sets
   // uHeights, uVertices and uLevels for a render origin.
   void bind(const gfx::Program& p, int unit, const scene::Clipmap& clipmap, const glm::dvec3& origin) const;
-  // Draws the blocks of levels [firstLevel, lastLevel] whose box meets `frustum` with `p` (a
-  // clipmap.vert program, bound by bind()); returns the blocks drawn.
+  // Which blocks a draw takes by their distance along the ground from `eye` (render space): with
+  // `beyond`, those whose nearest point is at least `from` metres away; without, the others. Two
+  // draws with the same eye and distance, one each way, draw every block once.
+  struct Band {
+    glm::vec2 eye{0.0f};
+    float from = 0.0f;
+    bool beyond = true;
+    bool takes(const scene::Aabb& box) const;
+  };
+  // Draws the blocks of levels [firstLevel, lastLevel] whose box meets `frustum` (and that `band`
+  // takes, if given) with `p` (a clipmap.vert program, bound by bind()); returns the blocks drawn.
   int draw(const gfx::Program& p, const scene::Clipmap& clipmap, const glm::dvec3& origin, const scene::Frustum& frustum,
-           DrawCounters& counters, int firstLevel = 0, int lastLevel = scene::kClipmapLevels - 1) const;
+           DrawCounters& counters, int firstLevel = 0, int lastLevel = scene::kClipmapLevels - 1,
+           const Band* band = nullptr) const;
   // A level's box relative to the render origin, or one of its 4 x 4 blocks.
   static scene::Aabb levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, int block = -1);
   static constexpr int kBlocks = 4;  // per side

@@ -24,6 +24,11 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
     auto clip = defines;
     for (const auto& d : GrassRenderer::lookDefines()) clip.push_back(d);
     clipmap_ = gfx::Program("clipmap.vert", "terrain.frag", clip);
+    auto bare = clip, meadow = clip;
+    bare.push_back("TERRAIN_BARE");
+    meadow.push_back("TERRAIN_MEADOW");
+    clipmapBare_ = gfx::Program("clipmap.vert", "terrain.frag", bare);
+    clipmapMeadow_ = gfx::Program("clipmap.vert", "terrain.frag", meadow);
   }
   auto cachedDefines = defines;
   for (const auto& d : GrassRenderer::cachedDefines()) cachedDefines.push_back(d);
@@ -42,7 +47,7 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
       return false;
     }
   }
-  for (const gfx::Program* p : {&terrain_, &clipmap_, &grassReference_, &grassPlaced_, &grassCached_})
+  for (const gfx::Program* p : {&terrain_, &clipmap_, &clipmapBare_, &clipmapMeadow_, &grassReference_, &grassPlaced_, &grassCached_})
     if (!*p) {
       error = p->error();
       return false;
@@ -53,6 +58,8 @@ bool GBufferPass::create(bool floatNormals, std::string& error) {
 void GBufferPass::release() {
   terrain_ = gfx::Program(gfx::NoCreate);
   clipmap_ = gfx::Program(gfx::NoCreate);
+  clipmapBare_ = gfx::Program(gfx::NoCreate);
+  clipmapMeadow_ = gfx::Program(gfx::NoCreate);
   grassReference_ = gfx::Program(gfx::NoCreate);
   grassPlaced_ = gfx::Program(gfx::NoCreate);
   grassMulti_ = gfx::Program(gfx::NoCreate);
@@ -69,12 +76,27 @@ const gfx::Program& GBufferPass::cachedProgram(const scene::Settings& s) const {
   return s.multiDraw && grassCachedMulti_ ? grassCachedMulti_ : grassCached_;
 }
 
-const gfx::Program& GBufferPass::terrainProgram(const scene::Settings& s) const { return s.reference ? terrain_ : clipmap_; }
+float GBufferPass::grassTint(const scene::Settings& s) {
+  if (s.reference) return 0.0f;
+  const double perSquareMetre = scene::GrassLayout(s.bladeCount, s.terrainSize, 0).density();
+  return std::clamp(static_cast<float>(perSquareMetre) / 30.0f, 0.0f, 1.0f);
+}
+
+GBufferPass::Ground GBufferPass::groundPrograms(const scene::Settings& s) const {
+  if (s.reference) return {&terrain_, &terrain_};
+  // legacyPasses keeps the one program for all of the ground, as it was.
+  const float tint = grassTint(s);
+  if (s.legacyPasses || (tint > 0.0f && tint < 1.0f)) return {&clipmap_, &clipmap_};
+  if (tint == 0.0f) return {&clipmapBare_, &clipmapBare_};
+  return {&clipmap_, &clipmapMeadow_};
+}
 
 void GBufferPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
   out.push_back(&grassProgram(s));
   if (s.bladeCache && !s.reference) out.push_back(&cachedProgram(s));
-  out.push_back(&terrainProgram(s));
+  const Ground g = groundPrograms(s);
+  out.push_back(g.near);
+  if (g.far != g.near) out.push_back(g.far);
 }
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
@@ -149,33 +171,46 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
   } else {
     glDisable(GL_CULL_FACE);
   }
-  const gfx::Program& t = terrainProgram(ctx.settings);
-  t.use();
-  t.set("uViewProj", ctx.viewProj);
-  t.set("uAlbedoMap", 0);
-  t.set("uNormalMap", 1);
-  t.set("uCameraPos", ctx.camera.position());
-  // The material maps repeat every 3 m and 21.9 m: the origin's phase in each, so texture
-  // coordinates stay small (render space) and continuous across origin steps.
-  const double a = 3.0, b = 3.0 * 7.3;
-  t.set("uTexOrigin", glm::vec4(static_cast<float>(std::fmod(ctx.origin.x / a, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / a, 1.0)),
-                                static_cast<float>(std::fmod(ctx.origin.x / b, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / b, 1.0))));
-  // The meadow floor's tint grows with the meadow's density (about 30 blades per square metre hide
-  // the soil), and far away the ground wears the meadow's look where blades are no longer drawn.
-  const float perSquareMetre = static_cast<float>(ctx.layout.density());
-  t.set("uGrassTint", ctx.reference() ? 0.0f : std::clamp(perSquareMetre / 30.0f, 0.0f, 1.0f));
-  t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
-  field.bindMaterials();
-  grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);
-  // The gusts over the far meadow (wind.glsl).
-  t.set("uWindDir", glm::vec2(scene::windHeading(ctx.settings)));
-  t.set("uWindSpeed", ctx.settings.windSpeed);
-  AtmospherePass::setGustUniforms(t, ctx.settings, ctx.time, ctx.origin);
+  // The ground (terrain.frag) in up to two programs, split by distance: each gives exactly the full
+  // program's picture where it is used and reads no more than shows there.
+  const float tint = grassTint(ctx.settings);
+  const auto setupGround = [&](const gfx::Program& t) {
+    t.use();
+    t.set("uViewProj", ctx.viewProj);
+    t.set("uAlbedoMap", 0);
+    t.set("uNormalMap", 1);
+    t.set("uCameraPos", ctx.camera.position());
+    // The material maps repeat every 3 m and 21.9 m: the origin's phase in each, so texture
+    // coordinates stay small (render space) and continuous across origin steps.
+    const double a = 3.0, b = 3.0 * 7.3;
+    t.set("uTexOrigin", glm::vec4(static_cast<float>(std::fmod(ctx.origin.x / a, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / a, 1.0)),
+                                  static_cast<float>(std::fmod(ctx.origin.x / b, 1.0)), static_cast<float>(std::fmod(ctx.origin.z / b, 1.0))));
+    // The meadow floor's tint grows with the meadow's density (about 30 blades per square metre hide
+    // the soil), and far away the ground wears the meadow's look where blades are no longer drawn.
+    t.set("uGrassTint", tint);
+    t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
+    field.bindMaterials();
+    grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);
+    // The gusts over the far meadow (wind.glsl).
+    t.set("uWindDir", glm::vec2(scene::windHeading(ctx.settings)));
+    t.set("uWindSpeed", ctx.settings.windSpeed);
+    AtmospherePass::setGustUniforms(t, ctx.settings, ctx.time, ctx.origin);
+  };
+  const Ground ground = groundPrograms(ctx.settings);
   if (ctx.reference()) {
+    setupGround(*ground.near);
     field.draw(ctx.counters);
-  } else {
+    return;
+  }
+  const glm::vec3 eye = ctx.camera.position();
+  for (int side = 0; side < 2; ++side) {
+    const gfx::Program& t = side == 0 ? *ground.near : *ground.far;
+    if (side == 1 && &t == ground.near) break;
+    const ClipmapTerrain::Band band{glm::vec2(eye.x, eye.z), kMeadowOnly, side == 1};
+    setupGround(t);
     clipmap.bind(t, 4, ctx.clipmap, ctx.origin);
-    clipmap.draw(t, ctx.clipmap, ctx.origin, frustum, ctx.counters);
+    clipmap.draw(t, ctx.clipmap, ctx.origin, frustum, ctx.counters, 0, scene::kClipmapLevels - 1,
+                 ground.far != ground.near ? &band : nullptr);
   }
 }
 

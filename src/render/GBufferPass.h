@@ -26,10 +26,23 @@ class GBufferPass {
  private:
   // The variants a frame with these settings draws with.
   const gfx::Program& grassProgram(const scene::Settings& s) const;
-  const gfx::Program& terrainProgram(const scene::Settings& s) const;
   const gfx::Program& cachedProgram(const scene::Settings& s) const;
+  // How much the ground takes the meadow's look (terrain.frag's uGrassTint), 0..1: about 30 blades
+  // a square metre hide the soil.
+  static float grassTint(const scene::Settings& s);
+  // The endless terrain's programs for a frame: `near` for the blocks within kMeadowOnly of the
+  // camera, `far` for the others (the same program where the ground needs every term everywhere).
+  struct Ground {
+    const gfx::Program* near;
+    const gfx::Program* far;
+  };
+  Ground groundPrograms(const scene::Settings& s) const;
+  // Past this distance the ground is wholly past the blades (terrain.frag: TERRAIN_MEADOW).
+  static constexpr float kMeadowOnly = scene::kGrassDistance - 5.0f;
 
   gfx::Program terrain_{gfx::NoCreate}, clipmap_{gfx::NoCreate};
+  // The clipmap's ground without the meadow's terms (no tint) and with only them (past the blades).
+  gfx::Program clipmapBare_{gfx::NoCreate}, clipmapMeadow_{gfx::NoCreate};
   gfx::Program grassReference_{gfx::NoCreate}, grassPlaced_{gfx::NoCreate};
   gfx::Program grassMulti_{gfx::NoCreate};  // GPU placement with WEBGL_multi_draw, where available
   gfx::Program grassCached_{gfx::NoCreate}, grassCachedMulti_{gfx::NoCreate};  // from the blade cache
