@@ -20,9 +20,13 @@ async function pair(settings, opts = size) {
 
 test('the new passes draw the picture of the legacy passes', async (t) => {
   // With no blades the sun's map is the kept terrain map itself (contact shadows off: legacyPasses
-  // marches them even then, see below).
+  // marches them even then, see below), and the ground is drawn without the meadow's terms
+  // (terrain.frag's TERRAIN_BARE); at 1,000,000 blades on 100 m (a full meadow tint) the ground past
+  // the blades is drawn with only them (TERRAIN_MEADOW). legacyPasses draws all of the ground with
+  // the one full program.
   for (const c of [{ antiAliasing: 'fxaa' }, { antiAliasing: 'fxaa', renderScale: 0.5 }, { antiAliasing: 'off', lightType: 'point' },
-    { antiAliasing: 'fxaa', bladeCount: 0, contactShadows: false, lightPitch: 7, lightYaw: 150 }]) {
+    { antiAliasing: 'fxaa', bladeCount: 0, contactShadows: false, lightPitch: 7, lightYaw: 150 },
+    { antiAliasing: 'fxaa', bladeCount: 1000000 }]) {
     const { legacy, now } = await pair(c);
     const d = compare(legacy.image, now.image, 8);
     t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
