@@ -28,7 +28,8 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
     if (v & kStars) continue;
     point_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "POINT_LIGHT"));
   }
-  // The sun's lit programs by litVariant: kClouds, and one shadow map or cascades.
+  // The sun's lit programs, indexed kClouds | kOneCascade: with or without the clouds, for one shadow
+  // map or for cascades.
   for (int v = 0; v < kLitVariants; ++v)
     sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v & kClouds, (v & kOneCascade) ? "ONE_CASCADE" : nullptr));
   for (const auto* list : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})

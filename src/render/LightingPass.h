@@ -45,8 +45,9 @@ class LightingPass {
 
   // sunLegacy_: the sun's lighting as it was before the fixed passes were made cheaper (9 shadow
   // taps, contact shadows marched with no blades drawn), for legacyPasses' side-by-side runs. It
-  // draws the sky itself, so it comes in every sky variant; the others in kClouds' two (their sky
-  // is only the indirect light and the haze).
+  // draws the sky itself, so it comes in every sky variant; the others only with and without the
+  // clouds (their sky is only the indirect light and the haze), sun_ each also for one shadow map
+  // and for cascades.
   std::vector<gfx::Program> sun_, sunLegacy_, point_;  // sun_: by kClouds | kOneCascade; point_: by & kClouds
   std::vector<gfx::Program> skySun_, skyPoint_;
 };
