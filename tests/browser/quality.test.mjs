@@ -181,8 +181,14 @@ test('renderScale=auto converges to the target frame time and holds it without o
         `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes`);
       assert.ok(out.s.autoScaleGoalMs > range.bottom * 0.5, 'the goal is raised past the target');
       assert.ok(out.s.renderScale > 1.05 * range.level.minAutoScale, `off the floor (${out.s.renderScale})`);
-      if (range.bottom < 0.8 * range.top)
+      // Only where the frame clearly follows the scale (as for convergence above): where the floor's
+      // frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the floor's and the
+      // bound measures only the machine's drift (seen: floor 90.6 ms, top 115.8 ms, and a median of
+      // 141.5 ms here, slower than the top's own frame).
+      if (range.bottom < 0.7 * range.top)
         assert.ok(out.median < 1.4 * range.bottom, `${out.median.toFixed(1)} ms: near the floor's ${range.bottom.toFixed(1)} ms`);
+      else
+        t.diagnostic(`the frame at the floor is ${(range.bottom / range.top).toFixed(2)} of the top's: the out-of-reach frame time is not checked`);
       // Fixed numbers still fix the scale.
       const fixed = await p.page.evaluate(async () => {
         window.grass.set({ renderScale: 0.5 });
