@@ -31,12 +31,19 @@ const setPad = (page, patch) => page.evaluate((pt) => {
   pad.timestamp += 1;
 }, patch);
 
-// Metres walked over `n` frames with the pad as set, and the camera before and after.
+// Metres walked over `n` frames with the pad as set, the camera before and after, and the seconds
+// those frames moved by (each frame's step, as the app limits it). All in one call in the page, so
+// no frame runs between the readings and the frames counted.
 async function over(page, n) {
-  const a = await camera(page);
-  await frames(page, n);
-  const b = await camera(page);
-  return { a, b, walked: Math.hypot(b.x - a.x, b.z - a.z) };
+  const r = await page.evaluate(async (k) => {
+    window.grass.frameTimes();
+    const a = window.grass.camera();
+    await window.grass.frames(k);
+    const b = window.grass.camera();
+    return { a, b, times: window.grass.frameTimes() };
+  }, n);
+  const seconds = r.times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+  return { a: r.a, b: r.b, seconds, frames: r.times.length, walked: Math.hypot(r.b.x - r.a.x, r.b.z - r.a.z) };
 }
 
 test('a gamepad walks with the left stick, looks with the right, runs with a shoulder, and comes and goes', async () => {
@@ -59,10 +66,9 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     // Left stick up: walks forward, along the view.
     await setPad(page, { axes: [0, -1, 0, 0] });
     await frames(page, 1);
-    await page.evaluate(() => window.grass.frameTimes());
     r = await over(page, 8);
-    let times = await page.evaluate(() => window.grass.frameTimes());
-    const walkSeconds = times.slice(-8).reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+    assert.equal(r.frames, 8, 'the frames walked are the frames timed');
+    const walkSeconds = r.seconds;
     assert.ok(r.walked > 0.05, `walked ${r.walked} m`);
     const dir = Math.atan2(r.b.x - r.a.x, -(r.b.z - r.a.z)) * 180 / Math.PI;
     assert.ok(Math.abs(((dir - r.a.yaw + 540) % 360) - 180) < 5, `forward: walked ${dir} deg facing ${r.a.yaw} deg`);
@@ -70,10 +76,8 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     // A shoulder button runs: about three times as fast.
     await setPad(page, { buttons: { 5: true } });
     await frames(page, 1);
-    await page.evaluate(() => window.grass.frameTimes());
     r = await over(page, 8);
-    times = await page.evaluate(() => window.grass.frameTimes());
-    const runSeconds = times.slice(-8).reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+    const runSeconds = r.seconds;
     const ratio = (r.walked / runSeconds) / walkSpeed;
     assert.ok(ratio > 2.4 && ratio < 3.6, `running is ${ratio.toFixed(2)}x walking`);
     await setPad(page, { axes: [0, 0, 0, 0], buttons: { 5: false } });

@@ -1,5 +1,6 @@
 // The endless landscape: walking kilometres in every direction keeps ground under the horizon with
-// flat frame times and a steady heap; the same place gives the same picture after walking away and
+// flat frame times (one frame a 400 m jump may take up to 3x the median, the others 2x) and a steady
+// heap; the same place gives the same picture after walking away and
 // back; 100 km out the meadow looks and holds still like at the start; a slow turn and walks across
 // every terrain level's window steps show no holes and no pops.
 //
@@ -31,6 +32,13 @@ async function holes(page, from = 0.5) {
   for (let y = Math.floor(alpha.height * from); y < alpha.height; ++y)
     for (let x = 0; x < alpha.width; ++x) if (a[y * alpha.width + x] === 0) ++n;
   return n;
+}
+
+// A step's frames look slow when a frame beside its longest, or the longest itself, is past what
+// the assertions below allow against the standing frame.
+function slow(ft, still) {
+  const sorted = [...ft].sort((a, b) => b - a);
+  return sorted[0] > 3 * still || (sorted.length > 1 && sorted[1] > 2 * still);
 }
 
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
@@ -81,12 +89,16 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
         let ft = await step(from, to);
         // The machine is shared: a step whose frames look slow is walked once more from where it
         // began, and that measurement counts (a real cost of moving comes back the second time).
-        if (Math.max(...ft) > 2 * still) {
+        if (slow(ft, still)) {
           await at(page, from, 2);
           await page.evaluate(() => window.grass.frameTimes());
           ft = await step(from, to);
         }
-        ft.forEach((ms, i) => times.push({ ms, at: `(${x}, ${z}) frame ${i}` }));
+        // A jump of 400 m has one frame that takes it: the fine clipmap levels are sampled anew on
+        // the main thread and uploaded, and the sun map's kept terrain is drawn again. The step's
+        // longest frame is that one; the others show whether anything else of moving stands out.
+        const jump = ft.indexOf(Math.max(...ft));
+        ft.forEach((ms, i) => times.push({ ms, jump: i === jump, at: `(${x}, ${z}) frame ${i}` }));
       }
     // ...and a few real steps with the keyboard (KeyW, the physical key).
     const before = await page.evaluate(() => window.grass.camera());
@@ -101,11 +113,14 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
 
     assert.deepEqual(holed, [], 'no sky below the horizon');
     const m = median(times.map((f) => f.ms));
-    const longest = [...times].sort((a, b) => b.ms - a.ms).slice(0, 4);
-    const msg = `${times.length} frames: median ${m.toFixed(1)} ms (standing ${still.toFixed(1)} ms), longest ` +
-      longest.map((f) => `${f.ms.toFixed(0)} ms at ${f.at}`).join(', ');
+    const longest = (list) => [...list].sort((a, b) => b.ms - a.ms).slice(0, 4);
+    const list = (frames) => frames.map((f) => `${f.ms.toFixed(0)} ms at ${f.at}`).join(', ');
+    const jumps = longest(times.filter((f) => f.jump)), others = longest(times.filter((f) => !f.jump));
+    const msg = `${times.length} frames: median ${m.toFixed(1)} ms (standing ${still.toFixed(1)} ms); ` +
+      `longest jump frames ${list(jumps)}; longest others ${list(others)}`;
     t.diagnostic(msg);
-    assert.ok(longest[0].ms <= 2 * m, msg);
+    assert.ok(others[0].ms <= 2 * m, `a frame beside the jumps took over twice the median: ${msg}`);
+    assert.ok(jumps[0].ms <= 3 * m, `a jump's frame took over three times the median: ${msg}`);
     const heap1 = await page.evaluate(() => window.grass.memory());
     assert.equal(heap1.heapBytes, heap0.heapBytes, 'the wasm heap did not grow');
     assert.ok(heap1.usedBytes - heap0.usedBytes < 512 * 1024,

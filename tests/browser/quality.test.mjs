@@ -175,18 +175,27 @@ test('renderScale=auto converges to the target frame time and holds it without o
         g.frameTimes();
         await g.frames(30);
         const t = g.frameTimes().sort((a, b) => a - b);
-        return { s: g.stats(), median: t[t.length >> 1] };
+        const s = g.stats();
+        // The floor's frame again, right after: the machine's speed drifts over the minutes between.
+        g.set({ renderScale: s.autoScaleRange[0] });
+        await g.frames(5);
+        g.frameTimes();
+        await g.frames(15);
+        const f = g.frameTimes().sort((a, b) => a - b);
+        return { s, median: t[t.length >> 1], floor: f[f.length >> 1] };
       }, range.bottom * 0.5);
       console.log(`auto scale out of reach (target ${(range.bottom * 0.5).toFixed(1)} ms): scale ${out.s.renderScale}, ` +
-        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes`);
+        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes; ` +
+        `the floor's frame then ${out.floor.toFixed(1)} ms`);
       assert.ok(out.s.autoScaleGoalMs > range.bottom * 0.5, 'the goal is raised past the target');
       assert.ok(out.s.renderScale > 1.05 * range.level.minAutoScale, `off the floor (${out.s.renderScale})`);
-      // Only where the frame clearly follows the scale (as for convergence above): where the floor's
-      // frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the floor's and the
-      // bound measures only the machine's drift (seen: floor 90.6 ms, top 115.8 ms, and a median of
-      // 141.5 ms here, slower than the top's own frame).
+      // Against the floor's frame measured right after it (the machine's speed drifts: seen, a floor
+      // of 90.6 ms measured minutes before and a median of 141.5 ms, slower than the top's own
+      // 115.8 ms). Only where the frame clearly follows the scale (as for convergence above): where
+      // the floor's frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the
+      // floor's and the bound measures nothing.
       if (range.bottom < 0.7 * range.top)
-        assert.ok(out.median < 1.4 * range.bottom, `${out.median.toFixed(1)} ms: near the floor's ${range.bottom.toFixed(1)} ms`);
+        assert.ok(out.median < 1.4 * out.floor, `${out.median.toFixed(1)} ms: near the floor's ${out.floor.toFixed(1)} ms`);
       else
         t.diagnostic(`the frame at the floor is ${(range.bottom / range.top).toFixed(2)} of the top's: the out-of-reach frame time is not checked`);
       // Fixed numbers still fix the scale.
