@@ -145,6 +145,15 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
 
 // The panel's layout in CSS px (window.grass.uiLayout) and a tap on a point.
 const layout = (page) => page.evaluate(() => window.grass.uiLayout());
+// The page's overlays (shown ones) whose box meets the rectangle `r` (CSS px), by id.
+function overPanel(r) {
+  return ['toolbar', 'controls', 'notice', 'link-box'].filter((id) => {
+    const e = document.getElementById(id);
+    if (!e || e.hidden || getComputedStyle(e).display === 'none') return false;
+    const b = e.getBoundingClientRect();
+    return b.width > 0 && b.x < r.x + r.w && b.x + b.width > r.x && b.y < r.y + r.h && b.y + b.height > r.y;
+  });
+}
 const item = (l, label) => l.items.find((i) => i.label === label);
 async function tap(p, x, y) {
   await p.touch('touchStart', [{ x, y, id: 11 }]);
@@ -173,8 +182,10 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     // Text and targets for fingers: a slider at least 30 CSS px tall.
     const pitch = item(l, 'Pitch');
     assert.ok(pitch && pitch.h >= 30, JSON.stringify(pitch));
-    // The toolbar gives way to the open panel on a phone held upright.
+    // The toolbar gives way to the open panel on a phone held upright, and nothing of the page's
+    // overlays lies over it (the controls card, not yet dismissed on the emulated phone, included).
     assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'none');
+    assert.deepEqual(await page.evaluate(overPanel, panel), [], 'overlays over the open panel');
 
     // Drag the pitch slider from its left quarter to its right end: the value follows the finger.
     const y = pitch.y + pitch.h / 2;
@@ -204,6 +215,10 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     l = await layout(page);
     assert.equal(l.folded, true, 'a tap on the close button folds it');
     assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'flex');
+    // The card comes back with the panel folded where no touch on the scene dismissed it yet (the
+    // emulated phone's taps here were all on the panel).
+    if (caps.mobile)
+      assert.notEqual(await page.evaluate(() => getComputedStyle(document.getElementById('controls')).display), 'none');
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
