@@ -109,7 +109,8 @@ std::string App::bladeCacheJson() const {
          ",\"budgetBytes\":" + u(render::BladeCache::kBudgetBytes) + ",\"bytesUsed\":" + u(c.bytesUsed()) +
          ",\"tiles\":" + u(pool.tiles) + ",\"builds\":" + u(pool.builds) + ",\"recordsBuilt\":" + u(pool.built) +
          ",\"evictions\":" + u(pool.evictions) + ",\"frameBuilds\":" + u(f.builds) + ",\"frameRecordsBuilt\":" + u(f.built) +
-         ",\"cachedDraws\":" + u(f.cachedDraws) + ",\"directDraws\":" + u(f.directDraws) + "}";
+         ",\"cachedDraws\":" + u(f.cachedDraws) + ",\"directDraws\":" + u(f.directDraws) +
+         ",\"tilesWanted\":" + u(f.tilesWanted) + ",\"tilesHeld\":" + u(f.tilesHeld) + "}";
 }
 
 // The sky (scene/Sky.h, render/AtmospherePass.h): where the sun stands, the light and exposure the

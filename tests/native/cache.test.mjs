@@ -62,5 +62,6 @@ test('at 16,777,216 blades the pool stays within its budget and every tile withi
   assert.equal(c.budgetBytes, 64 * 1024 * 1024);
   assert.ok(c.bytesUsed > 0 && c.bytesUsed <= c.budgetBytes, `${c.bytesUsed} bytes of ${c.budgetBytes}`);
   assert.ok(c.directDraws === 0 && c.cachedDraws > 0, `every draw from the cache after 6 frames: ${JSON.stringify(c)}`);
+  assert.ok(c.tilesWanted > 0 && c.tilesHeld === c.tilesWanted, `every tile within reach has a run: ${JSON.stringify(c)}`);
   assert.ok(lumaStdDev(r.image) > 10, 'not blank');
 });
