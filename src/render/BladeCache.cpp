@@ -125,22 +125,25 @@ void BladeCache::update(const FrameContext& ctx, const std::function<void(const 
   gfx::Framebuffer::bindDefault();
 }
 
-void BladeCache::split(const FrameContext& ctx, const std::vector<scene::TileDraw>& tiles, std::vector<Draw>& cached,
+void BladeCache::split(const FrameContext& ctx, const std::vector<scene::TileDraw>& tiles, Draws& cached,
                        std::vector<scene::TileDraw>& direct) {
-  cached.clear();
+  cached.tiles.clear();
+  cached.firstRecords.clear();
   direct.clear();
   if (!active(ctx.settings) || !created_) {
     direct = tiles;
   } else {
     for (const auto& t : tiles) {
       const scene::BladeRun* run = pool_.find(t.key);
-      if (run && run->records >= scene::recordsRead(t, GrassRenderer::kBladesPerInstance))
-        cached.push_back({t, run->first});
-      else
+      if (run && run->records >= scene::recordsRead(t, GrassRenderer::kBladesPerInstance)) {
+        cached.tiles.push_back(t);
+        cached.firstRecords.push_back(run->first);
+      } else {
         direct.push_back(t);
+      }
     }
   }
-  frame_.cachedDraws += cached.size();
+  frame_.cachedDraws += cached.tiles.size();
   frame_.directDraws += direct.size();
 }
 

@@ -39,10 +39,12 @@ class BladeCache {
   static constexpr std::uint32_t kBuildRecordsPerFrame = 1u << 18;
   static constexpr int kFirstUnit = 8;  // the four textures' units (GrassRenderer uses 0 to 7)
 
-  // A draw of a cached tile: the tile as planned and its run's first record.
-  struct Draw {
-    scene::TileDraw tile;
-    std::uint32_t firstRecord = 0;
+  // The cached tiles of a pass: each tile as planned and its run's first record, side by side (the
+  // draw table takes them so).
+  struct Draws {
+    std::vector<scene::TileDraw> tiles;
+    std::vector<std::uint32_t> firstRecords;
+    bool empty() const { return tiles.empty(); }
   };
   struct FrameStats {
     std::uint64_t builds = 0, built = 0;  // runs and records built this frame
@@ -59,7 +61,7 @@ class BladeCache {
   // grass uniforms of the build program and binds the meadow's maps and the clipmap.
   void update(const FrameContext& ctx, const std::function<void(const gfx::Program&)>& setup);
   // Splits a pass's planned tiles into `cached` draws and `direct` ones (no GL).
-  void split(const FrameContext& ctx, const std::vector<scene::TileDraw>& tiles, std::vector<Draw>& cached,
+  void split(const FrameContext& ctx, const std::vector<scene::TileDraw>& tiles, Draws& cached,
              std::vector<scene::TileDraw>& direct);
   // Binds the four textures for a BLADE_CACHE program.
   void bind(const gfx::Program& p) const;

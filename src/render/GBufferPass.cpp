@@ -146,7 +146,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     auto tiles = scene::planTiles(ctx.layout, ctx.tiles, ctx.origin, frustum, ctx.camera.position(), scene::kGrassDistance, -1, ctx.screenDensity);
     scene::sortNearFirst(tiles, ctx.camera.position());
     // The tiles the blade cache holds (or builds now) are drawn from it, the rest as placed.
-    std::vector<BladeCache::Draw> cached;
+    BladeCache::Draws cached;
     std::vector<scene::TileDraw> direct;
     grass.cache().split(ctx, tiles, cached, direct);
     const std::uint64_t before = ctx.counters.instances;

@@ -246,18 +246,10 @@ void GrassRenderer::drawTiles(const gfx::Program& p, const scene::GrassLayout& l
   drawBatch(p, tiles, hashes, false, counters, multi);
 }
 
-void GrassRenderer::drawCached(const gfx::Program& p, const std::vector<BladeCache::Draw>& draws,
-                               DrawCounters& counters, bool multi) const {
-  std::vector<scene::TileDraw> tiles;
-  std::vector<std::uint32_t> firsts;
-  tiles.reserve(draws.size());
-  firsts.reserve(draws.size());
-  for (const auto& d : draws) {
-    tiles.push_back(d.tile);
-    firsts.push_back(d.firstRecord);
-  }
+void GrassRenderer::drawCached(const gfx::Program& p, const BladeCache::Draws& draws, DrawCounters& counters,
+                               bool multi) const {
   cache_.bind(p);
-  drawBatch(p, tiles, firsts, true, counters, multi);
+  drawBatch(p, draws.tiles, draws.firstRecords, true, counters, multi);
 }
 
 void GrassRenderer::drawBatch(const gfx::Program& p, const std::vector<scene::TileDraw>& tiles,

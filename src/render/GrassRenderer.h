@@ -71,7 +71,7 @@ class GrassRenderer {
                  DrawCounters& counters, bool multi = false) const;
   // Draws cached tiles (BladeCache::split) with `p`, a program built with cachedDefines() (and with
   // `multi`, multiDrawDefines()), the cache's textures bound.
-  void drawCached(const gfx::Program& p, const std::vector<BladeCache::Draw>& draws, DrawCounters& counters,
+  void drawCached(const gfx::Program& p, const BladeCache::Draws& draws, DrawCounters& counters,
                   bool multi = false) const;
   BladeCache& cache() { return cache_; }
   const BladeCache& cache() const { return cache_; }

@@ -237,7 +237,7 @@ void ShadowPass::drawGrass(FrameContext& ctx, const glm::mat4& viewProj, bool po
     grass.drawReference(ctx.counters);
     return;
   }
-  std::vector<BladeCache::Draw> cached;
+  BladeCache::Draws cached;
   std::vector<scene::TileDraw> direct;
   grass.cache().split(ctx, tiles, cached, direct);
   if (!cached.empty()) {
