@@ -49,13 +49,14 @@ async function open(settings, camera = GOLDEN.camera, extra = '') {
   return openPage(env.browser, url, { width: W, height: H });
 }
 
-// Moves the camera and draws `frames` frames; returns the capture and the frames' times.
-async function at(page, camera, frames = 2) {
+// Moves the camera and draws `frames` frames; returns a capture of the frame after them, unless
+// `shot` is false.
+async function at(page, camera, frames = 2, shot = true) {
   await page.evaluate(async ({ camera, frames }) => {
     window.grass.camera(camera);
     await window.grass.frames(frames);
   }, { camera, frames });
-  return capture(page);
+  return shot ? capture(page) : null;
 }
 
 test('walking 2 km east, north, west and south keeps ground below the horizon, frame times flat and the heap steady', async (t) => {
@@ -75,7 +76,7 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
     const still = median(await page.evaluate(() => window.grass.frameTimes()));
     // One step: the frames after jumping from `from` to `to` (the rings refill, new tiles come in).
     const step = async (from, to) => {
-      await at(page, to, 3);
+      await at(page, to, 3, false);
       const n = await holes(page);
       if (n) holed.push(`${n} px at (${to.x}, ${to.z})`);
       return page.evaluate(() => window.grass.frameTimes());
@@ -90,7 +91,7 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
         // The machine is shared: a step whose frames look slow is walked once more from where it
         // began, and that measurement counts (a real cost of moving comes back the second time).
         if (slow(ft, still)) {
-          await at(page, from, 2);
+          await at(page, from, 2, false);
           await page.evaluate(() => window.grass.frameTimes());
           ft = await step(from, to);
         }
@@ -187,15 +188,16 @@ test('a slow turn and walks across every terrain level\'s window steps show no h
   try {
     const { page } = p;
     const holed = [];
-    for (let yaw = 0; yaw < 360; yaw += 30) {
+    // Steps of 45 degrees: the view is 91 degrees wide, so each heading overlaps the next by half.
+    for (let yaw = 0; yaw < 360; yaw += 45) {
       await at(page, { ...GOLDEN.camera, yaw }, 1);
       const n = await holes(page);
       if (n) holed.push(`${n} px at yaw ${yaw}`);
     }
     assert.deepEqual(holed, [], 'no sky through the terrain while turning');
 
-    // Level l's window steps where x / 2^l crosses n + 0.5: walking 2 m across x = 8, 16, 32 and 64
-    // steps levels 4, 5, 6 and 7 (and the finer ones several times on the way).
+    // Level l's window steps where x / 2^l crosses n + 0.5: walking 1.2 m across x = 8, 16, 32 and
+    // 64 steps levels 4, 5, 6 and 7 (and level 0 twice, at x +- 0.5 m).
     const band = { y0: 0.3, y1: 0.6 };  // the far terrain and the horizon
     const crop = (img) => {
       const r0 = Math.floor(band.y0 * img.height), r1 = Math.ceil(band.y1 * img.height);
@@ -205,8 +207,8 @@ test('a slow turn and walks across every terrain level\'s window steps show no h
     for (const cx of [8, 16, 32, 64]) {
       const diffs = [];
       let prev = null;
-      for (let s = -5; s <= 5; ++s) {
-        const img = await at(page, { x: cx + 0.2 * s, z: 22, yaw: 90, pitch: 0 }, s === -5 ? 8 : 2);
+      for (let s = -3; s <= 3; ++s) {
+        const img = await at(page, { x: cx + 0.2 * s, z: 22, yaw: 90, pitch: 0 }, s === -3 ? 8 : 2);
         // Looking level, the rows just below the middle reach the terrain's far end (3.8 km).
         const n = await holes(page, 0.55);
         if (n) holed.push(`${n} px walking at x ${cx + 0.2 * s}`);

@@ -38,7 +38,7 @@ test('a blade-count change takes effect on the next frame', async () => {
 // Fraction of pixels that change a lot between consecutive frames of a slow walk (3 cm a frame, no
 // wind): blades popping in or out show up as such pixels.
 async function flicker(reference) {
-  await p.page.evaluate((r) => window.grass.set({ reference: r }), reference);
+  await p.page.evaluate((r) => window.grass.set({ reference: r, bladeCount: 300000 }), reference);
   let prev = null, sum = 0, n = 0;
   for (let i = 0; i < 8; ++i) {
     await p.page.evaluate((z) => window.grass.camera({ x: -6, z, yaw: 10, pitch: -4 }), 20 - i * 0.03);
@@ -49,9 +49,10 @@ async function flicker(reference) {
   return sum / n;
 }
 
-test('a slow camera move does not make blades pop', async () => {
+test('a slow camera move does not make blades pop', async (t) => {
   const optimized = await flicker(false);
   const reference = await flicker(true);  // no LOD and no thinning: only real parallax changes
+  t.diagnostic(`optimized ${(optimized * 100).toFixed(3)} %, reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
   assert.ok(optimized <= reference * 1.5 + 0.002,
     `optimized ${(optimized * 100).toFixed(3)} % vs reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
   await p.page.evaluate(() => window.grass.set({ reference: false }));
