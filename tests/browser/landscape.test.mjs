@@ -1,8 +1,8 @@
 // The endless landscape: walking kilometres in every direction keeps ground under the horizon with
-// flat frame times (one frame a 400 m jump may take up to 3x the median, the others 2x) and a steady
-// heap; the same place gives the same picture after walking away and
-// back; 100 km out the meadow looks and holds still like at the start; a slow turn and walks across
-// every terrain level's window steps show no holes and no pops.
+// flat frame times (the one frame that takes a 400 m jump within 3x the median, the others within
+// 2x) and a steady heap; the same place gives the same picture after walking away and back; 100 km
+// out the meadow looks and holds still like at the start; a slow turn and walks across every
+// terrain level's window steps show no holes and no pops.
 //
 // Holes are found in the G-buffer (grass.capture({coverage: true})): a pixel of the lower half of the
 // frame that no geometry covered is sky seen through the terrain.
