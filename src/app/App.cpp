@@ -189,6 +189,10 @@ bool App::frame(const FrameInput& in) {
   }
   lastSeconds_ = in.seconds;
   time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
+  // The trail springs back on the animation clock, like everything else that moves: a frozen clock
+  // holds it, and a clock stepped by hand ages it by exactly the steps (what the tests rely on).
+  const float clockDt = frameTime_ ? std::clamp(time_ - *frameTime_, 0.0f, scene::kTrailMaxDt) : 0.0f;
+  frameTime_ = time_;
 
   if (!graphicsReady_) return false;  // the context is lost: nothing to draw with until it is restored
 
@@ -269,7 +273,7 @@ bool App::frame(const FrameInput& in) {
   const scene::Camera view = camera_.relativeTo(origin_);
   render::FrameContext ctx{settings_, view, *terrain_, layout_, tiles, clipmap_, origin_,
                            scene::makeLight(settings_, *terrain_, origin_), {}, {}, {}, sw, sh, time_, {}};
-  ctx.dt = std::min(dt, scene::kTrailMaxDt);
+  ctx.dt = clockDt;
   ctx.screenDensity = scene::ScreenDensity::forScreen(layout_.density(), sh, scene::Camera::kFovY);
   ctx.view = view.view();
   ctx.projection = view.projection(static_cast<float>(w) / static_cast<float>(h));

@@ -148,6 +148,7 @@ class App {
   std::optional<float> frozenTime_;
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;
+  std::optional<float> frameTime_;  // the animation clock at the last frame drawn
   std::string grassError_;
   CameraPath cameraPath_ = CameraPath::None;
   int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution

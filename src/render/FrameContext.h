@@ -51,7 +51,7 @@ struct FrameContext {
   // the unjittered view-projection. width x height is the scene resolution (output x renderScale).
   glm::mat4 unjitteredViewProj{1.0f};
   std::uint64_t frameIndex = 0;
-  float dt = 0.0f;                // wall-clock seconds since the last frame (trampling springs back on it)
+  float dt = 0.0f;                // animation-clock seconds since the last frame (trampling springs back on it)
   scene::ScreenDensity screenDensity{};  // what the screen can show: caps on the drawn blade density
 
   bool reference() const { return settings.reference; }

@@ -18,7 +18,7 @@ class TrailPass {
   // Needs float colour rendering (EXT_color_buffer_float); without it trampling stays off.
   bool create(bool floatTargets, std::string& error);
   void release();
-  // Updates the trail for this frame's camera and wall-clock dt; forgets it when trampling is off.
+  // Updates the trail for this frame's camera and animation-clock dt; forgets it when trampling is off.
   // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
   void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
     if (s.trampling && program_) out.push_back(&program_);

@@ -32,7 +32,7 @@ inline glm::dvec2 trailOriginWorld(const glm::dvec3& eye) {
   return glm::floor(glm::dvec2(eye.x, eye.z) / texel) * texel - glm::dvec2(kTrailSize * 0.5);
 }
 
-// What is left of a push after `dt` seconds of wall time: exp(-dt / kTrailSpringTime), so any
+// What is left of a push after `dt` seconds of the animation clock: exp(-dt / kTrailSpringTime), so any
 // frame rate springs back alike (two frames of dt/2 equal one of dt).
 inline float trailDecay(float dt) { return std::exp(-std::clamp(dt, 0.0f, kTrailMaxDt) / kTrailSpringTime); }
 

@@ -7,6 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { blendFraction, blockAverage, compare, laplacianEnergy, lumaStdDev, meanColor } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { FAR_BLADES, GOLDEN, HILL_SHADOW, SKYLINE, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -42,9 +43,9 @@ test('FXAA and TAA lower the high-frequency energy among far blades', async (t) 
   t.diagnostic(msg);
   // Measured here (llvmpipe, 320x180): off 58.9, fxaa 25.7 (0.44x), taa 14.9 (0.25x). Thresholds
   // with margin: fxaa below 0.7x, taa below 0.55x and below fxaa.
-  assert.ok(e.fxaa < e.off * 0.7, msg);
-  assert.ok(e.taa < e.off * 0.55, msg);
-  assert.ok(e.taa < e.fxaa, msg);
+  bound('far blades |Laplacian|: fxaa, against off', e.fxaa, '<', e.off * 0.7, msg);
+  bound('far blades |Laplacian|: taa, against off', e.taa, '<', e.off * 0.55, msg);
+  bound('far blades |Laplacian|: taa, against fxaa', e.taa, '<', e.fxaa, msg);
   assert.deepEqual(p.messages, []);
 });
 
@@ -65,7 +66,8 @@ test('with TAA a sub-pixel camera move does not make far blades flicker', async 
   const taa = await flicker({ antiAliasing: 'taa' });
   t.diagnostic(`frame-to-frame difference off ${off.toFixed(2)}, taa ${taa.toFixed(2)}`);
   // Measured: off 4.78, taa 2.22 (0.46x); threshold 0.6x.
-  assert.ok(taa < off * 0.6, `frame-to-frame difference off ${off.toFixed(2)}, taa ${taa.toFixed(2)}`);
+  bound('sub-pixel move, far band difference: taa, against off', taa, '<', off * 0.6,
+    `frame-to-frame difference off ${off.toFixed(2)}, taa ${taa.toFixed(2)}`);
 });
 
 // Mean absolute difference (0..255) between `a` and `b` over the pixels where `old` and `b` differ
@@ -98,8 +100,8 @@ test('TAA rejects stale history when blades move in the wind and when the view j
   t.diagnostic(msg);
   // Measured: 1429 changed pixels, 44.2 before the change, 18.0 two frames after (0.41x; 0.81x
   // would be no rejection at all). Threshold 0.6x.
-  assert.ok(dOld.pixels > 500, msg);
-  assert.ok(dFresh.mean < dOld.mean * 0.6, msg);
+  bound('wind: pixels the sway changed', dOld.pixels, '>', 500, msg);
+  bound('wind: difference to settled 2 frames after, against before the change', dFresh.mean, '<', dOld.mean * 0.6, msg);
   await p.page.evaluate(() => window.grass.set({ windSpeed: 3 }));
 
   // View jump: from the default view to a slope seen from elsewhere; whatever the history held is
@@ -112,7 +114,8 @@ test('TAA rejects stale history when blades move in the wind and when the view j
   const dJump = compare(jumped, there).meanAbs, dAway = compare(away, there).meanAbs;
   t.diagnostic(`one frame after the jump: ${dJump.toFixed(2)} from the settled new view (the old view: ${dAway.toFixed(2)})`);
   // Measured: 5.13 one frame after the jump against 21.29 for the old view (0.24x); threshold 0.4x.
-  assert.ok(dJump < dAway * 0.4, `one frame after the jump: ${dJump.toFixed(2)} from the new view, old view ${dAway.toFixed(2)}`);
+  bound('view jump: difference to the new view one frame after, against the old view', dJump, '<', dAway * 0.4,
+    `one frame after the jump: ${dJump.toFixed(2)} from the new view, old view ${dAway.toFixed(2)}`);
   assert.deepEqual(p.messages, []);
 });
 
@@ -152,10 +155,10 @@ test('dithered blade transparency leaves blade tips partly covered against the s
     // at each edge and tip, so it is modest; both pictures are deterministic (were the soft edges
     // lost, the two would be the same picture), so thresholds 1.05x and 1.03x, and blade pixels
     // within 8 %.
-    assert.ok(m['fxaa true'].blend > m['fxaa false'].blend * 1.05, msg);
-    assert.ok(m['off true'].blocks > m['off false'].blocks * 1.03, msg);
+    bound('skyline, FXAA: mixed pixels with transparency, against without', m['fxaa true'].blend, '>', m['fxaa false'].blend * 1.05, msg);
+    bound('skyline, no AA: mixed 2x2 blocks with transparency, against without', m['off true'].blocks, '>', m['off false'].blocks * 1.03, msg);
     // The soft edges are centred on the blade's outline: blades keep their coverage.
-    assert.ok(Math.abs(m['fxaa true'].blades / m['fxaa false'].blades - 1) < 0.08, msg);
+    bound('skyline, FXAA: blade pixels with transparency, relative change', Math.abs(m['fxaa true'].blades / m['fxaa false'].blades - 1), '<', 0.08, msg);
   } finally {
     await p.page.evaluate(() => window.grass.set({ bladeTransparency: true, antiAliasing: 'fxaa', reference: false,
       clumping: 0.7, colorVariation: 0.7, flowers: 0.4, cloudCover: 0.35 }));
@@ -171,19 +174,19 @@ test('renderScale renders at a lower resolution into a window-sized picture, and
   assert.equal(half.height, GOLDEN.height);
   assert.deepEqual([halfStats.width, halfStats.height, halfStats.sceneWidth, halfStats.sceneHeight], [320, 180, 160, 90]);
   assert.deepEqual([fullStats.sceneWidth, fullStats.sceneHeight], [320, 180]);
-  assert.ok(lumaStdDev(half) > 10, 'the half-resolution picture is not blank');
+  bound('half resolution: luma standard deviation (not blank)', lumaStdDev(half), '>', 10);
   // At low frequencies (8x8 block means) the pictures agree.
   const d = compare(blockAverage(full, 8), blockAverage(half, 8));
   t.diagnostic(`8x8 block means differ by ${d.meanAbs.toFixed(2)}; full-resolution pixels by ${compare(full, half).meanAbs.toFixed(2)}`);
   // Measured: 2.81 for 8x8 block means (7.22 per pixel); threshold 6.
-  assert.ok(d.meanAbs < 6, `8x8 block means differ by ${d.meanAbs.toFixed(2)}`);
+  bound('half against full resolution: 8x8 block means difference', d.meanAbs, '<', 6);
 
   const before = p.messages.length;
   const applied = await p.page.evaluate(() => window.grass.set({ renderScale: 9, antiAliasing: 'msaa' }));
   assert.equal(applied.renderScale, 2);
   assert.equal(applied.antiAliasing, 'fxaa');
   const warnings = p.messages.slice(before);
-  assert.equal(warnings.length, 2, warnings.join('\n'));
+  bound('renderScale 9 and msaa: warnings', warnings.length, '==', 2, warnings.join('\n'));
   assert.match(warnings.join('\n'), /renderScale.*clamped to 2/);
   assert.match(warnings.join('\n'), /antiAliasing.*msaa/);
   p.messages.length = before;

@@ -4,6 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
 const env = useBrowser();
@@ -31,13 +32,18 @@ test('the cache draws the picture placement draws', async (t) => {
       t.diagnostic(`${bladeCount}: multiDraw ${on.stats.multiDraw}, ${JSON.stringify(c)}`);
       assert.equal(on.stats.error, null);
       assert.equal(c.on, true);
-      assert.ok(c.cachedDraws > 0 && c.directDraws === 0, `every draw from the cache: ${JSON.stringify(c)}`);
-      assert.equal(off.stats.bladeCache.cachedDraws, 0);
-      assert.equal(on.stats.instancesDrawn, off.stats.instancesDrawn, 'the same blades drawn');
-      assert.ok(lumaStdDev(on.image) > 10, 'not blank');
+      // Every draw from the cache.
+      bound(`${bladeCount}: cache on, draws from the cache`, c.cachedDraws, '>', 0, JSON.stringify(c));
+      bound(`${bladeCount}: cache on, draws not from the cache`, c.directDraws, '==', 0, JSON.stringify(c));
+      bound(`${bladeCount}: cache off, draws from the cache`, off.stats.bladeCache.cachedDraws, '==', 0);
+      // The same blades drawn.
+      bound(`${bladeCount}: blades drawn with the cache against without`, on.stats.instancesDrawn, '==', off.stats.instancesDrawn);
+      // Not blank.
+      bound(`${bladeCount}: luma standard deviation with the cache`, lumaStdDev(on.image), '>', 10);
       const d = compare(on.image, off.image, 8);
       t.diagnostic(`${bladeCount}: mean |diff| ${d.meanAbs.toFixed(4)}, over 8: ${(d.fractionOver * 100).toFixed(3)} %`);
-      assert.ok(d.meanAbs < 0.1 && d.fractionOver < 0.001, `cache vs placement: ${JSON.stringify(d)}`);
+      bound(`${bladeCount}: cache against placement, mean difference`, d.meanAbs, '<', 0.1, JSON.stringify(d));
+      bound(`${bladeCount}: cache against placement, share of pixels over 8`, d.fractionOver, '<', 0.001, JSON.stringify(d));
     }
     assert.deepEqual(p.messages, []);
   } finally {

@@ -5,6 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { meanColor } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, HILL_SHADOW, cameraArg, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -52,7 +53,8 @@ test('shadowDebug tints 1 to 4 cascades in as many colours', async () => {
     const plain = await shot();
     await set({ shadowDebug: true });
     const f = tintFractions(await shot(), plain);
-    assert.equal(f.filter((x) => x > 0.01).length, n, `${n} cascades: ${f.map((x) => x.toFixed(3)).join(', ')}`);
+    bound(`${n} cascades: tints covering over 1 % of the frame`, f.filter((x) => x > 0.01).length, '==', n,
+      f.map((x) => x.toFixed(3)).join(', '));
   }
   await set({ shadowDebug: false });
   assert.deepEqual(p.messages, []);
@@ -65,5 +67,7 @@ test('three cascades keep the hill shadow on the slope', async () => {
   const lit = meanColor(await shot(), HILL_SHADOW.region).luma;
   await set({ shadows: true });
   const shadowed = meanColor(await shot(), HILL_SHADOW.region).luma;
-  assert.ok(shadowed < lit * 0.92 && lit - shadowed > 4, `shadowed ${shadowed.toFixed(1)} vs lit ${lit.toFixed(1)}`);
+  const detail = `shadowed ${shadowed.toFixed(1)} vs lit ${lit.toFixed(1)}`;
+  bound('three cascades, hill shadow luma against lit * 0.92', shadowed, '<', lit * 0.92, detail);
+  bound('three cascades, hill shadow luma below lit', lit - shadowed, '>', 4, detail);
 });

@@ -6,6 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage } from '../lib/harness.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -57,21 +58,26 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
 
     // At rest: nothing moves.
     let r = await over(page, 4);
-    assert.ok(r.walked < 1e-6 && r.a.yaw === r.b.yaw, JSON.stringify(r));
+    bound('pad at rest, metres walked', r.walked, '<', 1e-6, JSON.stringify(r));
+    bound('pad at rest, yaw after against before', r.b.yaw, '==', r.a.yaw, JSON.stringify(r));
     // A stick resting a little off centre (inside the dead zone) does not drift.
     await setPad(page, { axes: [0.08, -0.1, 0.1, 0.05] });
     r = await over(page, 4);
-    assert.ok(r.walked < 1e-6 && r.a.yaw === r.b.yaw && r.a.pitch === r.b.pitch, JSON.stringify(r));
+    bound('sticks in the dead zone, metres walked', r.walked, '<', 1e-6, JSON.stringify(r));
+    bound('sticks in the dead zone, yaw after against before', r.b.yaw, '==', r.a.yaw, JSON.stringify(r));
+    bound('sticks in the dead zone, pitch after against before', r.b.pitch, '==', r.a.pitch, JSON.stringify(r));
 
     // Left stick up: walks forward, along the view.
     await setPad(page, { axes: [0, -1, 0, 0] });
     await frames(page, 1);
     r = await over(page, 8);
-    assert.equal(r.frames, 8, 'the frames walked are the frames timed');
+    // The frames walked are the frames timed.
+    bound('left stick up, frames timed over 8 drawn', r.frames, '==', 8);
     const walkSeconds = r.seconds;
-    assert.ok(r.walked > 0.05, `walked ${r.walked} m`);
+    bound('left stick up, metres walked', r.walked, '>', 0.05);
     const dir = Math.atan2(r.b.x - r.a.x, -(r.b.z - r.a.z)) * 180 / Math.PI;
-    assert.ok(Math.abs(((dir - r.a.yaw + 540) % 360) - 180) < 5, `forward: walked ${dir} deg facing ${r.a.yaw} deg`);
+    bound('left stick up, direction off the view (deg)', Math.abs(((dir - r.a.yaw + 540) % 360) - 180), '<', 5,
+      `walked ${dir} deg facing ${r.a.yaw} deg`);
     const walkSpeed = r.walked / walkSeconds;
     // A shoulder button runs: about three times as fast.
     await setPad(page, { buttons: { 5: true } });
@@ -79,28 +85,30 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     r = await over(page, 8);
     const runSeconds = r.seconds;
     const ratio = (r.walked / runSeconds) / walkSpeed;
-    assert.ok(ratio > 2.4 && ratio < 3.6, `running is ${ratio.toFixed(2)}x walking`);
+    bound('shoulder button, run speed over walk speed (low)', ratio, '>', 2.4);
+    bound('shoulder button, run speed over walk speed (high)', ratio, '<', 3.6);
     await setPad(page, { axes: [0, 0, 0, 0], buttons: { 5: false } });
 
     // Right stick to the right: turns right; down: looks down.
     await setPad(page, { axes: [0, 0, 1, 0] });
     r = await over(page, 4);
-    assert.ok(r.b.yaw > r.a.yaw + 1 && r.walked < 1e-6, `turned ${r.a.yaw} -> ${r.b.yaw}`);
+    bound('right stick right, yaw after against before + 1', r.b.yaw, '>', r.a.yaw + 1, `turned ${r.a.yaw} -> ${r.b.yaw}`);
+    bound('right stick right, metres walked', r.walked, '<', 1e-6);
     await setPad(page, { axes: [0, 0, 0, 1] });
     r = await over(page, 4);
-    assert.ok(r.b.pitch < r.a.pitch - 1, `looked down ${r.a.pitch} -> ${r.b.pitch}`);
+    bound('right stick down, pitch after against before - 1', r.b.pitch, '<', r.a.pitch - 1, `looked down ${r.a.pitch} -> ${r.b.pitch}`);
 
     // Unplugged while pushed: the walker stops, the card forgets the pad; plugged back in: it walks.
     await setPad(page, { axes: [0, -1, 0, 0], present: false });
     await frames(page, 2);
     r = await over(page, 4);
-    assert.ok(r.walked < 1e-6, `an unplugged pad does not walk (${r.walked} m)`);
+    bound('unplugged pad pushed, metres walked', r.walked, '<', 1e-6);
     assert.equal((await page.evaluate(() => window.grass.input())).gamepad, false);
     assert.ok(!(await page.textContent('#controls')).includes('gamepad'));
     await setPad(page, { present: true });
     await frames(page, 2);
     r = await over(page, 4);
-    assert.ok(r.walked > 0.02, `plugged back in, it walks again (${r.walked} m)`);
+    bound('pad plugged back in, metres walked', r.walked, '>', 0.02);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

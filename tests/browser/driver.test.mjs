@@ -3,6 +3,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, caps } from '../lib/harness.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 let browser, server, p;
 before(async () => {
@@ -127,5 +128,5 @@ test('cpuThrottle slows the page down', { skip: !caps.cpuThrottle && 'this engin
   await p.cpuThrottle(10);
   const slow = await quickest();
   await p.cpuThrottle(1);
-  assert.ok(slow > fast * 2, `${fast.toFixed(1)} ms -> ${slow.toFixed(1)} ms`);
+  bound('cpuThrottle(10): quickest spin, throttled (ms)', slow, '>', fast * 2, `${fast.toFixed(1)} ms -> ${slow.toFixed(1)} ms`);
 });

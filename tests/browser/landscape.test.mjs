@@ -10,6 +10,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare, greenFraction } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
 const env = useBrowser();
@@ -107,12 +108,12 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
     await page.evaluate(() => window.grass.frames(6));
     await page.keyboard.up('KeyW');
     const walked = await page.evaluate(() => window.grass.camera());
-    assert.ok(Math.hypot(walked.x - before.x, walked.z - before.z) > 0.05, 'the key walked the camera');
+    bound('keyboard walk, metres walked', Math.hypot(walked.x - before.x, walked.z - before.z), '>', 0.05);
     const after = await holes(page);
     if (after) holed.push(`${after} px after walking with the keyboard`);
     (await page.evaluate(() => window.grass.frameTimes())).forEach((ms, i) => times.push({ ms, at: `keyboard frame ${i}` }));
 
-    assert.deepEqual(holed, [], 'no sky below the horizon');
+    bound('walk: places with sky below the horizon', holed.length, '==', 0, holed.join('; '));
     const m = median(times.map((f) => f.ms));
     const longest = (list) => [...list].sort((a, b) => b.ms - a.ms).slice(0, 4);
     const list = (frames) => frames.map((f) => `${f.ms.toFixed(0)} ms at ${f.at}`).join(', ');
@@ -120,12 +121,11 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
     const msg = `${times.length} frames: median ${m.toFixed(1)} ms (standing ${still.toFixed(1)} ms); ` +
       `longest jump frames ${list(jumps)}; longest others ${list(others)}`;
     t.diagnostic(msg);
-    assert.ok(others[0].ms <= 2 * m, `a frame beside the jumps took over twice the median: ${msg}`);
-    assert.ok(jumps[0].ms <= 3 * m, `a jump's frame took over three times the median: ${msg}`);
+    bound('walk: longest frame beside the jumps, ms', others[0].ms, '<=', 2 * m, msg);
+    bound('walk: longest jump frame, ms', jumps[0].ms, '<=', 3 * m, msg);
     const heap1 = await page.evaluate(() => window.grass.memory());
-    assert.equal(heap1.heapBytes, heap0.heapBytes, 'the wasm heap did not grow');
-    assert.ok(heap1.usedBytes - heap0.usedBytes < 512 * 1024,
-      `malloc'd bytes grew by ${heap1.usedBytes - heap0.usedBytes} over 8 km`);
+    bound('walk: wasm heap bytes after 8 km against the start', heap1.heapBytes, '==', heap0.heapBytes);
+    bound("walk: malloc'd bytes grown over 8 km", heap1.usedBytes - heap0.usedBytes, '<', 512 * 1024);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -141,7 +141,7 @@ test('the same place gives the same picture after walking 500 m away and back', 
     for (let s = 4; s >= 1; --s) await at(page, { ...GOLDEN.camera, x: GOLDEN.camera.x + 100 * s }, 1);
     const b = await at(page, GOLDEN.camera, 3);
     const d = compare(a, b);
-    assert.ok(d.meanAbs < 1, `mean difference ${d.meanAbs.toFixed(3)} after walking away and back`);
+    bound('mean difference after walking 500 m away and back', d.meanAbs, '<', 1);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -172,9 +172,9 @@ test('100 km from the start the near blades look like those at the start and hol
       const still = compare(a, b).meanAbs;
       results.push(`${x / 1000} km: green ${(g1 * 100).toFixed(1)} % (start ${(g0 * 100).toFixed(1)} %), frame to frame ${still.toFixed(3)}`);
       // Within 5 percentage points of the start's near-grass cover.
-      assert.ok(Math.abs(g1 - g0) <= 0.05, results.at(-1));
+      bound(`${x / 1000} km: near green share against the start`, Math.abs(g1 - g0), '<=', 0.05, results.at(-1));
       // A frozen clock and a still camera draw the same frame: nothing jitters.
-      assert.ok(still < 0.05, results.at(-1));
+      bound(`${x / 1000} km: mean difference frame to frame standing still`, still, '<', 0.05, results.at(-1));
     }
     t.diagnostic(results.join('; '));
     assert.deepEqual(p.messages, []);
@@ -194,7 +194,7 @@ test('a slow turn and walks across every terrain level\'s window steps show no h
       const n = await holes(page);
       if (n) holed.push(`${n} px at yaw ${yaw}`);
     }
-    assert.deepEqual(holed, [], 'no sky through the terrain while turning');
+    bound('turning: places with sky through the terrain', holed.length, '==', 0, holed.join('; '));
 
     // Level l's window steps where x / 2^l crosses n + 0.5: walking 1.2 m across x = 8, 16, 32 and
     // 64 steps levels 4, 5, 6 and 7 (and level 0 twice, at x +- 0.5 m).
@@ -219,10 +219,10 @@ test('a slow turn and walks across every terrain level\'s window steps show no h
       report.push(`x ${cx}: steps ${diffs.map((d) => d.toFixed(2)).join(' ')}, pop ${excess.toFixed(2)}`);
       // A pop would stand out of the steady change of a slow walk by more than TAA's residual
       // flicker (2.2 of 255 in the antialias test's sub-pixel turn).
-      assert.ok(excess <= 2.2, report.at(-1));
+      bound(`x ${cx}: largest step above the median step`, excess, '<=', 2.2, report.at(-1));
     }
     t.diagnostic(report.join('; '));
-    assert.deepEqual(holed, [], 'no sky through the terrain while walking across level steps');
+    bound('level steps: places with sky through the terrain', holed.length, '==', 0, holed.join('; '));
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -289,12 +289,16 @@ test('beyond the last blades the ground wears the meadow: no line where the blad
       const a = mean(sums.before), b = mean(sums.after);
       report.push(`yaw ${yaw}: 78-88 m ${a.map((v) => v.toFixed(1)).join('/')} (${sums.before[3]} px), ` +
         `92-102 m ${b.map((v) => v.toFixed(1)).join('/')} (${sums.after[3]} px)`);
-      assert.ok(sums.before[3] > 500 && sums.after[3] > 500, `both sides of the grass distance in view: ${report.at(-1)}`);
+      // Both sides of the grass distance in view.
+      bound(`yaw ${yaw}: pixels sampled at 78-88 m`, sums.before[3], '>', 500, report.at(-1));
+      bound(`yaw ${yaw}: pixels sampled at 92-102 m`, sums.after[3], '>', 500, report.at(-1));
       // Within 5 of 255 per channel on either side of the line where the blades stop. Measured with
       // the meadow's look: yaw 20 near side lighter by 4.1/3.4/1.2, yaw 60 darker by 1.5/2.0/2.5
       // (opposite signs: the lie of the land in each band, not the blades' end); with the patches
       // on, 8.3 in red (the two bands lie in differently dry patches there).
-      for (let c = 0; c < 3; ++c) assert.ok(Math.abs(a[c] - b[c]) <= 5, report.at(-1));
+      for (let c = 0; c < 3; ++c)
+        bound(`yaw ${yaw}: ${['red', 'green', 'blue'][c]} difference across the grass distance`, Math.abs(a[c] - b[c]), '<=', 5,
+          report.at(-1));
     }
     t.diagnostic(report.join('; '));
     assert.deepEqual(p.messages, []);

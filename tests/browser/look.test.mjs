@@ -5,6 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { compare } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -80,7 +81,7 @@ test('clumping gathers blades in tufts: more variance at the clump scale', async
   const off = blockSpread(await shot({ clumping: 0 }, DOWN), region, 24, 24, covered);
   const on = blockSpread(await shot({ clumping: 1 }, DOWN), region, 24, 24, covered);
   t.diagnostic(`spread of the blade share of 24 px blocks: clumping 0 ${off.toFixed(3)}, 1 ${on.toFixed(3)}`);
-  assert.ok(on > off * 1.2, `clumping 0 ${off.toFixed(3)}, 1 ${on.toFixed(3)}`);
+  bound('spread of the blade share of 24 px blocks: clumping 1, against 0', on, '>', off * 1.2, `clumping 0 ${off.toFixed(3)}`);
 });
 
 test('patches of drier and lusher grass: more colour variance at the 10 m scale', async (t) => {
@@ -102,7 +103,8 @@ test('patches of drier and lusher grass: more colour variance at the 10 m scale'
   const on = await spread(1);
   t.diagnostic(`mean (red - green) per view: colorVariation 0 ${off.hues.map((h) => h.toFixed(1)).join(' ')} (spread ${off.sd.toFixed(2)}); ` +
     `1 ${on.hues.map((h) => h.toFixed(1)).join(' ')} (spread ${on.sd.toFixed(2)})`);
-  assert.ok(on.sd > off.sd * 1.8, `colorVariation 0 spread ${off.sd.toFixed(2)}, 1 ${on.sd.toFixed(2)}`);
+  bound('spread of the mean hue per view: colorVariation 1, against 0', on.sd, '>', off.sd * 1.8,
+    `colorVariation 0 spread ${off.sd.toFixed(2)}`);
 });
 
 test('wildflowers add hues no grass has', async (t) => {
@@ -111,7 +113,8 @@ test('wildflowers add hues no grass has', async (t) => {
   const none = count(await shot({ flowers: 0 }, DOWN), NEAR, flower);
   const some = count(await shot({ flowers: 1 }, DOWN), NEAR, flower);
   t.diagnostic(`flower-coloured pixels: flowers 0 ${none.n}, 1 ${some.n}`);
-  assert.ok(some.n >= 30 && some.n > 5 * none.n + 10, `flowers 0: ${none.n} px, 1: ${some.n} px`);
+  bound('flower-coloured pixels with flowers 1', some.n, '>=', 30);
+  bound('flower-coloured pixels with flowers 1, against flowers 0', some.n, '>', 5 * none.n + 10, `flowers 0: ${none.n} px`);
 });
 
 test('back-lit blades glow: the sun behind the blades keeps them bright', async (t) => {
@@ -133,8 +136,9 @@ test('back-lit blades glow: the sun behind the blades keeps them bright', async 
   // Seen from their shaded side, opaque blades keep only the sky's light: with the transmitted term
   // removed from lighting.frag, back-lit measured 0.93x front-lit here (51.9 vs 55.8, at an earlier
   // tuning of the look that gave 1.18x with it); with it, now 1.26x (79.3 vs 63.1).
-  assert.ok(back.n > 500 && front.n > 500, 'grass in view both ways');
-  assert.ok(back.mean > 1.08 * front.mean, `back-lit ${back.mean.toFixed(1)} vs front-lit ${front.mean.toFixed(1)}`);
+  bound('grass pixels in view, back-lit', back.n, '>', 500);
+  bound('grass pixels in view, front-lit', front.n, '>', 500);
+  bound('grass luma back-lit, against front-lit', back.mean, '>', 1.08 * front.mean, `front-lit ${front.mean.toFixed(1)}`);
 });
 
 test('the blades\' shadows show in the near grass at the default view', async (t) => {
@@ -146,7 +150,7 @@ test('the blades\' shadows show in the near grass at the default view', async (t
   };
   const d = compare(crop(on), crop(off)).meanAbs;
   t.diagnostic(`near grass, shadows on vs off: mean difference ${d.toFixed(2)} of 255`);
-  assert.ok(d >= 3, `shadows on vs off differ by ${d.toFixed(2)} of 255 over the near grass`);
+  bound('near grass, shadows on against off: mean difference', d, '>=', 3);
 });
 
 test('contact shadows darken the near grass the shadow map is too coarse for', async (t) => {
@@ -159,13 +163,14 @@ test('contact shadows darken the near grass the shadow map is too coarse for', a
   const mean = (img) => { let s = 0; for (let i = 0; i < img.data.length; i += 4) s += luma(img.data[i], img.data[i + 1], img.data[i + 2]); return s / (img.data.length / 4); };
   const d = compare(on, off).meanAbs;
   t.diagnostic(`near grass, contactShadows on vs off: mean difference ${d.toFixed(2)} of 255, luma ${mean(off).toFixed(1)} -> ${mean(on).toFixed(1)}`);
-  assert.ok(d >= 1.5 && mean(on) < mean(off) - 1, `contact shadows: difference ${d.toFixed(2)}, luma ${mean(off).toFixed(1)} -> ${mean(on).toFixed(1)}`);
+  bound('near grass, contactShadows on against off: mean difference', d, '>=', 1.5);
+  bound('near grass luma, contactShadows on against off', mean(on), '<', mean(off) - 1, `off ${mean(off).toFixed(1)}`);
 });
 
 test('no highlight blows out: at most 0.2 % near-white pixels in the near grass', async (t) => {
   const img = await shot({});
   const white = count(img, NEAR, (r, g, b) => Math.min(r, g, b) >= 215);
   t.diagnostic(`near-white: ${(white.fraction * 100).toFixed(3)} % (${white.n} px)`);
-  assert.ok(white.fraction <= 0.002, `${(white.fraction * 100).toFixed(3)} % near-white pixels`);
+  bound('near grass: share of near-white pixels', white.fraction, '<=', 0.002, `${white.n} px`);
   assert.deepEqual(p.messages, []);
 });

@@ -8,6 +8,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { useBrowser, openPage, capture, WEB_DIR } from '../lib/harness.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -49,7 +50,7 @@ test('the controls overlay lists the controls, starts walking on click and comes
       new MouseEvent('mousemove', { movementX: 100, movementY: 0, bubbles: true })));
     await page.evaluate(() => window.grass.frames(2));
     const yaw1 = (await page.evaluate(() => window.grass.camera())).yaw;
-    assert.ok(Math.abs(yaw1 - yaw0) > 5, `mouse look turned the camera: ${yaw0} -> ${yaw1}`);
+    bound('mouse look: camera turn (degrees)', Math.abs(yaw1 - yaw0), '>', 5, `yaw ${yaw0} -> ${yaw1}`);
     // Esc (the browser) or F releases the lock: the overlay is back.
     await page.evaluate(() => document.exitPointerLock());
     await page.waitForFunction(() => !document.getElementById('controls').hidden, null, { timeout: 10000 });
@@ -75,13 +76,13 @@ test('arrow keys walk, and movement follows physical keys (AZERTY Z is KeyW)', a
   try {
     const { page } = p;
     const arrows = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'ArrowUp', key: 'ArrowUp' })));
-    assert.ok(arrows > 0.05, `ArrowUp walked ${arrows} m`);
+    bound('ArrowUp: walked (m)', arrows, '>', 0.05);
     // On an AZERTY keyboard the key at W's place types 'z' but reports code KeyW.
     const azerty = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'KeyW', key: 'z' })));
-    assert.ok(azerty > 0.05, `AZERTY Z walked ${azerty} m`);
+    bound('AZERTY Z (code KeyW): walked (m)', azerty, '>', 0.05);
     // A key that only types 'w' somewhere else (code KeyZ) does not walk.
     const other = await walk(page, () => window.dispatchEvent(new KeyboardEvent('keydown', { code: 'KeyZ', key: 'w' })));
-    assert.ok(other < 1e-3, `code KeyZ did not walk (${other} m)`);
+    bound('code KeyZ: walked (m), none', other, '<', 1e-3);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -155,12 +156,13 @@ test('Copy link puts the changed settings and the camera in a URL that opens the
     // Opened by another visitor (a page with its own storage).
     p2 = await openPage(env.browser, link + '&probe=false&time=2', { width: 320, height: 180 });  // time: the same instant of the (still) clock
     const cameraB = await p2.page.evaluate(() => window.grass.camera());
-    for (const k of ['x', 'y', 'z', 'yaw', 'pitch']) assert.ok(Math.abs(cameraA[k] - cameraB[k]) < 0.01, `camera ${k}`);
+    for (const k of ['x', 'y', 'z', 'yaw', 'pitch'])
+      bound(`copied link: camera ${k} difference`, Math.abs(cameraA[k] - cameraB[k]), '<', 0.01, `${cameraA[k]} vs ${cameraB[k]}`);
     const s = await p2.page.evaluate(() => window.grass.settings());
     assert.equal(s.lightYaw, 70);
     const reopened = await capture(p2.page);
     const d = compare(original, reopened);
-    assert.ok(d.meanAbs < 1.5, `the link shows the same view: mean difference ${d.meanAbs.toFixed(2)}`);
+    bound('copied link: mean difference from the original view', d.meanAbs, '<', 1.5, JSON.stringify(d));
     assert.deepEqual(p.messages, []);
     assert.deepEqual(p2.messages, []);
   } finally {
@@ -180,13 +182,14 @@ test('the screenshot button downloads a PNG of the scene without the panel', asy
     assert.equal(png.width, 640);
     assert.equal(png.height, 400);
     const shot = { width: png.width, height: png.height, data: png.data };
-    assert.ok(lumaStdDev(shot) > 10, 'not blank');
+    bound('screenshot: luma standard deviation (not blank)', lumaStdDev(shot), '>', 10);
     const scene = await capture(page, { ui: false });
     const withUi = await capture(page, { ui: true });
     const toScene = compare(shot, scene);
     const toUi = compare(shot, withUi);
-    assert.ok(toScene.meanAbs < 2, `matches the scene (mean diff ${toScene.meanAbs.toFixed(2)})`);
-    assert.ok(toUi.meanAbs > toScene.meanAbs + 2, `and not the picture with the panel (${toUi.meanAbs.toFixed(2)})`);
+    bound('screenshot: mean difference from the scene', toScene.meanAbs, '<', 2);
+    bound('screenshot: mean difference from the picture with the panel', toUi.meanAbs, '>', toScene.meanAbs + 2,
+          `from the scene ${toScene.meanAbs.toFixed(2)}`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -203,7 +206,8 @@ test('the start-up probe picks a quality level, unless the URL or stored setting
     const r = await p.page.evaluate(() => window.grass.probed);
     assert.equal(r.ran, true, JSON.stringify(r));
     // At least one frame: on a slow (or busy) machine a level's frames may take seconds each.
-    assert.ok(r.frames >= 1 && r.medianMs > 0, JSON.stringify(r));
+    bound('probe: frames measured', r.frames, '>=', 1, JSON.stringify(r));
+    bound('probe: median frame time (ms)', r.medianMs, '>', 0, JSON.stringify(r));
     const s = await p.page.evaluate(() => window.grass.settings());
     const d = await p.page.evaluate(() => window.grass.defaults());
     const names = (await p.page.evaluate(() => window.grass.qualityLevels())).map((l) => l.name);
@@ -215,10 +219,12 @@ test('the start-up probe picks a quality level, unless the URL or stored setting
     assert.equal(r.tried[0].quality, 'high', JSON.stringify(r.tried));
     const chosen = names.indexOf(r.quality);
     if (r.tried[0].medianMs > 12) {
-      assert.ok(chosen < names.indexOf('high'), `slow frames (${r.tried[0].medianMs} ms) lower the level`);
+      bound('probe, slow frames: chosen level below high (index)', chosen, '<', names.indexOf('high'),
+            `slow frames (${r.tried[0].medianMs} ms) lower the level`);
       const last = r.tried[r.tried.length - 1];
       assert.equal(last.quality, r.quality);
-      assert.ok(last.medianMs <= 12 || chosen === 0, JSON.stringify(r.tried));
+      // Unless the lowest level was reached, the level chosen fits 12 ms.
+      if (chosen !== 0) bound('probe, slow frames: last level tried, median frame time (ms)', last.medianMs, '<=', 12, JSON.stringify(r.tried));
     } else if (r.tried[0].medianMs >= 6) {
       assert.equal(r.quality, 'high');
     }
@@ -301,7 +307,9 @@ test('the canvas follows the device pixel ratio, and the panel scales with it', 
     }
   }
   const ratio = widths[2] / widths[1];
-  assert.ok(ratio > 1.8 && ratio < 2.2, `panel ${widths[1]} px at DPR 1, ${widths[2]} px at DPR 2 (x${ratio.toFixed(2)})`);
+  const detail = `panel ${widths[1]} px at DPR 1, ${widths[2]} px at DPR 2`;
+  bound('panel width, DPR 2 over DPR 1 (low)', ratio, '>', 1.8, detail);
+  bound('panel width, DPR 2 over DPR 1 (high)', ratio, '<', 2.2, detail);
 });
 
 test('without WebGL2 the page says so instead of showing a blank canvas', async () => {

@@ -6,6 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
 const env = useBrowser();
@@ -38,6 +39,8 @@ test('the new passes draw the picture of the legacy passes (no panel)', async (t
       // terrain shadow map itself and the hills' shadows come from it.
       { antiAliasing: 'fxaa', bladeCount: 0, contactShadows: false, lightPitch: 7, lightYaw: 150 }];
     for (const c of cases) {
+      // The case's settings, for the bounds' labels: `antiAliasing=fxaa renderScale=0.5`.
+      const name = Object.entries(c).map(([k, v]) => `${k}=${v}`).join(' ');
       const taa = c.antiAliasing === 'taa';
       const o = taa ? { frames: 12, phase: 8 } : { frames: 2 };
       const settings = { renderScale: 1, lightType: 'sun', ...c };
@@ -45,21 +48,22 @@ test('the new passes draw the picture of the legacy passes (no panel)', async (t
       const now = await shot(p, { ...settings, legacyPasses: false }, o);
       const d = compare(legacy, now, 8);
       t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
-      assert.ok(lumaStdDev(now) > 10, `${JSON.stringify(c)}: not blank`);
+      bound(`${name}: luma standard deviation (not blank)`, lumaStdDev(now), '>', 10);
       if (taa) {
         // TAA's accumulation is not bit-for-bit repeatable here between two runs of the same path
         // (measured: about 2 mean |diff|), so the legacy picture must be as close as a second run.
         const again = compare(now, await shot(p, { ...settings, legacyPasses: false }, o), 8);
         t.diagnostic(`taa, the new path twice: mean |diff| ${again.meanAbs.toFixed(3)}`);
-        assert.ok(d.meanAbs < again.meanAbs * 1.5 + 0.2, `taa: mean |diff| ${d.meanAbs} against ${again.meanAbs} between two runs`);
+        bound(`${name}: mean difference from legacy, against two runs of the new path`, d.meanAbs, '<', again.meanAbs * 1.5 + 0.2,
+          `${again.meanAbs} between two runs`);
         continue;
       }
       // The same G-buffer, shaded with 4 shadow taps instead of 9 and searched by FXAA over 6 rounds
       // instead of 10: soft shadow edges and a few long edges move by a level or two (measured with
       // FXAA at scale 1: 0.21 mean, 0.63 % of the pixels over 8). A pass left out or drawn wrong
       // changes whole regions.
-      assert.ok(d.meanAbs < 0.6, `${JSON.stringify(c)}: mean |diff| ${d.meanAbs}`);
-      assert.ok(d.fractionOver < 0.02, `${JSON.stringify(c)}: ${d.fractionOver} of the pixels differ by more than 8`);
+      bound(`${name}: mean difference from legacy`, d.meanAbs, '<', 0.6);
+      bound(`${name}: share of pixels over 8 from legacy`, d.fractionOver, '<', 0.02);
     }
     assert.deepEqual(p.messages, []);
   } finally {
@@ -81,11 +85,11 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
     const d = compare(legacy, now, 24);
     t.diagnostic(`panel against the scene: ${(panel.fractionOver * 100).toFixed(1)} % of the pixels; ` +
       `cached against legacy: mean |diff| ${d.meanAbs.toFixed(3)}, ${(d.fractionOver * 100).toFixed(2)} % over 24`);
-    assert.ok(panel.fractionOver > 0.15, 'the capture with the panel shows the panel');
+    bound('panel: share of pixels over 24 from the scene alone', panel.fractionOver, '>', 0.15);
     // The readout's figures (frame time, its graph, GPU times) differ between any two frames; the
     // rest of the panel must match to the 8-bit rounding of compositing a premultiplied texture.
-    assert.ok(d.meanAbs < 2.5, `mean |diff| ${d.meanAbs}`);  // measured 0.36 to 1.2: the readout
-    assert.ok(d.fractionOver < 0.02, `${d.fractionOver} of the pixels differ by more than 24`);
+    bound('cached panel: mean difference from legacy', d.meanAbs, '<', 2.5);  // measured 0.36 to 1.2: the readout
+    bound('cached panel: share of pixels over 24 from legacy', d.fractionOver, '<', 0.02);
 
     // Redraws: the readout refreshes twice a second but at most every 8th frame, so over 8 frames
     // the panel is redrawn at most once per half second elapsed (plus one), and at most twice.
@@ -100,8 +104,8 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
       return { during: r1 - r0, ms: t1 - t0, afterChange: g.stats().uiRedraws - r1 };
     });
     t.diagnostic(`${r.during} redraws over 8 frames in ${r.ms.toFixed(0)} ms; ${r.afterChange} after a setting changed`);
-    assert.ok(r.during <= Math.min(Math.ceil(r.ms / 500) + 1, 2), JSON.stringify(r));
-    assert.ok(r.afterChange >= 1, 'a changed setting redraws the panel');
+    bound('open panel: redraws over 8 frames', r.during, '<=', Math.min(Math.ceil(r.ms / 500) + 1, 2), JSON.stringify(r));
+    bound('open panel: redraws after a setting changed', r.afterChange, '>=', 1);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -122,11 +126,11 @@ test('a folded panel is drawn once and then only composited', async () => {
       await g.frames(2);
       return { first: r0, during: r1 - r0, legacy: g.stats().uiRedraws - r1 };
     });
-    assert.ok(r.first >= 1, JSON.stringify(r));
-    assert.equal(r.during, 0, JSON.stringify(r));
-    assert.equal(r.legacy, 0, 'legacyPasses draws the panel straight into the window');
+    bound('folded panel: redraws before the 8 frames', r.first, '>=', 1, JSON.stringify(r));
+    bound('folded panel: redraws over 8 frames', r.during, '==', 0, JSON.stringify(r));
+    bound('folded panel: redraws in 2 frames of legacyPasses', r.legacy, '==', 0, 'legacyPasses draws the panel straight into the window');
     const img = await capture(p.page, { ui: true });
-    assert.ok(lumaStdDev(img) > 10);
+    bound('folded panel: luma standard deviation (not blank)', lumaStdDev(img), '>', 10);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

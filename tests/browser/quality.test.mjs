@@ -8,6 +8,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { launchBrowser, startServer, openPage, capture, engine, ROOT } from '../lib/harness.mjs';
 import { differsFraction, writePng } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const OUT = path.join(ROOT, 'build/test-output/quality');
 const skip = engine !== 'chromium' ? 'Chromium only: CPU throttling and frames without vsync' : false;
@@ -64,7 +65,8 @@ test('the probe picks a cheaper level on a slow machine than on a fast one', { s
     const fastIndex = levelIndex(fast.levels, fast.r.quality);
     console.log(`probe: slow (4x throttled) -> ${slow.r.quality} ${JSON.stringify(slow.r.tried)}; ` +
       `fast (probeFrameMs=4) -> ${fast.r.quality} ${JSON.stringify(fast.r.tried)}`);
-    assert.ok(fastIndex > slowIndex, `fast ${fast.r.quality} above slow ${slow.r.quality}`);
+    bound('probe: level index on a fast machine, against a slow one', fastIndex, '>', slowIndex,
+      `fast ${fast.r.quality} above slow ${slow.r.quality}`);
     assert.equal(fast.r.quality, 'ultra');
     assert.deepEqual(fast.p.messages, []);
   } finally {
@@ -94,8 +96,9 @@ test("the probe's choice covers the near ground nearly as densely as a million b
     console.log(`probe chose ${r.quality} (${s.bladeCount} blades, scale ${st.renderScale}, median ${r.medianMs} ms, ` +
       `tried ${JSON.stringify(r.tried)}): near ground covered ${(a * 100).toFixed(1)} % vs ${(b * 100).toFixed(1)} % ` +
       `with 1,000,000 blades: ratio ${(a / b).toFixed(3)}`);
-    assert.ok(b > 0.3, `a million blades cover the near ground (${b})`);
-    assert.ok(a >= 0.8 * b, `the probe's choice covers ${(a / b * 100).toFixed(1)} % as much as 1,000,000 blades`);
+    bound('near-ground cover with a million blades', b, '>', 0.3);
+    bound("near-ground cover with the probe's choice, against a million blades", a, '>=', 0.8 * b,
+      `${r.quality}, ${s.bladeCount} blades: ${(a / b * 100).toFixed(1)} % as much as 1,000,000 blades`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -148,7 +151,7 @@ test('renderScale=auto converges to the target frame time and holds it without o
         `(frames ${[0.1, 0.5, 0.9, 1].map((q) => [...r.times].sort((a, b) => a - b)[Math.min(r.times.length - 1, Math.floor(q * r.times.length))].toFixed(0)).join('/')} ms at 10/50/90/100 %); ` +
         `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding`);
       assert.equal(r.s1.autoScale, true);
-      assert.ok(r.s1.autoScaleChanges - r.s0.autoScaleChanges <= 3, 'few scale changes once converged');
+      bound('auto scale: scale changes once converged', r.s1.autoScaleChanges - r.s0.autoScaleChanges, '<=', 3);
       // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
       // the frame time may not (measured once here: 685 ms at scale 1, 1308 ms at 0.25): then only
       // the absence of oscillation is checked, and the unit tests (AutoScaleTest) hold the rest.
@@ -156,9 +159,10 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // band (15 %) around the target, the geometric mean: top / target = sqrt(top / bottom) > 1.15
       // needs bottom < 0.756 top; 0.7 leaves a margin.
       if (range.bottom < 0.7 * range.top) {
-        assert.ok(r.s1.renderScale > range.level.minAutoScale && r.s1.renderScale < range.level.renderScale,
-          `between the ends of the range (${r.s1.renderScale})`);
-        assert.ok(within >= 0.6, `${(within * 100).toFixed(0)} % of the frames within 20 % of ${targetMs.toFixed(1)} ms`);
+        bound('auto scale: converged scale (low)', r.s1.renderScale, '>', range.level.minAutoScale);
+        bound('auto scale: converged scale (high)', r.s1.renderScale, '<', range.level.renderScale);
+        bound('auto scale: share of frames within 20 % of the target', within, '>=', 0.6,
+          `target ${targetMs.toFixed(1)} ms`);
       } else {
         t.diagnostic(`frame time does not follow the scale here (${range.top.toFixed(0)} ms at the top, ` +
           `${range.bottom.toFixed(0)} ms at the bottom): convergence not checked`);
@@ -187,15 +191,16 @@ test('renderScale=auto converges to the target frame time and holds it without o
       console.log(`auto scale out of reach (target ${(range.bottom * 0.5).toFixed(1)} ms): scale ${out.s.renderScale}, ` +
         `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes; ` +
         `the floor's frame then ${out.floor.toFixed(1)} ms`);
-      assert.ok(out.s.autoScaleGoalMs > range.bottom * 0.5, 'the goal is raised past the target');
-      assert.ok(out.s.renderScale > 1.05 * range.level.minAutoScale, `off the floor (${out.s.renderScale})`);
+      bound('auto scale out of reach: goal (ms), against the target', out.s.autoScaleGoalMs, '>', range.bottom * 0.5);
+      bound('auto scale out of reach: scale, against the floor', out.s.renderScale, '>', 1.05 * range.level.minAutoScale);
       // Against the floor's frame measured right after it (the machine's speed drifts: seen, a floor
       // of 90.6 ms measured minutes before and a median of 141.5 ms, slower than the top's own
       // 115.8 ms). Only where the frame clearly follows the scale (as for convergence above): where
       // the floor's frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the
       // floor's and the bound measures nothing.
       if (range.bottom < 0.7 * range.top)
-        assert.ok(out.median < 1.4 * out.floor, `${out.median.toFixed(1)} ms: near the floor's ${out.floor.toFixed(1)} ms`);
+        bound("auto scale out of reach: median frame (ms), against the floor's", out.median, '<', 1.4 * out.floor,
+          `the floor's frame ${out.floor.toFixed(1)} ms`);
       else
         t.diagnostic(`the frame at the floor is ${(range.bottom / range.top).toFixed(2)} of the top's: the out-of-reach frame time is not checked`);
       // Fixed numbers still fix the scale.

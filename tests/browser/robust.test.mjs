@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture, caps } from '../lib/harness.mjs';
 import { compare, lumaStdDev, greenFraction } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -50,21 +51,26 @@ test('hostile URL parameters are clamped or ignored with at most one warning eac
       if (!(name in d)) continue;
       assert.deepEqual(s[name], expected === undefined ? d[name] : expected, `${name} after a bad value`);
     }
-    assert.ok(p.messages.length <= BAD_URL.length, `${p.messages.length} warnings for ${BAD_URL.length} bad values`);
+    bound('hostile URL: warnings, at most one per bad value', p.messages.length, '<=', BAD_URL.length,
+          `${BAD_URL.length} bad values`);
     assert.ok(p.messages.every((m) => m.startsWith('warning:')), p.messages.filter((m) => !m.startsWith('warning:')).join('\n'));
     for (const name of ['bladeCount', 'lightPitch', 'lightColor', 'shadows', 'windSpeed', 'noSuchSetting', 'lightType']) {
       const n = p.messages.filter((m) => m.includes(`'${name}'`)).length;
-      assert.ok(n >= 1 && n <= 2, `${name}: ${n} warnings`);  // bladeCount appears twice in the list
+      // bladeCount appears twice in the list
+      bound(`hostile URL: warnings for ${name} (low)`, n, '>=', 1);
+      bound(`hostile URL: warnings for ${name} (high)`, n, '<=', 2);
     }
-    for (const m of p.messages) assert.ok(m.length < 400, `warnings stay short: ${m.length} chars`);
-    assert.equal(p.messages.filter((m) => m.includes('camera')).length, 2);
-    assert.equal(p.messages.filter((m) => m.includes('time')).length, 1);
+    // Warnings stay short: every one under 400 characters, so the longest is.
+    const longest = p.messages.reduce((a, m) => (m.length > a.length ? m : a), '');
+    bound('hostile URL: longest warning (chars)', longest.length, '<', 400, longest.slice(0, 120));
+    bound('hostile URL: warnings for camera', p.messages.filter((m) => m.includes('camera')).length, '==', 2);
+    bound('hostile URL: warnings for time', p.messages.filter((m) => m.includes('time')).length, '==', 1);
     await page.evaluate(() => window.grass.frames(2));
     // lightIntensity -5 was clamped to 0: no sunlight, a dark sky and meadow. With light again the
     // page draws its scene.
     await page.evaluate(async () => { window.grass.set({ lightIntensity: 3.2 }); await window.grass.frames(2); });
     const img = await capture(page);
-    assert.ok(lumaStdDev(img) > 10, 'still renders');
+    bound('hostile URL: luma standard deviation (still renders)', lumaStdDev(img), '>', 10);
     assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), []);
   } finally {
     await p.close();
@@ -88,8 +94,9 @@ test('stored settings: bad values are judged like URL values, a record that does
     for (const k of ['lightPitch', 'bladeCount', 'shadows', 'windSpeed', 'skyColor', 'seed']) assert.deepEqual(s[k], d[k], k);
     assert.equal(s.lightIntensity, 20, 'clamped');
     assert.equal(s.lightColor, '#00ff00', 'the good value is kept');
-    assert.ok(p.messages.length >= 7 && p.messages.length <= 8, p.messages.join('\n'));
-    assert.ok(lumaStdDev(await capture(p.page)) > 10);
+    bound('bad stored values: warnings (low)', p.messages.length, '>=', 7, p.messages.join('\n'));
+    bound('bad stored values: warnings (high)', p.messages.length, '<=', 8, p.messages.join('\n'));
+    bound('bad stored values: luma standard deviation (not blank)', lumaStdDev(await capture(p.page)), '>', 10);
   } finally {
     await p.close();
   }
@@ -99,12 +106,12 @@ test('stored settings: bad values are judged like URL values, a record that does
       init: (rec) => localStorage.setItem('grass-renderer.settings', rec), initArg: record,
     });
     try {
-      assert.equal(p.messages.length, 1, `${record}: ${p.messages.join('\n')}`);
+      bound(`stored record ${record}: warnings`, p.messages.length, '==', 1, p.messages.join('\n'));
       assert.match(p.messages[0], /discarded the stored settings/);
       const s = await p.page.evaluate(() => window.grass.settings());
       assert.equal(s.lightPitch, (await p.page.evaluate(() => window.grass.defaults())).lightPitch);
       assert.equal(await p.page.evaluate(() => localStorage.getItem('grass-renderer.settings')), null, 'removed');
-      assert.ok(lumaStdDev(await capture(p.page)) > 10);
+      bound(`stored record ${record}: luma standard deviation (not blank)`, lumaStdDev(await capture(p.page)), '>', 10);
     } finally {
       await p.close();
     }
@@ -119,7 +126,7 @@ test('far too many blades are clamped; reference mode past its memory budget say
     assert.equal(s.bladeCount, 16777216);
     await page.evaluate(() => window.grass.frames(2));
     assert.equal((await page.evaluate(() => window.grass.stats())).bladeCount, 16777216);
-    assert.ok(greenFraction(await capture(page)) > 0.2, '16.7 M blades drawn');
+    bound('16.7 M blades: green share (drawn)', greenFraction(await capture(page)), '>', 0.2);
 
     s = await page.evaluate(() => window.grass.set({ reference: true }));
     await page.evaluate(() => window.grass.frames(2));
@@ -128,14 +135,14 @@ test('far too many blades are clamped; reference mode past its memory budget say
     await page.waitForFunction(() => !document.getElementById('notice').hidden, null, { timeout: 30000 });
     assert.match(await page.textContent('#notice'), /reference mode holds at most/);
     const img = await capture(page);
-    assert.ok(lumaStdDev(img) > 10, 'terrain and sky still drawn');
+    bound('reference past its budget: luma standard deviation (terrain and sky still drawn)', lumaStdDev(img), '>', 10);
     // Back within limits: the message goes away, the grass comes back.
     await page.evaluate(() => window.grass.set({ bladeCount: 200000 }));
     await page.evaluate(() => window.grass.frames(2));
     assert.equal((await page.evaluate(() => window.grass.stats())).error, null);
     // Measured 0.085 here with the meadow's look (olive and straw blades are not all
     // green-dominant pixels); bare ground 0.000.
-    assert.ok(greenFraction(await capture(page)) > 0.04);
+    bound('reference back within its budget: green share', greenFraction(await capture(page)), '>', 0.04);
     assert.ok(p.messages.every((m) => /reference mode holds at most|clamped/.test(m)), p.messages.join('\n'));
   } finally {
     await p.close();
@@ -173,12 +180,12 @@ test('a GPU allocation that fails leaves the page running with a message', async
     const stats = await page.evaluate(() => window.grass.stats());
     assert.match(stats.error, /the GPU could not allocate 57 MiB for 3000000 reference grass blades/);
     await page.waitForFunction(() => !document.getElementById('notice').hidden, null, { timeout: 30000 });
-    assert.ok(lumaStdDev(await capture(page)) > 10, 'not a blank canvas');
+    bound('failed GPU allocation: luma standard deviation (not blank)', lumaStdDev(await capture(page)), '>', 10);
     await page.evaluate(() => window.grass.set({ bladeCount: 100000 }));
     await page.evaluate(() => window.grass.frames(2));
     assert.equal((await page.evaluate(() => window.grass.stats())).error, null, 'recovers with a count that fits');
     // Measured 0.050 with the meadow's look; bare ground 0.000.
-    assert.ok(greenFraction(await capture(page)) > 0.025);
+    bound('failed GPU allocation, recovered: green share', greenFraction(await capture(page)), '>', 0.025);
   } finally {
     await p.close();
   }
@@ -201,8 +208,9 @@ test('a lost WebGL context is restored and draws the same scene again', async ()
     await page.evaluate(() => window.grass.frames(3));
     const after = await capture(page, { ui: true });
     const d = compare(before, after);
-    assert.ok(d.meanAbs < 1 && d.fractionOver < 0.01, `same picture after the restore: ${JSON.stringify(d)}`);
-    assert.ok(greenFraction(after) > 0.1, 'grass is back');
+    bound('lost context restored: mean difference from before', d.meanAbs, '<', 1, JSON.stringify(d));
+    bound('lost context restored: share of pixels that differ', d.fractionOver, '<', 0.01, JSON.stringify(d));
+    bound('lost context restored: green share (grass is back)', greenFraction(after), '>', 0.1);
     assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), []);
     assert.deepEqual(p.messages, []);
   } finally {
@@ -221,7 +229,7 @@ test('tiny, huge and odd window sizes: no GL error, no console error', async () 
       assert.deepEqual(size, [w, h], `canvas follows ${w}x${h}`);
       assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), [], `GL errors at ${w}x${h}`);
     }
-    assert.ok(lumaStdDev(await capture(page)) > 10);
+    bound('odd window sizes: luma standard deviation (not blank)', lumaStdDev(await capture(page)), '>', 10);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -239,9 +247,9 @@ test('a hidden or frozen tab: coming back does not jump or break anything', {
     await p.background(1500);
     await page.evaluate(() => window.grass.frames(3));
     const cam1 = await page.evaluate(() => window.grass.camera());
-    assert.ok(Math.hypot(cam1.x - cam0.x, cam1.z - cam0.z) < 1e-3, 'the camera did not move');
+    bound('hidden tab: camera moved (m)', Math.hypot(cam1.x - cam0.x, cam1.z - cam0.z), '<', 1e-3);
     assert.deepEqual(await page.evaluate(() => window.grass.glErrors()), []);
-    assert.ok(lumaStdDev(await capture(page)) > 10);
+    bound('hidden tab: luma standard deviation (not blank)', lumaStdDev(await capture(page)), '>', 10);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -272,8 +280,9 @@ test('settings changed every frame for 300 frames: no GL error, and the heap doe
     assert.deepEqual(result.errors, []);
     const [a, b] = result.samples;
     const growth = b.usedBytes - a.usedBytes;
-    assert.ok(growth < 256 * 1024, `malloc'd bytes grew by ${growth} between frame 100 and 300 (${a.usedBytes} -> ${b.usedBytes})`);
-    assert.equal(b.heapBytes, a.heapBytes, 'the wasm heap did not grow');
+    bound('settings every frame: malloc\'d bytes grown, frame 100 to 300', growth, '<', 256 * 1024,
+          `${a.usedBytes} -> ${b.usedBytes}`);
+    bound('settings every frame: wasm heap bytes at frame 300 (did not grow)', b.heapBytes, '==', a.heapBytes);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

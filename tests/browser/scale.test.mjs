@@ -4,6 +4,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { compare, differsFraction } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 let browser, server, p;
 before(async () => {
@@ -30,8 +31,9 @@ test('a blade-count change takes effect on the next frame', async () => {
   });
   assert.equal(r.before.bladeCount, 300000);
   assert.equal(r.after.bladeCount, 600000);
-  assert.equal(r.after.bytesPerBlade, 0);
-  assert.ok(r.after.bladesDrawn > r.before.bladesDrawn * 1.5, `${r.before.bladesDrawn} -> ${r.after.bladesDrawn} blades drawn`);
+  bound('bladeCount 600000: bytes per blade', r.after.bytesPerBlade, '==', 0);
+  bound('blades drawn the frame after 300000 -> 600000, against before', r.after.bladesDrawn, '>', r.before.bladesDrawn * 1.5,
+    `${r.before.bladesDrawn} -> ${r.after.bladesDrawn} blades drawn`);
   assert.deepEqual(p.messages, []);
 });
 
@@ -53,7 +55,7 @@ test('a slow camera move does not make blades pop', async (t) => {
   const optimized = await flicker(false);
   const reference = await flicker(true);  // no LOD and no thinning: only real parallax changes
   t.diagnostic(`optimized ${(optimized * 100).toFixed(3)} %, reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
-  assert.ok(optimized <= reference * 1.5 + 0.002,
+  bound('slow walk: share of pixels that jump a frame, optimized against reference', optimized, '<=', reference * 1.5 + 0.002,
     `optimized ${(optimized * 100).toFixed(3)} % vs reference ${(reference * 100).toFixed(3)} % of pixels jump per frame`);
   await p.page.evaluate(() => window.grass.set({ reference: false }));
 });
@@ -71,10 +73,12 @@ test('WEBGL_multi_draw batches the tile draws and draws the same picture; withou
   const multiStats = await p.page.evaluate(() => window.grass.stats());
   assert.equal(singleStats.multiDraw, false);
   assert.equal(multiStats.multiDraw, offered, 'multiDraw is used exactly where the browser offers the extension');
-  assert.equal(multiStats.instancesDrawn, singleStats.instancesDrawn);
-  if (offered) assert.ok(multiStats.drawCalls * 4 < singleStats.drawCalls, `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
-  else assert.equal(multiStats.drawCalls, singleStats.drawCalls, 'without the extension: the same per-tile draws');
-  assert.ok(compare(single, multi).meanAbs < 0.05, 'the same picture');
+  bound('multiDraw: instances drawn, against per-tile draws', multiStats.instancesDrawn, '==', singleStats.instancesDrawn);
+  if (offered) bound('multiDraw offered: draw calls x 4, against per-tile draws', multiStats.drawCalls * 4, '<', singleStats.drawCalls,
+    `${singleStats.drawCalls} draws -> ${multiStats.drawCalls}`);
+  else bound('multiDraw not offered: draw calls, against per-tile draws', multiStats.drawCalls, '==', singleStats.drawCalls,
+    'without the extension: the same per-tile draws');
+  bound('multiDraw: mean difference from per-tile draws', compare(single, multi).meanAbs, '<', 0.05);
   assert.deepEqual(p.messages, []);
 });
 
@@ -98,16 +102,17 @@ test('past the screen\'s cap more blades cost no more and cover as much', async 
   const row = (name, v) => `${name}: ${v.stats.instancesDrawn} instances, cover ${cover(v).toFixed(3)}, capture ${v.ms} ms`;
   t.diagnostic([row('1M', m1), row('4M', m4), row('16.7M', huge)].join('; '));
   assert.equal(huge.stats.bladeCount, 16777216);
-  assert.ok(huge.stats.instancesDrawn < m1.stats.instancesDrawn * 2,
+  bound('16.7 M blades: instances drawn, against 1 M', huge.stats.instancesDrawn, '<', m1.stats.instancesDrawn * 2,
     `16.7 M blades draw ${huge.stats.instancesDrawn} instances, 1 M ${m1.stats.instancesDrawn}`);
-  assert.ok(huge.stats.instancesDrawn < m4.stats.instancesDrawn * 1.3, 'past the cap the instances hardly grow');
+  bound('16.7 M blades: instances drawn, against 4 M', huge.stats.instancesDrawn, '<', m4.stats.instancesDrawn * 1.3,
+    `4 M ${m4.stats.instancesDrawn}`);
   // Measured at 320x180: 0.628 of the lower frame covered with 1 M, 0.601 with 4 M and 16.7 M (the
   // denser canopy hides more of the bright flowers and ground texture between the blades).
-  assert.ok(cover(huge) >= cover(m1) * 0.9, `cover ${cover(huge).toFixed(3)} vs ${cover(m1).toFixed(3)} with 1 M`);
-  assert.ok(cover(m1) > 0.5, 'the near ground is covered');
-  assert.ok(huge.ms < 15000, `a capture of the 16.7 M meadow took ${huge.ms} ms`);
+  bound('16.7 M blades: lower frame cover, against 1 M', cover(huge), '>=', cover(m1) * 0.9, `1 M ${cover(m1).toFixed(3)}`);
+  bound('1 M blades: lower frame cover', cover(m1), '>', 0.5);
+  bound('16.7 M blades: capture time (ms)', huge.ms, '<', 15000);
   await p.page.evaluate(() => window.grass.set({ bladeCount: 300000 }));
   // The one message expected: the clamp of the absurd count.
   assert.deepEqual(p.messages.filter((m) => !/'bladeCount': '1e12': out of range \[0, 16777216\], clamped to 16777216/.test(m)), []);
-  assert.equal(p.messages.length, 1, 'the clamp is reported once');
+  bound('absurd bladeCount: messages (the clamp, reported once)', p.messages.length, '==', 1);
 });

@@ -4,6 +4,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { meanColor, greenFraction, compare } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, HILL_SHADOW, cameraArg, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -29,10 +30,10 @@ test('bladeCount 0 shows bare ground where 200,000 blades cover it', async () =>
   const bare = greenFraction(await shot(), near);
   await set({ bladeCount: 200000 });
   const covered = greenFraction(await shot(), near);
-  assert.ok(bare < 0.03, `bare ground green fraction ${bare.toFixed(3)}`);
+  bound('bladeCount 0: near ground green share', bare, '<', 0.03);
   // Measured 0.20 (0.31 with the meadow's clumps, patches and contact shadows off: straw-coloured
   // blades of dry patches and shaded blades are not green-dominant pixels).
-  assert.ok(covered > 0.15, `grass green fraction ${covered.toFixed(3)}`);
+  bound('bladeCount 200000: near ground green share', covered, '>', 0.15);
   const stats = await p.page.evaluate(() => window.grass.stats());
   assert.equal(stats.bladeCount, 200000);
 });
@@ -46,7 +47,8 @@ test('shadows darken the slope behind the hill that shadows-off leaves lit', asy
   const shadowed = meanColor(await shot(), HILL_SHADOW.region).luma;
   // At a 7 degree sun the sky's indirect light is about as strong as the direct light on this
   // slope, so losing the direct part takes off 10-20 %.
-  assert.ok(shadowed < lit * 0.92 && lit - shadowed > 4, `shadowed ${shadowed.toFixed(1)} vs lit ${lit.toFixed(1)}`);
+  bound('hill shadow: slope luma shadowed, against lit', shadowed, '<', lit * 0.92, `lit ${lit.toFixed(1)}`);
+  bound('hill shadow: slope luma lit minus shadowed', lit - shadowed, '>', 4, `shadowed ${shadowed.toFixed(1)} vs lit ${lit.toFixed(1)}`);
 });
 
 test('ambientOcclusion 0 darkens the shaded areas', async () => {
@@ -55,7 +57,7 @@ test('ambientOcclusion 0 darkens the shaded areas', async () => {
   const withAo = meanColor(await shot(), HILL_SHADOW.region).luma;
   await set({ ambientOcclusion: 0 });
   const noAo = meanColor(await shot(), HILL_SHADOW.region).luma;
-  assert.ok(noAo < withAo * 0.8, `AO 0: ${noAo.toFixed(1)} vs AO 0.75: ${withAo.toFixed(1)}`);
+  bound('hill shadow: luma with AO 0, against AO 0.75', noAo, '<', withAo * 0.8, `AO 0.75: ${withAo.toFixed(1)}`);
   await p.page.evaluate(() => window.grass.reset());
 });
 
@@ -67,9 +69,9 @@ test('lightColor tints the lit ground', async () => {
   await set({ lightColor: '#ff3020' });
   const red = meanColor(await shot(), ground);
   // The sky's bluish indirect light stays, so the tint is partial.
-  assert.ok(red.r / red.b > (white.r / white.b) * 1.15, `r/b ${(white.r / white.b).toFixed(2)} -> ${(red.r / red.b).toFixed(2)}`);
-  assert.ok(red.r / red.g > (white.r / white.g) * 1.15, `r/g ${(white.r / white.g).toFixed(2)} -> ${(red.r / red.g).toFixed(2)}`);
-  assert.ok(red.g < white.g, 'less green light');
+  bound('red light: ground r/b, against white light', red.r / red.b, '>', (white.r / white.b) * 1.15, `white ${(white.r / white.b).toFixed(2)}`);
+  bound('red light: ground r/g, against white light', red.r / red.g, '>', (white.r / white.g) * 1.15, `white ${(white.r / white.g).toFixed(2)}`);
+  bound('red light: ground green, against white light', red.g, '<', white.g);
   // The sun above the air lights the sky too: back to white for the tests after this one.
   await set({ lightColor: '#ffffff' });
 });
@@ -80,8 +82,8 @@ test('skyColor changes the sky', async () => {
   const before = meanColor(await shot(), skyRegion);
   await set({ skyColor: '#ff8800' });
   const after = meanColor(await shot(), skyRegion);
-  assert.ok(before.b > before.r, 'default sky is blue');
-  assert.ok(after.r > after.b + 40, `orange sky r=${after.r.toFixed(0)} b=${after.b.toFixed(0)}`);
+  bound('default sky: blue, against red', before.b, '>', before.r);
+  bound('orange sky: red, against blue', after.r, '>', after.b + 40, `b=${after.b.toFixed(0)}`);
 });
 
 test('reset restores the defaults', async () => {
@@ -103,7 +105,7 @@ test('set clamps, ignores what does not parse, and reports it', async () => {
   assert.equal(s.bladeCount, 16777216);
   await set({ bladeCount: 20000 });
   const warnings = p.messages.slice(before);
-  assert.equal(warnings.length, 3, warnings.join('\n'));
+  bound('set with bad values: warnings', warnings.length, '==', 3, warnings.join('\n'));
   assert.ok(warnings.some((w) => /lightIntensity/.test(w)));
   p.messages.length = before;
   await set({ bladeCount: 20000 });
@@ -116,10 +118,10 @@ test('W walks the camera forward and its height follows the terrain', async () =
   await p.page.evaluate(() => window.grass.frames(20));
   await p.page.keyboard.up('KeyW');
   const end = await camera();
-  assert.ok(end.x - start.x > 0.3, `moved ${(end.x - start.x).toFixed(2)} m along +X`);
-  assert.ok(Math.abs(end.z - start.z) < 0.01, 'no sideways drift');
+  bound('W for 20 frames: metres walked along +X', end.x - start.x, '>', 0.3);
+  bound('W for 20 frames: sideways drift (m)', Math.abs(end.z - start.z), '<', 0.01);
   const ground = await p.page.evaluate(([x, z]) => window.grass.heightAt(x, z), [end.x, end.z]);
-  assert.ok(Math.abs(end.y - (ground + 1.65)) < 1e-3, `eye height ${end.y} over ground ${ground}`);
+  bound('after walking: eye height error (m)', Math.abs(end.y - (ground + 1.65)), '<', 1e-3, `eye height ${end.y} over ground ${ground}`);
   assert.notEqual(start.y, end.y, 'the height changed with the ground');
 });
 
@@ -131,13 +133,13 @@ test('wind changes the picture over time and freeze stops it', async () => {
   await p.page.evaluate(() => window.grass.freeze(2.0));
   const b = await shot();
   const c = await shot();
-  assert.ok(compare(a, b).meanAbs > 2, `wind moved the blades (mean diff ${compare(a, b).meanAbs.toFixed(2)})`);
-  assert.equal(compare(b, c).meanAbs, 0, 'frozen clock: identical frames');
+  bound('wind, clock 1 s to 2 s: mean difference', compare(a, b).meanAbs, '>', 2);
+  bound('frozen clock: mean difference between frames', compare(b, c).meanAbs, '==', 0);
   // Without wind, time changes nothing.
   await set({ windSpeed: 0 });
   const d = await shot();
   await p.page.evaluate(() => window.grass.freeze(5.0));
   const e = await shot();
-  assert.ok(compare(d, e).meanAbs < 0.01, 'no wind: still');
+  bound('no wind, clock moved: mean difference', compare(d, e).meanAbs, '<', 0.01);
   assert.deepEqual(p.messages, []);
 });

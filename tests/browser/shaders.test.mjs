@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, capture } from '../lib/harness.mjs';
 import { compare } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, cameraArg, query } from '../lib/scenes.mjs';
 
 const env = useBrowser();
@@ -33,14 +34,16 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(stats.eager.error, null);
   // The default frame: the atmosphere's four LUTs, trail, the blade cache's build, shadow terrain
   // + grass, G-buffer grass + terrain, lighting, the sky, FXAA, present; eager builds every variant (reference mode, point light, TAA, ...).
-  assert.ok(stats.lazy.programsCompiled >= 6 && stats.lazy.programsCompiled <= 16, `lazy: ${stats.lazy.programsCompiled}`);
+  bound('lazy: programs compiled for the default frame (low)', stats.lazy.programsCompiled, '>=', 6);
+  bound('lazy: programs compiled for the default frame (high)', stats.lazy.programsCompiled, '<=', 16);
   // Eager builds every variant the frame does not draw with (measured natively: 31 against 16).
-  assert.ok(stats.eager.programsCompiled >= stats.lazy.programsCompiled + 10,
+  bound('eager: programs compiled against lazy + 10', stats.eager.programsCompiled, '>=', stats.lazy.programsCompiled + 10,
     `eager ${stats.eager.programsCompiled} vs lazy ${stats.lazy.programsCompiled}`);
   // The same programs draw the same frame: any difference is a bug, not noise (same seed, camera,
   // frozen time, size); a few pixels' rounding at most.
   const d = compare(shots.lazy, shots.eager, 8);
-  assert.ok(d.meanAbs < 0.5 && d.fractionOver < 0.002, `lazy vs eager: ${JSON.stringify(d)}`);
+  bound('lazy against eager, mean difference', d.meanAbs, '<', 0.5, JSON.stringify(d));
+  bound('lazy against eager, share of pixels over 8', d.fractionOver, '<', 0.002, JSON.stringify(d));
 });
 
 test('a program first drawn with later is built then: switching to the point light and TAA', async () => {
@@ -50,7 +53,7 @@ test('a program first drawn with later is built then: switching to the point lig
     await p.page.evaluate(() => window.grass.set({ lightType: 'point', antiAliasing: 'taa' }));
     await p.page.evaluate(() => window.grass.frames(2));
     const s = await p.page.evaluate(() => window.grass.stats());
-    assert.ok(s.programsCompiled > before, `${before} -> ${s.programsCompiled}`);
+    bound('point light and TAA: programs compiled against before', s.programsCompiled, '>', before);
     assert.equal(s.error, null);
     assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
     assert.deepEqual(p.messages, []);
@@ -63,7 +66,7 @@ test('a shaders value that does not parse is ignored with one warning', async ()
   const p = await openPage(env.browser, url('&shaders=sometimes'), { width: GOLDEN.width, height: GOLDEN.height });
   try {
     assert.equal((await p.page.evaluate(() => window.grass.stats())).shaders, 'lazy');
-    assert.equal(p.messages.length, 1, p.messages.join('\n'));
+    bound('unparsed shaders value: console messages', p.messages.length, '==', 1, p.messages.join('\n'));
     assert.match(p.messages[0], /ignored shaders 'sometimes'/);
   } finally {
     await p.close();

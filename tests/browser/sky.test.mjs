@@ -7,6 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { meanColor as meanRgb } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { GOLDEN, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -86,8 +87,10 @@ test('the zenith at noon is blue and darker than the horizon', async () => {
   const zenith = meanColor(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: UP }), CENTRE);
   const horizon = meanColor(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: LEVEL }), { x0: 0, y0: 0.3, x1: 1, y1: 0.36 });
   const h = hue(zenith);
-  assert.ok(h >= 195 && h <= 235, `zenith hue ${h.toFixed(1)} (rgb ${zenith.map((v) => v.toFixed(0))}) is not blue (195-235)`);
-  assert.ok(luma(zenith) < luma(horizon) - 15, `zenith luma ${luma(zenith).toFixed(1)} not darker than the horizon's ${luma(horizon).toFixed(1)}`);
+  bound('noon zenith hue (low)', h, '>=', 195, `rgb ${zenith.map((v) => v.toFixed(0))}`);
+  bound('noon zenith hue (high)', h, '<=', 235, `rgb ${zenith.map((v) => v.toFixed(0))}`);
+  bound("noon zenith luma, against the horizon's", luma(zenith), '<', luma(horizon) - 15,
+    `horizon luma ${luma(horizon).toFixed(1)}`);
 });
 
 test('a low sun warms the light on the grass', async () => {
@@ -95,12 +98,14 @@ test('a low sun warms the light on the grass', async () => {
   // 3 degrees up, where the default's sun stands in azimuth.
   const low = meanColor(await shot({ timeOfDay: 12, cloudCover: 0, lightPitch: 3 }), NEAR);
   const ratio = (c) => c[0] / Math.max(c[2], 1);
-  assert.ok(ratio(low) >= 1.5 * ratio(noon),
-    `red over blue ${ratio(low).toFixed(2)} at a 3 degree sun against ${ratio(noon).toFixed(2)} at noon: not 1.5x warmer`);
+  bound('grass red over blue at a 3 degree sun, against noon', ratio(low), '>=', 1.5 * ratio(noon),
+    `${ratio(noon).toFixed(2)} at noon`);
 });
 
 test('every hour of the day gives a picture a person can read', async () => {
+  // Every hour is checked and logged; the failures are gathered and reported together at the end.
   const bad = [];
+  const check = (...args) => { try { bound(...args); } catch (e) { bad.push(e.message); } };
   for (let h = 0; h < 24; ++h) {
     const img = await shot({ timeOfDay: h });
     let sum = 0, clipped = 0;
@@ -110,7 +115,10 @@ test('every hour of the day gives a picture a person can read', async () => {
       if (img.data[i] >= 245 && img.data[i + 1] >= 245 && img.data[i + 2] >= 245) ++clipped;
     }
     const mean = sum / n;
-    if (!(mean >= 8 && mean <= 220) || clipped / n >= 0.01) bad.push(`${h}:00 mean luma ${mean.toFixed(1)}, ${(100 * clipped / n).toFixed(2)} % clipped`);
+    const detail = `${h}:00 mean luma ${mean.toFixed(1)}, ${(100 * clipped / n).toFixed(2)} % clipped`;
+    check(`${h}:00 mean luma (low)`, mean, '>=', 8, detail);
+    check(`${h}:00 mean luma (high)`, mean, '<=', 220, detail);
+    check(`${h}:00 share of clipped pixels`, clipped / n, '<', 0.01, detail);
   }
   assert.deepEqual(bad, []);
 });
@@ -132,16 +140,16 @@ test('at midnight the sky shows stars', async () => {
   const sky = { ...GOLDEN.camera, yaw: 200, pitch: 40 };
   const night = count(await shot({ timeOfDay: 0, cloudCover: 0 }, { camera: sky }));
   const day = count(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: sky }));
-  assert.ok(night >= 30, `${night} stars at midnight`);
-  assert.ok(day <= 2, `${day} star-like points at noon`);
+  bound('stars at midnight', night, '>=', 30);
+  bound('star-like points at noon', day, '<=', 2);
 });
 
 test('clouds change the sky and the ground, and their shadows move with the wind', async () => {
   const clear = await shot({ cloudCover: 0 });
   const cloudy = await shot({ cloudCover: 0.6 });
   const sky = { x0: 0, y0: 0, x1: 1, y1: 0.3 };
-  assert.ok(lumaDiff(clear, cloudy, sky) > 12, `the sky changed by ${lumaDiff(clear, cloudy, sky).toFixed(2)}`);
-  assert.ok(lumaDiff(clear, cloudy, NEAR) > 2, `the ground changed by ${lumaDiff(clear, cloudy, NEAR).toFixed(2)}`);
+  bound('clouds: sky luma difference', lumaDiff(clear, cloudy, sky), '>', 12);
+  bound('clouds: near ground luma difference', lumaDiff(clear, cloudy, NEAR), '>', 2);
   // No blades and no gusts: the ground changes in time only where cloud shadows cross it. The
   // layer's clouds are kilometres wide, so over the few hundred metres of ground in view a shadow
   // comes and goes as a whole: the ground's mean luma, every 20 s for 4 minutes of a wind of 8 m/s
@@ -156,9 +164,9 @@ test('clouds change the sky and the ground, and their shadows move with the wind
   };
   const swing = (v) => Math.max(...v) - Math.min(...v);
   const moving = await series({ cloudCover: 0.6, windSpeed: 8 });
-  assert.ok(swing(moving) > 20, `cloud shadows moved the ground's luma only between ${moving.map((v) => v.toFixed(1)).join(', ')}`);
+  bound("cloud shadows: swing of the ground's luma", swing(moving), '>', 20, moving.map((v) => v.toFixed(1)).join(', '));
   const calm = (await series({ cloudCover: 0, windSpeed: 0 })).map((v, i, a) => Math.abs(v - a[0]));
-  assert.ok(Math.max(...calm) < 0.05, `with no clouds and no wind the ground's luma changed by up to ${Math.max(...calm).toFixed(3)}`);
+  bound("no clouds, no wind: largest change of the ground's luma", Math.max(...calm), '<', 0.05);
 });
 
 test('gusts roll through the far meadow; without gustiness it stands still', async (t) => {
@@ -170,8 +178,9 @@ test('gusts roll through the far meadow; without gustiness it stands still', asy
   const gusty = await vary(1), calm = await vary(0);
   t.diagnostic(`far meadow change: gusty ${gusty.toFixed(3)}, calm ${calm.toFixed(3)}`);
   // Measured in Chromium: 11.0 against 0.12 (what is left is far blades swaying within a block).
-  assert.ok(gusty > 3, `gustiness 1: the far meadow's brightness changed by ${gusty.toFixed(2)}`);
-  assert.ok(calm < 0.4 && gusty > 10 * calm, `gustiness 0: the far meadow's brightness changed by ${calm.toFixed(2)} (gusty ${gusty.toFixed(2)})`);
+  bound("gustiness 1: far meadow's brightness change", gusty, '>', 3);
+  bound("gustiness 0: far meadow's brightness change", calm, '<', 0.4);
+  bound("gustiness 1: far meadow's brightness change, against gustiness 0", gusty, '>', 10 * calm, `calm ${calm.toFixed(2)}`);
 });
 
 test('far hills are lighter and bluer than near ones', async () => {
@@ -180,18 +189,23 @@ test('far hills are lighter and bluer than near ones', async () => {
   const far = meanColor(img, { x0: 0, y0: 0.40, x1: 1, y1: 0.43 });
   const near = meanColor(img, { x0: 0, y0: 0.52, x1: 1, y1: 0.56 });
   const blueness = (c) => c[2] / (c[0] + c[1] + c[2]);
-  assert.ok(luma(far) > luma(near) + 5, `far luma ${luma(far).toFixed(1)}, near ${luma(near).toFixed(1)}`);
-  assert.ok(blueness(far) > blueness(near) + 0.03, `far blue share ${blueness(far).toFixed(3)}, near ${blueness(near).toFixed(3)}`);
+  bound('far hills luma, against near', luma(far), '>', luma(near) + 5, `near ${luma(near).toFixed(1)}`);
+  bound('far hills blue share, against near', blueness(far), '>', blueness(near) + 0.03, `near ${blueness(near).toFixed(3)}`);
 });
 
 test('skyColor tints the sky: a red one gives a red zenith, a blue one a bluer one', async () => {
   const red = meanColor(await shot({ timeOfDay: 12, cloudCover: 0, skyColor: '#ff0000' }, { camera: UP }), CENTRE);
   const h = hue(red);
-  assert.ok((h <= 25 || h >= 340) && red[0] > 1.5 * Math.max(red[1], red[2]), `zenith ${red.map((v) => v.toFixed(0))} (hue ${h.toFixed(0)}) is not red`);
+  // h <= 25 || h >= 340 (h in [0, 360)): the hue turned 20 degrees on, within 45 of 0.
+  bound('red skyColor: zenith hue, turned 20 degrees on', (h + 20) % 360, '<=', 45,
+    `zenith ${red.map((v) => v.toFixed(0))}, hue ${h.toFixed(0)}`);
+  bound('red skyColor: zenith red, against green and blue', red[0], '>', 1.5 * Math.max(red[1], red[2]),
+    `zenith ${red.map((v) => v.toFixed(0))}`);
   const base = meanColor(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: UP }), CENTRE);
   const blue = meanColor(await shot({ timeOfDay: 12, cloudCover: 0, skyColor: '#0000ff' }, { camera: UP }), CENTRE);
   const share = (c) => c[2] / (c[0] + c[1] + c[2]);
-  assert.ok(share(blue) > share(base) + 0.08, `blue share ${share(blue).toFixed(3)} against the default's ${share(base).toFixed(3)}`);
+  bound("blue skyColor: zenith blue share, against the default's", share(blue), '>', share(base) + 0.08,
+    `default ${share(base).toFixed(3)}`);
 });
 
 test('the LUTs are redrawn when the sun moves, not every frame', async () => {
@@ -199,8 +213,8 @@ test('the LUTs are redrawn when the sun moves, not every frame', async () => {
   const before = (await stats()).sky;
   await p.page.evaluate(() => window.grass.frames(5));
   const still = (await stats()).sky;
-  assert.equal(still.skyLuts, before.skyLuts, 'the sky-view LUT was redrawn with the sun still');
-  assert.equal(still.airLuts, before.airLuts, 'the transmittance LUT was redrawn with the air unchanged');
+  bound('sky-view LUT draws with the sun still, against before', still.skyLuts, '==', before.skyLuts);
+  bound('transmittance LUT draws with the air unchanged, against before', still.airLuts, '==', before.airLuts);
   // The day passing (the clock running) moves the sun a little every frame.
   await p.page.evaluate(async () => {
     window.grass.freeze(null);
@@ -208,8 +222,9 @@ test('the LUTs are redrawn when the sun moves, not every frame', async () => {
     await window.grass.frames(5);
   });
   const moving = (await stats()).sky;
-  assert.ok(moving.skyLuts >= still.skyLuts + 3, `${moving.skyLuts - still.skyLuts} sky-view redraws in 5 frames of a passing day`);
-  assert.equal(moving.airLuts, still.airLuts);
+  bound('sky-view LUT draws in 5 frames of a passing day, against before', moving.skyLuts, '>=', still.skyLuts + 3,
+    `${moving.skyLuts - still.skyLuts} redraws`);
+  bound('transmittance LUT draws in a passing day, against before', moving.airLuts, '==', still.airLuts);
   assert.notEqual(moving.timeOfDay, 10, 'the clock did not move');
   await p.page.evaluate(() => window.grass.set({ daySpeed: 0 }));
 });
@@ -239,12 +254,17 @@ test('without float render targets the LUTs fall back to 8 bits: the same sky, n
     const eight = await shoot(q.page);
     t.diagnostic(`8-bit zenith ${eight.zenith.map((v) => v.toFixed(1))}, view luma ${eight.view.luma.toFixed(2)}; float ${full.zenith.map((v) => v.toFixed(1))}, ${full.view.luma.toFixed(2)}`);
     const h = hue(eight.zenith);
-    assert.ok(h >= 195 && h <= 235 && luma(eight.zenith) > 25, `8-bit zenith ${eight.zenith.map((v) => v.toFixed(0))}`);
+    const zenith = `8-bit zenith ${eight.zenith.map((v) => v.toFixed(0))}`;
+    bound('8-bit LUTs: zenith hue (low)', h, '>=', 195, zenith);
+    bound('8-bit LUTs: zenith hue (high)', h, '<=', 235, zenith);
+    bound('8-bit LUTs: zenith luma', luma(eight.zenith), '>', 25, zenith);
     // Measured in Chromium: the zenith within 0.2 per channel, the view's luma within 0.06 (1.35
     // when the ambient texel was stored unencoded).
     for (let i = 0; i < 3; ++i)
-      assert.ok(Math.abs(eight.zenith[i] - full.zenith[i]) < 4, `zenith ${eight.zenith} against ${full.zenith} with float targets`);
-    assert.ok(Math.abs(eight.view.luma - full.view.luma) < 0.6, `the view's luma ${eight.view.luma.toFixed(1)} against ${full.view.luma.toFixed(1)}`);
+      bound(`8-bit LUTs: zenith channel ${i}, difference from float targets`, Math.abs(eight.zenith[i] - full.zenith[i]), '<', 4,
+        `zenith ${eight.zenith} against ${full.zenith} with float targets`);
+    bound("8-bit LUTs: the view's luma, difference from float targets", Math.abs(eight.view.luma - full.view.luma), '<', 0.6,
+      `${eight.view.luma.toFixed(1)} against ${full.view.luma.toFixed(1)}`);
     assert.deepEqual(q.messages.filter((m) => m.startsWith('error')), []);
   } finally {
     await q.close();

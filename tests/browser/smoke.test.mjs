@@ -5,6 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { lumaStdDev, meanColor } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 let browser, server, sub;
 before(async () => {
@@ -31,12 +32,13 @@ test('page loads, gets WebGL2 and draws instanced grass with the panel', async (
 
     const scene = await capture(p.page, { ui: false });
     assert.equal(scene.width, 800);
-    assert.ok(lumaStdDev(scene) > 10, 'the frame has structure (not blank)');
+    bound('frame luma standard deviation (not blank)', lumaStdDev(scene), '>', 10);
     const withUi = await capture(p.page, { ui: true });
     // The panel sits in the top-left corner: dark, semi-opaque, so that corner changes.
     const a = meanColor(scene, { x0: 0.03, y0: 0.05, x1: 0.3, y1: 0.3 });
     const b = meanColor(withUi, { x0: 0.03, y0: 0.05, x1: 0.3, y1: 0.3 });
-    assert.ok(Math.abs(a.luma - b.luma) > 20, `panel visible: corner luma ${a.luma.toFixed(1)} -> ${b.luma.toFixed(1)}`);
+    bound('panel visible: corner luma change', Math.abs(a.luma - b.luma), '>', 20,
+          `corner luma ${a.luma.toFixed(1)} -> ${b.luma.toFixed(1)}`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -55,7 +57,7 @@ test('the page works from a sub-folder', async () => {
     const stats = await p.page.evaluate(() => window.grass.stats());
     assert.ok(stats.instancesDrawn > 0);
     const img = await capture(p.page);
-    assert.ok(lumaStdDev(img) > 10);
+    bound('sub-folder: frame luma standard deviation (not blank)', lumaStdDev(img), '>', 10);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();

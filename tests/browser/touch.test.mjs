@@ -9,6 +9,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, caps } from '../lib/harness.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -98,26 +99,32 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
       await p.touch('touchEnd', []);
       await page.waitForFunction(() => !document.pointerLockElement, null, { timeout: 5000 });
       await frames(page, 1);
-      assert.equal((await camera(page)).yaw, c1.yaw, 'the touch that ended the lock did not turn');
+      bound('yaw after the touch that ended the lock, against before', (await camera(page)).yaw, '==', c1.yaw);
     }
-    assert.ok(Math.abs(mouseTurn - 100 * sensitivity) < 0.5, `the mouse turned ${mouseTurn} deg for 100 px`);
-    assert.ok(touchTurn > 0, `a swipe to the right turns right (${touchTurn} deg)`);
-    assert.ok(Math.abs(touchTurn - mouseTurn) <= 0.15 * mouseTurn, `swipe ${touchTurn} deg, mouse ${mouseTurn} deg`);
-    assert.ok(Math.abs(c1.pitch - c0.pitch) < 0.01, 'a level swipe keeps the pitch');
+    bound('mouse drag of 100 px, turn off the sensitivity (deg)', Math.abs(mouseTurn - 100 * sensitivity), '<', 0.5,
+      `the mouse turned ${mouseTurn} deg for 100 px`);
+    bound('swipe to the right, turn (deg)', touchTurn, '>', 0);
+    bound('swipe turn off the mouse turn (deg)', Math.abs(touchTurn - mouseTurn), '<=', 0.15 * mouseTurn,
+      `swipe ${touchTurn} deg, mouse ${mouseTurn} deg`);
+    bound('level swipe, pitch change (deg)', Math.abs(c1.pitch - c0.pitch), '<', 0.01);
 
     // A thumb at half the radius walks at the documented speed, in the view's direction.
     const walk = await holdStick(p, 0.5, 2000);
-    assert.ok(walk.wallSeconds > 1.5, `frames for ${walk.wallSeconds} s`);
-    assert.ok(Math.abs(walk.walked - walk.expected) <= 0.3 * walk.expected,
+    bound('stick at half the radius, seconds of frames', walk.wallSeconds, '>', 1.5);
+    bound('stick at half the radius, metres off the documented speed', Math.abs(walk.walked - walk.expected), '<=', 0.3 * walk.expected,
       `walked ${walk.walked.toFixed(2)} m; the documented ${stickSpeed(0.5).toFixed(2)} m/s gives ${walk.expected.toFixed(2)} m`);
     const off = Math.abs(((walk.dir - walk.yaw[0] + 540) % 360) - 180);
-    assert.ok(off < 5, `walked ${walk.dir.toFixed(1)} deg, facing ${walk.yaw[0].toFixed(1)} deg`);
+    bound('stick at half the radius, direction off the view (deg)', off, '<', 5,
+      `walked ${walk.dir.toFixed(1)} deg, facing ${walk.yaw[0].toFixed(1)} deg`);
     // Pushed to the rim (and past it): a run.
     const run = await holdStick(p, 1.3, 1500);
-    assert.ok(Math.abs(run.walked - run.expected) <= 0.3 * run.expected,
+    bound('stick at the rim, metres off the documented speed', Math.abs(run.walked - run.expected), '<=', 0.3 * run.expected,
       `ran ${run.walked.toFixed(2)} m, expected ${run.expected.toFixed(2)} m`);
-    assert.ok(run.walked / run.expected > 0.7 && run.walked > 2 * walk.walked * (1.5 / 2),
-      `the rim runs: ${run.walked} m in 1.5 s against ${walk.walked} m in 2 s`);
+    // The rim runs.
+    bound('stick at the rim, metres run against the documented', run.walked / run.expected, '>', 0.7,
+      `${run.walked} m in 1.5 s, expected ${run.expected} m`);
+    bound('stick at the rim, metres run against the walk', run.walked, '>', 2 * walk.walked * (1.5 / 2),
+      `${run.walked} m in 1.5 s against ${walk.walked} m in 2 s`);
     // The stick shows where the thumb is while held, and goes when it lifts.
     assert.equal(await page.evaluate(() => document.getElementById('stick').hidden), true);
 
@@ -135,8 +142,8 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
     await p.touch('touchEnd', []);
     await frames(page, 2);
     c1 = await camera(page);
-    assert.ok(Math.hypot(c1.x - c0.x, c1.z - c0.z) > 0.2, `walked while looking: ${JSON.stringify([c0, c1])}`);
-    assert.ok(c1.yaw - c0.yaw < -4, `and turned left: ${c0.yaw} -> ${c1.yaw}`);
+    bound('two thumbs, metres walked while looking', Math.hypot(c1.x - c0.x, c1.z - c0.z), '>', 0.2, JSON.stringify([c0, c1]));
+    bound('two thumbs, yaw change turning left (deg)', c1.yaw - c0.yaw, '<', -4, `${c0.yaw} -> ${c1.yaw}`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
@@ -169,7 +176,9 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     let l = await layout(page);
     assert.equal(l.folded, true, 'folded on a phone');
     const button = item(l, 'Settings');
-    assert.ok(button && button.w >= 44 && button.h >= 40, `a finger-sized button: ${JSON.stringify(button)}`);
+    assert.ok(button, `a finger-sized button: ${JSON.stringify(button)}`);
+    bound('Settings button width (CSS px)', button.w, '>=', 44, JSON.stringify(button));
+    bound('Settings button height (CSS px)', button.h, '>=', 40, JSON.stringify(button));
     await tap(p, button.x + button.w / 2, button.y + button.h / 2);
     // The panel shows a frame after the tap that unfolds it (a new window is hidden for its first
     // frame), and a loaded engine may draw those frames late: wait for it, not for a frame count.
@@ -178,10 +187,12 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     l = await layout(page);
     assert.equal(l.folded, false, 'one tap opens it');
     const panel = l.windows.find((w) => w.name === 'Grass settings');
-    assert.ok(panel && panel.w <= 390, JSON.stringify(l.windows));
+    assert.ok(panel, JSON.stringify(l.windows));
+    bound('open panel width (CSS px)', panel.w, '<=', 390, JSON.stringify(l.windows));
     // Text and targets for fingers: a slider at least 30 CSS px tall.
     const pitch = item(l, 'Pitch');
-    assert.ok(pitch && pitch.h >= 30, JSON.stringify(pitch));
+    assert.ok(pitch, JSON.stringify(pitch));
+    bound('pitch slider height (CSS px)', pitch.h, '>=', 30, JSON.stringify(pitch));
     // The toolbar gives way to the open panel on a phone held upright, and nothing of the page's
     // overlays lies over it (the controls card, not yet dismissed on the emulated phone, included).
     assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'none');
@@ -201,8 +212,8 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     const high = (await page.evaluate(() => window.grass.settings())).lightPitch;
     // The slider spans -90..90 degrees: a quarter in is about -45 (less the grab's half width at
     // each end, within 8 % of the span), the right end 90.
-    assert.ok(Math.abs(low - -45) < 0.08 * 180, `the first touch set ${low} deg where it landed`);
-    assert.ok(high > 80, `dragging right raised the pitch to ${high} deg`);
+    bound('pitch slider, first touch off -45 deg (deg)', Math.abs(low - -45), '<', 0.08 * 180, `the first touch set ${low} deg`);
+    bound('pitch slider dragged right, pitch (deg)', high, '>', 80);
     // Stored at once: within a second, with no reload or page hide.
     await new Promise((r) => setTimeout(r, 1000));
     const stored = JSON.parse(await page.evaluate(() => localStorage.getItem('grass-renderer.settings')));
@@ -256,12 +267,12 @@ test('folded, the overlays cover at most a sixth of the phone; the card names th
     assert.ok(!text.includes('Click to walk') && !text.includes('WASD'), text);
     assert.equal(await page.evaluate(() => document.getElementById('controls').hidden), false);
     const first = await page.evaluate(coveredFraction);
-    assert.ok(first <= 1 / 6, `the overlays cover ${(100 * first).toFixed(1)} % of the screen`);
+    bound('upright: share of the screen under the overlays', first, '<=', 1 / 6);
     // Landscape too.
     await page.setViewportSize({ width: 844, height: 390 });
     await frames(page, 3);
     const wide = await page.evaluate(coveredFraction);
-    assert.ok(wide <= 1 / 6, `landscape: ${(100 * wide).toFixed(1)} %`);
+    bound('landscape: share of the screen under the overlays', wide, '<=', 1 / 6);
     // The first touch on the scene dismisses the card.
     await swipe(p, 1, 600, 200, 20, 0, 2);
     assert.equal(await page.evaluate(() => document.getElementById('controls').hidden), true);
@@ -292,7 +303,11 @@ test('swipes, a pinch and a double tap neither scroll nor zoom the page; rotatio
     await frames(page, 3);
     const view = await page.evaluate(() => ({ scale: window.visualViewport.scale, scrollX: window.scrollX, scrollY: window.scrollY,
       top: window.visualViewport.offsetTop, selection: String(window.getSelection()) }));
-    assert.deepEqual(view, { scale: 1, scrollX: 0, scrollY: 0, top: 0, selection: '' });
+    bound('after the gestures, page zoom', view.scale, '==', 1);
+    bound('after the gestures, page scrolled across (px)', view.scrollX, '==', 0);
+    bound('after the gestures, page scrolled down (px)', view.scrollY, '==', 0);
+    bound('after the gestures, visual viewport offset (px)', view.top, '==', 0);
+    assert.equal(view.selection, '');
 
     // Upright, then turned to landscape: the canvas is the viewport's size and its pixels the
     // size times the device pixel ratio (capped at 2), never stretched.

@@ -1,25 +1,44 @@
 // Trampling in the browser: walking through the meadow bends the blades along the path, they spring
-// back within a few seconds of wall time (the trail runs on the wall clock, so a frozen wind clock
-// does not stop it), and trampling=false bends nothing. Both grass modes.
+// back within a few seconds, and trampling=false bends nothing. Both grass modes.
+//
+// Nothing here depends on how fast the machine draws: the trail springs back on the animation clock,
+// and the test steps that clock by hand (frozen, then moved a fixed step before each frame), so every
+// run draws the same frames with the same trail in them. The wind is still and the sky clear, so the
+// only thing that moves in the picture is the trail. The sprung-back picture is compared with one of
+// the same place after standing there just as long with trampling on (the walker's own feet leave the
+// same dent in both).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { compare, greenFraction } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 import { query } from '../lib/scenes.mjs';
 
 let browser, server, p;
+let clock = 1;  // the frozen animation clock, seconds
 const set = (s) => p.page.evaluate((x) => window.grass.set(x), s);
 const camera = (c) => p.page.evaluate((x) => window.grass.camera(x), c);
-const frames = (n) => p.page.evaluate((k) => window.grass.frames(k), n);
 const shot = () => capture(p.page);
+// Draws `n` frames, the clock moved `dt` seconds before each.
+async function step(n, dt) {
+  clock = await p.page.evaluate(async ({ n, dt, t }) => {
+    for (let i = 0; i < n; ++i) {
+      t += dt;
+      window.grass.freeze(t);
+      await window.grass.frames(1);
+    }
+    return t;
+  }, { n, dt, t: clock });
+}
 
 before(async () => {
   browser = await launchBrowser();
   server = await startServer('/');
   // The default density (250,000 blades per 100 m square) on a 20 m square: reference mode then
   // draws a 20 m field of 10,000 blades, which is all the path needs, in a fraction of the time.
-  const settings = { seed: 1337, ui: false, bladeCount: 10000, terrainSize: 20, windSpeed: 0, shadowCascades: 1 };
-  p = await openPage(browser, `${server.url}?probe=false&${query(settings)}&time=1`, { width: 320, height: 180 });
+  const settings = { seed: 1337, ui: false, bladeCount: 10000, terrainSize: 20, windSpeed: 0, gustiness: 0,
+                     cloudCover: 0, shadowCascades: 1 };
+  p = await openPage(browser, `${server.url}?probe=false&${query(settings)}&time=${clock}`, { width: 320, height: 180 });
 });
 after(async () => {
   await p?.close();
@@ -27,8 +46,8 @@ after(async () => {
   await server?.close();
 });
 
-// Standing 2.5 m south of the path's end, looking north across it: the last metres of the path cross
-// the middle of the frame (the first ones may have sprung back already when frames are slow).
+// Standing 2.5 m south of the path's end, looking north across it: the path crosses the middle of
+// the frame.
 const VIEW = { x: 0, z: 2.5, yaw: 0, pitch: -35 };
 const band = (img) => {
   const x0 = Math.floor(img.width * 0.2), x1 = Math.floor(img.width * 0.8);
@@ -37,58 +56,54 @@ const band = (img) => {
   for (let y = y0; y < y1; ++y) img.data.copy(out, (y - y0) * w * 4, (y * img.width + x0) * 4, (y * img.width + x1) * 4);
   return { width: w, height: y1 - y0, data: out };
 };
-// A brisk walk from x = -2 to x = 0 along z = 0: 0.25 m a frame (the segments between frames are
-// stamped, so there are no gaps), then a jump back to the view (a jump stamps nothing on the way).
+// A walk from x = -2 to x = 0 along z = 0 at 4 m/s: 0.25 m a frame, 1/16 s of clock each (the
+// segments between frames are stamped, so there are no gaps), then a jump back to the view (a jump
+// stamps nothing on the way) and one more frame there.
 async function walkThePath() {
   for (let x = -2; x <= 0.001; x += 0.25) {
     await camera({ x, z: 0, yaw: 90, pitch: -30 });
-    await frames(1);
+    await step(1, 1 / 16);
   }
   await camera(VIEW);
+  await step(1, 1 / 16);
 }
-
-// Stands for 3 s of wall time and at least 20 frames (a frame counts for at most 0.25 s: on a slow
-// machine the trail springs back per frame); the wind clock stays frozen.
-async function standStill() {
-  const t0 = Date.now();
-  let n = 0;
-  while (Date.now() - t0 < 3000 || n < 20) { await frames(5); n += 5; }
-}
+// Stands 6 s of clock in 60 frames. The picture follows the clock, not the frames (30 frames of
+// 0.1 s and 60 of 0.05 s give the same picture); measured against the standing picture in Chromium:
+// mean difference 4.3 after 1 s, 1.6 after 2 s, 0.28 after 3 s (0.31 % of pixels), 0.053 after 4 s
+// and 0.0003 after 6 s (no pixel over the threshold).
+const standStill = () => step(60, 0.1);
 
 for (const reference of [false, true]) {
   const mode = reference ? 'reference' : 'optimized';
   test(`${mode}: the path bends, springs back in a few seconds, and trampling=false bends nothing`, async () => {
     await set({ reference, trampling: false });
     await camera(VIEW);
-    await frames(2);
+    await step(2, 0.1);
     const untouched = band(await shot());
 
     await walkThePath();
     const noTrail = band(await shot());
-    assert.equal(compare(untouched, noTrail).meanAbs, 0, 'trampling=false: the walk changed nothing');
+    // trampling=false: the walk must change nothing at all.
+    bound(`${mode}: trampling=false, mean difference after the walk`, compare(untouched, noTrail).meanAbs, '==', 0);
 
     await set({ trampling: true });
     await camera(VIEW);
-    // Standing at the view with trampling on: the blades at the walker's feet bend there too. The
-    // picture is taken once they have settled (as long as the spring back below), so that both
-    // sides of that comparison stand the same time; after 2 frames the feet's own trail was still
-    // moving and the comparison sat at its threshold (0.32 % of pixels against 0.3 % in one run).
     await standStill();
     const standing = band(await shot());
     await walkThePath();
     const trampled = band(await shot());
     const bent = compare(untouched, trampled);
-    // Blades 0.3-0.7 m tall, pushed flat within 0.6 m of the path, over the frame's width.
-    console.log(`${mode}: trampled path ${bent.meanAbs.toFixed(2)} mean, ${(bent.fractionOver * 100).toFixed(1)} %`);
-    assert.ok(bent.meanAbs > 1.5 && bent.fractionOver > 0.02,
-      `the path shows: mean difference ${bent.meanAbs.toFixed(2)}, ${(bent.fractionOver * 100).toFixed(1)} % of pixels`);
+    // Blades 0.3-0.7 m tall, pushed flat within 0.6 m of the path, over the frame's width: a path
+    // that does not bend reads 0 here (the walker's feet alone bend little of the band).
+    bound(`${mode}: trampled path, mean difference`, bent.meanAbs, '>', 1.5);
+    bound(`${mode}: trampled path, share of pixels changed`, bent.fractionOver, '>', 0.02);
 
-    // Stand at the view until the path has sprung back.
+    // Stand at the view until the path has sprung back: the same picture as before the walk. A
+    // trail that never springs back (or springs back 5x slower) keeps the trampled picture here.
     await standStill();
     const recovered = compare(standing, band(await shot()));
-    console.log(`${mode}: recovered ${recovered.meanAbs.toFixed(3)} mean, ${(recovered.fractionOver * 100).toFixed(3)} %`);
-    assert.ok(recovered.meanAbs < bent.meanAbs * 0.1 && recovered.fractionOver < 0.003,
-      `sprung back: mean difference ${recovered.meanAbs.toFixed(3)}, ${(recovered.fractionOver * 100).toFixed(2)} % of pixels`);
+    bound(`${mode}: sprung back, mean difference against standing`, recovered.meanAbs, '<', bent.meanAbs * 0.1);
+    bound(`${mode}: sprung back, share of pixels changed against standing`, recovered.fractionOver, '<', 0.003);
     assert.deepEqual(p.messages, []);
   });
 }
@@ -99,18 +114,19 @@ for (const reference of [false, true]) {
 test('trampling off after TAA still draws the grass, with no GL error', async () => {
   await set({ reference: false, trampling: true, antiAliasing: 'fxaa' });
   await camera(VIEW);
-  await frames(2);
+  await step(2, 0.1);
   await p.page.evaluate(() => window.grass.glErrors());
   const grass = greenFraction(await shot());
   await set({ antiAliasing: 'taa' });
-  await frames(2);
+  await step(2, 0.1);
   await set({ trampling: false });
-  await frames(2);
+  await step(2, 0.1);
   const after = greenFraction(await shot());
   assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
   // Measured in Chromium under the default sky (10:00): 19.7 % -> 17.4-18.4 %; a lost grass pass
   // leaves none.
-  assert.ok(grass > 0.12 && after > grass * 0.8, `grass-green pixels ${(grass * 100).toFixed(1)} % -> ${(after * 100).toFixed(1)} %`);
+  bound('grass-green share with trampling and FXAA', grass, '>', 0.12);
+  bound('grass-green share after TAA with trampling off, against before', after, '>', grass * 0.8);
   await set({ antiAliasing: 'fxaa' });
   assert.deepEqual(p.messages, []);
 });

@@ -8,6 +8,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { ROOT, engine } from './harness.mjs';
 import { readPng, writePng, compare } from './pixels.mjs';
+import { bound } from './bounds.mjs';
 
 export const GOLDEN_DIR = path.join(ROOT, 'tests/goldens');
 
@@ -33,12 +34,16 @@ export function checkGolden(name, img, tolerance = TOLERANCE) {
   if (!fs.existsSync(file)) throw new Error(`golden image ${file} is missing: run \`npm run goldens\` and review it`);
   const ref = readPng(file);
   const d = compare(img, ref, tolerance.threshold);
-  if (d.meanAbs > tolerance.meanAbs || d.fractionOver > tolerance.fractionOver) {
+  // The actual picture is saved before either bound can fail, so that a failure leaves it to look at.
+  const fails = d.meanAbs > tolerance.meanAbs || d.fractionOver > tolerance.fractionOver;
+  if (fails) {
     const out = path.join(ROOT, 'build/test-output');
     fs.mkdirSync(out, { recursive: true });
     writePng(path.join(out, name + '.actual.png'), img);
-    throw new Error(`${name}: differs from its golden (mean ${d.meanAbs.toFixed(2)} > ${tolerance.meanAbs} or ` +
-      `${(d.fractionOver * 100).toFixed(2)}% > ${tolerance.fractionOver * 100}% of pixels); actual saved in build/test-output/`);
   }
+  const detail = fails ? `actual saved in build/test-output/${name}.actual.png` : '';
+  bound(`${name}: mean difference against its golden`, d.meanAbs, '<=', tolerance.meanAbs, detail);
+  bound(`${name}: share of pixels over the threshold`, d.fractionOver, '<=', tolerance.fractionOver,
+        `largest channel difference > ${tolerance.threshold} of 255${detail ? `; ${detail}` : ''}`);
   return d;
 }

@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { laplacianEnergy, lumaStdDev } from '../lib/pixels.mjs';
 import { FAR_BLADES, GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
@@ -16,7 +17,7 @@ test('--set takes the image settings; renderScale changes the scene size, not th
   assert.deepEqual(warnings(r.stderr), []);
   assert.deepEqual([r.image.width, r.image.height], [320, 180]);
   assert.deepEqual([r.stats.width, r.stats.height, r.stats.sceneWidth, r.stats.sceneHeight], [320, 180, 160, 90]);
-  assert.ok(lumaStdDev(r.image) > 10, 'not blank');
+  bound('TAA at render scale 0.5, luma standard deviation (not blank)', lumaStdDev(r.image), '>', 10);
   if (r.stats.gpuMs) assert.ok('post' in r.stats.gpuMs, 'the post pass has a GPU timer');
 });
 
@@ -42,6 +43,6 @@ test('FXAA and TAA lower the high-frequency energy among far blades', async (t) 
   const msg = `|Laplacian| off ${e.off.toFixed(1)}, fxaa ${e.fxaa.toFixed(1)}, taa ${e.taa.toFixed(1)}`;
   t.diagnostic(msg);
   // Measured (llvmpipe, 320x180): off 58.9, fxaa 25.7 (0.44x), taa 14.6 (0.25x); thresholds 0.7x and 0.55x.
-  assert.ok(e.fxaa < e.off * 0.7, msg);
-  assert.ok(e.taa < e.off * 0.55, msg);
+  bound('far blades, |Laplacian| with FXAA against off', e.fxaa, '<', e.off * 0.7, msg);
+  bound('far blades, |Laplacian| with TAA against off', e.taa, '<', e.off * 0.55, msg);
 });

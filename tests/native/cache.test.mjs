@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { compare, greenFraction, lumaStdDev } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
@@ -23,21 +24,28 @@ test('the cache draws the picture placement draws, at the default count and at 1
   for (const count of [null, 1000000]) {
     const { on, off } = await pair(count ? ['--set', `bladeCount=${count}`] : []);
     const c = on.stats.bladeCache;
+    const cs = count ? `${count} blades` : 'default count';
     t.diagnostic(`${count ?? 'default'}: ${JSON.stringify(c)}`);
     assert.equal(c.on, true);
-    assert.ok(c.cachedDraws > 0 && c.directDraws === 0, `every draw from the cache: ${JSON.stringify(c)}`);
+    // Every draw from the cache.
+    bound(`${cs}: draws from the cache`, c.cachedDraws, '>', 0, JSON.stringify(c));
+    bound(`${cs}: draws by placement with the cache on`, c.directDraws, '==', 0, JSON.stringify(c));
     assert.equal(off.stats.bladeCache.on, false);
-    assert.equal(off.stats.bladeCache.cachedDraws, 0);
-    assert.equal(on.stats.instancesDrawn, off.stats.instancesDrawn, 'the same blades drawn');
+    bound(`${cs}: draws from the cache with the cache off`, off.stats.bladeCache.cachedDraws, '==', 0);
+    // The same blades drawn.
+    bound(`${cs}: instances drawn with the cache, against without`, on.stats.instancesDrawn, '==', off.stats.instancesDrawn);
     const d = compare(on.image, off.image, 8);
     t.diagnostic(`${count ?? 'default'}: mean |diff| ${d.meanAbs.toFixed(4)}, over 8: ${(d.fractionOver * 100).toFixed(3)} %`);
     // The same blades from the same numbers: measured 0.0002 mean and 0.001 % over 8 at 640x360.
-    assert.ok(d.meanAbs < 0.1 && d.fractionOver < 0.001, `cache vs placement: ${JSON.stringify(d)}`);
-    assert.ok(lumaStdDev(on.image) > 10, 'not blank');
+    bound(`${cs}: cache against placement, mean difference`, d.meanAbs, '<', 0.1, JSON.stringify(d));
+    bound(`${cs}: cache against placement, share of pixels over 8`, d.fractionOver, '<', 0.001, JSON.stringify(d));
+    bound(`${cs}: luma standard deviation with the cache (not blank)`, lumaStdDev(on.image), '>', 10);
     // The near ground's coverage by blades (the lower third) is the same.
     const near = { y0: 0.67, y1: 1.0 };
     const g = [greenFraction(on.image, near), greenFraction(off.image, near)];
-    assert.ok(g[1] > 0.1 && Math.abs(g[0] - g[1]) <= 0.05 * g[1], `near-ground coverage ${g[0]} with the cache, ${g[1]} without`);
+    const gd = `near-ground coverage ${g[0]} with the cache, ${g[1]} without`;
+    bound(`${cs}: near-ground coverage without the cache`, g[1], '>', 0.1, gd);
+    bound(`${cs}: near-ground coverage, cache against placement`, Math.abs(g[0] - g[1]), '<=', 0.05 * g[1], gd);
   }
 });
 
@@ -46,11 +54,13 @@ test('walking 60 m east, tiles entering and leaving the cache leave no hole: the
   const { on, off } = await pair(['--walk-path', '--set', 'trampling=false'], { ...size, frames: 300 });
   const c = on.stats.bladeCache;
   t.diagnostic(JSON.stringify(c));
-  assert.ok(c.builds > c.tiles, `tiles were built as they came into reach: ${JSON.stringify(c)}`);
-  assert.ok(on.stats.camera.x - GOLDEN.camera.x > 50, `walked ${on.stats.camera.x - GOLDEN.camera.x} m`);
+  // Tiles were built as they came into reach.
+  bound('walk: tile builds, against tiles held', c.builds, '>', c.tiles, JSON.stringify(c));
+  bound('walk: metres walked east', on.stats.camera.x - GOLDEN.camera.x, '>', 50);
   const d = compare(on.image, off.image, 8);
   t.diagnostic(`after 300 frames: mean |diff| ${d.meanAbs.toFixed(4)}, over 8: ${(d.fractionOver * 100).toFixed(3)} %`);
-  assert.ok(d.meanAbs < 0.1 && d.fractionOver < 0.001, `cache vs placement after the walk: ${JSON.stringify(d)}`);
+  bound('walk: cache against placement, mean difference', d.meanAbs, '<', 0.1, JSON.stringify(d));
+  bound('walk: cache against placement, share of pixels over 8', d.fractionOver, '<', 0.001, JSON.stringify(d));
 });
 
 test('at 16,777,216 blades the pool stays within its budget and every tile within reach is held', async (t) => {
@@ -60,8 +70,13 @@ test('at 16,777,216 blades the pool stays within its budget and every tile withi
   const c = r.stats.bladeCache;
   t.diagnostic(JSON.stringify(c));
   assert.equal(c.budgetBytes, 64 * 1024 * 1024);
-  assert.ok(c.bytesUsed > 0 && c.bytesUsed <= c.budgetBytes, `${c.bytesUsed} bytes of ${c.budgetBytes}`);
-  assert.ok(c.directDraws === 0 && c.cachedDraws > 0, `every draw from the cache after 6 frames: ${JSON.stringify(c)}`);
-  assert.ok(c.tilesWanted > 0 && c.tilesHeld === c.tilesWanted, `every tile within reach has a run: ${JSON.stringify(c)}`);
-  assert.ok(lumaStdDev(r.image) > 10, 'not blank');
+  bound('16,777,216 blades: pool bytes used (low)', c.bytesUsed, '>', 0, `${c.bytesUsed} bytes of ${c.budgetBytes}`);
+  bound('16,777,216 blades: pool bytes used (high)', c.bytesUsed, '<=', c.budgetBytes, `${c.bytesUsed} bytes of ${c.budgetBytes}`);
+  // Every draw from the cache after 6 frames.
+  bound('16,777,216 blades: draws by placement', c.directDraws, '==', 0, JSON.stringify(c));
+  bound('16,777,216 blades: draws from the cache', c.cachedDraws, '>', 0, JSON.stringify(c));
+  // Every tile within reach has a run.
+  bound('16,777,216 blades: tiles within reach', c.tilesWanted, '>', 0, JSON.stringify(c));
+  bound('16,777,216 blades: tiles held, against tiles within reach', c.tilesHeld, '==', c.tilesWanted, JSON.stringify(c));
+  bound('16,777,216 blades: luma standard deviation (not blank)', lumaStdDev(r.image), '>', 10);
 });

@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { GOLDEN, CRISP_SHADOW, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const luma = (img, i) => 0.2126 * img.data[i * 4] + 0.7152 * img.data[i * 4 + 1] + 0.0722 * img.data[i * 4 + 2];
 
@@ -43,8 +44,10 @@ test('near grass shadows are sharper with 4 cascades of 1024 than with one 2048 
   const g4 = meanGradient(shadowFactor(four.image, off.image, 0.5));
   // Blade shadows on the ground 2-4 m from the camera: the single map's 8 cm texels blur them
   // almost away, the first cascade's 2.5 cm texels keep them (measured: about 3x the gradient).
-  assert.ok(g4 > g1 * 2, `shadow-factor gradient ${g4.toFixed(4)} with cascades vs ${g1.toFixed(4)} with one map`);
-  assert.ok(g4 > 0.01, `cascaded blade shadows visible (gradient ${g4.toFixed(4)})`);
+  bound('near shadow-factor gradient, 4 cascades against one map', g4, '>', g1 * 2,
+    `${g4.toFixed(4)} with cascades vs ${g1.toFixed(4)} with one map`);
+  // Cascaded blade shadows visible.
+  bound('near shadow-factor gradient with 4 cascades', g4, '>', 0.01);
 });
 
 test('a slow walk does not make cascaded shadows swim', async () => {
@@ -64,7 +67,8 @@ test('a slow walk does not make cascaded shadows swim', async () => {
   const single = await step(1, 2048);
   const cascaded = await step(3, 2048);
   console.log(`shadow-factor change per unit gradient over a 2 cm step: single ${single.toFixed(3)}, cascaded ${cascaded.toFixed(3)}`);
-  assert.ok(cascaded < single * 1.3, `cascaded ${cascaded.toFixed(3)} vs single ${single.toFixed(3)}`);
+  bound('shadow swim over a 2 cm step, 3 cascades against one map', cascaded, '<', single * 1.3,
+    `cascaded ${cascaded.toFixed(3)} vs single ${single.toFixed(3)}`);
 });
 
 // The debug tints (lighting.frag), in order.
@@ -99,8 +103,9 @@ test('shadowDebug tints each cascade in its own colour', async () => {
     assert.equal(debug.code, 0, debug.stderr);
     const f = tintCounts(debug.image, plain.image);
     const shown = f.filter((x) => x > 0.01).length;
-    assert.equal(shown, n, `${n} cascades: tint fractions ${f.map((x) => x.toFixed(3)).join(', ')}`);
+    bound(`${n} cascades: tints shown over 1 % of the frame`, shown, '==', n,
+      `tint fractions ${f.map((x) => x.toFixed(3)).join(', ')}`);
     // The first cascade tints the nearest part of the frame (its bottom rows).
-    assert.ok(f[0] > 0.05, `first cascade covers the near ground (${f[0].toFixed(3)})`);
+    bound(`${n} cascades: share of the frame tinted by the first cascade`, f[0], '>', 0.05);
   }
 });

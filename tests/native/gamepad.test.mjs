@@ -4,6 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const START = ['--camera', '-8,0,22,20,-6', '--set', 'bladeCount=2000', '--set', 'shadows=false', '--benchmark'];
 
@@ -19,24 +20,30 @@ async function hold(pad, frames = 20) {
 
 test('a gamepad walks the desktop camera forward, runs with RB and turns with the right stick', async () => {
   const still = await hold('0.1,-0.1,0.05,0');  // inside the dead zone
-  assert.ok(still.walked < 1e-6 && still.c.yaw === 20, JSON.stringify(still.c));
+  bound('dead zone: metres walked', still.walked, '<', 1e-6, JSON.stringify(still.c));
+  bound('dead zone: yaw, degrees', still.c.yaw, '==', 20, JSON.stringify(still.c));
 
   const walk = await hold('0,-1,0,0');
-  assert.ok(walk.walked > 0.2, `walked ${walk.walked} m in ${walk.seconds} s`);
+  bound('walk: metres walked', walk.walked, '>', 0.2, `in ${walk.seconds} s`);
   const dir = Math.atan2(walk.c.x + 8, -(walk.c.z - 22)) * 180 / Math.PI;
-  assert.ok(Math.abs(dir - 20) < 3, `forward along the view (yaw 20): walked towards ${dir} deg`);
-  assert.ok(Math.abs(walk.walked / walk.seconds - 4) < 0.8, `4 m/s: ${(walk.walked / walk.seconds).toFixed(2)} m/s`);
+  // Forward along the view (yaw 20).
+  bound('walk: direction off the view, degrees', Math.abs(dir - 20), '<', 3, `walked towards ${dir} deg`);
+  // 4 m/s.
+  bound('walk: speed, distance from 4 m/s', Math.abs(walk.walked / walk.seconds - 4), '<', 0.8,
+    `${(walk.walked / walk.seconds).toFixed(2)} m/s`);
 
   const run = await hold('0,-1,0,0,1');
   const ratio = (run.walked / run.seconds) / (walk.walked / walk.seconds);
-  assert.ok(ratio > 2.5 && ratio < 3.5, `RB runs at ${ratio.toFixed(2)}x`);
+  bound('RB: run over walk speed (low)', ratio, '>', 2.5);
+  bound('RB: run over walk speed (high)', ratio, '<', 3.5);
 
   // Half a push on the right stick: past the 0.15 dead zone, squared, of 150 degrees a second.
   const turn = await hold('0,0,0.5,0');
   const rate = 150 * ((0.5 - 0.15) / 0.85) ** 2;
   const turned = turn.c.yaw - 20;
-  assert.ok(turn.walked < 1e-6, 'looking does not walk');
-  assert.ok(Math.abs(turned - rate * turn.seconds) < 0.1 * rate * turn.seconds,
+  // Looking does not walk.
+  bound('turn: metres walked', turn.walked, '<', 1e-6);
+  bound('turn: degrees turned, off the expected', Math.abs(turned - rate * turn.seconds), '<', 0.1 * rate * turn.seconds,
     `the right stick turned ${turned.toFixed(2)} deg; ${rate.toFixed(1)} deg/s for ${turn.seconds.toFixed(2)} s`);
   assert.equal(turn.stderr.trim(), '', 'nothing on stderr');
 });

@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { compare, greenFraction, lumaStdDev } from '../lib/pixels.mjs';
 import { GOLDEN, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const size = { width: GOLDEN.width, height: GOLDEN.height, frames: 3 };
 // The meadow's dry and lush patches (colorVariation) make places differ on purpose: off here, so
@@ -33,9 +34,11 @@ test('100 km out the desktop program draws a meadow like the one at the start, t
   for (const r of [far, again]) assert.equal(r.code, 0, r.stderr);
   const g0 = await nearGreen(0), g1 = await nearGreen(100000);
   t.diagnostic(`near green: start ${(g0 * 100).toFixed(1)} %, 100 km ${(g1 * 100).toFixed(1)} %`);
-  assert.ok(Math.abs(g1 - g0) <= 0.05, `near-grass cover ${(g1 * 100).toFixed(1)} % vs ${(g0 * 100).toFixed(1)} % at the start`);
-  assert.ok(lumaStdDev(far.image) > 10, 'not blank');
-  assert.ok(compare(far.image, again.image).meanAbs < 0.05, 'the same frozen view twice is the same picture');
+  bound('near-grass cover, 100 km out against the start', Math.abs(g1 - g0), '<=', 0.05,
+    `${(g1 * 100).toFixed(1)} % vs ${(g0 * 100).toFixed(1)} % at the start`);
+  bound('100 km out: luma standard deviation (not blank)', lumaStdDev(far.image), '>', 10);
+  // The same frozen view twice is the same picture.
+  bound('100 km out: mean difference between two runs', compare(far.image, again.image).meanAbs, '<', 0.05);
   // The terrain reaches the horizon: the camera stands in the endless meadow, not on an island.
-  assert.ok(far.stats.tiles > 150, `grass tiles within reach: ${far.stats.tiles}`);
+  bound('100 km out: grass tiles within reach', far.stats.tiles, '>', 150);
 });

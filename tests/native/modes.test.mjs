@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { compare, meanColor } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
@@ -25,10 +26,11 @@ test('near the camera the optimized meadow matches the reference meadow', async 
   // pixel: a small mean difference, a minority of clearly different pixels, the same mean colour.
   const a = lowerPart(opt.image, 0.7), b = lowerPart(ref.image, 0.7);
   const d = compare(a, b, 40);
-  assert.ok(d.meanAbs < 12, `mean difference ${d.meanAbs.toFixed(2)}`);
-  assert.ok(d.fractionOver < 0.15, `${(d.fractionOver * 100).toFixed(1)} % of pixels differ clearly`);
+  bound('nearest 30 %, optimized against reference: mean difference', d.meanAbs, '<', 12);
+  bound('nearest 30 %, optimized against reference: share of pixels over 40', d.fractionOver, '<', 0.15);
   const la = meanColor(a).luma, lb = meanColor(b).luma;
-  assert.ok(Math.abs(la - lb) / lb < 0.06, `mean luma ${la.toFixed(1)} vs ${lb.toFixed(1)}`);
+  bound('nearest 30 %, optimized against reference: relative mean luma difference', Math.abs(la - lb) / lb, '<', 0.06,
+    `mean luma ${la.toFixed(1)} vs ${lb.toFixed(1)}`);
 });
 
 test('optimized mode keeps no per-blade data and draws fewer blades', async () => {
@@ -36,10 +38,12 @@ test('optimized mode keeps no per-blade data and draws fewer blades', async () =
   const ref = await runNative([...base, '--set', 'bladeCount=1000000', '--set', 'reference=true'], size);
   assert.equal(opt.stats.bytesPerBlade, 0);
   assert.equal(ref.stats.bytesPerBlade, 20);
-  assert.equal(ref.stats.bladesDrawn, 1000000);
-  assert.ok(opt.stats.bladesDrawn < 250000, `optimized drew ${opt.stats.bladesDrawn} of 1,000,000 blades`);
-  assert.ok(opt.stats.bladesDrawn > 10000);
-  assert.ok(opt.stats.lodInstances[0] > 0 && opt.stats.lodInstances[2] > 0, 'near and far levels of detail both used');
+  bound('1,000,000 blades: blades drawn in reference mode', ref.stats.bladesDrawn, '==', 1000000);
+  bound('1,000,000 blades: blades drawn in optimized mode (high)', opt.stats.bladesDrawn, '<', 250000);
+  bound('1,000,000 blades: blades drawn in optimized mode (low)', opt.stats.bladesDrawn, '>', 10000);
+  // Near and far levels of detail both used.
+  bound('1,000,000 blades: instances at the nearest level of detail', opt.stats.lodInstances[0], '>', 0);
+  bound('1,000,000 blades: instances at the third level of detail', opt.stats.lodInstances[2], '>', 0);
 });
 
 test('16,000,000 blades on a 400 m field render', async () => {
@@ -48,6 +52,8 @@ test('16,000,000 blades on a 400 m field render', async () => {
   assert.equal(r.stats.bladeCount, 16000000);
   assert.equal(r.stats.terrainSize, 400);
   // The meadow's tiles within reach of the walker, whatever the square the density is counted on.
-  assert.ok(r.stats.tiles > 150 && r.stats.tiles < 400, `tiles in reach: ${r.stats.tiles}`);
-  assert.ok(r.stats.bladesDrawn > 10000 && r.stats.bladesDrawn < 1000000, `drew ${r.stats.bladesDrawn}`);
+  bound('16,000,000 blades: tiles in reach (low)', r.stats.tiles, '>', 150);
+  bound('16,000,000 blades: tiles in reach (high)', r.stats.tiles, '<', 400);
+  bound('16,000,000 blades: blades drawn (low)', r.stats.bladesDrawn, '>', 10000);
+  bound('16,000,000 blades: blades drawn (high)', r.stats.bladesDrawn, '<', 1000000);
 });

@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { compare, lumaStdDev } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
@@ -30,13 +31,14 @@ test('the new passes draw the picture of the legacy passes', async (t) => {
     const { legacy, now } = await pair(c);
     const d = compare(legacy.image, now.image, 8);
     t.diagnostic(`${JSON.stringify(c)}: mean |diff| ${d.meanAbs.toFixed(3)}, over 8: ${(d.fractionOver * 100).toFixed(2)} %`);
-    assert.ok(lumaStdDev(now.image) > 10, 'not blank');
+    const k = JSON.stringify(c);
+    bound(`${k}: luma standard deviation (not blank)`, lumaStdDev(now.image), '>', 10);
     // The same G-buffer, shaded with 4 shadow taps instead of 9 and searched by FXAA over 6 rounds
     // instead of 10: soft shadow edges and a few long edges move by a level or two (measured with
     // FXAA at scale 1: 0.21 mean, 0.63 % of the pixels over 8). A pass left out or drawn wrong
     // changes whole regions.
-    assert.ok(d.meanAbs < 0.6, `${JSON.stringify(c)}: mean |diff| ${d.meanAbs}`);
-    assert.ok(d.fractionOver < 0.02, `${JSON.stringify(c)}: ${d.fractionOver}`);
+    bound(`${k}: new against legacy passes, mean difference`, d.meanAbs, '<', 0.6);
+    bound(`${k}: new against legacy passes, share of pixels over 8`, d.fractionOver, '<', 0.02);
   }
 });
 
@@ -48,33 +50,38 @@ test('the cached panel looks like the panel drawn every frame', async (t) => {
   const { legacy, now } = await pair({ ui: true, bladeCount: 0, contactShadows: false }, { width: 640, height: 400, frames: 3 });
   const d = compare(legacy.image, now.image, 24);
   t.diagnostic(`mean |diff| ${d.meanAbs.toFixed(3)}, over 24: ${(d.fractionOver * 100).toFixed(2)} %`);
-  assert.ok(d.meanAbs < 2.5, `mean |diff| ${d.meanAbs}`);  // measured 0.36 to 1.2: the readout
-  assert.ok(d.fractionOver < 0.02, `${d.fractionOver}`);
-  assert.ok(now.stats.uiRedraws >= 1);
-  assert.equal(legacy.stats.uiRedraws, 0, 'legacyPasses draws the panel straight into the window');
+  bound('open panel, cached against drawn every frame: mean difference', d.meanAbs, '<', 2.5);  // measured 0.36 to 1.2: the readout
+  bound('open panel, cached against drawn every frame: share of pixels over 24', d.fractionOver, '<', 0.02);
+  bound('open panel: panel redraws into its cache', now.stats.uiRedraws, '>=', 1);
+  // legacyPasses draws the panel straight into the window.
+  bound('open panel: panel redraws into its cache with legacyPasses', legacy.stats.uiRedraws, '==', 0);
 });
 
 test('a folded panel is drawn once, then only composited', async () => {
   // 320x180 folds the panel to its title bar: nothing in it changes from frame to frame.
   const r = await runNative([...base, ...setArgs({ ui: true })], { ...size, frames: 8 });
   assert.equal(r.code, 0, r.stderr);
-  assert.ok(r.stats.uiRedraws >= 1 && r.stats.uiRedraws <= 2, `uiRedraws ${r.stats.uiRedraws} over 8 frames`);
+  bound('folded panel: panel redraws over 8 frames (low)', r.stats.uiRedraws, '>=', 1);
+  bound('folded panel: panel redraws over 8 frames (high)', r.stats.uiRedraws, '<=', 2);
 });
 
 test('the terrain shadow map is kept while the walker and the sun stay, and drawn again when the sun moves', async () => {
   const still = await runNative([...base, ...setArgs({ shadows: true })], { ...size, frames: 8 });
   assert.equal(still.code, 0, still.stderr);
-  assert.equal(still.stats.shadowTerrainRenders, 1, 'drawn once for 8 frames at one place');
+  // Drawn once for 8 frames at one place.
+  bound('standing: terrain shadow renders over 8 frames', still.stats.shadowTerrainRenders, '==', 1);
   // The sun moving changes the light's matrix: the kept map is stale.
   const sun = await runNative([...base, ...setArgs({ shadows: true }), '--change-at', '5', 'lightPitch=20'], { ...size, frames: 8 });
   assert.equal(sun.code, 0, sun.stderr);
-  assert.equal(sun.stats.shadowTerrainRenders, 2, 'drawn again after the sun moved');
+  // Drawn again after the sun moved.
+  bound('sun moved: terrain shadow renders over 8 frames', sun.stats.shadowTerrainRenders, '==', 2);
   // Walking the benchmark's circle for 40 frames (1 m): at most a step or two of the 9 m grid.
   const walk = await runNative([...base, ...setArgs({ shadows: true }), '--camera-path'], { ...size, frames: 40 });
   assert.equal(walk.code, 0, walk.stderr);
-  assert.ok(walk.stats.shadowTerrainRenders >= 1 && walk.stats.shadowTerrainRenders <= 3,
-    `${walk.stats.shadowTerrainRenders} terrain shadow renders over 40 frames of walking`);
+  bound('walking: terrain shadow renders over 40 frames (low)', walk.stats.shadowTerrainRenders, '>=', 1);
+  bound('walking: terrain shadow renders over 40 frames (high)', walk.stats.shadowTerrainRenders, '<=', 3);
   const legacy = await runNative([...base, ...setArgs({ shadows: true, legacyPasses: true })], { ...size, frames: 8 });
   assert.equal(legacy.code, 0, legacy.stderr);
-  assert.equal(legacy.stats.shadowTerrainRenders, 0, 'legacyPasses draws the terrain into the sun map every frame');
+  // legacyPasses draws the terrain into the sun map every frame.
+  bound('legacyPasses: terrain shadow renders into a kept map', legacy.stats.shadowTerrainRenders, '==', 0);
 });

@@ -10,6 +10,7 @@ import path from 'node:path';
 import { ROOT } from '../lib/harness.mjs';
 import { runNative } from '../lib/native.mjs';
 import { lumaStdDev } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const ASAN_BIN = path.join(ROOT, 'build/native-asan/grass');
 const LAUNCHER = ['bash', path.join(ROOT, 'tests/sanitizers/run.sh')];
@@ -31,8 +32,10 @@ test('the sanitizer build renders the default scene with no report', async () =>
   const r = await runSanitized(['--set', 'bladeCount=20000'], { frames: 2 });
   assertNoReport(r);
   assert.ok(r.image, 'a PNG was written');
-  assert.ok(lumaStdDev(r.image) > 10, 'the frame has structure');
-  assert.ok(r.stats.instancesDrawn > 0, 'grass was drawn');
+  // The frame has structure.
+  bound('default scene: luma standard deviation', lumaStdDev(r.image), '>', 10);
+  // Grass was drawn.
+  bound('default scene: instances drawn', r.stats.instancesDrawn, '>', 0);
   assert.equal(r.stderr.trim(), '', 'nothing on stderr');
 });
 
@@ -56,11 +59,13 @@ test('hostile --set values are rejected or clamped with no report, in point ligh
   assert.match(r.stderr, /setting 'bladeCount': '1e12': out of range .*clamped to 16777216/);
   assert.match(r.stderr, /setting 'bladeCount': '-3': out of range .*clamped to 0/);
   assert.match(r.stderr, /setting 'windSpeed': ignored '9{10,200}\.\.\.': value is too long/);
-  assert.ok(r.stderr.length < 8000, 'the overlong value is not echoed in full');
+  // The overlong value is not echoed in full.
+  bound('hostile values: characters on stderr', r.stderr.length, '<', 8000);
   assert.ok(r.image, 'a PNG was written');
   assert.equal(r.stats.bladeCount, 0);
-  assert.equal(r.stats.instancesDrawn, 0);
-  assert.ok(lumaStdDev(r.image) > 2, 'terrain and sky are drawn');
+  bound('hostile values: instances drawn with no blades', r.stats.instancesDrawn, '==', 0);
+  // Terrain and sky are drawn.
+  bound('hostile values: luma standard deviation', lumaStdDev(r.image), '>', 2);
 });
 
 test('the sanitizer build renders grass under a point light (cube shadows) with no report', async () => {
@@ -68,6 +73,8 @@ test('the sanitizer build renders grass under a point light (cube shadows) with 
     { frames: 1, width: 160, height: 90 });
   assertNoReport(r);
   assert.ok(r.image, 'a PNG was written');
-  assert.ok(lumaStdDev(r.image) > 5, 'the frame has structure');
-  assert.ok(r.stats.instancesDrawn > 0, 'grass was drawn');
+  // The frame has structure.
+  bound('point light: luma standard deviation', lumaStdDev(r.image), '>', 5);
+  // Grass was drawn.
+  bound('point light: instances drawn', r.stats.instancesDrawn, '>', 0);
 });

@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { meanColor } from '../lib/pixels.mjs';
 import { HILL_SHADOW, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const size = { width: 320, height: 180, frames: 2 };
 // A lantern 1.2 m above the ground, 5 m in front of the camera.
@@ -17,10 +18,12 @@ test('a point light lights the ground around it', async () => {
   const off = await runNative([...lantern, '--set', 'lightIntensity=0'], size);
   assert.equal(on.code, 0, on.stderr);
   const lit = meanColor(on.image, aroundLight).luma, dark = meanColor(off.image, aroundLight).luma;
-  assert.ok(lit > dark * 1.5, `around the light ${lit.toFixed(1)} vs unlit ${dark.toFixed(1)}`);
+  bound('point light: mean luma around the light, lit against unlit', lit, '>', dark * 1.5,
+    `around the light ${lit.toFixed(1)} vs unlit ${dark.toFixed(1)}`);
   // Light falls off with distance: the region far from it gains much less.
   const farOn = meanColor(on.image, { y0: 0.35, y1: 0.45 }).luma, farOff = meanColor(off.image, { y0: 0.35, y1: 0.45 }).luma;
-  assert.ok(farOn - farOff < (lit - dark) * 0.5, 'falls off with distance');
+  bound('point light: luma gained far from the light, against around it', farOn - farOff, '<', (lit - dark) * 0.5,
+    `far ${farOn.toFixed(1)} vs ${farOff.toFixed(1)} unlit`);
 });
 
 test('the point light casts cube-map shadows (six faces)', async () => {
@@ -29,10 +32,12 @@ test('the point light casts cube-map shadows (six faces)', async () => {
   assert.equal(shadowed.code, 0, shadowed.stderr);
   // Blades between the lantern and the ground shade it: less light reaches the region.
   const a = meanColor(shadowed.image, aroundLight).luma, b = meanColor(unshadowed.image, aroundLight).luma;
-  assert.ok(a < b * 0.97, `with shadows ${a.toFixed(1)} vs without ${b.toFixed(1)}`);
-  // Six shadow views: terrain and grass drawn into the cube faces on top of the camera's pass.
-  assert.ok(shadowed.stats.drawCalls >= unshadowed.stats.drawCalls + 6, 'at least one draw per cube face');
-  assert.ok(shadowed.stats.instancesDrawn > unshadowed.stats.instancesDrawn, 'blades drawn into the cube faces');
+  bound('point light: mean luma around the light, shadows against none', a, '<', b * 0.97,
+    `with shadows ${a.toFixed(1)} vs without ${b.toFixed(1)}`);
+  // Six shadow views: terrain and grass drawn into the cube faces on top of the camera's pass: at
+  // least one draw per cube face, and blades drawn into the cube faces.
+  bound('point light: draw calls, shadows against none', shadowed.stats.drawCalls, '>=', unshadowed.stats.drawCalls + 6);
+  bound('point light: instances drawn, shadows against none', shadowed.stats.instancesDrawn, '>', unshadowed.stats.instancesDrawn);
 });
 
 test('the sun behind a hill shadows the slope natively too', async () => {
@@ -40,5 +45,6 @@ test('the sun behind a hill shadows the slope natively too', async () => {
   const on = await runNative([...args, '--set', 'shadows=true'], size);
   const off = await runNative([...args, '--set', 'shadows=false'], size);
   const a = meanColor(on.image, HILL_SHADOW.region).luma, b = meanColor(off.image, HILL_SHADOW.region).luma;
-  assert.ok(a < b * 0.9, `shadowed ${a.toFixed(1)} vs lit ${b.toFixed(1)}`);
+  bound('hill shadow: mean luma of the slope, shadows against none', a, '<', b * 0.9,
+    `shadowed ${a.toFixed(1)} vs lit ${b.toFixed(1)}`);
 });

@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { compare } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 const base = ['--camera', cameraArg(GOLDEN.camera), '--time', String(GOLDEN.time), ...setArgs(GOLDEN.settings)];
 const size = { width: GOLDEN.width, height: GOLDEN.height };
@@ -17,12 +18,14 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(lazy.stats.shaders, 'lazy');
   assert.equal(eager.stats.shaders, 'eager');
   assert.equal(lazy.stats.error, null);
-  assert.ok(lazy.stats.programsCompiled >= 6 && lazy.stats.programsCompiled <= 16, `lazy: ${lazy.stats.programsCompiled}`);
+  bound('lazy: programs compiled (low)', lazy.stats.programsCompiled, '>=', 6);
+  bound('lazy: programs compiled (high)', lazy.stats.programsCompiled, '<=', 16);
   // Eager builds every variant the frame does not draw with (measured: 31 against 16).
-  assert.ok(eager.stats.programsCompiled >= lazy.stats.programsCompiled + 10,
+  bound('eager: programs compiled, against lazy', eager.stats.programsCompiled, '>=', lazy.stats.programsCompiled + 10,
     `eager ${eager.stats.programsCompiled} vs lazy ${lazy.stats.programsCompiled}`);
   const d = compare(lazy.image, eager.image, 8);
-  assert.ok(d.meanAbs < 0.5 && d.fractionOver < 0.002, `lazy vs eager: ${JSON.stringify(d)}`);
+  bound('lazy against eager: mean difference', d.meanAbs, '<', 0.5, JSON.stringify(d));
+  bound('lazy against eager: share of pixels over 8', d.fractionOver, '<', 0.002, JSON.stringify(d));
 });
 
 test('--shaders takes lazy or eager only', async () => {

@@ -4,6 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { lumaStdDev, greenFraction } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
 
 test('grass --frames 3 --screenshot writes a PNG that is not blank', async () => {
   const r = await runNative([]);
@@ -11,10 +12,11 @@ test('grass --frames 3 --screenshot writes a PNG that is not blank', async () =>
   assert.ok(r.image, 'a PNG was written');
   assert.equal(r.image.width, 320);
   assert.equal(r.image.height, 180);
-  assert.ok(lumaStdDev(r.image) > 10, 'the frame has structure');
+  // The frame has structure.
+  bound('default frame: luma standard deviation', lumaStdDev(r.image), '>', 10);
   // Right of the panel, near the camera: grass.
-  assert.ok(greenFraction(r.image, { x0: 0.5, y0: 0.7 }) > 0.15, 'grass in the lower right of the frame');
-  assert.ok(r.stats.instancesDrawn > 0);
+  bound('default frame: grass-green share of the lower right', greenFraction(r.image, { x0: 0.5, y0: 0.7 }), '>', 0.15);
+  bound('default frame: instances drawn', r.stats.instancesDrawn, '>', 0);
   assert.match(r.stats.renderer, /\S/);
   assert.equal(r.stderr.trim(), '', 'nothing on stderr');
 });
