@@ -22,8 +22,8 @@ set_target_properties(grass PROPERTIES SUFFIX ".js")
 
 # The page: static files copied next to grass.js / grass.wasm on every build (a target of its own,
 # so that editing only web/ or assets/ updates build/web/ too).
-file(GLOB WEB_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/web/*")
-file(GLOB ASSET_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assets/*")
+file(GLOB WEB_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/web/*")
+file(GLOB ASSET_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/assets/*")
 add_custom_target(web_page ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WEB_FILES} ${ASSET_FILES} "${GRASS_OUTPUT_DIR}/"

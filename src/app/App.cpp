@@ -1,18 +1,13 @@
 #include "app/App.h"
 
-#include "scene/Jitter.h"
-#include "scene/Light.h"
-#include "scene/Quality.h"
-#include "scene/Sky.h"
-#include "scene/Trail.h"
-#include "scene/WorldOrigin.h"
-
+#include <GLES3/gl3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace app {
 
@@ -24,35 +19,43 @@ double nowSeconds() {
 }  // namespace
 
 App::App() {
-  terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed));
   camera_.pose = kStartPose;
-  camera_.settle(*terrain_, walkArea());
+  settleOnNewField();
 }
 
-scene::WalkArea App::walkArea() const {
-  if (!settings_.reference) return {};
+WalkArea App::walkArea() const {
+  double lo = 0.0, hi = 0.0;
+  if (!meadow_.fieldBounds(&lo, &hi)) return {};
   // The field's border, less half a metre.
-  return {layout_.fieldMin() + 0.5, layout_.fieldMin() + layout_.fieldSide() - 0.5};
+  return {lo + 0.5, hi - 0.5};
+}
+
+void App::settleOnNewField() {
+  const grass::Settings& s = meadow_.settings();
+  fieldSeed_ = s.seed;
+  fieldSize_ = s.terrainSize;
+  fieldReference_ = s.reference;
+  camera_.settle(heights(), walkArea());
 }
 
 App::~App() { releaseGraphics(); }
 
 bool App::initGraphics(std::string& error) {
-  if (!renderer_.create(settings_, error)) {
-    renderer_.release();
+  if (!meadow_.create(&error)) return false;
+  if (!ui_.create()) {
+    error = "Dear ImGui's OpenGL ES 3 backend failed to initialise";
+    meadow_.destroy();
     return false;
   }
   graphicsReady_ = true;
-  sceneBuilt_ = false;
-  syncScene();
   return true;
 }
 
 void App::releaseGraphics() {
   if (!graphicsReady_) return;
-  renderer_.release();
+  ui_.release();
+  meadow_.destroy();
   graphicsReady_ = false;
-  sceneBuilt_ = false;
 }
 
 void App::loseGraphics() {
@@ -66,7 +69,7 @@ void App::setUiScale(float scale) {
   if (scale == uiScale_) return;
   uiScale_ = scale;
   ui::SettingsPanel::applyStyle(scale, touchUi_);
-  renderer_.uiFontsChanged();
+  ui_.fontsChanged();
 }
 
 void App::setTouchUi(bool touch) {
@@ -74,149 +77,68 @@ void App::setTouchUi(bool touch) {
   touchUi_ = touch;
   if (uiScale_ > 0.0f && ImGui::GetCurrentContext()) {
     ui::SettingsPanel::applyStyle(uiScale_, touchUi_);
-    renderer_.uiFontsChanged();
+    ui_.fontsChanged();
   }
 }
 
-bool App::uiCovers(float x, float y) const { return settings_.ui && ui::SettingsPanel::covers(x, y); }
+bool App::uiCovers(float x, float y) const { return settings().ui && ui::SettingsPanel::covers(x, y); }
 
-void App::syncScene() {
-  const bool seedChanged = settings_.seed != built_.seed;
-  const bool fieldChanged = seedChanged || settings_.terrainSize != built_.terrainSize ||
-                            settings_.reference != built_.reference;
-  if (!terrain_ || terrain_->seed() != static_cast<std::uint32_t>(settings_.seed)) {
-    terrain_ = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings_.seed));
-    meadow_.reset();
-    clipmap_ = scene::Clipmap();  // every level refilled on the next frame
+void App::readBackWithUi(int w, int h) {
+  Capture& c = capture_;
+  c.width = w;
+  c.height = h;
+  c.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, c.rgba.data());
+  // GL's rows start at the bottom; images start at the top.
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < h / 2; ++y) {
+    std::uint8_t* a = c.rgba.data() + y * row;
+    std::uint8_t* b = c.rgba.data() + (h - 1 - y) * row;
+    std::memcpy(tmp.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, tmp.data(), row);
   }
-  layout_ = scene::GrassLayout(settings_.bladeCount, settings_.terrainSize, static_cast<std::uint32_t>(settings_.seed));
-  if (!sceneBuilt_ || fieldChanged) {
-    if (settings_.reference) {
-      field_ = std::make_unique<scene::HeightGrid>(*terrain_, layout_.fieldMin(), layout_.fieldSide());
-      fieldTiles_ = scene::fieldTiles(layout_, *field_);
-    } else {
-      field_.reset();
-      fieldTiles_.clear();
-    }
-    camera_.settle(*terrain_, walkArea());
-    if (graphicsReady_) renderer_.setField(field_.get());
-  }
-  if (!sceneBuilt_) clipmap_ = scene::Clipmap();  // new GL objects: refill the heights
-  if (graphicsReady_) renderer_.setMeadowSeed(static_cast<std::uint32_t>(settings_.seed));
-  // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
-  const bool grassChanged = fieldChanged || settings_.bladeCount != built_.bladeCount;
-  if (graphicsReady_ && (!sceneBuilt_ || grassChanged)) {
-    if (!renderer_.setGrass(layout_, *terrain_, settings_.reference)) {
-      grassError_ = renderer_.error();
-      std::fprintf(stderr, "[grass] %s\n", grassError_.c_str());
-    } else {
-      grassError_.clear();
-    }
-  }
-  if (graphicsReady_) {
-    built_ = settings_;
-    sceneBuilt_ = true;
-  }
-}
-
-const std::string& App::errorText() const {
-  return renderer_.shaderError().empty() ? grassError_ : renderer_.shaderError();
-}
-
-const std::vector<scene::MeadowTile>& App::followWalker() {
-  // Render space: the world relative to an origin near the walker (the finite field keeps the
-  // world's origin). The endless terrain and the meadow follow the walker.
-  const glm::dvec3 eye = camera_.worldPosition();
-  origin_ = settings_.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
-  // The clipmap's heights follow the walker in both modes: the grass reads the lie of the land there.
-  dirty_.clear();
-  clipmap_.update(eye.x, eye.z, dirty_);
-  renderer_.updateClipmap(*terrain_, clipmap_, dirty_);
-  const std::vector<scene::MeadowTile>& tiles =
-      settings_.reference ? fieldTiles_ : meadow_.around(*terrain_, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin_);
-  tileCount_ = tiles.size();
-  return tiles;
-}
-
-float App::sceneScale(float frameMs) {
-  if (!settings_.renderScaleAuto) {
-    autoScaleOn_ = false;
-    return std::clamp(settings_.renderScale, scene::kMinRenderScale, scene::kMaxRenderScale);
-  }
-  // The range is the quality level's; a custom mix may go as low as any renderScale, up to 1.
-  scene::AutoScaleConfig config;
-  const scene::Quality q = scene::qualityOf(settings_);
-  if (q == scene::Quality::Custom) {
-    config.minScale = scene::kMinRenderScale;
-    config.maxScale = 1.0f;
-  } else {
-    config.minScale = scene::qualityLevel(q).minAutoScale;
-    config.maxScale = scene::qualityLevel(q).renderScale;
-  }
-  config.targetMs = settings_.targetFrameMs;
-  const auto& had = autoScale_.config();
-  if (!autoScaleOn_ || had.minScale != config.minScale || had.maxScale != config.maxScale ||
-      had.targetMs != config.targetMs) {
-    // Turned on, or a new level or target: start from the top of the range and adapt down.
-    autoScale_.reset(config, config.maxScale);
-    autoScaleOn_ = true;
-  } else if (frameMs > 0.0f) {
-    autoScale_.update(frameMs);
-  }
-  return autoScale_.scale();
+  c.ready = true;
+  c.requested = false;
 }
 
 bool App::frame(const FrameInput& in) {
-  // Before the first frame: while the programs it draws with still compile in the background, the
-  // terrain and the meadow around the walker are made ready and nothing is drawn, so the page stays
-  // responsive and shows its progress. Where programs do not compile in the background, render()
-  // waits for them instead.
-  if (graphicsReady_ && stats_.frame == 0 && gfx::Program::compilesInBackground() && !renderer_.prepare(settings_)) {
-    followWalker();
-    return false;
-  }
+  // Before the first frame: while the programs it draws with still compile in the background,
+  // nothing is drawn, so the page stays responsive and shows its progress. Where programs do not
+  // compile in the background, the meadow's render() waits for them instead.
+  if (graphicsReady_ && stats_.frame == 0 && !meadow_.ready()) return false;
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
-  float lastFrameMs = 0.0f;
   if (stats_.frame > 0) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
-    lastFrameMs = ms;
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
     if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);
     history_[historyNext_] = ms;
     historyNext_ = (historyNext_ + 1) % kHistory;
   }
   lastSeconds_ = in.seconds;
+  // The animation clock the meadow follows (the wind, the clouds, the trail springing back, the
+  // day passing): the wall clock since the start, or the frozen time (freeze(), time=t).
   time_ = frozenTime_ ? *frozenTime_ : static_cast<float>(in.seconds - startSeconds_);
-  // The trail springs back on the animation clock, like everything else that moves: a frozen clock
-  // holds it, and a clock stepped by hand ages it by exactly the steps (what the tests rely on).
-  const float clockDt = frameTime_ ? std::clamp(time_ - *frameTime_, 0.0f, scene::kTrailMaxDt) : 0.0f;
-  frameTime_ = time_;
 
   if (!graphicsReady_) return false;  // the context is lost: nothing to draw with until it is restored
 
-  // Input: every device meets in one mapping (scene/Controls.h), then the camera turns and walks.
-  scene::DeviceInput devices = in.devices;
+  grass::Settings& settings_ = meadow_.settings();
+  // Input: every device meets in one mapping (app/Controls.h), then the camera turns and walks.
+  DeviceInput devices = in.devices;
   if (!in.cursorLocked) devices.mouseDx = devices.mouseDy = 0.0f;
-  const scene::ControlOutput control = scene::mapControls(devices, dt, settings_.mouseSensitivity);
+  const ControlOutput control = mapControls(devices, dt, settings_.mouseSensitivity);
   camera_.turn(control.yawDegrees, control.pitchDegrees);
-  camera_.walk(control.move, dt, *terrain_, walkArea());
-  if (cameraPath_ == CameraPath::Circle) camera_.setPose(scene::benchmarkPose(pathFrame_++, *terrain_));
-  if (cameraPath_ == CameraPath::Walk) camera_.setPose(scene::walkingPose(pathFrame_++, *terrain_));
+  camera_.walk(control.move, dt, heights(), walkArea());
+  if (cameraPath_ == CameraPath::Circle) camera_.setPose(benchmarkPose(pathFrame_++, heights()));
+  if (cameraPath_ == CameraPath::Walk) camera_.setPose(walkingPose(pathFrame_++, heights()));
 
-  // The day passes on the animation clock (a frozen clock stops it). The clock moving the sun is
-  // not a change of settings: nothing is stored or rebuilt for it.
-  if (settings_.daySpeed > 0.0f && !frozenTime_) {
-    settings_.timeOfDay = scene::advanceClock(settings_.timeOfDay, settings_.daySpeed, dt);
-    scene::placeSunOnPath(settings_);
-    versioned_.timeOfDay = settings_.timeOfDay;
-    versioned_.lightPitch = settings_.lightPitch;
-    versioned_.lightYaw = settings_.lightYaw;
-  }
-
-  // The settings panel edits settings_ directly; what it changed is rebuilt below.
-  renderer_.beginUiFrame();
+  // The settings panel edits the meadow's settings directly; the meadow rebuilds what changed.
+  ui_.newFrame();
   ImGui::NewFrame();
   if (settings_.ui) {
     // The first readout with a frame time in it comes at once, not a refresh later.
@@ -227,17 +149,18 @@ bool App::frame(const FrameInput& in) {
       readoutSeconds_ = in.seconds;
       readoutFrame_ = stats_.frame;
       readout_.frameMs = stats_.frameMs;
-      readout_.bladesDrawn = stats_.bladesDrawn;
-      readout_.verticesDrawn = stats_.counters.vertices;
+      readout_.bladesDrawn = meadow_.stats().bladesDrawn;
+      readout_.verticesDrawn = meadow_.stats().vertices;
       std::copy(history_, history_ + kHistory, readoutHistory_);
       readout_.history = readoutHistory_;
       readout_.historyCount = kHistory;
       readout_.historyOffset = historyNext_;
-      for (int p = 0; p < render::kPassCount; ++p) readout_.gpuMs[p] = renderer_.timer().ms(p);
-      readout_.gpuTimers = renderer_.timer().available();
+      const grass::Stats& ms = meadow_.stats();
+      std::copy(ms.gpuMs, ms.gpuMs + 4, readout_.gpuMs);
+      readout_.gpuTimers = ms.gpuTimers;
     }
     ui::PanelView view = readout_;
-    view.renderer = renderer_.rendererName();
+    view.renderer = meadow_.rendererName();
     view.error = errorText();
     view.cursorLocked = in.cursorLocked;
     view.touch = touchUi_;
@@ -245,15 +168,16 @@ bool App::frame(const FrameInput& in) {
     view.x = camera_.pose.x;
     view.z = camera_.pose.z;
     view.endless = !settings_.reference;
-    view.sceneScale = sceneScale_;
+    view.sceneScale = meadow_.stats().renderScale;
     const ui::PanelAction action = panel_.draw(settings_, view);
     if (action == ui::PanelAction::Reset) resetSettings();
     if (action == ui::PanelAction::ReturnToStart) {
       camera_.pose = kStartPose;
-      camera_.settle(*terrain_, walkArea());
+      camera_.settle(heights(), walkArea());
     }
   }
-  syncScene();
+  if (settings_.seed != fieldSeed_ || settings_.terrainSize != fieldSize_ || settings_.reference != fieldReference_)
+    settleOnNewField();
   // What the settings were when the first frame was drawn (defaults, stored and URL settings) is
   // the starting point; changes from then on move the version.
   if (stats_.frame == 0) versioned_ = settings_;
@@ -263,32 +187,32 @@ bool App::frame(const FrameInput& in) {
   }
 
   const int w = std::max(in.width, 1), h = std::max(in.height, 1);
-  // The scene resolution: the output size x renderScale (or the auto scale), within what a texture
-  // may be.
-  const float scale = sceneScale(lastFrameMs);
-  sceneScale_ = scale;
-  const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, renderer_.maxFramebufferSize());
-  const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, renderer_.maxFramebufferSize());
-  const std::vector<scene::MeadowTile>& tiles = followWalker();
-  const scene::Camera view = camera_.relativeTo(origin_);
-  render::FrameContext ctx{settings_, view, *terrain_, layout_, tiles, clipmap_, origin_,
-                           scene::makeLight(settings_, *terrain_, origin_), {}, {}, {}, sw, sh, time_, {}};
-  ctx.dt = clockDt;
-  ctx.screenDensity = scene::ScreenDensity::forScreen(layout_.density(), sh, scene::Camera::kFovY);
-  ctx.view = view.view();
-  ctx.projection = view.projection(static_cast<float>(w) / static_cast<float>(h));
-  ctx.unjitteredViewProj = ctx.projection * ctx.view;
-  ctx.frameIndex = stats_.frame;
-  if (settings_.antiAliasing == scene::AntiAliasing::Taa)
-    ctx.projection = scene::jitteredProjection(ctx.projection, scene::jitterPixels(stats_.frame), sw, sh);
-  ctx.viewProj = ctx.projection * ctx.view;
-  sceneWidth_ = sw;
-  sceneHeight_ = sh;
-  renderer_.render(ctx, w, h, &capture_);
+  // The walker's feet trample the grass; the meadow draws the frame from the walker's eyes.
+  const grass::Trampler feet{0, camera_.pose.x, camera_.pose.z, 0.6f};
+  meadow_.setTramplers(&feet, 1);
+  if (capture_.requested && !capture_.withUi) meadow_.requestCapture(capture_.coverage);
+  const float daySpeed = settings_.daySpeed;
+  meadow_.render(camera_.view(static_cast<float>(w) / static_cast<float>(h)), {0, w, h}, time_);
+  // The clock moving the sun (daySpeed) is not a change of settings: nothing is stored for it.
+  if (daySpeed > 0.0f) {
+    versioned_.timeOfDay = settings_.timeOfDay;
+    versioned_.lightPitch = settings_.lightPitch;
+    versioned_.lightYaw = settings_.lightYaw;
+  }
+  if (capture_.requested && !capture_.withUi) {
+    if (const grass::Capture* c = meadow_.capture()) {
+      capture_.width = c->width;
+      capture_.height = c->height;
+      capture_.rgba = c->rgba;
+      capture_.ready = true;
+      capture_.requested = false;
+    }
+  }
 
-  stats_.counters = ctx.counters;
-  stats_.bladesDrawn = ctx.bladesDrawn;
-  stats_.multiDraw = ctx.multiDraw;
+  // The settings panel over the meadow (from its cache, redrawn only when it changed).
+  ui_.render(!settings_.legacyPasses, w, h);
+  if (capture_.requested && capture_.withUi) readBackWithUi(w, h);
+
   stats_.width = w;
   stats_.height = h;
   stats_.frame += 1;

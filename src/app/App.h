@@ -1,18 +1,15 @@
-// The application: owns the settings, the scene (terrain, grass layout, camera) and the renderer,
-// and exposes one frame() that the platform loop calls. The automation interface (window.grass on
-// the web, command-line flags natively) is a set of plain methods here, so both targets share it.
+// The application: a walker in the meadow. It owns the walker's camera, the settings panel and the
+// automation interface (window.grass on the web, command-line flags natively), and draws the meadow
+// through the library's public API (grass::Meadow, include/grass/), as any program that embeds it
+// does; it exposes one frame() that the platform loop calls.
 #pragma once
 
-#include "render/Renderer.h"
-#include "scene/AutoScale.h"
-#include "scene/Camera.h"
-#include "scene/Clipmap.h"
-#include "scene/Controls.h"
-#include "scene/GrassField.h"
-#include "scene/Meadow.h"
-#include "scene/Settings.h"
-#include "scene/Terrain.h"
+#include <grass/Meadow.h>
+
+#include "app/Controls.h"
+#include "app/Walker.h"
 #include "ui/SettingsPanel.h"
+#include "ui/UiPass.h"
 
 #include <memory>
 #include <optional>
@@ -24,9 +21,9 @@ namespace app {
 struct FrameInput {
   int width = 1, height = 1;  // framebuffer pixels
   double seconds = 0.0;       // monotonic wall clock
-  // Every device's state this frame, as the platform translated it; scene::mapControls decides
+  // Every device's state this frame, as the platform translated it; app::mapControls decides
   // what it means. Mouse motion counts only while the cursor is locked (or dragging).
-  scene::DeviceInput devices;
+  DeviceInput devices;
   bool cursorLocked = false;
 };
 
@@ -35,15 +32,22 @@ struct FrameStats {
   std::uint64_t frame = 0;
   float frameMs = 0.0f;        // wall time between the last two frames (smoothed)
   float cpuMs = 0.0f;          // time spent in frame() (smoothed)
-  render::DrawCounters counters;
-  std::uint64_t bladesDrawn = 0;  // in the camera's view (G-buffer pass)
-  bool multiDraw = false;
+};
+
+// A read-back of a frame (the meadow's own, or with the panel over it): RGBA8, row 0 at the top.
+struct Capture {
+  bool requested = false;
+  bool withUi = false;
+  bool coverage = false;
+  bool ready = false;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
 };
 
 class App {
  public:
   // The starting view: on a slope looking across the meadow, the sun from the side.
-  static constexpr scene::CameraPose kStartPose{-8.0, 0.0, 22.0, 20.0f, -6.0f};
+  static constexpr CameraPose kStartPose{-8.0, 0.0, 22.0, 20.0f, -6.0f};
 
   App();
   ~App();
@@ -55,6 +59,8 @@ class App {
   // initGraphics() succeeds on the restored context.
   void loseGraphics();
   bool graphicsReady() const { return graphicsReady_; }
+  // The meadow, as the library draws it.
+  grass::Meadow& meadow() { return meadow_; }
   // Interface scale (device pixel ratio): style sizes and the font atlas follow it.
   void setUiScale(float scale);
   // The interface sized for fingers (ui::SettingsPanel::applyStyle's touch style); before the first
@@ -67,11 +73,11 @@ class App {
   // interface pixels to a CSS pixel.
   std::string uiLayoutJson(float pixelsPerCss) const;
   // Whether the panel is folded to its button, or hidden (ui=false).
-  bool panelFolded() const { return !settings_.ui || panel_.folded(); }
+  bool panelFolded() const { return !settings().ui || panel_.folded(); }
   // Counts the frames at which the settings changed (the panel, the automation, a reset): the page
   // stores them when it moves.
   std::uint64_t settingsVersion() const { return settingsVersion_; }
-  int maxFramebufferSize() const { return renderer_.maxFramebufferSize(); }
+  int maxFramebufferSize() const { return meadow_.maxFramebufferSize(); }
 
   // Draws a frame; false when nothing was drawn (the context is lost, or the first frame's shader
   // programs are still compiling in the background): the platform then neither presents nor counts it.
@@ -82,79 +88,64 @@ class App {
   // or clamped pair.
   std::vector<std::string> applySettings(const std::string& pairs, bool urlDecode);
   void resetSettings();
-  std::string settingsJson() const { return scene::toJson(settings_); }
-  std::string defaultsJson() const { return scene::toJson(scene::Settings{}); }
+  std::string settingsJson() const { return grass::toJson(meadow_.settings()); }
+  std::string defaultsJson() const { return grass::toJson(grass::Settings{}); }
   std::string cameraJson() const;
   // "x,y,z,yaw,pitch" or a JSON-like object; y is ignored (the camera stands on the ground).
-  bool setCamera(const scene::CameraPose& pose);
+  bool setCamera(const CameraPose& pose);
   void freeze(std::optional<float> t);
-  std::string bladeCacheJson() const;
-  std::string skyJson() const;
+  std::string bladeCacheJson() const { return meadow_.bladeCacheJson(); }
+  std::string skyJson() const { return meadow_.skyJson(); }
   std::string statsJson() const;
   // What the panel and stats().error show: a shader that failed to build, else the grass's error.
-  const std::string& errorText() const;
+  const std::string& errorText() const { return meadow_.error(); }
   // The first shader program that failed to build (empty if none). A failure in the first frame
   // stops the program as a failed start would (the platforms say so); a later one is shown.
-  const std::string& shaderError() const { return renderer_.shaderError(); }
+  const std::string& shaderError() const { return meadow_.shaderError(); }
   // Wall-clock milliseconds between the starts of the frames since the last call (at most 4096),
   // as a JSON array; then forgets them.
   std::string takeFrameTimesJson();
-  // The benchmark's camera paths: a slow circle (scene::benchmarkPose) or a straight run east
-  // (scene::walkingPose); at most one is followed.
+  // The benchmark's camera paths: a slow circle (app::benchmarkPose) or a straight run east
+  // (app::walkingPose); at most one is followed.
   enum class CameraPath { None, Circle, Walk };
   void setCameraPath(CameraPath path) { cameraPath_ = path; pathFrame_ = 0; }
   // Build every shader program when the renderer is created (for comparison and tests) instead of
   // when first drawn with.
-  void setEagerShaders(bool eager) { gfx::Program::setEager(eager); }
-  float heightAt(double x, double z) const { return terrain_->heightAt(x, z); }
+  void setEagerShaders(bool eager) { grass::Meadow::setEagerShaders(eager); }
+  float heightAt(double x, double z) const { return meadow_.heightAt(x, z); }
   // Where the walker may go: the reference field, or the whole world.
-  scene::WalkArea walkArea() const;
+  WalkArea walkArea() const;
   void requestCapture(bool withUi, bool coverage = false);
-  const render::Capture& capture() const { return capture_; }
+  const Capture& capture() const { return capture_; }
 
-  const scene::Settings& settings() const { return settings_; }
-  scene::Settings& settings() { return settings_; }
+  const grass::Settings& settings() const { return meadow_.settings(); }
+  grass::Settings& settings() { return meadow_.settings(); }
   const FrameStats& stats() const { return stats_; }
-  const scene::Camera& camera() const { return camera_; }
+  const Walker& camera() const { return camera_; }
 
  private:
-  void syncScene();  // rebuilds what the changed settings invalidate
-  // Moves the render origin, the terrain clipmap and the meadow's tiles to the walker; the tiles.
-  const std::vector<scene::MeadowTile>& followWalker();
-  // The scene resolution's scale this frame: the fixed renderScale, or renderScale=auto's, which
-  // sees `frameMs` (the wall time of the last frame; <= 0 for none).
-  float sceneScale(float frameMs);
+  HeightAt heights() const {
+    return [this](double x, double z) { return meadow_.heightAt(x, z); };
+  }
+  // Keeps the walker on the ground of a new field (seed, size or mode changed).
+  void settleOnNewField();
+  void readBackWithUi(int width, int height);
 
-  scene::Settings settings_;
-  scene::Settings built_;  // the settings the GPU scene was built from
-  std::unique_ptr<scene::Terrain> terrain_;
-  scene::GrassLayout layout_{0, 100.0f, 0};
-  // Reference mode: the report's finite field and its tiles; optimized mode: the meadow's tiles
-  // around the walker and the endless terrain's clipmap.
-  std::unique_ptr<scene::HeightGrid> field_;
-  std::vector<scene::MeadowTile> fieldTiles_;
-  scene::Meadow meadow_;
-  scene::Clipmap clipmap_;
-  std::vector<scene::SampleRect> dirty_;
-  glm::dvec3 origin_{0.0};
-  std::size_t tileCount_ = 0;  // grass tiles within reach this frame
-  scene::Camera camera_;
-  render::Renderer renderer_;
+  grass::Meadow meadow_;
+  Walker camera_;
   ui::SettingsPanel panel_;
-  render::Capture capture_;
+  ui::UiPass ui_;
+  Capture capture_;
   FrameStats stats_;
   bool graphicsReady_ = false;
-  bool sceneBuilt_ = false;
   std::optional<float> frozenTime_;
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;
-  std::optional<float> frameTime_;  // the animation clock at the last frame drawn
-  std::string grassError_;
+  // The field the walker was last settled on.
+  std::int64_t fieldSeed_ = -1;
+  float fieldSize_ = 0.0f;
+  bool fieldReference_ = false;
   CameraPath cameraPath_ = CameraPath::None;
-  int sceneWidth_ = 0, sceneHeight_ = 0;  // the last frame's scene resolution
-  float sceneScale_ = 1.0f;                // and its scale
-  scene::AutoScale autoScale_;
-  bool autoScaleOn_ = false;               // autoScale_ was set up for the current settings
   std::uint64_t pathFrame_ = 0;
   std::vector<float> frameTimes_;
   // The panel's frame-time graph: the last kHistory frame times, oldest at historyNext_.
@@ -175,7 +166,7 @@ class App {
   float uiScale_ = 0.0f;
   bool touchUi_ = false;
   std::uint64_t settingsVersion_ = 0;
-  scene::Settings versioned_;  // the settings when settingsVersion_ last moved
+  grass::Settings versioned_;  // the settings when settingsVersion_ last moved
 };
 
 }  // namespace app

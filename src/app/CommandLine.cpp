@@ -46,20 +46,20 @@ int parseNumbers(const std::string& text, int max, double* v) {
 }
 }  // namespace
 
-bool parseCameraPose(const std::string& text, scene::CameraPose& pose) {
+bool parseCameraPose(const std::string& text, CameraPose& pose) {
   double v[5];
   if (parseNumbers(text, 5, v) != 5) return false;
   pose = {v[0], v[1], v[2], static_cast<float>(v[3]), static_cast<float>(v[4])};
   return true;
 }
 
-bool parseGamepad(const std::string& text, scene::GamepadState& pad) {
+bool parseGamepad(const std::string& text, GamepadState& pad) {
   double v[5] = {0, 0, 0, 0, 0};
   if (parseNumbers(text, 5, v) < 4) return false;
   for (int i = 0; i < 4; ++i)
     if (v[i] < -1.0 || v[i] > 1.0) return false;
   if (v[4] != 0.0 && v[4] != 1.0) return false;
-  pad = scene::GamepadState{};
+  pad = GamepadState{};
   pad.connected = true;
   pad.leftStick = {static_cast<float>(v[0]), static_cast<float>(v[1])};
   pad.rightStick = {static_cast<float>(v[2]), static_cast<float>(v[3])};
@@ -107,7 +107,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--touch") out.touch = true;
     else if (a == "--gamepad") {
       if (!value(v)) return false;
-      scene::GamepadState pad;
+      GamepadState pad;
       if (!parseGamepad(v, pad)) {
         error = "--gamepad expects lx,ly,rx,ry or lx,ly,rx,ry,run (sticks -1..1, run 0 or 1), got '" + v + "'";
         return false;
@@ -145,7 +145,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
       out.query = v;
     } else if (a == "--camera") {
       if (!value(v)) return false;
-      scene::CameraPose p;
+      CameraPose p;
       if (!parseCameraPose(v, p)) {
         error = "--camera expects x,y,z,yaw,pitch (five numbers), got '" + v + "'";
         return false;

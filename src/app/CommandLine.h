@@ -2,8 +2,8 @@
 // parameters the same way). Pure parsing, unit-tested.
 #pragma once
 
-#include "scene/Camera.h"
-#include "scene/Controls.h"
+#include "app/Walker.h"
+#include "app/Controls.h"
 
 #include <optional>
 #include <string>
@@ -14,7 +14,7 @@ namespace app {
 struct CommandLine {
   std::vector<std::string> sets;     // --set name=value
   std::string query;                 // --query a=1&b=2 (URL syntax, percent-decoded)
-  std::optional<scene::CameraPose> camera;
+  std::optional<CameraPose> camera;
   std::optional<float> time;         // --time t: freeze the animation clock at t seconds
   int frames = -1;                   // --frames n: render n frames, then exit (-1: until closed)
   int width = 1280, height = 720;
@@ -22,12 +22,12 @@ struct CommandLine {
   std::string statsPath;             // --stats out.json (after the last frame)
   bool benchmark = false;            // --benchmark: no vsync, wait for the GPU after each frame
   bool cameraPath = false;           // --camera-path: follow the benchmark's camera path (a circle)
-  bool walkPath = false;             // --walk-path: the benchmark's straight run east (scene::walkingPose)
+  bool walkPath = false;             // --walk-path: the benchmark's straight run east (app::walkingPose)
   bool eagerShaders = false;         // --shaders eager: build every shader program up front (default lazy)
   bool touch = false;                // --touch: the interface sized for fingers, the panel starting folded
   // --gamepad lx,ly,rx,ry[,run]: a stand-in gamepad held so for the whole run, in place of any GLFW
   // finds (tests: the desktop's path from a pad to the camera); run 1 holds RB.
-  std::optional<scene::GamepadState> gamepad;
+  std::optional<GamepadState> gamepad;
   struct TimedSet {
     int frame;
     std::string pair;  // name=value
@@ -39,9 +39,9 @@ struct CommandLine {
 // Returns false with a message naming the bad argument.
 bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, std::string& error);
 // "x,y,z,yaw,pitch" -> pose.
-bool parseCameraPose(const std::string& text, scene::CameraPose& pose);
+bool parseCameraPose(const std::string& text, CameraPose& pose);
 // "lx,ly,rx,ry" or "lx,ly,rx,ry,run" (sticks in -1..1, +y down; run 0 or 1) -> a connected pad.
-bool parseGamepad(const std::string& text, scene::GamepadState& pad);
+bool parseGamepad(const std::string& text, GamepadState& pad);
 const char* usageText();
 
 }  // namespace app

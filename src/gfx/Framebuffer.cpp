@@ -55,7 +55,7 @@ void Framebuffer::setDrawBuffers(int colorCount) {
 bool Framebuffer::check() {
   glBindFramebuffer(GL_FRAMEBUFFER, id_);
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  bindDefault();
   if (status == GL_FRAMEBUFFER_COMPLETE) {
     error_.clear();
     return true;

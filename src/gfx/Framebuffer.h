@@ -33,11 +33,16 @@ class Framebuffer {
   const std::string& error() const { return error_; }
 
   void bind() const { glBindFramebuffer(GL_FRAMEBUFFER, id_); }
-  static void bindDefault() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+  // The framebuffer the frame's picture goes to: the window's (0) or the embedding program's
+  // (grass::Target::framebuffer). Every pass that writes the output binds it through bindDefault().
+  static void setOutput(GLuint framebuffer) { output_ = framebuffer; }
+  static GLuint output() { return output_; }
+  static void bindDefault() { glBindFramebuffer(GL_FRAMEBUFFER, output_); }
   GLuint id() const { return id_; }
   const std::string& label() const { return label_; }
 
  private:
+  static inline GLuint output_ = 0;
   GLuint id_ = 0;
   std::string label_;
   std::string error_;

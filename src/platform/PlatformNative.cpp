@@ -3,7 +3,7 @@
 // physical positions, so AZERTY walks too), mouse look with a disabled cursor, gamepads (GLFW's
 // gamepad state, plugged in and out at any time), and the --frames/--screenshot/--stats
 // automation. ImGui's GLFW backend lives here. Every device is translated into
-// scene::DeviceInput; scene/Controls.h decides what it means.
+// app::DeviceInput; app/Controls.h decides what it means.
 #include "platform/Platform.h"
 
 #include "platform/ImageWriter.h"
@@ -74,8 +74,8 @@ void terminateGlfw() {
 // layout), translated into the W3C standard mapping's terms. Says when one comes or goes.
 class GamepadPoll {
  public:
-  scene::GamepadState poll() {
-    scene::GamepadState pad;
+  app::GamepadState poll() {
+    app::GamepadState pad;
     int found = -1;
     GLFWgamepadstate st;
     for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST && found < 0; ++j)

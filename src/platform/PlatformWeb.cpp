@@ -4,7 +4,7 @@
 // are polled through the Gamepad API, and the canvas follows its CSS size times the device pixel
 // ratio. Pointers that are not locked (mouse, pen and touch alike) arrive from web/input.js, which
 // translates Pointer Events: the touch stick's push, look drags, and the pointer the interface
-// follows. Everything lands in scene::DeviceInput; scene/Controls.h decides what it means. The C
+// follows. Everything lands in app::DeviceInput; app/Controls.h decides what it means. The C
 // functions at the end are what web/app.js and web/input.js call.
 #include "platform/Platform.h"
 
@@ -111,8 +111,8 @@ EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
 
 // The first gamepad the Gamepad API lists, in its standard mapping (a pad the browser does not
 // map is read the same way: most report their sticks as axes 0-3).
-scene::GamepadState pollGamepad() {
-  scene::GamepadState pad;
+app::GamepadState pollGamepad() {
+  app::GamepadState pad;
   if (emscripten_sample_gamepad_data() != EMSCRIPTEN_RESULT_SUCCESS) return pad;
   const int n = std::min(emscripten_get_num_gamepads(), 8);
   EmscriptenGamepadEvent st;
@@ -374,7 +374,7 @@ EMSCRIPTEN_KEEPALIVE const char* grass_reset() {
   theApp().resetSettings();
   return out(theApp().settingsJson());
 }
-EMSCRIPTEN_KEEPALIVE const char* grass_quality_levels() { return out(scene::qualityLevelsJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_quality_levels() { return out(grass::qualityLevelsJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_get() { return out(theApp().cameraJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_camera_set(double x, double y, double z, double yaw, double pitch) {
   theApp().setCamera({x, y, z, static_cast<float>(yaw), static_cast<float>(pitch)});

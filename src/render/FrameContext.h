@@ -20,6 +20,8 @@
 
 namespace render {
 
+class Meshes;
+
 struct DrawCounters {
   std::uint64_t instances = 0;
   std::uint64_t vertices = 0;
@@ -30,6 +32,13 @@ struct DrawCounters {
     vertices += verts;
     drawCalls += 1;
   }
+};
+
+// One trampler's path this frame (grass::Trampler), world x, z: a capsule of `radius` from `from`
+// to `to` (the same point for one that stood still or just arrived).
+struct TrailStamp {
+  glm::dvec2 from{0.0}, to{0.0};
+  float radius = 0.6f;
 };
 
 struct FrameContext {
@@ -52,6 +61,8 @@ struct FrameContext {
   glm::mat4 unjitteredViewProj{1.0f};
   std::uint64_t frameIndex = 0;
   float dt = 0.0f;                // animation-clock seconds since the last frame (trampling springs back on it)
+  std::vector<TrailStamp> stamps{};  // what tramples the grass this frame (at most TrailPass::kMaxStamps are drawn)
+  const Meshes* meshes = nullptr;  // the embedding program's meshes (render/Meshes.h), drawn by the shadow and G-buffer passes
   scene::ScreenDensity screenDensity{};  // what the screen can show: caps on the drawn blade density
 
   bool reference() const { return settings.reference; }

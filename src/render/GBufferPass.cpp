@@ -1,5 +1,7 @@
 #include "render/GBufferPass.h"
 
+#include "render/Meshes.h"
+
 #include "render/AtmospherePass.h"
 
 #include <algorithm>
@@ -161,6 +163,9 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     }
     ctx.bladesDrawn += ctx.counters.instances - before;
   }
+
+  // The embedding program's meshes, before the ground they stand on.
+  if (ctx.meshes) ctx.meshes->drawGBuffer(ctx);
 
   // The clipmap's morph makes slivers of the triangles it is collapsing; snapped to the rasterizer's
   // sub-pixel grid a sliver can turn over, and culled it would leave a pinhole of sky. So the

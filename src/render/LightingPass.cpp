@@ -123,7 +123,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
     // Contact shadows find blades in the depth buffer: with none drawn there is nothing to find.
     p.set("uContactShadows", ctx.settings.contactShadows && (legacy || ctx.bladesDrawn > 0) ? 1 : 0);
     p.set("uViewProj", ctx.viewProj);
-    p.set("uNearFar", glm::vec2(scene::Camera::kNear, scene::Camera::kFar));
+    p.set("uNearFar", glm::vec2(ctx.camera.nearPlane, ctx.camera.farPlane));
   }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);

@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include "render/Meshes.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -28,17 +30,12 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
   terrain_.createMaterials();
   clipmap_.create();
   grass_.create();
-  if (!ui_.create()) {
-    error = "Dear ImGui's OpenGL ES 3 backend failed to initialise";
-    return false;
-  }
-  timer_.init({"shadow", "gbuffer", "lighting", "ui", "post"});
+  timer_.init({"shadow", "gbuffer", "lighting", "post"});
   return true;
 }
 
 void Renderer::release() {
   timer_.release();
-  ui_.release();
   atmosphere_.release();
   trail_.release();
   shadow_.release();
@@ -96,7 +93,7 @@ gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
   gbufferPass_.listPrograms(s, programs);
   lighting_.listPrograms(s, programs);
   post_.listPrograms(s, programs);
-  ui_.listPrograms(s, programs);
+  if (meshes_) meshes_->listPrograms(s.lightType == scene::LightType::Point, programs);
   return programs;
 }
 
@@ -116,6 +113,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   // before the question, so asking between passes would wait for the earlier passes to be drawn.
   for (const gfx::Program* p : programs(ctx.settings)) p->id();
 
+  ctx.meshes = meshes_;
   timer_.collect();
   if (!gbuffer_.resize(ctx.width, ctx.height, floatNormals_)) error_ = gbuffer_.error();
   if (!post_.resize(ctx.width, ctx.height)) error_ = post_.error();
@@ -160,13 +158,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   timer_.begin(kPassPost);
   post_.render(ctx, gbuffer_, outWidth, outHeight);
   timer_.end(kPassPost);
-  if (capture && capture->requested && !capture->withUi && !capture->coverage) readBack(*capture, outWidth, outHeight);
-
-  // 6. The settings panel (from its cache, redrawn only when it changed).
-  timer_.begin(kPassUi);
-  ui_.render(!ctx.settings.legacyPasses, outWidth, outHeight);
-  timer_.end(kPassUi);
-  if (capture && capture->requested && capture->withUi) readBack(*capture, outWidth, outHeight);
+  if (capture && capture->requested && !capture->coverage) readBack(*capture, outWidth, outHeight);
 }
 
 }  // namespace render

@@ -16,13 +16,13 @@
 //   5. post       anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
 //                 present into the default framebuffer at the output size; at scale 1, FXAA writes
 //                 the default framebuffer itself (PostPass.h)
-//   6. ui         the ImGui panel on top, at the output size, composited from a texture that is
-//                 redrawn only when the panel changed (UiCache.h)
-// legacyPasses restores the old 4-6 (lighting over every pixel, FXAA then a present, the panel
-// drawn every frame), the benchmark's yardstick.
-// A capture (for screenshots and tests) reads the default framebuffer back after pass 5 (scene
-// only) or pass 6 (with the panel), in the same frame, as WebGL requires; a coverage capture reads
-// the G-buffer after pass 3.
+// The output is the framebuffer gfx::Framebuffer::bindDefault() binds: the window's, or the
+// embedding program's (grass::Target). Whatever the program draws over it (our settings panel,
+// src/ui/UiPass.h) comes after.
+// legacyPasses restores the old 4-5 (lighting over every pixel, FXAA then a present), the
+// benchmark's yardstick.
+// A capture (for screenshots and tests) reads the output back after pass 5, in the same frame, as
+// WebGL requires; a coverage capture reads the G-buffer after pass 3.
 #pragma once
 
 #include "gfx/GpuTimer.h"
@@ -37,7 +37,6 @@
 #include "render/ShadowPass.h"
 #include "render/TrailPass.h"
 #include "render/TerrainMesh.h"
-#include "render/UiPass.h"
 
 #include <cstdint>
 #include <string>
@@ -47,7 +46,6 @@ namespace render {
 
 struct Capture {
   bool requested = false;
-  bool withUi = false;
   // The G-buffer's albedo target at the scene resolution instead of the picture: alpha is 1 where
   // geometry was drawn and 0 where the sky shows (the tests look for holes in the terrain with it).
   bool coverage = false;
@@ -56,7 +54,7 @@ struct Capture {
   std::vector<std::uint8_t> rgba;  // row 0 at the top
 };
 
-enum Pass { kPassShadow = 0, kPassGBuffer, kPassLighting, kPassUi, kPassPost, kPassCount };
+enum Pass { kPassShadow = 0, kPassGBuffer, kPassLighting, kPassPost, kPassCount };
 
 class Renderer {
  public:
@@ -75,12 +73,11 @@ class Renderer {
   const ClipmapTerrain& clipmap() const { return clipmap_; }
   // The meadow's clump and patch maps for a seed (kept while it stays).
   void setMeadowSeed(std::uint32_t seed) { grass_.setSeed(seed); }
+  // The embedding program's meshes (drawn by the shadow and G-buffer passes); nullptr: none.
+  void setMeshes(const Meshes* meshes) { meshes_ = meshes; }
   // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
   bool setGrass(const scene::GrassLayout& layout, const scene::Terrain& terrain, bool reference);
 
-  // Call before ImGui::NewFrame() (the GL backend's per-frame setup).
-  void beginUiFrame() { ui_.newFrame(); }
-  void uiFontsChanged() { ui_.fontsChanged(); }
   // Largest framebuffer side this context renders (min of texture, renderbuffer, viewport limits).
   int maxFramebufferSize() const { return maxFramebufferSize_; }
   // Starts building every shader program a frame with these settings draws with (side by side,
@@ -94,7 +91,6 @@ class Renderer {
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
   const AtmospherePass& atmosphere() const { return atmosphere_; }
-  std::uint64_t uiRedraws() const { return ui_.redraws(); }
   // How many times the sun's kept terrain shadow map was drawn (ShadowPass.h).
   std::uint64_t shadowTerrainRenders() const { return shadow_.terrainRenders(); }
   bool floatNormals() const { return floatNormals_; }
@@ -122,8 +118,8 @@ class Renderer {
   GBufferPass gbufferPass_;
   LightingPass lighting_;
   PostPass post_;
-  UiPass ui_;
   gfx::GpuTimer timer_;
+  const Meshes* meshes_ = nullptr;
 };
 
 }  // namespace render

@@ -1,5 +1,7 @@
 #include "render/ShadowPass.h"
 
+#include "render/Meshes.h"
+
 #include "scene/GrassField.h"
 #include "scene/GrassLod.h"
 
@@ -139,7 +141,7 @@ scene::Aabb ShadowPass::casterBox(const FrameContext& ctx, float cover) {
 
 glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
                                     float farDist, const scene::Aabb& casters, int resolution, const glm::dvec3& origin) {
-  const float tanY = std::tan(glm::radians(scene::Camera::kFovY) * 0.5f), tanX = tanY * aspect;
+  const float tanY = std::tan(glm::radians(camera.fovY) * 0.5f), tanX = tanY * aspect;
   return scene::fitSunToSlice(lightDir, camera.position(), camera.forward(), tanX, tanY, nearDist, farDist, casters,
                               resolution, origin);
 }
@@ -286,7 +288,8 @@ bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
     ++terrainRenders_;
   }
   const std::vector<scene::TileDraw> tiles = grassTiles(ctx, grassCull, false);
-  map_.terrainOnly = tiles.empty();
+  const bool meshes = ctx.meshes && ctx.meshes->anyVisible();
+  map_.terrainOnly = tiles.empty() && !meshes;
   if (map_.terrainOnly) return true;
   // The blades over a copy of the terrain's depth (a blit obeys the scissor test).
   glDisable(GL_SCISSOR_TEST);
@@ -295,7 +298,8 @@ bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
   glBlitFramebuffer(0, 0, map_.resolution, map_.resolution, 0, 0, map_.resolution, map_.resolution,
                     GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   map_.faces[0].bind();
-  drawGrass(ctx, map_.viewProj[0], false, tiles, clipmap, grass);
+  if (!tiles.empty()) drawGrass(ctx, map_.viewProj[0], false, tiles, clipmap, grass);
+  if (meshes) ctx.meshes->drawShadow(ctx, map_.viewProj[0], false, ctx.light.range);
   return true;
 }
 
@@ -346,7 +350,7 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
   } else {
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));
     const std::vector<float> splits =
-        scene::cascadeSplits(scene::Camera::kNear, scene::cascadeFar(ctx.settings.terrainSize), map_.layers);
+        scene::cascadeSplits(ctx.camera.nearPlane, scene::cascadeFar(ctx.settings.terrainSize), map_.layers);
     for (int c = 0; c <= map_.layers; ++c) map_.splits[c] = splits[static_cast<std::size_t>(c)];
     for (int c = 0; c < map_.layers; ++c) {
       // Each slice reaches over the blend band into the next cascade, so both hold the band.
@@ -366,6 +370,7 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
       map_.faces[f].bind();
       glClear(GL_DEPTH_BUFFER_BIT);
       drawTerrain(ctx, map_.viewProj[f], point, field, clipmap);
+      if (ctx.meshes) ctx.meshes->drawShadow(ctx, map_.viewProj[f], point, light.range);
       if (!grassIn[f]) continue;
       // Reference mode draws its own buffer of every blade, no tiles.
       const std::vector<scene::TileDraw> tiles =

@@ -2,6 +2,7 @@
 
 #include "scene/Trail.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -55,14 +56,21 @@ void TrailPass::render(FrameContext& ctx) {
   // World positions in double (the trail stays put in the world when the render origin steps);
   // the shader gets them relative to this frame's origin.
   const glm::dvec3 eye = glm::dvec3(ctx.camera.position()) + ctx.origin;
-  const glm::dvec2 foot(eye.x, eye.z);
   const glm::dvec2 origin = scene::trailOriginWorld(eye);
   const bool fresh = !active_;
-  // The window moved by whole texels; a jump (teleport) stamps only where the feet are now.
+  // The window moved by whole texels.
   const glm::dvec2 moved = glm::round((origin - origin_) / static_cast<double>(scene::kTrailTexel));
   const glm::ivec2 shift = glm::abs(moved.x) > 1e6 || glm::abs(moved.y) > 1e6 ? glm::ivec2(1 << 20) : glm::ivec2(moved);
-  const glm::dvec2 from = fresh || glm::distance(foot, foot_) > scene::kTrailTeleport ? foot : foot_;
   const glm::dvec2 o2(ctx.origin.x, ctx.origin.z);
+  // The stamps in render space (small and exact near the camera).
+  glm::vec2 from[kMaxStamps], to[kMaxStamps];
+  float radius[kMaxStamps];
+  const int stamps = static_cast<int>(std::min<std::size_t>(ctx.stamps.size(), kMaxStamps));
+  for (int i = 0; i < stamps; ++i) {
+    from[i] = glm::vec2(ctx.stamps[i].from - o2);
+    to[i] = glm::vec2(ctx.stamps[i].to - o2);
+    radius[i] = ctx.stamps[i].radius;
+  }
 
   const int next = 1 - current_;
   targets_[next].bind();
@@ -82,9 +90,12 @@ void TrailPass::render(FrameContext& ctx) {
   program_.set("uDecay", scene::trailDecay(ctx.dt));
   program_.set("uOrigin", glm::vec2(origin - o2));
   program_.set("uTexel", scene::kTrailTexel);
-  program_.set("uFootFrom", glm::vec2(from - o2));
-  program_.set("uFootTo", glm::vec2(foot - o2));
-  program_.set("uRadius", scene::kTrailRadius);
+  program_.set("uStampCount", stamps);
+  if (stamps > 0) {
+    glUniform2fv(program_.uniform("uFootFrom"), stamps, &from[0].x);
+    glUniform2fv(program_.uniform("uFootTo"), stamps, &to[0].x);
+    glUniform1fv(program_.uniform("uRadius"), stamps, radius);
+  }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ctx.counters.add(0, 3);
   glDepthMask(GL_TRUE);
@@ -93,7 +104,6 @@ void TrailPass::render(FrameContext& ctx) {
   current_ = next;
   origin_ = origin;
   renderOrigin_ = glm::vec2(origin - o2);
-  foot_ = foot;
   active_ = true;
 }
 

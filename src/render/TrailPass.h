@@ -15,10 +15,12 @@ namespace render {
 
 class TrailPass {
  public:
+  static constexpr int kMaxStamps = 8;  // tramplers stamped a frame (trail.frag)
   // Needs float colour rendering (EXT_color_buffer_float); without it trampling stays off.
   bool create(bool floatTargets, std::string& error);
   void release();
-  // Updates the trail for this frame's camera and animation-clock dt; forgets it when trampling is off.
+  // Updates the trail for this frame's camera (the window follows it), its stamps and its
+  // animation-clock dt; forgets it when trampling is off.
   // Adds the programs a frame with these settings draws with (Renderer::prepare builds them ahead).
   void listPrograms(const scene::Settings& s, gfx::ProgramList& out) const {
     if (s.trampling && program_) out.push_back(&program_);
@@ -36,7 +38,6 @@ class TrailPass {
   int current_ = 0;
   bool active_ = false;      // the current texture holds a trail
   glm::dvec2 origin_{0.0};   // of the current texture, world
-  glm::dvec2 foot_{0.0};     // the feet at the last update, world
   glm::vec2 renderOrigin_{0.0f};
 };
 

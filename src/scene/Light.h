@@ -34,12 +34,12 @@ inline Light makeLight(const Settings& s, const Terrain& terrain, const glm::dve
   l.type = s.lightType;
   l.sky = skyLight(s);
   l.direction = l.sky.moonLights ? l.sky.moonDirection : l.sky.sunDirection;
-  const glm::vec3& p = s.pointLightPosition;
+  const glm::vec3 p = toVec3(s.pointLightPosition);
   l.position = glm::vec3(static_cast<float>(p.x - origin.x), terrain.heightAt(p.x, p.z) + p.y,
                          static_cast<float>(p.z - origin.z));
   if (s.lightType == LightType::Point) {
     // A lamp: as bright on the screen at any hour (the exposure follows the sky, not the lamp).
-    l.radiance = glm::pow(s.lightColor, glm::vec3(2.2f)) * s.lightIntensity;  // sRGB colour -> linear
+    l.radiance = glm::pow(toVec3(s.lightColor), glm::vec3(2.2f)) * s.lightIntensity;  // sRGB colour -> linear
   } else {
     l.radiance = (l.sky.moonLights ? l.sky.moonGround : l.sky.sunGround) * l.sky.exposure;
   }

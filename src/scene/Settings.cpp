@@ -1,3 +1,4 @@
+// The public settings' parser and JSON (grass/Settings.h).
 #include "scene/Settings.h"
 
 #include "scene/Quality.h"
@@ -11,7 +12,13 @@
 #include <functional>
 #include <sstream>
 
-namespace scene {
+namespace grass {
+
+using scene::applyQuality;
+using scene::parseQuality;
+using scene::placeSunOnPath;
+using scene::qualityName;
+using scene::qualityOf;
 
 bool Settings::operator==(const Settings& o) const {
   return lightPitch == o.lightPitch && lightYaw == o.lightYaw && lightIntensity == o.lightIntensity &&
@@ -127,7 +134,7 @@ Field boolField(const char* name, bool Settings::*member) {
           [=](const Settings& s) { return std::string(s.*member ? "true" : "false"); }};
 }
 
-Field colorField(const char* name, glm::vec3 Settings::*member) {
+Field colorField(const char* name, Float3 Settings::*member) {
   return {name,
           [=](Settings& s, const std::string& v, std::string& why) {
             if (!parseColor(v, s.*member)) {
@@ -212,7 +219,7 @@ const std::vector<Field>& fields() {
          }
          glm::vec3 want(c[0], c[1], c[2]);
          glm::vec3 got = glm::clamp(want, glm::vec3(-1000.0f, 0.2f, -1000.0f), glm::vec3(1000.0f, 100.0f, 1000.0f));
-         s.pointLightPosition = got;
+         s.pointLightPosition = scene::toFloat3(got);
          if (got != want) {
            why = "out of range (x, z in [-1000, 1000], y in [0.2, 100]), clamped";
            return SetResult::Clamped;
@@ -294,21 +301,21 @@ const char* antiAliasingName(AntiAliasing a) {
   return a == AntiAliasing::Taa ? "taa" : a == AntiAliasing::Fxaa ? "fxaa" : "off";
 }
 
-bool parseColor(const std::string& text, glm::vec3& out) {
+bool parseColor(const std::string& text, Float3& out) {
   std::string t = trim(text);
   if (t.size() == 6) t = "#" + t;  // URL-friendly: "ffcc88" as well as "#ffcc88"
   if (t.size() != 7 || t[0] != '#') return false;
   int v[6];
   for (int i = 0; i < 6; ++i)
     if ((v[i] = hexDigit(t[i + 1])) < 0) return false;
-  out = glm::vec3(v[0] * 16 + v[1], v[2] * 16 + v[3], v[4] * 16 + v[5]) / 255.0f;
+  out = Float3{(v[0] * 16 + v[1]) / 255.0f, (v[2] * 16 + v[3]) / 255.0f, (v[4] * 16 + v[5]) / 255.0f};
   return true;
 }
 
-std::string formatColor(const glm::vec3& c) {
+std::string formatColor(const Float3& c) {
   auto byte = [](float f) { return static_cast<int>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f)); };
   char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.x), byte(c.y), byte(c.z));
   return buf;
 }
 
@@ -375,4 +382,4 @@ std::vector<std::string> settingNames() {
   return names;
 }
 
-}  // namespace scene
+}  // namespace grass

@@ -1,80 +1,40 @@
-// Every user-facing setting, as plain data with default member initialisers. The settings panel
-// edits it, the renderer reads it, URL parameters / window.grass.set / native --set write it through
-// one parser (Settings::set), and reset restores the defaults. No GL in here.
+// The settings (the library's public grass/Settings.h), under the names the scene code uses, and
+// what the scene code derives from them in GLM. No GL in here.
 #pragma once
+
+#include <grass/Settings.h>
 
 #include <glm/glm.hpp>
 
 #include <cmath>
-#include <cstdint>
-#include <string>
-#include <vector>
 
 namespace scene {
 
-enum class LightType : int { Sun = 0, Point = 1 };
-// Post-process anti-aliasing of the lit picture (WebGL2 cannot sample multisampled targets).
-enum class AntiAliasing : int { Off = 0, Fxaa = 1, Taa = 2 };
-// The quality levels (scene/Quality.h), cheapest first; Custom: one of their settings set by hand.
-enum class Quality : int { Low = 0, Medium = 1, High = 2, Ultra = 3, Custom = 4 };
+using grass::AntiAliasing;
+using grass::Float3;
+using grass::LightType;
+using grass::Quality;
+using grass::SetResult;
+using grass::Settings;
+using grass::antiAliasingName;
+using grass::applySettings;
+using grass::formatColor;
+using grass::parseColor;
+using grass::setSetting;
+using grass::settingNames;
+using grass::toJson;
+using grass::kMaxBlades;
+using grass::kMinTerrainSize;
+using grass::kMaxTerrainSize;
+using grass::kMaxSeed;
+using grass::kMinRenderScale;
+using grass::kMaxRenderScale;
+using grass::kMinTargetFrameMs;
+using grass::kMaxTargetFrameMs;
+using grass::kMaxDaySpeed;
 
-struct Settings {
-  // Light (the report's menu).
-  // The sun's direction. timeOfDay and latitude place it on the day's path (scene/Sky.h) by setting
-  // these two; set directly they move the sun off the path until the clock moves it again. The
-  // defaults are the path's at the default time and latitude.
-  float lightPitch = 31.8166580f;                // degrees above the horizon (below it: night)
-  float lightYaw = -36.0446587f;                 // degrees, azimuth from south (-Z) towards west (+X)
-  float lightIntensity = 3.2f;                   // multiplier of the light colour
-  glm::vec3 lightColor{1.0f, 1.0f, 1.0f};        // the sun above the air (#rrggbb); the air colours it
-  float ambientOcclusion = 0.75f;                // 0..1: strength of the AO-scaled indirect light
-  std::int64_t bladeCount = 250000;
-  glm::vec3 skyColor{0.45f, 0.64f, 0.90f};
-  float mouseSensitivity = 0.12f;                // degrees per pixel
-  bool shadows = true;
-  // Beyond the report.
-  float windDirection = 30.0f;                   // degrees, direction the wind blows towards
-  float windSpeed = 3.0f;                        // m/s
-  std::int64_t seed = 1337;
-  LightType lightType = LightType::Sun;
-  glm::vec3 pointLightPosition{0.0f, 2.5f, -6.0f};  // x, height above the ground, z (metres)
-  std::int64_t shadowMapSize = 2048;             // texels per side of each shadow map (face)
-  bool ui = true;                                // show the settings panel
-  // The day (scene/Sky.h): the sun's path, the day passing, clouds and gusts.
-  float timeOfDay = 10.0f;                       // hours, local solar time, 0..24 (the equinox)
-  float latitude = 52.5f;                        // degrees north (negative: south)
-  float daySpeed = 0.0f;                         // hours of the day per minute (0: the clock stands)
-  float cloudCover = 0.35f;                      // 0..1: the share of the sky the cloud layer covers
-  float gustiness = 0.6f;                        // 0..1: how much the wind comes in travelling gusts
-  // Scale.
-  float terrainSize = 100.0f;                    // side of the square field, metres
-  bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)
-  bool multiDraw = true;                         // batch tile draws with WEBGL_multi_draw where available
-  bool bladeCache = true;                        // compute each blade's placement and look once (render/BladeCache.h)
-  // Image quality.
-  AntiAliasing antiAliasing = AntiAliasing::Fxaa;
-  bool bladeTransparency = true;                 // dithered (screen-door) soft blade edges, tips and far fades
-  float renderScale = 1.0f;                      // scene resolution / output resolution
-  bool renderScaleAuto = false;                  // renderScale=auto: the scale follows the frame time
-                                                 // (scene/AutoScale.h), within the quality level's range
-  float targetFrameMs = 1000.0f / 60.0f;         // the frame time renderScale=auto holds
-  // Sun shadow cascades and grass that reacts to the walker.
-  std::int64_t shadowCascades = 1;               // 1..4 sun shadow maps along the view (1 = one map; see
-                                                 // docs/BENCHMARKS.md for why one is the default on llvmpipe)
-  bool shadowDebug = false;                      // tint each cascade in the lit picture
-  bool trampling = true;                         // blades near the camera's feet bend away, spring back
-  // The meadow's look (scene/Clumps.h).
-  float clumping = 0.7f;                         // 0..1: how strongly blades gather in tufts that share facing, lean, height, hue
-  float flowers = 0.4f;                          // 0..1: how many wildflowers grow (0: none)
-  float colorVariation = 0.7f;                   // 0..1: patches of drier and lusher grass, clump and blade hues
-  bool contactShadows = true;                    // screen-space shadows of the blades on each other and the ground
-  // The benchmark's yardstick: the fixed full-screen passes as they were before they were made
-  // cheaper (lighting over every pixel, FXAA and the present as two passes, the panel drawn every frame).
-  bool legacyPasses = false;
-
-  bool operator==(const Settings& o) const;
-  bool operator!=(const Settings& o) const { return !(*this == o); }
-};
+inline glm::vec3 toVec3(const Float3& v) { return {v.x, v.y, v.z}; }
+inline Float3 toFloat3(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
 // The way the wind blows along the ground (x, z), unit length: windDirection 0 blows towards -Z,
 // 90 towards +X (the camera's yaw turns the same way). In double: the gusts' and the clouds' maps
@@ -83,40 +43,5 @@ inline glm::dvec2 windHeading(const Settings& s) {
   const double a = glm::radians(static_cast<double>(s.windDirection));
   return glm::dvec2(std::sin(a), -std::cos(a));
 }
-
-// Limits shared by the parser, the panel and the renderer.
-inline constexpr std::int64_t kMaxBlades = 16777216;  // 2^24
-inline constexpr float kMinTerrainSize = 20.0f;
-inline constexpr float kMaxTerrainSize = 1000.0f;
-inline constexpr std::int64_t kMaxSeed = 2147483647;
-inline constexpr float kMinRenderScale = 0.25f;
-inline constexpr float kMaxRenderScale = 2.0f;
-inline constexpr float kMinTargetFrameMs = 4.0f;
-inline constexpr float kMaxTargetFrameMs = 1000.0f;  // a software GPU may take that long
-inline constexpr float kMaxDaySpeed = 60.0f;         // hours a minute: a day in 24 seconds
-
-enum class SetResult { Applied, Clamped, Invalid, Unknown };
-
-// Applies one "name" = "value" pair. Out-of-range values are clamped (Clamped); values that do not
-// parse leave the setting unchanged (Invalid); unknown names change nothing (Unknown). `warning`
-// receives one human-readable line for anything but Applied.
-SetResult setSetting(Settings& s, const std::string& name, const std::string& value, std::string* warning);
-
-// Applies "name=value" pairs separated by newlines or '&' (URL query syntax, with %XX decoding when
-// `urlDecode`); returns the warnings, one per rejected or clamped pair.
-std::vector<std::string> applySettings(Settings& s, const std::string& pairs, bool urlDecode);
-
-// All settings as one flat JSON object with the public names.
-std::string toJson(const Settings& s);
-
-// The names, in panel order (for the URL builder and tests).
-std::vector<std::string> settingNames();
-
-// "off" / "fxaa" / "taa": the names the parser accepts and toJson writes.
-const char* antiAliasingName(AntiAliasing a);
-
-// "#rrggbb" <-> colour. parseColor returns false (and leaves `out`) for anything else.
-bool parseColor(const std::string& text, glm::vec3& out);
-std::string formatColor(const glm::vec3& c);
 
 }  // namespace scene

@@ -90,7 +90,7 @@ Atmosphere atmosphereFor(const Settings& s) {
   Atmosphere a;
   // Colours are picked in sRGB: the tint is the ratio of the linear colours, kept in a sane range
   // so a black or pure colour still gives a sky.
-  const glm::vec3 want = glm::pow(glm::max(s.skyColor, glm::vec3(0.02f)), glm::vec3(2.2f));
+  const glm::vec3 want = glm::pow(glm::max(toVec3(s.skyColor), glm::vec3(0.02f)), glm::vec3(2.2f));
   const glm::vec3 base = glm::pow(kDefaultSkyColor, glm::vec3(2.2f));
   a.rayleighScattering *= glm::clamp(want / base, glm::vec3(0.02f), glm::vec3(8.0f));
   return a;
@@ -173,7 +173,7 @@ SkyLight skyLight(const Settings& s) {
   // 45 degrees up reaches the ground white. Lower suns still redden, the sky stays blue.
   const glm::vec3 noonish = transmittanceToSpace(a, groundAltitude, directionFromAngles(0.0f, 45.0f));
   const glm::vec3 balance = glm::vec3(luminance(noonish)) / glm::max(noonish, glm::vec3(1e-3f));
-  l.sunTop = glm::pow(s.lightColor, glm::vec3(2.2f)) * s.lightIntensity * balance;
+  l.sunTop = glm::pow(toVec3(s.lightColor), glm::vec3(2.2f)) * s.lightIntensity * balance;
   l.sunGround = l.sunTop * transmittanceToSpace(a, groundAltitude, l.sunDirection);
   l.moonTop = kMoonColor * (kMoonIlluminance * s.lightIntensity) * balance;
   l.moonGround = l.moonTop * transmittanceToSpace(a, groundAltitude, l.moonDirection);

@@ -1,7 +1,6 @@
 #include "ui/SettingsPanel.h"
 
-#include "scene/Quality.h"
-#include "scene/Sky.h"
+#include <grass/Meadow.h>
 
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -9,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace ui {
 
@@ -74,7 +74,7 @@ bool SettingsPanel::covers(float x, float y) {
   return false;
 }
 
-PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
+PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
   PanelAction action = PanelAction::None;
   items_.clear();
   // The last item's rectangle, under a label of its own (what automation looks for).
@@ -146,17 +146,16 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
               static_cast<unsigned long long>(view.verticesDrawn));
   if (view.gpuTimers) {
     // A pass not measured yet (the timers answer a few frames late) shows a dash.
-    char ms[5][16];
-    const int order[5] = {0, 1, 2, 4, 3};  // shadow, G-buffer, lighting, post, UI
-    for (int i = 0; i < 5; ++i) {
-      const float v = view.gpuMs[order[i]];
+    char ms[4][16];
+    for (int i = 0; i < 4; ++i) {
+      const float v = view.gpuMs[i];
       if (v < 0.0f) std::snprintf(ms[i], sizeof ms[i], "-");
       else std::snprintf(ms[i], sizeof ms[i], "%.1f", v);
     }
     // As many passes a line as the panel's width holds (a phone's takes three lines), each whole.
-    static const char* const names[5] = {"shadow", "G-buffer", "lighting", "post", "UI"};
+    static const char* const names[4] = {"shadow", "G-buffer", "lighting", "post"};
     ImGui::TextUnformatted("GPU ms:");
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < 4; ++i) {
       char item[32];
       std::snprintf(item, sizeof item, "%s %s", names[i], ms[i]);
       ImGui::SameLine();
@@ -182,12 +181,13 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   // The quality level (the start-up probe's choice, or the visitor's): one combo over the settings
   // it fixes; 'custom' is listed only while one of them was changed by hand.
   {
-    const scene::Quality current = scene::qualityOf(s);
-    if (ImGui::BeginCombo("Quality", scene::qualityName(current))) {
-      for (const auto& level : scene::qualityLevels()) {
-        if (ImGui::Selectable(level.name, level.id == current)) scene::applyQuality(s, level.id);
+    const std::string current = grass::qualityOf(s);
+    if (ImGui::BeginCombo("Quality", current.c_str())) {
+      for (const std::string& level : grass::qualityNames()) {
+        if (level == "custom") continue;
+        if (ImGui::Selectable(level.c_str(), level == current)) grass::applyQuality(s, level);
       }
-      if (current == scene::Quality::Custom) ImGui::Selectable("custom", true);
+      if (current == "custom") ImGui::Selectable("custom", true);
       ImGui::EndCombo();
     }
     if (s.renderScaleAuto)
@@ -199,22 +199,22 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::RadioButton("Sun", &type, 0);
     ImGui::SameLine();
     ImGui::RadioButton("Point light", &type, 1);
-    s.lightType = static_cast<scene::LightType>(type);
+    s.lightType = static_cast<grass::LightType>(type);
     // The clock and the latitude place the sun on the day's path; pitch and yaw move it by hand.
     const int minutes = static_cast<int>(std::lround(s.timeOfDay * 60.0f)) % (24 * 60);
     char clock[32];
     std::snprintf(clock, sizeof clock, "%02d:%02d", minutes / 60, minutes % 60);
     if (ImGui::SliderFloat("Time of day", &s.timeOfDay, 0.0f, 24.0f, clock)) {
       s.timeOfDay = std::clamp(s.timeOfDay, 0.0f, 24.0f);
-      scene::placeSunOnPath(s);
+      grass::placeSunOnPath(s);
     }
     note("Time of day");
     if (ImGui::SliderFloat("Latitude", &s.latitude, -89.0f, 89.0f, "%.1f deg")) {
       s.latitude = std::clamp(s.latitude, -89.0f, 89.0f);
-      scene::placeSunOnPath(s);
+      grass::placeSunOnPath(s);
     }
-    ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, scene::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
-    s.daySpeed = std::clamp(s.daySpeed, 0.0f, scene::kMaxDaySpeed);
+    ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, grass::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
+    s.daySpeed = std::clamp(s.daySpeed, 0.0f, grass::kMaxDaySpeed);
     ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Pitch", &s.lightPitch, -90.0f, 90.0f, "%.1f deg");
     note("Pitch");
@@ -223,33 +223,34 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
     ImGui::SliderFloat("Intensity", &s.lightIntensity, 0.0f, 20.0f, "%.2f");
     note("Intensity");
     ImGui::ColorEdit3("Colour", &s.lightColor.x);
-    if (s.lightType == scene::LightType::Point) {
+    if (s.lightType == grass::LightType::Point) {
       ImGui::DragFloat3("Position (x, height, z)", &s.pointLightPosition.x, 0.1f);
-      s.pointLightPosition = glm::clamp(s.pointLightPosition, glm::vec3(-1000, 0.2f, -1000), glm::vec3(1000, 100, 1000));
+      s.pointLightPosition = {std::clamp(s.pointLightPosition.x, -1000.0f, 1000.0f), std::clamp(s.pointLightPosition.y, 0.2f, 100.0f),
+                            std::clamp(s.pointLightPosition.z, -1000.0f, 1000.0f)};
     }
     ImGui::SliderFloat("Ambient occlusion", &s.ambientOcclusion, 0.0f, 1.0f, "%.2f");
     ImGui::ColorEdit3("Sky colour", &s.skyColor.x);
   }
   if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
     int blades = static_cast<int>(s.bladeCount);
-    if (ImGui::SliderInt("Blades", &blades, 0, static_cast<int>(scene::kMaxBlades), "%d",
+    if (ImGui::SliderInt("Blades", &blades, 0, static_cast<int>(grass::kMaxBlades), "%d",
                          ImGuiSliderFlags_Logarithmic))
-      s.bladeCount = std::clamp<std::int64_t>(blades, 0, scene::kMaxBlades);
+      s.bladeCount = std::clamp<std::int64_t>(blades, 0, grass::kMaxBlades);
     ImGui::SliderFloat("Wind direction", &s.windDirection, -180.0f, 180.0f, "%.0f deg");
     ImGui::SliderFloat("Wind speed", &s.windSpeed, 0.0f, 20.0f, "%.1f m/s");
     ImGui::SliderFloat("Gustiness", &s.gustiness, 0.0f, 1.0f, "%.2f");
     // The meadow is endless; the blades are counted per square of this side (the density), and
     // reference mode draws a field of this size.
-    if (ImGui::SliderFloat("Per square of", &s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize, "%.0f m",
+    if (ImGui::SliderFloat("Per square of", &s.terrainSize, grass::kMinTerrainSize, grass::kMaxTerrainSize, "%.0f m",
                            ImGuiSliderFlags_Logarithmic))
-      s.terrainSize = std::clamp(s.terrainSize, scene::kMinTerrainSize, scene::kMaxTerrainSize);
+      s.terrainSize = std::clamp(s.terrainSize, grass::kMinTerrainSize, grass::kMaxTerrainSize);
     ImGui::Checkbox("Trampling (blades bend away from your feet)", &s.trampling);
     ImGui::SliderFloat("Clumping", &s.clumping, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Flowers", &s.flowers, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Colour variation", &s.colorVariation, 0.0f, 1.0f, "%.2f");
     ImGui::Checkbox("Reference mode (the report's finite field)", &s.reference);
     int seed = static_cast<int>(s.seed);
-    if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, scene::kMaxSeed);
+    if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, grass::kMaxSeed);
   }
   if (ImGui::CollapsingHeader("Shadows and camera", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Checkbox("Shadow map", &s.shadows);
@@ -265,20 +266,20 @@ PanelAction SettingsPanel::draw(scene::Settings& s, const PanelView& view) {
   if (ImGui::CollapsingHeader("Image", ImGuiTreeNodeFlags_DefaultOpen)) {
     int aa = static_cast<int>(s.antiAliasing);
     ImGui::Combo("Anti-aliasing", &aa, "off\0FXAA\0TAA\0");
-    s.antiAliasing = static_cast<scene::AntiAliasing>(std::clamp(aa, 0, 2));
+    s.antiAliasing = static_cast<grass::AntiAliasing>(std::clamp(aa, 0, 2));
     ImGui::Checkbox("Soft blade edges (dithered)", &s.bladeTransparency);
     // Auto: the scale follows the frame time (the slider then shows the current scale); dragging the
     // slider fixes it again.
     if (ImGui::Checkbox("Auto render scale", &s.renderScaleAuto) && !s.renderScaleAuto)
-      s.renderScale = std::clamp(view.sceneScale, scene::kMinRenderScale, scene::kMaxRenderScale);
+      s.renderScale = std::clamp(view.sceneScale, grass::kMinRenderScale, grass::kMaxRenderScale);
     float shown = s.renderScaleAuto ? view.sceneScale : s.renderScale;
-    if (ImGui::SliderFloat("Render scale", &shown, scene::kMinRenderScale, scene::kMaxRenderScale,
+    if (ImGui::SliderFloat("Render scale", &shown, grass::kMinRenderScale, grass::kMaxRenderScale,
                            s.renderScaleAuto ? "%.2f (auto)" : "%.2f")) {
-      s.renderScale = std::clamp(shown, scene::kMinRenderScale, scene::kMaxRenderScale);
+      s.renderScale = std::clamp(shown, grass::kMinRenderScale, grass::kMaxRenderScale);
       s.renderScaleAuto = false;
     }
     if (s.renderScaleAuto)
-      ImGui::SliderFloat("Target frame time", &s.targetFrameMs, scene::kMinTargetFrameMs, 100.0f, "%.1f ms",
+      ImGui::SliderFloat("Target frame time", &s.targetFrameMs, grass::kMinTargetFrameMs, 100.0f, "%.1f ms",
                          ImGuiSliderFlags_Logarithmic);
   }
   if (ImGui::Button("Reset to defaults")) action = PanelAction::Reset;

@@ -3,7 +3,9 @@
 // reset button and the frame statistics. It reads and writes Settings; it makes no GL calls.
 #pragma once
 
-#include "scene/Settings.h"
+#include <grass/Settings.h>
+
+#include <cstdint>
 
 #include <string>
 #include <vector>
@@ -14,7 +16,7 @@ struct PanelView {
   float frameMs = 0.0f;
   std::uint64_t bladesDrawn = 0;
   std::uint64_t verticesDrawn = 0;
-  float gpuMs[5] = {-1, -1, -1, -1, -1};  // shadow, gbuffer, lighting, ui, post
+  float gpuMs[4] = {-1, -1, -1, -1};  // shadow, gbuffer, lighting, post (grass::Stats)
   bool gpuTimers = false;
   bool cursorLocked = false;
   const float* history = nullptr;  // frame times (ms), a ring of historyCount
@@ -42,11 +44,11 @@ class SettingsPanel {
  public:
   // Style sizes and the default font at `scale` (the device pixel ratio); starts from the base style
   // each time, so it can follow a window moving between screens. The font atlas must be rebuilt
-  // on the GPU afterwards (render::UiPass::fontsChanged).
+  // on the GPU afterwards (ui::UiPass::fontsChanged).
   // `touch`: hit targets, spacing and text sized for fingers (a coarse pointer).
   static void applyStyle(float scale, bool touch = false);
   static float scale();  // the scale applyStyle was last given
-  PanelAction draw(scene::Settings& s, const PanelView& view);
+  PanelAction draw(grass::Settings& s, const PanelView& view);
 
   // Folded, the panel is one "Settings" button; a tap (or click) opens it, its close button folds
   // it again. Until setFolded is called it starts folded on touch screens and in windows under

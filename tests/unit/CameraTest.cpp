@@ -2,68 +2,77 @@
 // area holds (the reference field, or the world's +-1,000,000 m), positions keep centimetres far out,
 // render space is exact, and the command line parses poses.
 #include "app/CommandLine.h"
+#include "app/Walker.h"
 #include "scene/Camera.h"
+#include "scene/Terrain.h"
 #include "scene/WorldOrigin.h"
 
 #include <gtest/gtest.h>
 
-using namespace scene;
+using namespace app;
+using scene::Terrain;
+
+namespace {
+HeightAt heights(const Terrain& t) {
+  return [&t](double x, double z) { return t.heightAt(x, z); };
+}
+}  // namespace
 
 TEST(Camera, WalksForwardAndFollowsTheGround) {
   Terrain t(1337);
-  Camera c;
+  Walker c;
   c.pose = {0, 0, 0, 90.0f, 0};  // looking towards +X
-  c.settle(t);
+  c.settle(heights(t));
   MoveInput in;
   in.forward = 1;
-  for (int i = 0; i < 60; ++i) c.walk(in, 1.0f / 60.0f, t);
-  EXPECT_NEAR(c.pose.x, Camera::kWalkSpeed, 1e-3);
+  for (int i = 0; i < 60; ++i) c.walk(in, 1.0f / 60.0f, heights(t));
+  EXPECT_NEAR(c.pose.x, Walker::kWalkSpeed, 1e-3);
   EXPECT_NEAR(c.pose.z, 0.0, 1e-4);
-  EXPECT_DOUBLE_EQ(c.pose.y, t.heightAt(c.pose.x, c.pose.z) + Camera::kEyeHeight);
+  EXPECT_DOUBLE_EQ(c.pose.y, t.heightAt(c.pose.x, c.pose.z) + Walker::kEyeHeight);
 }
 
 TEST(Camera, StaysInsideItsArea) {
   Terrain t(1);
-  Camera c;
+  Walker c;
   c.pose = {0, 0, 0, 0, 0};
   MoveInput in;
   in.forward = 1;
   in.fast = true;
   const WalkArea field{-49.5, 49.5};
-  for (int i = 0; i < 1000; ++i) c.walk(in, 0.1f, t, field);
+  for (int i = 0; i < 1000; ++i) c.walk(in, 0.1f, heights(t), field);
   EXPECT_DOUBLE_EQ(c.pose.z, -49.5);
   // The world's limit: +-1,000,000 m, clamped beyond.
   c.pose = {5e6, 0, -5e6, 0, 0};
-  c.settle(t);
+  c.settle(heights(t));
   EXPECT_DOUBLE_EQ(c.pose.x, kWorldLimit);
   EXPECT_DOUBLE_EQ(c.pose.z, -kWorldLimit);
 }
 
 TEST(Camera, WalksInCentimetresAThousandKilometresOut) {
   Terrain t(1337);
-  Camera c;
+  Walker c;
   c.pose = {999000.0, 0, 0, 90.0f, 0};
-  c.settle(t);
+  c.settle(heights(t));
   MoveInput in;
   in.forward = 1;
-  for (int i = 0; i < 6; ++i) c.walk(in, 1.0f / 60.0f, t);  // 40 cm
-  EXPECT_NEAR(c.pose.x - 999000.0, 6 * Camera::kWalkSpeed / 60.0, 1e-6);
+  for (int i = 0; i < 6; ++i) c.walk(in, 1.0f / 60.0f, heights(t));  // 40 cm
+  EXPECT_NEAR(c.pose.x - 999000.0, 6 * Walker::kWalkSpeed / 60.0, 1e-6);
 }
 
 TEST(Camera, RenderSpaceIsSmallAndExact) {
-  Camera c;
-  c.pose = {100123.25, 5.0, -99999.75, 10.0f, -5.0f};
-  const glm::dvec3 o = renderOrigin(c.pose.x, c.pose.z);
-  EXPECT_DOUBLE_EQ(std::fmod(o.x, kOriginStep), 0.0);
+  scene::Camera c;
+  c.eye = {100123.25, 5.0, -99999.75};
+  const glm::dvec3 o = scene::renderOrigin(c.eye.x, c.eye.z);
+  EXPECT_DOUBLE_EQ(std::fmod(o.x, scene::kOriginStep), 0.0);
   const glm::vec3 p = c.relativeTo(o).position();
-  EXPECT_LE(std::abs(p.x), kOriginStep / 2);
-  EXPECT_LE(std::abs(p.z), kOriginStep / 2);
+  EXPECT_LE(std::abs(p.x), scene::kOriginStep / 2);
+  EXPECT_LE(std::abs(p.z), scene::kOriginStep / 2);
   EXPECT_EQ(static_cast<double>(p.x) + o.x, 100123.25);
   EXPECT_EQ(static_cast<double>(p.z) + o.z, -99999.75);
 }
 
 TEST(Camera, LookClampsPitch) {
-  Camera c;
+  Walker c;
   c.look(0, -100000, 0.1f);
   EXPECT_FLOAT_EQ(c.pose.pitch, 89.0f);
   c.look(3600.0f, 0, 0.1f);

@@ -1,14 +1,14 @@
-// The shared input mapping (scene/Controls.h): the touch stick's dead zone, walk and run at the rim,
+// The shared input mapping (app/Controls.h): the touch stick's dead zone, walk and run at the rim,
 // the gamepad's dead zone, response curve and run buttons, and the look from mouse, touch and stick.
 #include "app/CommandLine.h"
-#include "scene/Controls.h"
+#include "app/Controls.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-using namespace scene;
+using namespace app;
 
 TEST(Controls, NothingHeldDoesNothing) {
   const ControlOutput out = mapControls(DeviceInput{}, 1.0f / 60.0f, 0.12f);
@@ -127,7 +127,7 @@ TEST(Controls, DevicesCombineWithinOneWalkingSpeed) {
 }
 
 TEST(Controls, CommandLineGamepadStandIn) {
-  scene::GamepadState pad;
+  app::GamepadState pad;
   ASSERT_TRUE(app::parseGamepad("0,-1,0.5,0", pad));
   EXPECT_TRUE(pad.connected);
   EXPECT_EQ(pad.leftStick, glm::vec2(0.0f, -1.0f));

@@ -2,7 +2,7 @@
 // them and stop the drawn blades growing with bladeCount past what the screen can show.
 #include "scene/ScreenDensity.h"
 
-#include "scene/Camera.h"
+
 #include "scene/GrassField.h"
 #include "scene/Meadow.h"
 #include "scene/Settings.h"
@@ -25,7 +25,7 @@ std::int64_t drawnAround(std::int64_t bladeCount, float fieldSize, int sceneHeig
   const auto& tiles = meadow.around(terrain, 0.0, 0.0, kGrassDistance, origin, -1);
   const glm::mat4 everything = glm::ortho(-200.0f, 200.0f, -200.0f, 200.0f, -200.0f, 200.0f);
   const glm::vec3 eye(0, terrain.heightAt(0, 0) + kEyeHeight, 0);
-  const ScreenDensity screen = ScreenDensity::forScreen(layout.density(), sceneHeight, Camera::kFovY);
+  const ScreenDensity screen = ScreenDensity::forScreen(layout.density(), sceneHeight, 60.0f);
   std::int64_t drawn = 0;
   for (const auto& d : planTiles(layout, tiles, origin, Frustum(everything), eye, kGrassDistance, -1, screen)) drawn += d.count;
   return drawn;
@@ -34,7 +34,7 @@ std::int64_t drawnAround(std::int64_t bladeCount, float fieldSize, int sceneHeig
 
 TEST(ScreenDensity, TheDefaultMeadowIsNotCapped) {
   // 250,000 blades in 100 m x 100 m at 720 lines: the distance rule alone, out to the grass distance.
-  const ScreenDensity s = ScreenDensity::forScreen(25.0, 720, Camera::kFovY);
+  const ScreenDensity s = ScreenDensity::forScreen(25.0, 720, 60.0f);
   for (float d = 0.0f; d <= kGrassDistance; d += 0.25f) ASSERT_FLOAT_EQ(s.fraction(d), densityAt(d)) << d;
 }
 

@@ -17,13 +17,13 @@ TEST(Settings, AppliesValidValues) {
   EXPECT_EQ(setSetting(s, "shadows", "false", &w), SetResult::Applied);
   EXPECT_FALSE(s.shadows);
   EXPECT_EQ(setSetting(s, "lightColor", "#ff8000", &w), SetResult::Applied);
-  EXPECT_FLOAT_EQ(s.lightColor.r, 1.0f);
-  EXPECT_NEAR(s.lightColor.g, 128.0f / 255.0f, 1e-6);
-  EXPECT_FLOAT_EQ(s.lightColor.b, 0.0f);
+  EXPECT_FLOAT_EQ(s.lightColor.x, 1.0f);
+  EXPECT_NEAR(s.lightColor.y, 128.0f / 255.0f, 1e-6);
+  EXPECT_FLOAT_EQ(s.lightColor.z, 0.0f);
   EXPECT_EQ(setSetting(s, "lightType", "point", &w), SetResult::Applied);
   EXPECT_EQ(s.lightType, LightType::Point);
   EXPECT_EQ(setSetting(s, "pointLightPosition", "1,2,3", &w), SetResult::Applied);
-  EXPECT_EQ(s.pointLightPosition, glm::vec3(1, 2, 3));
+  EXPECT_EQ(s.pointLightPosition, (grass::Float3{1, 2, 3}));
 }
 
 TEST(Settings, ClampsOutOfRange) {
@@ -78,7 +78,7 @@ TEST(Settings, AppliesUrlQueries) {
 
 TEST(Settings, JsonListsEverySettingAndRoundTrips) {
   Settings s;
-  s.lightColor = glm::vec3(1.0f, 0.5f, 0.25f);
+  s.lightColor = {1.0f, 0.5f, 0.25f};
   std::string json = toJson(s);
   for (const auto& name : settingNames()) EXPECT_NE(json.find("\"" + name + "\":"), std::string::npos) << name;
   EXPECT_NE(json.find("\"lightColor\":\"#ff8040\""), std::string::npos);
@@ -86,7 +86,7 @@ TEST(Settings, JsonListsEverySettingAndRoundTrips) {
 }
 
 TEST(Settings, ColorsParseWithOrWithoutHash) {
-  glm::vec3 c;
+  grass::Float3 c;
   EXPECT_TRUE(parseColor("#a0b0c0", c));
   EXPECT_EQ(formatColor(c), "#a0b0c0");
   EXPECT_TRUE(parseColor("A0B0C0", c));

@@ -4,11 +4,11 @@
 // what runs, how many degrees a swipe or a stick turns. No GL, no platform: unit-tested natively.
 #pragma once
 
-#include "scene/Camera.h"
+#include "app/Walker.h"
 
 #include <glm/glm.hpp>
 
-namespace scene {
+namespace app {
 
 // A gamepad's state in the layout of the W3C Gamepad API's "standard" mapping (GLFW's gamepad
 // state is translated into it natively): sticks in -1..1 with +y down, as both APIs report them.
@@ -33,14 +33,14 @@ struct DeviceInput {
 };
 
 struct ControlOutput {
-  MoveInput move;                       // for Camera::walk
+  MoveInput move;                       // for Walker::walk
   float yawDegrees = 0.0f;              // to add this frame: positive turns right
   float pitchDegrees = 0.0f;            // positive looks up
 };
 
 namespace controls {
 // The touch stick: pushes under kStickDeadZone of its radius do nothing; from there the walking
-// speed grows linearly to Camera::kWalkSpeed at kStickRunAt of the radius, and at the rim (from
+// speed grows linearly to Walker::kWalkSpeed at kStickRunAt of the radius, and at the rim (from
 // kStickRunAt on) the walker runs (kWalkSpeed * kFastFactor).
 constexpr float kStickDeadZone = 0.12f;
 constexpr float kStickRunAt = 0.9f;
@@ -65,4 +65,4 @@ glm::vec2 shapeStick(glm::vec2 v, float deadZone, float curve);
 // the gamepad's turn rate); `mouseSensitivity`: degrees per pixel (Settings::mouseSensitivity).
 ControlOutput mapControls(const DeviceInput& in, float dt, float mouseSensitivity);
 
-}  // namespace scene
+}  // namespace app

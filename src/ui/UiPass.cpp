@@ -1,6 +1,4 @@
-#include "render/UiPass.h"
-
-#include "gfx/Gl.h"
+#include "ui/UiPass.h"
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
@@ -8,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace render {
+namespace ui {
 
 bool UiPass::create() {
   if (!created_) created_ = ImGui_ImplOpenGL3_Init("#version 300 es");
@@ -53,4 +51,4 @@ void UiPass::render(bool cached, int outWidth, int outHeight) {
   cache_.composite(outWidth, outHeight);
 }
 
-}  // namespace render
+}  // namespace ui

@@ -7,25 +7,25 @@
 // transparent target (colour SRC_ALPHA / ONE_MINUS_SRC_ALPHA, alpha ONE / ONE_MINUS_SRC_ALPHA) leaves
 // premultiplied colour and coverage, so compositing with ONE / ONE_MINUS_SRC_ALPHA gives what drawing
 // it straight into the window gives, up to 8-bit rounding.
+// The panel is the program's, not the meadow's: this speaks GL directly (a texture, a framebuffer
+// and a two-line program), after the meadow has drawn the frame.
 #pragma once
 
-#include "gfx/Framebuffer.h"
-#include "gfx/Program.h"
-#include "gfx/Texture.h"
+#include <GLES3/gl3.h>
 
 #include <cstdint>
 #include <string>
 
 struct ImDrawData;
 
-namespace render {
+namespace ui {
 
 class UiCache {
  public:
   bool create(std::string& error);
   void release();
-  // The program that composites the cached panel (Renderer::prepare builds it ahead).
-  const gfx::Program& program() const { return composite_; }
+  // The context was lost: forgets the GL names without deleting them.
+  void forget();
   // The font atlas was rebuilt: the next frame redraws, whatever its draw data.
   void fontsChanged() { ++fontGeneration_; }
   // True when `data` differs from what the texture holds (or the texture is missing or too small);
@@ -34,7 +34,7 @@ class UiCache {
   // Clears the texture and binds it for drawing; ImGui's backend draws into it between these two.
   void beginRedraw(int outWidth, int outHeight);
   void endRedraw();
-  // Draws the texture over the default framebuffer within the panel's rectangle.
+  // Draws the texture over the window's framebuffer within the panel's rectangle.
   void composite(int outWidth, int outHeight) const;
   // How many times the texture was redrawn since create() (stats().uiRedraws).
   std::uint64_t redraws() const { return redraws_; }
@@ -42,9 +42,8 @@ class UiCache {
  private:
   bool resize(int width, int height);
 
-  gfx::Program composite_{gfx::NoCreate};
-  gfx::Texture texture_{gfx::NoCreate};
-  gfx::Framebuffer fbo_{gfx::NoCreate};
+  GLuint program_ = 0, vertexArray_ = 0, texture_ = 0, fbo_ = 0;
+  GLint panelUniform_ = -1;
   int width_ = 0, height_ = 0;
   std::uint64_t fingerprint_ = 0;
   bool valid_ = false;
@@ -55,4 +54,4 @@ class UiCache {
   int pendingRect_[4] = {0, 0, 0, 0};
 };
 
-}  // namespace render
+}  // namespace ui

@@ -1,12 +1,13 @@
-#include "render/UiCache.h"
+#include "ui/UiCache.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
-namespace render {
+namespace ui {
 
 namespace {
 
@@ -29,40 +30,103 @@ struct Fingerprint {
   void value(const T& v) { bytes(&v, sizeof v); }
 };
 
+// One triangle over the screen, and one texel of the panel's picture per pixel, premultiplied
+// (blended with ONE / ONE_MINUS_SRC_ALPHA, within the panel's rectangle: a scissor).
+const char* const kCompositeVertex = R"glsl(#version 300 es
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+})glsl";
+const char* const kCompositeFragment = R"glsl(#version 300 es
+precision mediump float;
+uniform sampler2D uPanel;
+out vec4 outColor;
+void main() { outColor = texelFetch(uPanel, ivec2(gl_FragCoord.xy), 0); })glsl";
+
+GLuint compile(GLenum stage, const char* source, std::string& error) {
+  GLuint s = glCreateShader(stage);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = "";
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = std::string("the panel's composite ") + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+            " shader did not compile: " + log;
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+
 }  // namespace
 
 bool UiCache::create(std::string& error) {
-  composite_ = gfx::Program("fullscreen.vert", "ui_composite.frag");
-  if (!composite_) {
-    error = composite_.error();
+  release();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kCompositeVertex, error);
+  const GLuint fs = vs ? compile(GL_FRAGMENT_SHADER, kCompositeFragment, error) : 0;
+  if (!fs) {
+    if (vs) glDeleteShader(vs);
     return false;
   }
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glLinkProgram(program_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = "";
+    glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+    error = std::string("the panel's composite program did not link: ") + log;
+    release();
+    return false;
+  }
+  panelUniform_ = glGetUniformLocation(program_, "uPanel");
+  glGenVertexArrays(1, &vertexArray_);
   valid_ = false;
   return true;
 }
 
 void UiCache::release() {
-  composite_ = gfx::Program(gfx::NoCreate);
-  fbo_ = gfx::Framebuffer(gfx::NoCreate);
-  texture_ = gfx::Texture(gfx::NoCreate);
+  if (program_) glDeleteProgram(program_);
+  if (vertexArray_) glDeleteVertexArrays(1, &vertexArray_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (texture_) glDeleteTextures(1, &texture_);
+  program_ = vertexArray_ = fbo_ = texture_ = 0;
+  width_ = height_ = 0;
+  valid_ = false;
+}
+
+void UiCache::forget() {
+  program_ = vertexArray_ = fbo_ = texture_ = 0;
   width_ = height_ = 0;
   valid_ = false;
 }
 
 bool UiCache::resize(int width, int height) {
-  if (width == width_ && height == height_ && fbo_.id()) return true;
+  if (width == width_ && height == height_ && fbo_) return true;
   width_ = width;
   height_ = height;
-  gfx::TextureDesc d;
-  d.width = width;
-  d.height = height;
-  d.minFilter = d.magFilter = GL_NEAREST;
-  texture_ = gfx::Texture(d, "settings panel (cached)");
-  fbo_ = gfx::Framebuffer("settings panel (cached)");
-  fbo_.attachColor(0, texture_);
-  fbo_.setDrawBuffers(1);
-  const bool ok = fbo_.check();
-  gfx::Framebuffer::bindDefault();
+  if (!texture_) glGenTextures(1, &texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (!fbo_) glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  const GLenum buffer = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &buffer);
+  const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!ok) std::fprintf(stderr, "[ui] the panel's %dx%d cache framebuffer is incomplete\n", width, height);
   return ok;
 }
 
@@ -114,7 +178,7 @@ bool UiCache::changed(const ImDrawData& data) {
 
 void UiCache::beginRedraw(int outWidth, int outHeight) {
   valid_ = resize(outWidth, outHeight);
-  fbo_.bind();
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, outWidth, outHeight);
   // Only the panel's rectangle is composited, so only it needs clearing: a window-sized clear on a
   // software rasterizer costs as much as the panel itself (and the panel redraws on every frame
@@ -128,11 +192,11 @@ void UiCache::beginRedraw(int outWidth, int outHeight) {
   ++redraws_;
 }
 
-void UiCache::endRedraw() { gfx::Framebuffer::bindDefault(); }
+void UiCache::endRedraw() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 
 void UiCache::composite(int outWidth, int outHeight) const {
-  if (!valid_ || rect_[2] <= rect_[0] || rect_[3] <= rect_[1]) return;
-  gfx::Framebuffer::bindDefault();
+  if (!valid_ || !program_ || rect_[2] <= rect_[0] || rect_[3] <= rect_[1]) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, outWidth, outHeight);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
@@ -142,13 +206,16 @@ void UiCache::composite(int outWidth, int outHeight) const {
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  composite_.use();
-  texture_.bind(0);
-  composite_.set("uPanel", 0);
+  glUseProgram(program_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glUniform1i(panelUniform_, 0);
+  glBindVertexArray(vertexArray_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glDepthMask(GL_TRUE);
 }
 
-}  // namespace render
+}  // namespace ui

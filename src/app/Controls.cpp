@@ -1,9 +1,9 @@
-#include "scene/Controls.h"
+#include "app/Controls.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace scene {
+namespace app {
 
 namespace controls {
 
@@ -58,4 +58,4 @@ ControlOutput mapControls(const DeviceInput& in, float dt, float mouseSensitivit
   return out;
 }
 
-}  // namespace scene
+}  // namespace app

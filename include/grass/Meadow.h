@@ -1,0 +1,188 @@
+// grass/Meadow.h: the meadow as a library. A Meadow draws the whole scene (the endless hills, the
+// grass, the sky, the sun's shadows, anti-aliasing) into a framebuffer of the caller's, from the
+// caller's camera, on the caller's OpenGL ES 3.0 (or WebGL2) context. The caller owns the window,
+// the context and the loop: the library never creates a window, polls input or swaps buffers.
+//
+//   grass::Meadow meadow;                        // cheap; no GL yet
+//   std::string error;
+//   if (!meadow.create(&error)) fail(error);     // with the caller's context current
+//   meadow.settings().timeOfDay = 18.0f;         // or meadow.set("timeOfDay=18&bladeCount=300000")
+//   every frame: meadow.render(view, {0, width, height}, seconds);
+//   meadow.destroy();                            // with the context still current
+//
+// Every call that touches GL must be made with the context current, on the thread that owns it.
+// docs/EMBEDDING.md has a complete program, every setting and what each call writes.
+#pragma once
+
+#include <grass/Settings.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grass {
+
+inline constexpr int kVersionMajor = 0, kVersionMinor = 2, kVersionPatch = 0;
+
+// The caller's camera. Matrices are column-major (OpenGL's order: element [column * 4 + row]),
+// y up, in metres. The view is world -> eye and rigid (a rotation and a translation); it is in
+// double because the world is 2,000 km wide and a float eye position 500 km out is off by
+// centimetres. The projection is eye -> clip, a perspective projection with GL's clip depth
+// (-w..w), as glm::perspective or glFrustum make it; its field of view and near and far planes are
+// read from it (the meadow's own camera uses 60 degrees, 0.05 m and 6,000 m: the horizon's hills
+// lie 3.8 km out).
+struct View {
+  double view[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+};
+
+// Where the picture goes: a framebuffer of the caller's (0: the default one) and its size in
+// pixels. The meadow writes every pixel of it (colour only: the framebuffer needs no depth).
+struct Target {
+  unsigned framebuffer = 0;
+  int width = 1, height = 1;
+};
+
+// Something that bends the grass where it goes: a walker's feet, a character, a wheel. Give the
+// same id every frame for the same thing: the stretch it moved since the last frame is trampled
+// too, so a fast mover leaves no gaps (a jump of over 3 m tramples only where it lands). Only
+// tramplers within 10 m of the camera leave a trail (the trail covers 20 m around the camera).
+struct Trampler {
+  std::uint32_t id = 0;
+  double x = 0.0, z = 0.0;  // world metres on the ground
+  float radius = 0.6f;      // metres around it that are pushed over
+};
+
+// An opaque mesh of the caller's: triangles in its own object space, drawn into the scene with the
+// meadow's lighting (the sun, the sky's ambient light, ambient occlusion), casting shadows onto the
+// ground and the grass and receiving theirs. Positions and normals are 3 floats a vertex.
+struct MeshDesc {
+  const float* positions = nullptr;
+  const float* normals = nullptr;
+  int vertexCount = 0;
+  const std::uint32_t* indices = nullptr;  // triangles; nullptr: every three vertices are one
+  int indexCount = 0;
+  Float3 albedo{0.6f, 0.6f, 0.6f};  // sRGB 0..1
+  float roughness = 0.6f;           // 0 (mirror) .. 1 (chalk)
+};
+using MeshId = std::uint32_t;  // 0 is never a mesh
+
+// What the last frame drew, for a readout.
+struct Stats {
+  std::uint64_t instances = 0, vertices = 0, drawCalls = 0;  // every pass
+  std::uint64_t bladesDrawn = 0;  // blades in the camera's view
+  int sceneWidth = 0, sceneHeight = 0;  // the resolution the scene was drawn at (size x renderScale)
+  float renderScale = 1.0f;
+  // GPU milliseconds of the passes (shadow, gbuffer, lighting, post), -1 where not measured; only
+  // where the context has EXT_disjoint_timer_query(_webgl2).
+  bool gpuTimers = false;
+  float gpuMs[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+};
+
+// A read-back of a frame, for screenshots and tests: RGBA8, row 0 at the top.
+struct Capture {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+class Meadow {
+ public:
+  Meadow();
+  ~Meadow();  // releases what is left; call destroy() first while the context is current
+  Meadow(const Meadow&) = delete;
+  Meadow& operator=(const Meadow&) = delete;
+
+  // Creates the GL objects on the current context (OpenGL ES 3.0 / WebGL2) and starts compiling
+  // the shader programs the first frame needs. false, with *error set, where the context lacks
+  // what the meadow needs; call it again after destroy() or contextLost() to start over.
+  bool create(std::string* error = nullptr);
+  // Deletes every GL object (the context must be current). The settings and the camera stay.
+  void destroy();
+  // The context was lost (WebGL's webglcontextlost): forgets every GL object without deleting it;
+  // create() on the restored context builds them again.
+  void contextLost();
+  bool created() const;
+
+  // The settings (grass/Settings.h). Change them at any time; the next render() applies them.
+  Settings& settings();
+  const Settings& settings() const;
+  // Applies "name=value" pairs separated by '&' or newlines; returns one warning per pair that was
+  // rejected or clamped (a rejected value leaves its setting as it was).
+  std::vector<std::string> set(const std::string& pairs);
+
+  // True when every shader program the next frame needs is built. Where the driver compiles in
+  // the background (KHR_parallel_shader_compile), a caller that keeps its page responsive draws its
+  // own loading state until this turns true; render() otherwise waits for the programs.
+  bool ready();
+
+  // Draws one frame into `target` from `view`. `seconds` is the caller's animation clock: the wind,
+  // the clouds, the trampled grass springing back and, with daySpeed > 0, the time of day (which
+  // then moves settings().timeOfDay and the sun) follow it; hold it still and they hold still.
+  void render(const View& view, const Target& target, double seconds);
+
+  // The ground's height (metres) at a world point, as the terrain is drawn: stand things on it.
+  float heightAt(double x, double z) const;
+  // In reference mode (settings().reference) the field is finite: [*lo, *hi] in x and in z. false
+  // when the meadow is endless.
+  bool fieldBounds(double* lo, double* hi) const;
+
+  // What bends the grass from the next frame on (replaces the last list; an empty list tramples
+  // nothing). Trampling is on with settings().trampling.
+  void setTramplers(const Trampler* tramplers, std::size_t count);
+
+  // Meshes: added, moved (a column-major object -> world matrix, in double like the view) and
+  // removed at any time; they stay while the meadow lives (also over destroy() and create()).
+  // addMesh copies the data and returns 0, with *error set, for a description it cannot draw.
+  MeshId addMesh(const MeshDesc& mesh, std::string* error = nullptr);
+  void setMeshTransform(MeshId id, const double objectToWorld[16]);
+  void setMeshVisible(MeshId id, bool visible);
+  void removeMesh(MeshId id);
+
+  const Stats& stats() const;
+  // The GL renderer's name (GL_RENDERER), once created.
+  const std::string& rendererName() const;
+  // The largest framebuffer side the context renders (min of its texture, renderbuffer and
+  // viewport limits), once created.
+  int maxFramebufferSize() const;
+  // What went wrong last: a shader program that failed to build, or a failed allocation (too many
+  // reference blades). Empty while all is well. The meadow keeps drawing what it can.
+  const std::string& error() const;
+  // The first shader program that failed to build, if any (a failed start when it is the first
+  // frame's).
+  const std::string& shaderError() const;
+
+  // Diagnostics for tools and tests. The next render() reads its picture back (after
+  // anti-aliasing, before anything the caller draws over it) or, with `coverage`, the G-buffer's
+  // albedo at the scene resolution, whose alpha is 1 where geometry was drawn and 0 where the sky
+  // shows.
+  void requestCapture(bool coverage = false);
+  // The capture, once the frame after requestCapture() was drawn (nullptr before).
+  const Capture* capture() const;
+  // Statistics as JSON (the counts above, the blade cache, the sky, the programs built, ...);
+  // the page's stats() and the desktop program's --stats print these fields.
+  std::string statsJson() const;
+  std::string skyJson() const;
+  std::string bladeCacheJson() const;
+  // Shader programs built when first drawn with (the default) or all at create().
+  static void setEagerShaders(bool eager);
+
+  class Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// Quality levels: "low", "medium", "high", "ultra" (cheapest first) and "custom". Each fixes
+// renderScale, shadowMapSize, shadowCascades, antiAliasing, contactShadows and bladeCount;
+// applyQuality sets them, qualityOf tells which level a Settings has.
+std::vector<std::string> qualityNames();
+bool applyQuality(Settings& s, const std::string& name);
+std::string qualityOf(const Settings& s);
+// The levels as a JSON array of objects with the settings' public names.
+std::string qualityLevelsJson();
+// Puts the sun on its day's path for s.timeOfDay and s.latitude (sets lightPitch and lightYaw),
+// as the settings' parser does when either is set by name.
+void placeSunOnPath(Settings& s);
+
+}  // namespace grass

@@ -1,0 +1,529 @@
+// grass::Meadow (include/grass/Meadow.h): the library's one door. It owns the scene (the terrain,
+// the grass layout, the clipmap and the meadow's tiles around the camera), the renderer and its
+// passes, and turns the caller's camera, target, clock and tramplers into a frame: the render
+// origin near the eye, the scene resolution (renderScale or its automatic scale), the TAA jitter,
+// the day passing with daySpeed. Everything the caller sees goes through the public header.
+#include <grass/Meadow.h>
+
+#include "render/Meshes.h"
+#include "gfx/Gl.h"
+#include "gfx/Program.h"
+#include "render/Renderer.h"
+#include "scene/AutoScale.h"
+#include "scene/Camera.h"
+#include "scene/Clipmap.h"
+#include "scene/GrassField.h"
+#include "scene/Jitter.h"
+#include "scene/Light.h"
+#include "scene/Meadow.h"
+#include "scene/Quality.h"
+#include "scene/ScreenDensity.h"
+#include "scene/Settings.h"
+#include "scene/Sky.h"
+#include "scene/Terrain.h"
+#include "scene/Trail.h"
+#include "scene/WorldOrigin.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace grass {
+
+namespace {
+
+double nowSeconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string num(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') out += std::string("\\") + ch;
+    else if (ch == '\n') out += "\\n";
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += ch;
+  }
+  return out + "\"";
+}
+
+// The caller's camera as the passes need it. The view's rotation rows are the eye's axes; its eye
+// position is -R^T t. The projection's field of view, aspect and planes are read from its terms.
+scene::Camera cameraOf(const View& v) {
+  scene::Camera c;
+  const double* m = v.view;
+  const glm::dvec3 t(m[12], m[13], m[14]);
+  const glm::dvec3 r0(m[0], m[4], m[8]), r1(m[1], m[5], m[9]), r2(m[2], m[6], m[10]);
+  c.eye = -(r0 * t.x + r1 * t.y + r2 * t.z);
+  c.side = glm::vec3(glm::normalize(r0));
+  c.look = glm::vec3(-glm::normalize(r2));
+  const float* p = v.projection;
+  const float sy = p[5], sx = p[0], a = p[10], b = p[14];
+  if (std::isfinite(sy) && sy > 0.0f) c.fovY = glm::degrees(2.0f * std::atan(1.0f / sy));
+  if (std::isfinite(sx) && sx > 0.0f) c.aspect = sy / sx;
+  if (std::isfinite(a) && std::isfinite(b) && std::abs(a - 1.0f) > 1e-7f && std::abs(a + 1.0f) > 1e-7f) {
+    const float n = b / (a - 1.0f), f = b / (a + 1.0f);
+    if (n > 0.0f && f > n) {
+      c.nearPlane = n;
+      c.farPlane = f;
+    }
+  }
+  return c;
+}
+
+bool finiteView(const View& v) {
+  for (double x : v.view)
+    if (!std::isfinite(x)) return false;
+  for (float x : v.projection)
+    if (!std::isfinite(x)) return false;
+  return v.projection[11] < 0.0f;  // a perspective projection looking down -Z
+}
+
+}  // namespace
+
+class Meadow::Impl {
+ public:
+  Settings settings;
+  Settings built;  // the settings the GPU scene was built from
+  std::unique_ptr<scene::Terrain> terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed));
+  scene::GrassLayout layout{0, 100.0f, 0};
+  std::unique_ptr<scene::HeightGrid> field;
+  std::vector<scene::MeadowTile> fieldTiles;
+  scene::Meadow meadow;
+  scene::Clipmap clipmap;
+  std::vector<scene::SampleRect> dirty;
+  glm::dvec3 origin{0.0};
+  std::size_t tileCount = 0;
+  render::Renderer renderer;
+  render::Meshes meshes;
+  render::Capture capture;
+  Capture publicCapture;
+  bool captureReady = false;
+  bool graphicsReady = false;
+  bool sceneBuilt = false;
+  std::string grassError;
+  std::string noError;
+  // The clocks: the caller's animation clock at the last frame, and the wall clock (for
+  // renderScale=auto).
+  std::optional<double> lastClock;
+  double lastWall = -1.0;
+  float time = 0.0f;
+  std::uint64_t frameIndex = 0;
+  scene::AutoScale autoScale;
+  bool autoScaleOn = false;
+  float sceneScale = 1.0f;
+  Stats stats;
+  std::uint64_t lodInstances[scene::kLodCount] = {0, 0, 0};
+  bool multiDraw = false;
+  // Tramplers: this frame's list, and where each id was at the last frame.
+  std::vector<Trampler> tramplers;
+  std::map<std::uint32_t, glm::dvec2> trampled;
+  bool warnedView = false;
+
+  void syncScene();
+  const std::vector<scene::MeadowTile>& follow(const glm::dvec3& eye);
+  float scaleFor(float frameMs);
+  std::vector<render::TrailStamp> stamps();
+};
+
+void Meadow::Impl::syncScene() {
+  const bool seedChanged = settings.seed != built.seed;
+  const bool fieldChanged = seedChanged || settings.terrainSize != built.terrainSize || settings.reference != built.reference;
+  if (!terrain || terrain->seed() != static_cast<std::uint32_t>(settings.seed)) {
+    terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed));
+    meadow.reset();
+    clipmap = scene::Clipmap();  // every level refilled on the next frame
+  }
+  layout = scene::GrassLayout(settings.bladeCount, settings.terrainSize, static_cast<std::uint32_t>(settings.seed));
+  if (!sceneBuilt || fieldChanged) {
+    if (settings.reference) {
+      field = std::make_unique<scene::HeightGrid>(*terrain, layout.fieldMin(), layout.fieldSide());
+      fieldTiles = scene::fieldTiles(layout, *field);
+    } else {
+      field.reset();
+      fieldTiles.clear();
+    }
+    if (graphicsReady) renderer.setField(field.get());
+  }
+  if (!sceneBuilt) clipmap = scene::Clipmap();  // new GL objects: refill the heights
+  if (graphicsReady) renderer.setMeadowSeed(static_cast<std::uint32_t>(settings.seed));
+  // The optimized path needs only the new count (a uniform); the reference path rebuilds its buffer.
+  const bool grassChanged = fieldChanged || settings.bladeCount != built.bladeCount;
+  if (graphicsReady && (!sceneBuilt || grassChanged)) {
+    if (!renderer.setGrass(layout, *terrain, settings.reference)) {
+      grassError = renderer.error();
+      std::fprintf(stderr, "[grass] %s\n", grassError.c_str());
+    } else {
+      grassError.clear();
+    }
+  }
+  if (graphicsReady) {
+    built = settings;
+    sceneBuilt = true;
+  }
+}
+
+const std::vector<scene::MeadowTile>& Meadow::Impl::follow(const glm::dvec3& eye) {
+  // Render space: the world relative to an origin near the eye (the finite field keeps the world's
+  // origin). The endless terrain and the meadow follow the eye.
+  origin = settings.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
+  // The clipmap's heights follow the eye in both modes: the grass reads the lie of the land there.
+  dirty.clear();
+  clipmap.update(eye.x, eye.z, dirty);
+  renderer.updateClipmap(*terrain, clipmap, dirty);
+  const std::vector<scene::MeadowTile>& tiles =
+      settings.reference ? fieldTiles : meadow.around(*terrain, eye.x, eye.z, scene::kGrassDistance + scene::kBladeReach, origin);
+  tileCount = tiles.size();
+  return tiles;
+}
+
+float Meadow::Impl::scaleFor(float frameMs) {
+  if (!settings.renderScaleAuto) {
+    autoScaleOn = false;
+    return std::clamp(settings.renderScale, kMinRenderScale, kMaxRenderScale);
+  }
+  // The range is the quality level's; a custom mix may go as low as any renderScale, up to 1.
+  scene::AutoScaleConfig config;
+  const Quality q = scene::qualityOf(settings);
+  if (q == Quality::Custom) {
+    config.minScale = kMinRenderScale;
+    config.maxScale = 1.0f;
+  } else {
+    config.minScale = scene::qualityLevel(q).minAutoScale;
+    config.maxScale = scene::qualityLevel(q).renderScale;
+  }
+  config.targetMs = settings.targetFrameMs;
+  const auto& had = autoScale.config();
+  if (!autoScaleOn || had.minScale != config.minScale || had.maxScale != config.maxScale || had.targetMs != config.targetMs) {
+    // Turned on, or a new level or target: start from the top of the range and adapt down.
+    autoScale.reset(config, config.maxScale);
+    autoScaleOn = true;
+  } else if (frameMs > 0.0f) {
+    autoScale.update(frameMs);
+  }
+  return autoScale.scale();
+}
+
+std::vector<render::TrailStamp> Meadow::Impl::stamps() {
+  std::vector<render::TrailStamp> out;
+  if (!settings.trampling) {
+    trampled.clear();
+    return out;
+  }
+  std::map<std::uint32_t, glm::dvec2> now;
+  for (const Trampler& t : tramplers) {
+    if (!std::isfinite(t.x) || !std::isfinite(t.z) || !std::isfinite(t.radius) || t.radius <= 0.0f) continue;
+    const glm::dvec2 p(t.x, t.z);
+    const auto was = trampled.find(t.id);
+    // A jump (over kTrailTeleport in one frame) stamps only where it lands.
+    const glm::dvec2 from = was != trampled.end() && glm::distance(was->second, p) <= scene::kTrailTeleport ? was->second : p;
+    out.push_back({from, p, std::min(t.radius, 5.0f)});
+    now[t.id] = p;
+  }
+  trampled.swap(now);
+  return out;
+}
+
+Meadow::Meadow() : impl_(std::make_unique<Impl>()) {}
+
+Meadow::~Meadow() { destroy(); }
+
+bool Meadow::create(std::string* error) {
+  Impl& m = *impl_;
+  destroy();
+  std::string why;
+  if (!m.renderer.create(m.settings, why)) {
+    m.renderer.release();
+    if (error) *error = why;
+    return false;
+  }
+  if (!m.meshes.create(why)) {
+    m.renderer.release();
+    if (error) *error = why;
+    return false;
+  }
+  m.renderer.setMeshes(&m.meshes);
+  m.graphicsReady = true;
+  m.sceneBuilt = false;
+  m.frameIndex = 0;
+  m.syncScene();
+  return true;
+}
+
+void Meadow::destroy() {
+  Impl& m = *impl_;
+  if (!m.graphicsReady) return;
+  m.meshes.release();
+  m.renderer.release();
+  m.graphicsReady = false;
+  m.sceneBuilt = false;
+}
+
+// Deleting objects of a lost WebGL context is a no-op; this forgets them so that nothing of the old
+// context is used again.
+void Meadow::contextLost() { destroy(); }
+
+bool Meadow::created() const { return impl_->graphicsReady; }
+
+Settings& Meadow::settings() { return impl_->settings; }
+const Settings& Meadow::settings() const { return impl_->settings; }
+
+std::vector<std::string> Meadow::set(const std::string& pairs) {
+  // '&' separates pairs as a newline does (no value holds one); nothing is %-decoded.
+  std::string lines = pairs;
+  std::replace(lines.begin(), lines.end(), '&', '\n');
+  return applySettings(impl_->settings, lines, false);
+}
+
+bool Meadow::ready() {
+  Impl& m = *impl_;
+  if (!m.graphicsReady) return false;
+  // Without background compiles there is nothing to wait for: render() builds what it needs.
+  return m.renderer.prepare(m.settings) || !gfx::Program::compilesInBackground();
+}
+
+float Meadow::heightAt(double x, double z) const {
+  Impl& m = *impl_;
+  if (!m.terrain || m.terrain->seed() != static_cast<std::uint32_t>(m.settings.seed))
+    m.terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(m.settings.seed));
+  return m.terrain->heightAt(x, z);
+}
+
+bool Meadow::fieldBounds(double* lo, double* hi) const {
+  const Impl& m = *impl_;
+  if (!m.settings.reference) return false;
+  const scene::GrassLayout layout(m.settings.bladeCount, m.settings.terrainSize, static_cast<std::uint32_t>(m.settings.seed));
+  if (lo) *lo = layout.fieldMin();
+  if (hi) *hi = layout.fieldMin() + layout.fieldSide();
+  return true;
+}
+
+void Meadow::setTramplers(const Trampler* tramplers, std::size_t count) {
+  impl_->tramplers.assign(tramplers, tramplers + (tramplers ? count : 0));
+}
+
+MeshId Meadow::addMesh(const MeshDesc& mesh, std::string* error) { return impl_->meshes.add(mesh, error); }
+void Meadow::setMeshTransform(MeshId id, const double objectToWorld[16]) { impl_->meshes.setTransform(id, objectToWorld); }
+void Meadow::setMeshVisible(MeshId id, bool visible) { impl_->meshes.setVisible(id, visible); }
+void Meadow::removeMesh(MeshId id) { impl_->meshes.remove(id); }
+
+void Meadow::render(const View& view, const Target& target, double seconds) {
+  Impl& m = *impl_;
+  if (!m.graphicsReady) return;
+  if (!finiteView(view)) {
+    if (!m.warnedView)
+      std::fprintf(stderr, "[grass] render: the view or projection holds a value that is not finite, or the projection "
+                           "is not a perspective one; the frame was not drawn\n");
+    m.warnedView = true;
+    return;
+  }
+  // The clocks: the wall time between frames for renderScale=auto, the caller's clock for the rest.
+  const double wall = nowSeconds();
+  const float frameMs = m.lastWall >= 0.0 ? static_cast<float>((wall - m.lastWall) * 1000.0) : 0.0f;
+  m.lastWall = wall;
+  const double clock = std::isfinite(seconds) ? seconds : 0.0;
+  const float dt = m.lastClock ? static_cast<float>(std::clamp(clock - *m.lastClock, 0.0, static_cast<double>(scene::kTrailMaxDt))) : 0.0f;
+  m.lastClock = clock;
+  m.time = static_cast<float>(clock);
+
+  // The day passes on the caller's clock (a clock held still stops it).
+  if (m.settings.daySpeed > 0.0f && dt > 0.0f) {
+    m.settings.timeOfDay = scene::advanceClock(m.settings.timeOfDay, m.settings.daySpeed, dt);
+    scene::placeSunOnPath(m.settings);
+  }
+  m.syncScene();
+
+  const int w = std::max(target.width, 1), h = std::max(target.height, 1);
+  // The scene resolution: the output size x renderScale (or the auto scale), within what a texture
+  // may be.
+  const float scale = m.scaleFor(frameMs);
+  m.sceneScale = scale;
+  const int sw = std::clamp(static_cast<int>(std::lround(w * scale)), 1, m.renderer.maxFramebufferSize());
+  const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, m.renderer.maxFramebufferSize());
+
+  const scene::Camera world = cameraOf(view);
+  const std::vector<scene::MeadowTile>& tiles = m.follow(world.eye);
+  const scene::Camera camera = world.relativeTo(m.origin);
+  render::FrameContext ctx{m.settings, camera, *m.terrain, m.layout, tiles, m.clipmap, m.origin,
+                           scene::makeLight(m.settings, *m.terrain, m.origin), {}, {}, {}, sw, sh, m.time, {}};
+  ctx.dt = dt;
+  ctx.stamps = m.stamps();
+  ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
+  // The view in render space: the caller's (double) view with the origin moved into it.
+  glm::dmat4 v;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) v[c][r] = view.view[c * 4 + r];
+  ctx.view = glm::mat4(v * glm::translate(glm::dmat4(1.0), m.origin));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) ctx.projection[c][r] = view.projection[c * 4 + r];
+  ctx.unjitteredViewProj = ctx.projection * ctx.view;
+  ctx.frameIndex = m.frameIndex;
+  if (m.settings.antiAliasing == AntiAliasing::Taa)
+    ctx.projection = scene::jitteredProjection(ctx.projection, scene::jitterPixels(m.frameIndex), sw, sh);
+  ctx.viewProj = ctx.projection * ctx.view;
+
+  gfx::Framebuffer::setOutput(target.framebuffer);
+  m.renderer.render(ctx, w, h, &m.capture);
+  // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling
+  // or scissor, depth writes on, no program or vertex array bound.
+  gfx::Framebuffer::bindDefault();
+  glViewport(0, 0, w, h);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glUseProgram(0);
+  glBindVertexArray(0);
+  gfx::Framebuffer::setOutput(0);
+  if (m.capture.ready) {
+    m.publicCapture.width = m.capture.width;
+    m.publicCapture.height = m.capture.height;
+    m.publicCapture.rgba.swap(m.capture.rgba);
+    m.capture.ready = false;
+    m.captureReady = true;
+  }
+
+  Stats& s = m.stats;
+  s.instances = ctx.counters.instances;
+  s.vertices = ctx.counters.vertices;
+  s.drawCalls = ctx.counters.drawCalls;
+  s.bladesDrawn = ctx.bladesDrawn;
+  s.sceneWidth = sw;
+  s.sceneHeight = sh;
+  s.renderScale = scale;
+  s.gpuTimers = m.renderer.timer().available();
+  for (int p = 0; p < render::kPassCount; ++p) s.gpuMs[p] = m.renderer.timer().ms(p);
+  std::copy(ctx.counters.lodInstances, ctx.counters.lodInstances + scene::kLodCount, m.lodInstances);
+  m.multiDraw = ctx.multiDraw;
+  ++m.frameIndex;
+}
+
+const Stats& Meadow::stats() const { return impl_->stats; }
+const std::string& Meadow::rendererName() const { return impl_->renderer.rendererName(); }
+int Meadow::maxFramebufferSize() const { return impl_->renderer.maxFramebufferSize(); }
+const std::string& Meadow::error() const {
+  const Impl& m = *impl_;
+  if (!m.renderer.shaderError().empty()) return m.renderer.shaderError();
+  if (!m.grassError.empty()) return m.grassError;
+  return m.meshes.error().empty() ? m.noError : m.meshes.error();
+}
+const std::string& Meadow::shaderError() const { return impl_->renderer.shaderError(); }
+
+void Meadow::requestCapture(bool coverage) {
+  Impl& m = *impl_;
+  m.capture.requested = true;
+  m.capture.coverage = coverage;
+  m.capture.ready = false;
+  m.captureReady = false;
+}
+
+const Capture* Meadow::capture() const { return impl_->captureReady ? &impl_->publicCapture : nullptr; }
+
+void Meadow::setEagerShaders(bool eager) { gfx::Program::setEager(eager); }
+
+// The blade cache (render/BladeCache.h): its pool, what this frame built and drew from it.
+std::string Meadow::bladeCacheJson() const {
+  const Impl& m = *impl_;
+  const render::BladeCache& c = m.renderer.grass().cache();
+  const auto& pool = c.poolStats();
+  const auto& f = c.frameStats();
+  const auto u = [](std::uint64_t v) { return std::to_string(v); };
+  return std::string("{\"on\":") + (m.settings.bladeCache && !m.settings.reference && c.error().empty() ? "true" : "false") +
+         ",\"budgetBytes\":" + u(render::BladeCache::kBudgetBytes) + ",\"bytesUsed\":" + u(c.bytesUsed()) +
+         ",\"tiles\":" + u(pool.tiles) + ",\"builds\":" + u(pool.builds) + ",\"recordsBuilt\":" + u(pool.built) +
+         ",\"evictions\":" + u(pool.evictions) + ",\"frameBuilds\":" + u(f.builds) + ",\"frameRecordsBuilt\":" + u(f.built) +
+         ",\"cachedDraws\":" + u(f.cachedDraws) + ",\"directDraws\":" + u(f.directDraws) +
+         ",\"tilesWanted\":" + u(f.tilesWanted) + ",\"tilesHeld\":" + u(f.tilesHeld) + "}";
+}
+
+// The sky (scene/Sky.h, render/AtmospherePass.h): where the sun stands, the light and exposure the
+// frame used, and how often the atmosphere's LUTs were drawn.
+std::string Meadow::skyJson() const {
+  const Impl& m = *impl_;
+  const scene::SkyLight sky = scene::skyLight(m.settings);
+  const glm::vec2 sun = scene::pitchYawOf(sky.sunDirection);
+  const auto& counts = m.renderer.atmosphere().counts();
+  return "{\"timeOfDay\":" + num(m.settings.timeOfDay) + ",\"sunPitch\":" + num(sun.x) + ",\"sunYaw\":" + num(sun.y) +
+         ",\"exposure\":" + num(sky.exposure) + ",\"illuminance\":" + num(sky.illuminance) +
+         ",\"moonLights\":" + (sky.moonLights ? "true" : "false") + ",\"airLuts\":" + std::to_string(counts.air) +
+         ",\"skyLuts\":" + std::to_string(counts.sky) + "}";
+}
+
+std::string Meadow::statsJson() const {
+  const Impl& m = *impl_;
+  const Stats& s = m.stats;
+  std::string gpu = "null";
+  if (s.gpuTimers) {
+    gpu = "{";
+    for (int p = 0; p < render::kPassCount; ++p) {
+      if (p) gpu += ",";
+      gpu += "\"" + m.renderer.timer().names()[p] + "\":" + (s.gpuMs[p] < 0 ? std::string("null") : num(s.gpuMs[p]));
+    }
+    gpu += "}";
+  }
+  std::string renderer;
+  for (char ch : m.renderer.rendererName())
+    if (ch != '"' && ch != '\\' && static_cast<unsigned char>(ch) >= 0x20) renderer += ch;
+  const auto u = [](std::uint64_t v) { return std::to_string(v); };
+  return "{\"instancesDrawn\":" + u(s.instances) + ",\"verticesDrawn\":" + u(s.vertices) + ",\"drawCalls\":" + u(s.drawCalls) +
+         ",\"bladeCount\":" + u(static_cast<std::uint64_t>(m.layout.count)) + ",\"bladesDrawn\":" + u(s.bladesDrawn) +
+         ",\"mode\":\"" + (m.settings.reference ? "reference" : "optimized") + "\"" +
+         ",\"terrainSize\":" + num(m.settings.terrainSize) + ",\"tiles\":" + u(m.tileCount) +
+         ",\"bytesPerBlade\":" + u(m.settings.reference ? m.renderer.grass().referenceBytesPerBlade() : 0) +
+         ",\"lodInstances\":[" + u(m.lodInstances[0]) + "," + u(m.lodInstances[1]) + "," + u(m.lodInstances[2]) + "]" +
+         ",\"multiDraw\":" + (m.multiDraw ? "true" : "false") + ",\"floatNormals\":" + (m.renderer.floatNormals() ? "true" : "false") +
+         ",\"gpuMs\":" + gpu + ",\"bladeCache\":" + bladeCacheJson() + ",\"sky\":" + skyJson() +
+         ",\"shadowTerrainRenders\":" + u(m.renderer.shadowTerrainRenders()) +
+         ",\"meshes\":" + u(m.meshes.count()) +
+         ",\"sceneWidth\":" + std::to_string(s.sceneWidth) + ",\"sceneHeight\":" + std::to_string(s.sceneHeight) +
+         ",\"renderScale\":" + num(m.sceneScale) + ",\"autoScale\":" + (m.autoScaleOn ? "true" : "false") +
+         ",\"autoScaleChanges\":" + u(m.autoScaleOn ? m.autoScale.changes() : 0) +
+         ",\"autoScaleRange\":" +
+         (m.autoScaleOn ? "[" + num(m.autoScale.config().minScale) + "," + num(m.autoScale.config().maxScale) + "]" : std::string("null")) +
+         ",\"autoScaleGoalMs\":" + (m.autoScaleOn ? num(m.autoScale.goalMs()) : std::string("null")) +
+         ",\"targetFrameMs\":" + num(m.settings.targetFrameMs) + ",\"time\":" + num(m.time) +
+         ",\"renderer\":\"" + renderer + "\"" + ",\"programsCompiled\":" + u(gfx::Program::compiledCount()) +
+         ",\"shaders\":\"" + (gfx::Program::eager() ? "eager" : "lazy") + "\"" +
+         ",\"parallelShaderCompile\":" + (gfx::Program::compilesInBackground() ? "true" : "false") +
+         ",\"error\":" + (error().empty() ? "null" : quoted(error())) + "}";
+}
+
+// --- settings helpers of the public API ------------------------------------------------------------
+
+std::vector<std::string> qualityNames() {
+  std::vector<std::string> out;
+  for (const auto& level : scene::qualityLevels()) out.push_back(level.name);
+  out.push_back(scene::qualityName(Quality::Custom));
+  return out;
+}
+
+bool applyQuality(Settings& s, const std::string& name) {
+  const std::optional<Quality> q = scene::parseQuality(name);
+  if (!q) return false;
+  scene::applyQuality(s, *q);
+  return true;
+}
+
+std::string qualityOf(const Settings& s) { return scene::qualityName(scene::qualityOf(s)); }
+std::string qualityLevelsJson() { return scene::qualityLevelsJson(); }
+void placeSunOnPath(Settings& s) { scene::placeSunOnPath(s); }
+
+}  // namespace grass
