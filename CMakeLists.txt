@@ -63,7 +63,7 @@ endif()
 # --- shaders: files under shaders/, embedded into the binary (no runtime file loading on the web) ----
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/shaders/*.glsl"
      "${GRASS_ROOT}/shaders/*.vert" "${GRASS_ROOT}/shaders/*.frag")
-set(EMBEDDED_SHADERS "${CMAKE_BINARY_DIR}/generated/EmbeddedShaders.cpp")
+set(EMBEDDED_SHADERS "${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedShaders.cpp")
 string(REPLACE ";" "|" SHADER_FILES_ARG "${SHADER_FILES}")
 add_custom_command(
   OUTPUT "${EMBEDDED_SHADERS}"
@@ -120,9 +120,10 @@ add_library(grass_library STATIC
   src/engine/Meadow.cpp
   "${EMBEDDED_SHADERS}")
 add_library(grass::grass ALIAS grass_library)
+include(GNUInstallDirs)
 set_target_properties(grass_library PROPERTIES OUTPUT_NAME grass EXPORT_NAME grass)
 target_compile_features(grass_library PUBLIC cxx_std_17)
-target_include_directories(grass_library PUBLIC "$<BUILD_INTERFACE:${GRASS_ROOT}/include>" "$<INSTALL_INTERFACE:include>")
+target_include_directories(grass_library PUBLIC "$<BUILD_INTERFACE:${GRASS_ROOT}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_include_directories(grass_library PRIVATE "${GRASS_ROOT}/src")
 target_include_directories(grass_library SYSTEM PRIVATE "${THIRD_PARTY_INC}")
 target_compile_definitions(grass_library PRIVATE GLM_FORCE_CXX17 GLM_FORCE_SILENT_WARNINGS)
@@ -143,7 +144,6 @@ endif()
 # The package: `cmake --install <build dir> --prefix DIR`, then find_package(grass CONFIG) and
 # grass::grass (docs/EMBEDDING.md). Every path in it is relative to the prefix.
 if(GRASS_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(TARGETS grass_library EXPORT grassTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY "${GRASS_ROOT}/include/grass" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

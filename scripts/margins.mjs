@@ -42,8 +42,15 @@ for (const f of files) {
 
 const fmt = (x) => (Math.abs(x) >= 100 ? x.toFixed(1) : Math.abs(x) >= 1 ? x.toFixed(2) : x.toPrecision(3));
 const rows = [];
+let exact = 0;
 for (const g of groups.values()) {
   if (g.runs.length < minRuns) continue;
+  // A whole count held to an inclusive bound it meets exactly in every run (at most one warning per
+  // bad value, 16 programs for the default frame) is a specification, not a measurement: no margin.
+  if ((g.op === '<=' || g.op === '>=') && g.runs.every((r) => Number.isInteger(r.value) && r.value === r.limit)) {
+    ++exact;
+    continue;
+  }
   const m = g.runs.map(margin), v = g.runs.map((r) => r.value), l = g.runs.map((r) => r.limit);
   const closest = Math.min(...m), spread = Math.max(...m) - Math.min(...m);
   rows.push({
@@ -70,4 +77,5 @@ if (markdown) {
       `margin/spread ${Number.isFinite(r.ratio) ? r.ratio.toFixed(1) : '-'}${r.failed ? `, FAILED ${r.failed}x` : ''}`);
 }
 const under = rows.filter((r) => r.ratio < 2);
-console.log(`[margins] ${rows.length} bounds; ${under.length} with a closest margin under twice the spread`);
+console.log(`[margins] ${rows.length} bounds (and ${exact} whole counts met exactly, left out); ` +
+  `${under.length} with a closest margin under twice the spread`);

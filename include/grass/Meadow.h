@@ -99,8 +99,8 @@ class Meadow {
   bool create(std::string* error = nullptr);
   // Deletes every GL object (the context must be current). The settings and the camera stay.
   void destroy();
-  // The context was lost (WebGL's webglcontextlost): forgets every GL object without deleting it;
-  // create() on the restored context builds them again.
+  // The context was lost (WebGL's webglcontextlost): lets go of every GL object (deleting the
+  // names of a lost WebGL context does nothing); create() on the restored context builds them again.
   void contextLost();
   bool created() const;
 
@@ -113,12 +113,15 @@ class Meadow {
 
   // True when every shader program the next frame needs is built. Where the driver compiles in
   // the background (KHR_parallel_shader_compile), a caller that keeps its page responsive draws its
-  // own loading state until this turns true; render() otherwise waits for the programs.
-  bool ready();
+  // own loading state until this turns true; render() otherwise waits for the programs. Given the
+  // view the first frame will be drawn from, it also makes the terrain and the meadow round that
+  // eye ready meanwhile.
+  bool ready(const View* view = nullptr);
 
   // Draws one frame into `target` from `view`. `seconds` is the caller's animation clock: the wind,
   // the clouds, the trampled grass springing back and, with daySpeed > 0, the time of day (which
   // then moves settings().timeOfDay and the sun) follow it; hold it still and they hold still.
+  // Count it from the program's start (it is kept in single precision for the shaders).
   void render(const View& view, const Target& target, double seconds);
 
   // The ground's height (metres) at a world point, as the terrain is drawn: stand things on it.

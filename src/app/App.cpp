@@ -106,10 +106,14 @@ void App::readBackWithUi(int w, int h) {
 }
 
 bool App::frame(const FrameInput& in) {
-  // Before the first frame: while the programs it draws with still compile in the background,
-  // nothing is drawn, so the page stays responsive and shows its progress. Where programs do not
-  // compile in the background, the meadow's render() waits for them instead.
-  if (graphicsReady_ && stats_.frame == 0 && !meadow_.ready()) return false;
+  // Before the first frame: while the programs it draws with still compile in the background, the
+  // terrain and the meadow round the walker are made ready and nothing is drawn, so the page stays
+  // responsive and shows its progress. Where programs do not compile in the background, the
+  // meadow's render() waits for them instead.
+  if (graphicsReady_ && stats_.frame == 0) {
+    const grass::View first = camera_.view(static_cast<float>(std::max(in.width, 1)) / static_cast<float>(std::max(in.height, 1)));
+    if (!meadow_.ready(&first)) return false;
+  }
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));

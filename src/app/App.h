@@ -155,7 +155,7 @@ class App {
   // The panel's readout (frame time and its graph, GPU times, counts) as last shown: refreshed
   // every kReadoutSeconds, and no more often than every kReadoutFrames frames (a slow machine would
   // otherwise refresh it every frame), so that in between the panel's picture stays the same and its
-  // cached image (render/UiCache.h) is reused; the first frame time shows as soon as there is one.
+  // cached image (ui/UiCache.h) is reused; the first frame time shows as soon as there is one.
   // legacyPasses refreshes every frame.
   static constexpr double kReadoutSeconds = 0.5;
   static constexpr std::uint64_t kReadoutFrames = 8;

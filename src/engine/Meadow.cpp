@@ -9,6 +9,7 @@
 #include "gfx/Gl.h"
 #include "gfx/Program.h"
 #include "render/Renderer.h"
+#include "render/TrailPass.h"
 #include "scene/AutoScale.h"
 #include "scene/Camera.h"
 #include "scene/Clipmap.h"
@@ -74,14 +75,15 @@ scene::Camera cameraOf(const View& v) {
   c.side = glm::vec3(glm::normalize(r0));
   c.look = glm::vec3(-glm::normalize(r2));
   const float* p = v.projection;
-  const float sy = p[5], sx = p[0], a = p[10], b = p[14];
-  if (std::isfinite(sy) && sy > 0.0f) c.fovY = glm::degrees(2.0f * std::atan(1.0f / sy));
-  if (std::isfinite(sx) && sx > 0.0f) c.aspect = sy / sx;
-  if (std::isfinite(a) && std::isfinite(b) && std::abs(a - 1.0f) > 1e-7f && std::abs(a + 1.0f) > 1e-7f) {
-    const float n = b / (a - 1.0f), f = b / (a + 1.0f);
-    if (n > 0.0f && f > n) {
-      c.nearPlane = n;
-      c.farPlane = f;
+  const double sy = p[5], sx = p[0], a = p[10], b = p[14];
+  if (std::isfinite(sy) && sy > 0.0) c.fovY = static_cast<float>(glm::degrees(2.0 * std::atan(1.0 / sy)));
+  if (std::isfinite(sx) && sx > 0.0) c.aspect = static_cast<float>(sy / sx);
+  // In double: a + 1 is a small difference of floats near -1 for a far plane kilometres out.
+  if (std::isfinite(a) && std::isfinite(b) && std::abs(a - 1.0) > 1e-9 && std::abs(a + 1.0) > 1e-9) {
+    const double n = b / (a - 1.0), f = b / (a + 1.0);
+    if (n > 0.0 && f > n) {
+      c.nearPlane = static_cast<float>(n);
+      c.farPlane = static_cast<float>(std::min(f, 1e7));
     }
   }
   return c;
@@ -102,6 +104,9 @@ class Meadow::Impl {
   Settings settings;
   Settings built;  // the settings the GPU scene was built from
   std::unique_ptr<scene::Terrain> terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed));
+  // heightAt() between a change of seed and the next frame asks this one, so that the scene's
+  // terrain changes only in syncScene (which then refills the clipmap and the meadow's tiles).
+  std::unique_ptr<scene::Terrain> query;
   scene::GrassLayout layout{0, 100.0f, 0};
   std::unique_ptr<scene::HeightGrid> field;
   std::vector<scene::MeadowTile> fieldTiles;
@@ -139,7 +144,7 @@ class Meadow::Impl {
   void syncScene();
   const std::vector<scene::MeadowTile>& follow(const glm::dvec3& eye);
   float scaleFor(float frameMs);
-  std::vector<render::TrailStamp> stamps();
+  std::vector<render::TrailStamp> stamps(const glm::dvec3& eye);
 };
 
 void Meadow::Impl::syncScene() {
@@ -220,7 +225,7 @@ float Meadow::Impl::scaleFor(float frameMs) {
   return autoScale.scale();
 }
 
-std::vector<render::TrailStamp> Meadow::Impl::stamps() {
+std::vector<render::TrailStamp> Meadow::Impl::stamps(const glm::dvec3& eye) {
   std::vector<render::TrailStamp> out;
   if (!settings.trampling) {
     trampled.clear();
@@ -237,6 +242,19 @@ std::vector<render::TrailStamp> Meadow::Impl::stamps() {
     now[t.id] = p;
   }
   trampled.swap(now);
+  // Those whose path misses the trail's window round the eye leave nothing; of the rest the
+  // nearest are drawn (render/TrailPass.h: kMaxStamps).
+  const glm::dvec2 e(eye.x, eye.z);
+  const auto distance = [&](const render::TrailStamp& s) {
+    const glm::dvec2 seg = s.to - s.from;
+    const double len2 = glm::dot(seg, seg);
+    const double t = len2 > 1e-12 ? std::clamp(glm::dot(e - s.from, seg) / len2, 0.0, 1.0) : 0.0;
+    return glm::distance(e, s.from + seg * t) - static_cast<double>(s.radius);
+  };
+  const double reach = scene::kTrailSize * 0.5 * 1.4143;  // the window's corner
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const render::TrailStamp& s) { return distance(s) > reach; }), out.end());
+  std::stable_sort(out.begin(), out.end(), [&](const render::TrailStamp& a, const render::TrailStamp& b) { return distance(a) < distance(b); });
+  if (out.size() > static_cast<std::size_t>(render::TrailPass::kMaxStamps)) out.resize(render::TrailPass::kMaxStamps);
   return out;
 }
 
@@ -262,6 +280,7 @@ bool Meadow::create(std::string* error) {
   m.graphicsReady = true;
   m.sceneBuilt = false;
   m.frameIndex = 0;
+  m.lastWall = -1.0;  // the time without a context is no frame time
   m.syncScene();
   return true;
 }
@@ -291,18 +310,24 @@ std::vector<std::string> Meadow::set(const std::string& pairs) {
   return applySettings(impl_->settings, lines, false);
 }
 
-bool Meadow::ready() {
+bool Meadow::ready(const View* view) {
   Impl& m = *impl_;
   if (!m.graphicsReady) return false;
+  // While the programs compile, the terrain and the meadow round the eye are made ready.
+  if (view && finiteView(*view)) {
+    m.syncScene();
+    m.follow(cameraOf(*view).eye);
+  }
   // Without background compiles there is nothing to wait for: render() builds what it needs.
   return m.renderer.prepare(m.settings) || !gfx::Program::compilesInBackground();
 }
 
 float Meadow::heightAt(double x, double z) const {
   Impl& m = *impl_;
-  if (!m.terrain || m.terrain->seed() != static_cast<std::uint32_t>(m.settings.seed))
-    m.terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(m.settings.seed));
-  return m.terrain->heightAt(x, z);
+  const auto seed = static_cast<std::uint32_t>(m.settings.seed);
+  if (m.terrain && m.terrain->seed() == seed) return m.terrain->heightAt(x, z);
+  if (!m.query || m.query->seed() != seed) m.query = std::make_unique<scene::Terrain>(seed);
+  return m.query->heightAt(x, z);
 }
 
 bool Meadow::fieldBounds(double* lo, double* hi) const {
@@ -363,7 +388,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   render::FrameContext ctx{m.settings, camera, *m.terrain, m.layout, tiles, m.clipmap, m.origin,
                            scene::makeLight(m.settings, *m.terrain, m.origin), {}, {}, {}, sw, sh, m.time, {}};
   ctx.dt = dt;
-  ctx.stamps = m.stamps();
+  ctx.stamps = m.stamps(world.eye);
   ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
   // The view in render space: the caller's (double) view with the origin moved into it.
   glm::dmat4 v;
@@ -378,6 +403,19 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
     ctx.projection = scene::jitteredProjection(ctx.projection, scene::jitterPixels(m.frameIndex), sw, sh);
   ctx.viewProj = ctx.projection * ctx.view;
 
+  // What the passes take for granted and never set: whatever the caller left enabled is turned off.
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_RASTERIZER_DISCARD);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glDisable(GL_SAMPLE_COVERAGE);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glFrontFace(GL_CCW);
+  glDepthRangef(0.0f, 1.0f);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   gfx::Framebuffer::setOutput(target.framebuffer);
   m.renderer.render(ctx, w, h, &m.capture);
   // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling

@@ -54,6 +54,8 @@ grass::MeshId Meshes::add(const grass::MeshDesc& d, std::string* error) {
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(p[k]) || !std::isfinite(n[k])) return fail("vertex " + std::to_string(i) + " is not finite");
     item.vertices[static_cast<std::size_t>(i)] = {glm::vec3(p[0], p[1], p[2]), glm::vec3(n[0], n[1], n[2])};
+    item.lo = i == 0 ? glm::vec3(p[0], p[1], p[2]) : glm::min(item.lo, glm::vec3(p[0], p[1], p[2]));
+    item.hi = i == 0 ? glm::vec3(p[0], p[1], p[2]) : glm::max(item.hi, glm::vec3(p[0], p[1], p[2]));
   }
   item.indices.resize(static_cast<std::size_t>(indexCount));
   for (int i = 0; i < indexCount; ++i) {
@@ -98,6 +100,18 @@ bool Meshes::anyVisible() const {
   return std::any_of(items_.begin(), items_.end(), [](const Item& i) { return i.visible; });
 }
 
+float Meshes::top(const glm::dvec3& origin) const {
+  double top = -1e30;
+  for (const Item& item : items_) {
+    if (!item.visible) continue;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec4 corner((c & 1) ? item.hi.x : item.lo.x, (c & 2) ? item.hi.y : item.lo.y, (c & 4) ? item.hi.z : item.lo.z, 1.0);
+      top = std::max(top, (item.model * corner).y - origin.y);
+    }
+  }
+  return top < -1e29 ? -1e30f : static_cast<float>(std::ceil(top / 2.0) * 2.0);
+}
+
 void Meshes::listPrograms(bool point, gfx::ProgramList& out) const {
   if (!created_ || !anyVisible()) return;
   out.push_back(&gbuffer_);
@@ -110,8 +124,9 @@ glm::mat4 Meshes::modelInRenderSpace(const Item& item, const glm::dvec3& origin)
 
 void Meshes::drawGBuffer(FrameContext& ctx) const {
   if (!created_ || !anyVisible()) return;
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
+  // Two-sided: an open mesh (a plane, a roofless box) shows from behind, its normal turned to the
+  // camera (mesh.frag), as it casts from both sides.
+  glDisable(GL_CULL_FACE);
   gbuffer_.use();
   gbuffer_.set("uViewProj", ctx.viewProj);
   for (const Item& item : items_) {
@@ -124,7 +139,6 @@ void Meshes::drawGBuffer(FrameContext& ctx) const {
     item.mesh->draw(0);
     ctx.counters.add(1, item.indices.size());
   }
-  glDisable(GL_CULL_FACE);
 }
 
 void Meshes::drawShadow(FrameContext& ctx, const glm::mat4& viewProj, bool point, float far) const {

@@ -35,6 +35,10 @@ class Meshes {
   void remove(grass::MeshId id);
   std::size_t count() const { return items_.size(); }
   bool anyVisible() const;
+  // The highest point of the visible meshes in render space (world minus `origin`), rounded up to
+  // whole steps of 2 m (so a mesh that bobs does not move the shadow maps' depth range every frame);
+  // -1e30 with none. The shadow pass raises its casters' box to it.
+  float top(const glm::dvec3& origin) const;
   const std::string& error() const { return error_; }
 
   // Adds the programs a frame draws with (only while a mesh is visible).
@@ -55,6 +59,7 @@ class Meshes {
     glm::vec3 albedo{0.6f};  // linear
     float roughness = 0.6f;
     glm::dmat4 model{1.0};
+    glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounds
     bool visible = true;
     std::unique_ptr<gfx::Mesh> mesh;  // while created
   };

@@ -112,14 +112,21 @@ glm::mat4 lightView(const glm::vec3& lightDir, const glm::vec3& centre, float ba
   return glm::lookAt(centre + lightDir * back, centre, up);
 }
 
-scene::Aabb fieldBox(const scene::GrassLayout& layout) {
+scene::Aabb fieldBox(const scene::GrassLayout& layout, float top) {
   const float lo = static_cast<float>(layout.fieldMin()), hi = static_cast<float>(layout.fieldMin() + layout.fieldSide());
-  return {glm::vec3(lo, scene::Terrain::minHeight(), lo), glm::vec3(hi, scene::Terrain::maxHeight() + scene::kBladeReach, hi)};
+  return {glm::vec3(lo, scene::Terrain::minHeight(), lo), glm::vec3(hi, top, hi)};
 }
 }  // namespace
 
-glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout) {
-  const scene::Aabb box = fieldBox(layout);
+// The highest caster: the tallest blade on the highest ground, or the embedding program's tallest
+// mesh (render/Meshes.h), whichever is higher.
+float ShadowPass::casterTop(const FrameContext& ctx) {
+  const float ground = scene::Terrain::maxHeight() + scene::kBladeReach;
+  return ctx.meshes ? std::max(ground, ctx.meshes->top(ctx.origin)) : ground;
+}
+
+glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float top) {
+  const scene::Aabb box = fieldBox(layout, top);
   const glm::vec3 centre = (box.lo + box.hi) * 0.5f;
   glm::mat4 view = lightView(lightDir, centre, (box.hi.x - box.lo.x) * 2.0f);
   glm::vec3 a(1e30f), b(-1e30f);
@@ -135,8 +142,7 @@ glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::Gras
 scene::Aabb ShadowPass::casterBox(const FrameContext& ctx, float cover) {
   const glm::vec3 eye = ctx.camera.position();
   const float r = cover + kShadowCasterReach;
-  return {glm::vec3(eye.x - r, scene::Terrain::minHeight(), eye.z - r),
-          glm::vec3(eye.x + r, scene::Terrain::maxHeight() + scene::kBladeReach, eye.z + r)};
+  return {glm::vec3(eye.x - r, scene::Terrain::minHeight(), eye.z - r), glm::vec3(eye.x + r, casterTop(ctx), eye.z + r)};
 }
 
 glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
@@ -332,13 +338,13 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
       map_.viewProj[f] = proj * glm::lookAt(light.position, light.position + kFaceDir[f], kFaceUp[f]);
     map_.coverDistance = 1e30f;
   } else if (ctx.reference()) {
-    map_.viewProj[0] = fitSunToField(light.direction, ctx.layout);
+    map_.viewProj[0] = fitSunToField(light.direction, ctx.layout, casterTop(ctx));
     map_.coverDistance = 1e30f;
     map_.splits[0] = 0.0f;
     map_.splits[1] = map_.coverDistance;
   } else if (map_.layers == 1) {
     map_.viewProj[0] = scene::fitSunAroundEye(light.direction, ctx.camera.position(), kShadowDistance,
-                                              scene::Terrain::minHeight(), scene::Terrain::maxHeight() + scene::kBladeReach,
+                                              scene::Terrain::minHeight(), casterTop(ctx),
                                               ctx.origin);
     // The blades that cast are those a map fitted to the view's slice would hold.
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));

@@ -81,7 +81,8 @@ class ShadowPass {
   std::uint64_t terrainRenders() const { return terrainRenders_; }
 
   // The sun's light-space matrix fitted around the whole reference field.
-  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout);
+  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float top);
+  static float casterTop(const FrameContext& ctx);
   // ... fitted around the slice [nearDist, farDist] of the camera's view (render space), snapped to
   // texels of a `resolution` map on the world's grid, deep enough for the casters in `casters`.
   static glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,

@@ -156,7 +156,7 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
     static const char* const names[4] = {"shadow", "G-buffer", "lighting", "post"};
     ImGui::TextUnformatted("GPU ms:");
     for (int i = 0; i < 4; ++i) {
-      char item[32];
+      char item[96];
       std::snprintf(item, sizeof item, "%s %s", names[i], ms[i]);
       ImGui::SameLine();
       if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(item).x) ImGui::NewLine();

@@ -123,10 +123,11 @@ test('trampling off after TAA still draws the grass, with no GL error', async ()
   await step(2, 0.1);
   const after = greenFraction(await shot());
   assert.deepEqual(await p.page.evaluate(() => window.grass.glErrors()), []);
-  // Measured in Chromium under the default sky (10:00): 19.7 % -> 17.4-18.4 %; a lost grass pass
-  // leaves none.
+  // The fault: a lost grass pass leaves no grass-green at all. Measured in Chromium under the default
+  // sky (10:00), 10 runs: 19.7 % before, 17.3-18.6 % after (TAA's history holds however many frames
+  // the page drew between the steps, so the share after varies by 1.3 points).
   bound('grass-green share with trampling and FXAA', grass, '>', 0.12);
-  bound('grass-green share after TAA with trampling off, against before', after, '>', grass * 0.8);
+  bound('grass-green share after TAA with trampling off, against before', after, '>', grass * 0.5);
   await set({ antiAliasing: 'fxaa' });
   assert.deepEqual(p.messages, []);
 });
