@@ -162,6 +162,9 @@ class Meadow {
   void requestCapture(bool coverage = false);
   // The capture, once the frame after requestCapture() was drawn (nullptr before).
   const Capture* capture() const;
+  // Moves the capture into *out (its pixels are then the caller's) and forgets it; false when
+  // there is none.
+  bool takeCapture(Capture* out);
   // Statistics as JSON (the counts above, the blade cache, the sky, the programs built, ...);
   // the page's stats() and the desktop program's --stats print these fields.
   std::string statsJson() const;

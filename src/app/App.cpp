@@ -204,10 +204,11 @@ bool App::frame(const FrameInput& in) {
     versioned_.lightYaw = settings_.lightYaw;
   }
   if (capture_.requested && !capture_.withUi) {
-    if (const grass::Capture* c = meadow_.capture()) {
-      capture_.width = c->width;
-      capture_.height = c->height;
-      capture_.rgba = c->rgba;
+    grass::Capture c;
+    if (meadow_.takeCapture(&c)) {
+      capture_.width = c.width;
+      capture_.height = c.height;
+      capture_.rgba = std::move(c.rgba);  // the only copy: the page reads it from here
       capture_.ready = true;
       capture_.requested = false;
     }

@@ -432,9 +432,11 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   glBindVertexArray(0);
   gfx::Framebuffer::setOutput(0);
   if (m.capture.ready) {
+    // Moved, not copied: one read-back buffer is alive at a time.
     m.publicCapture.width = m.capture.width;
     m.publicCapture.height = m.capture.height;
-    m.publicCapture.rgba.swap(m.capture.rgba);
+    m.publicCapture.rgba = std::move(m.capture.rgba);
+    m.capture.rgba.clear();
     m.capture.ready = false;
     m.captureReady = true;
   }
@@ -474,6 +476,15 @@ void Meadow::requestCapture(bool coverage) {
 }
 
 const Capture* Meadow::capture() const { return impl_->captureReady ? &impl_->publicCapture : nullptr; }
+
+bool Meadow::takeCapture(Capture* out) {
+  Impl& m = *impl_;
+  if (!m.captureReady || !out) return false;
+  *out = std::move(m.publicCapture);
+  m.publicCapture = Capture();
+  m.captureReady = false;
+  return true;
+}
 
 void Meadow::setEagerShaders(bool eager) { gfx::Program::setEager(eager); }
 

@@ -145,12 +145,14 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
   ImGui::Text("%llu blades, %llu vertices", static_cast<unsigned long long>(view.bladesDrawn),
               static_cast<unsigned long long>(view.verticesDrawn));
   if (view.gpuTimers) {
-    // A pass not measured yet (the timers answer a few frames late) shows a dash.
+    // A pass not measured yet (the timers answer a few frames late) shows a dash. Each figure takes
+    // the same width (the font is monospaced), so the line wraps alike whatever the timers say and
+    // the panel below it does not jump when they first answer.
     char ms[4][16];
     for (int i = 0; i < 4; ++i) {
       const float v = view.gpuMs[i];
-      if (v < 0.0f) std::snprintf(ms[i], sizeof ms[i], "-");
-      else std::snprintf(ms[i], sizeof ms[i], "%.1f", v);
+      if (v < 0.0f) std::snprintf(ms[i], sizeof ms[i], "%5s", "-");
+      else std::snprintf(ms[i], sizeof ms[i], "%5.1f", std::min(v, 999.9f));
     }
     // As many passes a line as the panel's width holds (a phone's takes three lines), each whole.
     static const char* const names[4] = {"shadow", "G-buffer", "lighting", "post"};

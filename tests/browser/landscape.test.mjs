@@ -66,6 +66,10 @@ test('walking 2 km east, north, west and south keeps ground below the horizon, f
   try {
     const { page } = p;
     await page.evaluate(() => window.grass.frames(4));
+    // One coverage capture first: its read-back buffer is the page's from then on, and what the
+    // heap holds after the walk is held against what it held with that buffer (the bound is for
+    // what grows with the walk: the tiles' and the cache's books).
+    await holes(page);
     const heap0 = await page.evaluate(() => window.grass.memory());
     await page.evaluate(() => window.grass.frameTimes());
     const legs = [[1, 0, 90], [0, -1, 0], [-1, 0, -90], [0, 1, 180]];  // east, north, west, south
