@@ -24,7 +24,33 @@ set_target_properties(grass PROPERTIES SUFFIX ".js")
 # so that editing only web/ or assets/ updates build/web/ too).
 file(GLOB WEB_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/web/*")
 file(GLOB ASSET_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/assets/*")
+# examples/embed-web: pages of the element, hosted with the site (examples/embed-web/ under it).
+file(GLOB EMBED_WEB_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/examples/embed-web/*.html")
 add_custom_target(web_page ALL
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/examples/embed-web"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WEB_FILES} ${ASSET_FILES} "${GRASS_OUTPUT_DIR}/"
-  COMMENT "Copying the page (web/, assets/) into ${GRASS_OUTPUT_DIR}")
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_WEB_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-web/"
+  COMMENT "Copying the page (web/, assets/, examples/embed-web/) into ${GRASS_OUTPUT_DIR}")
+
+# The module behind <grass-meadow> (web/grass-meadow.js): the library and the walker, no panel and
+# no GLFW. An ES module (EXPORT_ES6) whose factory the element imports: no global names in the host
+# page; one instance per element, each with its own heap and context. The element compiles
+# grass-meadow-core.wasm once and instantiates it per element (instantiateWasm).
+set(CORE_EXPORTS
+  _main _malloc _free _gm_create _gm_error _gm_destroy _gm_context_lost _gm_context_restored _gm_set
+  _gm_settings _gm_defaults _gm_camera _gm_set_camera _gm_keys _gm_look _gm_frame _gm_stats
+  _gm_height_at _gm_request_capture _gm_take_capture _gm_capture_ptr _gm_capture_width
+  _gm_capture_height _gm_capture_free _gm_memory)
+list(JOIN CORE_EXPORTS "," CORE_EXPORTS_CSV)
+add_executable(grass_meadow_core src/element/MeadowCore.cpp)
+target_link_libraries(grass_meadow_core PRIVATE grass_app_core)
+target_compile_options(grass_meadow_core PRIVATE -Wall -Wextra)
+target_link_options(grass_meadow_core PRIVATE
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=32MB -sMAXIMUM_MEMORY=2GB
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createMeadowCore -sENVIRONMENT=web
+  -sDYNAMIC_EXECUTION=0 -sEXIT_RUNTIME=0 -sINVOKE_RUN=1
+  -sEXPORTED_FUNCTIONS=${CORE_EXPORTS_CSV}
+  -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
+  "$<$<CONFIG:Debug>:-sASSERTIONS=2;-g>")
+set_target_properties(grass_meadow_core PROPERTIES OUTPUT_NAME grass-meadow-core SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY "${GRASS_OUTPUT_DIR}")

@@ -1,0 +1,262 @@
+// The WebAssembly module behind <grass-meadow> (web/grass-meadow.js): one grass::Meadow on the
+// element's own canvas, driven by the element. The element owns the loop (requestAnimationFrame
+// while it is on screen), the canvas size, the clock and the input; this module turns them into a
+// camera (app::Walker, app::mapControls: the same walk and look as the project's page) and a frame.
+// One module instance per element: each has its own heap, its own WebGL2 context and this state.
+//
+// Every entry point is plain C (ccall from the element). Strings returned stay valid until the
+// next call that returns one.
+#include "app/Controls.h"
+#include "app/Walker.h"
+
+#include <grass/Meadow.h>
+
+#include <GLES3/gl3.h>
+#include <emscripten/emscripten.h>
+#include <emscripten/heap.h>
+#include <emscripten/html5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <malloc.h>
+#include <string>
+
+namespace {
+
+struct Core {
+  Core() { walker.pose = {-8.0, 0.0, 22.0, 20.0f, -6.0f}; }  // the project's page's start
+  grass::Meadow meadow;
+  app::Walker walker;
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
+  bool created = false;
+  bool contextLost = false;
+  std::uint64_t frame = 0;
+  app::DeviceInput input;    // keys held; look motion gathered since the last frame
+  std::string error;
+  grass::Capture capture;
+};
+
+Core* core = nullptr;
+std::string g_out;
+
+const char* out(std::string s) {
+  g_out = std::move(s);
+  return g_out.c_str();
+}
+
+std::string num(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.10g", std::isfinite(v) ? v : 0.0);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') o += std::string("\\") + ch;
+    else if (ch == '\n') o += "\\n";
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else o += ch;
+  }
+  return o + "\"";
+}
+
+app::HeightAt heights() {
+  return [](double x, double z) { return core->meadow.heightAt(x, z); };
+}
+
+app::WalkArea walkArea() {
+  app::WalkArea area;
+  double lo = 0.0, hi = 0.0;
+  if (core->meadow.fieldBounds(&lo, &hi)) area = {lo + 0.5, hi - 0.5};  // the border, less half a metre
+  return area;
+}
+
+std::string cameraJson() {
+  const auto& p = core->walker.pose;
+  return "{\"x\":" + num(p.x) + ",\"y\":" + num(p.y) + ",\"z\":" + num(p.z) + ",\"yaw\":" + num(p.yaw) +
+         ",\"pitch\":" + num(p.pitch) + "}";
+}
+
+}  // namespace
+
+extern "C" {
+
+// Creates the meadow on the element's canvas (Module.canvas) with `pairs` (name=value lines)
+// applied first. 1 on success; 0 with gm_error() saying why.
+EMSCRIPTEN_KEEPALIVE int gm_create(const char* pairs) {
+  if (!core) core = new Core();
+  core->error.clear();
+  core->meadow.set(pairs ? pairs : "");
+  // The canvas lives in the element's shadow root, out of reach of document.querySelector: it is
+  // named to the HTML5 API through its table of special targets.
+  EM_ASM({ specialHTMLTargets["!canvas"] = Module["canvas"]; });
+  EmscriptenWebGLContextAttributes attrs;
+  emscripten_webgl_init_context_attributes(&attrs);
+  attrs.majorVersion = 2;
+  attrs.minorVersion = 0;
+  attrs.alpha = EM_FALSE;
+  attrs.depth = EM_FALSE;  // the meadow draws into its own targets and writes every pixel
+  attrs.stencil = EM_FALSE;
+  attrs.antialias = EM_FALSE;
+  attrs.powerPreference = EM_WEBGL_POWER_PREFERENCE_HIGH_PERFORMANCE;
+  core->context = emscripten_webgl_create_context("!canvas", &attrs);
+  if (core->context <= 0) {
+    core->error = "this browser gives no WebGL2 context";
+    return 0;
+  }
+  emscripten_webgl_make_context_current(core->context);
+  if (!core->meadow.create(&core->error)) return 0;
+  core->created = true;
+  core->walker.settle(heights(), walkArea());
+  return 1;
+}
+
+EMSCRIPTEN_KEEPALIVE const char* gm_error() { return out(core ? core->error : std::string()); }
+
+// Frees every GL object and the context (the element was removed from the page).
+EMSCRIPTEN_KEEPALIVE void gm_destroy() {
+  if (!core) return;
+  if (core->context > 0) {
+    emscripten_webgl_make_context_current(core->context);
+    if (!core->contextLost) core->meadow.destroy();
+    else core->meadow.contextLost();
+    emscripten_webgl_make_context_current(0);
+    emscripten_webgl_destroy_context(core->context);
+  }
+  delete core;
+  core = nullptr;
+}
+
+EMSCRIPTEN_KEEPALIVE void gm_context_lost() {
+  if (!core || core->contextLost) return;
+  core->contextLost = true;
+  core->meadow.contextLost();
+}
+
+// The restored context: builds every GL object again. 1 on success.
+EMSCRIPTEN_KEEPALIVE int gm_context_restored() {
+  if (!core) return 0;
+  core->contextLost = false;
+  emscripten_webgl_make_context_current(core->context);
+  // Extensions are disabled on a restored context until asked for again.
+  EM_ASM({
+    var c = GL.currentContext;
+    if (c) { c.initExtensionsDone = false; GL.initExtensions(c); }
+  });
+  core->error.clear();
+  return core->meadow.create(&core->error) ? 1 : 0;
+}
+
+// One "name=value" pair; returns a JSON object {"warnings": [...], "settings": {...}}: the
+// warnings name what was rejected or clamped (a rejected value leaves its setting as it was).
+EMSCRIPTEN_KEEPALIVE const char* gm_set(const char* pairs) {
+  std::string warnings = "[";
+  if (core) {
+    for (const auto& w : core->meadow.set(pairs ? pairs : "")) warnings += (warnings.size() > 1 ? "," : "") + quoted(w);
+  }
+  return out("{\"warnings\":" + warnings + "],\"settings\":" + (core ? grass::toJson(core->meadow.settings()) : "{}") + "}");
+}
+EMSCRIPTEN_KEEPALIVE const char* gm_settings() { return out(core ? grass::toJson(core->meadow.settings()) : "{}"); }
+EMSCRIPTEN_KEEPALIVE const char* gm_defaults() { return out(grass::toJson(grass::Settings{})); }
+
+EMSCRIPTEN_KEEPALIVE const char* gm_camera() { return out(core ? cameraJson() : "{}"); }
+// Places the camera (metres, degrees; the height follows the ground).
+EMSCRIPTEN_KEEPALIVE const char* gm_set_camera(double x, double z, double yaw, double pitch) {
+  if (!core) return out("{}");
+  if (std::isfinite(x) && std::isfinite(z) && std::isfinite(yaw) && std::isfinite(pitch)) {
+    app::CameraPose p = core->walker.pose;
+    p.x = std::clamp(x, -app::kWorldLimit, app::kWorldLimit);
+    p.z = std::clamp(z, -app::kWorldLimit, app::kWorldLimit);
+    p.yaw = static_cast<float>(std::fmod(yaw, 360.0));
+    p.pitch = static_cast<float>(std::clamp(pitch, -89.0, 89.0));
+    core->walker.setPose(p);
+    core->walker.settle(heights(), walkArea());
+  }
+  return out(cameraJson());
+}
+
+// Keys held in the element (bits: 1 forward, 2 back, 4 left, 8 right, 16 run).
+EMSCRIPTEN_KEEPALIVE void gm_keys(int bits) {
+  if (!core) return;
+  auto& in = core->input;
+  in.forward = bits & 1;
+  in.back = bits & 2;
+  in.left = bits & 4;
+  in.right = bits & 8;
+  in.run = bits & 16;
+}
+// A look drag over the element since the last call: CSS pixels, as the page's mouse drag.
+EMSCRIPTEN_KEEPALIVE void gm_look(double dx, double dy) {
+  if (!core || !std::isfinite(dx) || !std::isfinite(dy)) return;
+  core->input.mouseDx += static_cast<float>(dx);
+  core->input.mouseDy += static_cast<float>(dy);
+}
+
+// Draws one frame of `width` x `height` pixels at the clock's `seconds`, `dt` seconds after the
+// last (the walk and the turns), with `turnRate` degrees a second of automatic turn. Returns 1
+// when a frame was drawn, 0 while the first frame's shader programs are still building (nothing
+// drawn yet), -1 when the meadow cannot draw (gm_error()).
+EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double dt, double turnRate) {
+  if (!core || !core->created || core->contextLost) return -1;
+  emscripten_webgl_make_context_current(core->context);
+  width = std::max(width, 1);
+  height = std::max(height, 1);
+  const float step = std::isfinite(dt) ? static_cast<float>(std::clamp(dt, 0.0, 0.25)) : 0.0f;
+  auto& in = core->input;
+  const app::ControlOutput c = app::mapControls(in, step, core->meadow.settings().mouseSensitivity);
+  in.mouseDx = in.mouseDy = 0.0f;
+  core->walker.turn(c.yawDegrees + static_cast<float>(std::isfinite(turnRate) ? turnRate : 0.0) * step, c.pitchDegrees);
+  core->walker.walk(c.move, step, heights(), walkArea());
+  const grass::View view = core->walker.view(static_cast<float>(width) / static_cast<float>(height));
+  if (core->frame == 0 && !core->meadow.ready(&view)) return 0;
+  const grass::Trampler feet{0, core->walker.pose.x, core->walker.pose.z, 0.6f};
+  core->meadow.setTramplers(&feet, 1);
+  core->meadow.render(view, {0, width, height}, seconds);
+  if (!core->meadow.shaderError().empty() && core->frame == 0) {
+    core->error = core->meadow.shaderError();
+    return -1;
+  }
+  ++core->frame;
+  return 1;
+}
+
+EMSCRIPTEN_KEEPALIVE const char* gm_stats() {
+  if (!core) return out("{}");
+  std::string s = core->meadow.statsJson();
+  // The element's own fields first: the frames drawn and the renderer.
+  return out("{\"frame\":" + std::to_string(core->frame) + ",\"renderer\":" + quoted(core->meadow.rendererName()) +
+             (s.size() > 2 ? "," + s.substr(1) : "}"));
+}
+
+EMSCRIPTEN_KEEPALIVE double gm_height_at(double x, double z) { return core ? core->meadow.heightAt(x, z) : 0.0; }
+
+// The next frame's picture is read back (coverage: the G-buffer's coverage instead).
+EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {
+  if (core) core->meadow.requestCapture(coverage != 0);
+}
+// Takes the capture once drawn: 1 and its pixels at gm_capture_ptr(), 0 before.
+EMSCRIPTEN_KEEPALIVE int gm_take_capture() { return core && core->meadow.takeCapture(&core->capture) ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* gm_capture_ptr() { return core ? core->capture.rgba.data() : nullptr; }
+EMSCRIPTEN_KEEPALIVE int gm_capture_width() { return core ? core->capture.width : 0; }
+EMSCRIPTEN_KEEPALIVE int gm_capture_height() { return core ? core->capture.height : 0; }
+EMSCRIPTEN_KEEPALIVE void gm_capture_free() {
+  if (core) core->capture = {};
+}
+
+// The heap: its size and the bytes malloc has handed out.
+EMSCRIPTEN_KEEPALIVE const char* gm_memory() {
+  struct mallinfo m = mallinfo();
+  return out("{\"heapBytes\":" + std::to_string(emscripten_get_heap_size()) +
+             ",\"usedBytes\":" + std::to_string(static_cast<unsigned>(m.uordblks)) + "}");
+}
+
+}  // extern "C"
+
+int main() { return 0; }

@@ -1,0 +1,566 @@
+// <grass-meadow>: the meadow as an element any page embeds with one script tag.
+//
+//   <script type="module" src="grass-meadow.js"></script>
+//   <grass-meadow time-of-day="18" blade-count="300000" alt="A meadow at dusk"></grass-meadow>
+//
+// Each element runs its own instance of the WebAssembly module behind it (grass-meadow-core.js,
+// compiled once per page and instantiated per element) on its own canvas and WebGL2 context, in
+// its own shadow root. It finds its files next to this module (import.meta.url), so it works from
+// any folder and from another origin that serves them with CORS. docs/EMBEDDING.md lists every
+// attribute, property, method and event; in short:
+//   every setting          an attribute in kebab-case (time-of-day) and a property in camelCase
+//                          (timeOfDay); a bad value warns in the console and the last one stays
+//   controls               none (default) | look (drag to turn) | walk (drag, and WASD / arrows /
+//                          Shift while focused)
+//   camera                 "x,z,yaw,pitch": metres and degrees, the height follows the ground
+//   auto-turn              degrees a second of slow turn (the attribute alone: 3)
+//   loading                lazy (default: starts within a screen of the viewport) | eager
+//   alt                    the label screen readers read
+//   methods                settings() set(obj) camera(pose?) stats() frames(n) freeze(t|null)
+//                          heightAt(x, z) capture({coverage}) screenshot()
+//   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message)
+// A good guest: no global names, no listeners outside its box (a drag keeps its pointer through
+// pointer capture), the wheel scrolls the page, keys reach it only while it has focus, nothing is
+// stored. It draws only while on screen (and the tab visible), and frees its context and heap when
+// removed from the page.
+import createMeadowCore from './grass-meadow-core.js';
+
+// Every setting the meadow takes, with the type of its value (include/grass/Settings.h; a test
+// checks this list against the module's own).
+export const SETTINGS = Object.freeze({
+  quality: 'string', timeOfDay: 'number', latitude: 'number', daySpeed: 'number', lightPitch: 'number',
+  lightYaw: 'number', lightIntensity: 'number', lightColor: 'string', ambientOcclusion: 'number',
+  bladeCount: 'number', skyColor: 'string', mouseSensitivity: 'number', shadows: 'boolean',
+  windDirection: 'number', windSpeed: 'number', gustiness: 'number', cloudCover: 'number', seed: 'number',
+  lightType: 'string', pointLightPosition: 'string', shadowMapSize: 'number', ui: 'boolean',
+  terrainSize: 'number', reference: 'boolean', multiDraw: 'boolean', bladeCache: 'boolean',
+  antiAliasing: 'string', bladeTransparency: 'boolean', renderScale: 'number|string', targetFrameMs: 'number',
+  shadowCascades: 'number', shadowDebug: 'boolean', trampling: 'boolean', clumping: 'number',
+  flowers: 'number', colorVariation: 'number', contactShadows: 'boolean', legacyPasses: 'boolean',
+});
+// The element's own attributes, beside the settings.
+export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt']);
+const CONTROLS = ['none', 'look', 'walk'];
+const DEFAULT_TURN = 3;       // degrees a second for a bare auto-turn attribute
+const MAX_PIXEL_RATIO = 2;    // the canvas's pixels per CSS pixel at most (as the page)
+
+// The meadow keeps its settings in single precision: 0.8 comes back as 0.800000012. Seven
+// significant digits give back what was set.
+const fromFloat = (key, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(7)) : v);
+const readSettings = (json) => JSON.parse(json, fromFloat);
+const kebab = (name) => name.replace(/[A-Z]/g, (c) => '-' + c.toLowerCase());
+const ATTRIBUTE_TO_SETTING = new Map(Object.keys(SETTINGS).map((n) => [kebab(n), n]));
+
+// The compiled module, shared by every element of the page.
+let compiled = null;
+function compileCore() {
+  if (!compiled) {
+    const url = new URL('grass-meadow-core.wasm', import.meta.url);
+    const fromBytes = () => fetch(url).then((r) => {
+      if (!r.ok) throw new Error(`could not load ${url.href} (HTTP ${r.status})`);
+      return r.arrayBuffer();
+    }).then((bytes) => WebAssembly.compile(bytes));
+    // compileStreaming needs the server to send application/wasm; otherwise the bytes are compiled.
+    compiled = (WebAssembly.compileStreaming ? WebAssembly.compileStreaming(fetch(url)).catch(fromBytes) : fromBytes());
+    compiled.catch(() => { compiled = null; });  // a later element tries again
+  }
+  return compiled;
+}
+
+function hasWebGL2(canvas) {
+  try {
+    return !!(window.WebGL2RenderingContext && canvas.getContext('webgl2', { alpha: false, depth: false, antialias: false }));
+  } catch (e) {
+    return false;
+  }
+}
+
+const STYLE = `
+:host { display: block; position: relative; width: 300px; height: 150px; overflow: hidden;
+  contain: content; background: #8fa9c4; outline-offset: -2px; }
+:host([hidden]) { display: none; }
+canvas { display: block; width: 100%; height: 100%; touch-action: auto; }
+:host([controls="look"]) canvas { touch-action: pan-y; cursor: grab; }
+:host([controls="walk"]) canvas { touch-action: none; cursor: grab; }
+.message { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center;
+  padding: 1em; text-align: center; font: 14px/1.4 system-ui, sans-serif; color: #fff;
+  background: rgba(30, 40, 50, 0.85); }
+.message[hidden] { display: none; }
+`;
+
+let serial = 0;
+
+export class GrassMeadowElement extends HTMLElement {
+  static get observedAttributes() { return [...ATTRIBUTE_TO_SETTING.keys(), ...VIEW_ATTRIBUTES]; }
+
+  constructor() {
+    super();
+    this._serial = ++serial;
+    this._root = this.attachShadow({ mode: 'open' });
+    this._root.innerHTML = `<style>${STYLE}</style><div class="message" part="message" role="status" hidden></div>`;
+    this._message = this._root.querySelector('.message');
+    this._canvas = null;
+    this._core = null;          // the module instance, once loaded
+    this._state = 'idle';       // idle | loading | running | failed
+    this._loaded = false;
+    this._visible = false;      // on screen
+    this._raf = 0;
+    this._waiters = [];         // frames(n): [frame to reach, resolve]
+    this._captures = [];        // pending capture requests
+    this._keys = 0;
+    this._drag = null;
+    this._clock = { frozen: null, offset: 0 };
+    this._lastFrameAt = 0;
+    this._size = { width: 1, height: 1 };
+    this._onKey = this._onKey.bind(this);
+    this._onBlur = () => this._setKeys(0);
+    this._frame = this._frame.bind(this);
+    // Settings set as properties before the element was upgraded become attributes.
+    for (const name of Object.keys(SETTINGS)) {
+      if (Object.prototype.hasOwnProperty.call(this, name)) {
+        const v = this[name];
+        delete this[name];
+        this[name] = v;
+      }
+    }
+  }
+
+  // --- lifecycle ----------------------------------------------------------------------------
+
+  connectedCallback() {
+    if (!this.hasAttribute('role')) this.setAttribute('role', 'img');
+    this._applyAlt();
+    this._applyControls();
+    this._resizer = new ResizeObserver((entries) => this._resized(entries[entries.length - 1]));
+    this._resizer.observe(this);
+    // On screen: draw. Within a screen of it (lazy loading): start.
+    this._onScreen = new IntersectionObserver((entries) => {
+      this._visible = entries[entries.length - 1].isIntersecting;
+      this._schedule();
+    });
+    this._onScreen.observe(this);
+    if (this.loading === 'eager') this._start();
+    else {
+      this._nearScreen = new IntersectionObserver((entries) => {
+        if (entries.some((e) => e.isIntersecting)) this._start();
+      }, { rootMargin: '100% 0px 100% 0px' });
+      this._nearScreen.observe(this);
+    }
+  }
+
+  disconnectedCallback() {
+    for (const o of [this._resizer, this._onScreen, this._nearScreen]) if (o) o.disconnect();
+    this._resizer = this._onScreen = this._nearScreen = null;
+    this._visible = false;
+    this._shutDown();
+  }
+
+  attributeChangedCallback(name, previous, value) {
+    const setting = ATTRIBUTE_TO_SETTING.get(name);
+    if (setting) {
+      if (this._core) this._applySetting(setting, name, value);
+      return;
+    }
+    if (name === 'alt') this._applyAlt();
+    else if (name === 'controls') this._applyControls();
+    else if (name === 'camera' && this._core) this._applyCameraAttribute();
+    else if (name === 'loading' && value === 'eager' && this.isConnected) this._start();
+  }
+
+  // --- the view's own properties ------------------------------------------------------------
+
+  get controls() {
+    const v = (this.getAttribute('controls') || 'none').toLowerCase();
+    return CONTROLS.includes(v) ? v : 'none';
+  }
+  set controls(v) { this.setAttribute('controls', String(v)); }
+  get loading() { return (this.getAttribute('loading') || '').toLowerCase() === 'eager' ? 'eager' : 'lazy'; }
+  set loading(v) { this.setAttribute('loading', String(v)); }
+  get alt() { return this.getAttribute('alt') || ''; }
+  set alt(v) { this.setAttribute('alt', String(v)); }
+  get autoTurn() {
+    if (!this.hasAttribute('auto-turn')) return 0;
+    const text = this.getAttribute('auto-turn').trim();
+    if (text === '') return DEFAULT_TURN;
+    const v = Number(text);
+    return Number.isFinite(v) ? Math.max(-90, Math.min(90, v)) : 0;
+  }
+  set autoTurn(v) {
+    if (v === null || v === false || v === 0) this.removeAttribute('auto-turn');
+    else this.setAttribute('auto-turn', v === true ? '' : String(v));
+  }
+  get loaded() { return this._loaded; }
+
+  // --- the automation interface (as the project page's window.grass) ------------------------
+
+  settings() { return this._core ? readSettings(this._call('gm_settings')) : this._attributeSettings(); }
+  defaults() { return this._defaults ? { ...this._defaults } : null; }
+  // Applies {name: value} (camelCase names), as the attributes do; returns the settings after.
+  set(partial) {
+    if (partial === null || typeof partial !== 'object') throw new TypeError(`${this._describe()}: set() takes an object of settings`);
+    for (const [name, value] of Object.entries(partial)) {
+      if (!(name in SETTINGS)) {
+        console.warn(`${this._describe()}: set(): there is no setting '${name}'`);
+        continue;
+      }
+      this[name] = value;
+    }
+    return this.settings();
+  }
+  camera(pose) {
+    if (!this._core) return null;
+    if (pose && typeof pose === 'object') {
+      const cur = JSON.parse(this._call('gm_camera'));
+      const pick = (k) => (Number.isFinite(Number(pose[k])) && pose[k] !== null && pose[k] !== '' ? Number(pose[k]) : cur[k]);
+      return JSON.parse(this._call('gm_set_camera', ['number', 'number', 'number', 'number'],
+        [pick('x'), pick('z'), pick('yaw'), pick('pitch')]));
+    }
+    return JSON.parse(this._call('gm_camera'));
+  }
+  stats() {
+    if (!this._core) return { frame: 0 };
+    const s = JSON.parse(this._call('gm_stats'));
+    s.width = this._size.width;
+    s.height = this._size.height;
+    return s;
+  }
+  // Resolves after n more frames have been drawn (frames are drawn only while the element is on
+  // screen and its tab visible).
+  frames(n = 1) {
+    const count = Math.max(0, Math.floor(Number(n) || 0));
+    const target = this._frameCount() + count;
+    if (count === 0) return Promise.resolve(this._frameCount());
+    return new Promise((resolve) => this._waiters.push([target, resolve]));
+  }
+  // Holds the animation clock at t seconds (the wind, the clouds, the trail), or lets it run on
+  // from where it is (null).
+  freeze(t) {
+    const now = this._seconds();
+    if (t === null || t === undefined) {
+      if (this._clock.frozen !== null) this._clock.offset = this._clock.frozen - performance.now() / 1000;
+      this._clock.frozen = null;
+    } else if (Number.isFinite(Number(t))) {
+      this._clock.frozen = Number(t);
+    } else {
+      console.warn(`${this._describe()}: freeze(): '${t}' is not a number of seconds`);
+    }
+    return this._clock.frozen ?? now;
+  }
+  heightAt(x, z) { return this._core ? this._core.ccall('gm_height_at', 'number', ['number', 'number'], [Number(x), Number(z)]) : NaN; }
+  // The next frame's picture: {width, height, data: Uint8Array RGBA, rows top first}; with
+  // {coverage: true} the G-buffer's albedo, alpha 255 on geometry and 0 where the sky shows.
+  capture(options = {}) {
+    return new Promise((resolve, reject) => {
+      if (this._state === 'failed') { reject(new Error(`${this._describe()}: ${this._error}`)); return; }
+      this._captures.push({ coverage: !!options.coverage, resolve, reject, requested: false });
+    });
+  }
+  // A PNG of the next frame.
+  async screenshot() {
+    const c = await this.capture();
+    const canvas = document.createElement('canvas');
+    canvas.width = c.width;
+    canvas.height = c.height;
+    canvas.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(c.data.buffer, c.data.byteOffset, c.data.byteLength), c.width, c.height), 0, 0);
+    return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+  }
+  memory() { return this._core ? JSON.parse(this._call('gm_memory')) : null; }
+
+  // --- internals ----------------------------------------------------------------------------
+
+  _describe() { return `<grass-meadow${this.id ? ` id="${this.id}"` : ` #${this._serial}`}>`; }
+  _call(name, types, args) { return this._core.ccall(name, 'string', types || [], args || []); }
+  _frameCount() { return this._core ? this._frames : 0; }
+  _seconds() {
+    return this._clock.frozen !== null ? this._clock.frozen : performance.now() / 1000 + this._clock.offset;
+  }
+
+  _attributeSettings() {
+    const out = {};
+    for (const [attr, name] of ATTRIBUTE_TO_SETTING) if (this.hasAttribute(attr)) out[name] = this.getAttribute(attr);
+    return out;
+  }
+
+  _applyAlt() {
+    const alt = this.alt || 'A meadow of grass on rolling hills';
+    this.setAttribute('aria-label', alt);
+  }
+
+  _applyControls() {
+    const c = this.controls;
+    if (this.hasAttribute('controls') && !CONTROLS.includes((this.getAttribute('controls') || '').toLowerCase()))
+      console.warn(`${this._describe()}: attribute controls="${this.getAttribute('controls')}": expected none, look or walk; using none`);
+    // Keys reach it only in walk mode, and only while it has focus.
+    if (c === 'walk') {
+      if (!this.hasAttribute('tabindex')) { this.setAttribute('tabindex', '0'); this._ownTabIndex = true; }
+      this.addEventListener('keydown', this._onKey);
+      this.addEventListener('keyup', this._onKey);
+      this.addEventListener('blur', this._onBlur);
+    } else {
+      if (this._ownTabIndex) { this.removeAttribute('tabindex'); this._ownTabIndex = false; }
+      this.removeEventListener('keydown', this._onKey);
+      this.removeEventListener('keyup', this._onKey);
+      this.removeEventListener('blur', this._onBlur);
+      this._setKeys(0);
+    }
+  }
+
+  _applySetting(setting, attr, value) {
+    const before = readSettings(this._call('gm_settings'));
+    // A bare boolean attribute (<grass-meadow shadows>) means true; a removed one, the default.
+    let text = value === null ? String(this._defaults[setting]) : String(value);
+    if (SETTINGS[setting] === 'boolean' && text.trim() === '') text = 'true';
+    const r = JSON.parse(this._call('gm_set', ['string'], [`${setting}=${text}`]), fromFloat);
+    for (const w of r.warnings)
+      console.warn(`${this._describe()}: attribute ${attr}="${value}": ${w}; ${setting} is ${JSON.stringify(r.settings[setting])}` +
+        (JSON.stringify(r.settings[setting]) === JSON.stringify(before[setting]) ? ' (unchanged)' : ''));
+  }
+
+  _applyCameraAttribute() {
+    const text = this.getAttribute('camera');
+    if (text === null) return;
+    const parts = text.split(',').map((p) => p.trim());
+    const nums = parts.map(Number);
+    if (parts.length !== 4 || nums.some((n) => !Number.isFinite(n)) || parts.some((p) => p === '')) {
+      console.warn(`${this._describe()}: attribute camera="${text}": expected four numbers "x,z,yaw,pitch" (metres, degrees); the camera stays`);
+      return;
+    }
+    this.camera({ x: nums[0], z: nums[1], yaw: nums[2], pitch: nums[3] });
+  }
+
+  _showMessage(text) {
+    this._message.textContent = text;
+    this._message.hidden = !text;
+  }
+
+  _fail(message) {
+    this._state = 'failed';
+    this._error = message;
+    this._showMessage(message);
+    for (const c of this._captures.splice(0)) c.reject(new Error(`${this._describe()}: ${message}`));
+    console.warn(`${this._describe()}: ${message}`);
+    this.dispatchEvent(new CustomEvent('error', { detail: { message } }));
+  }
+
+  _newCanvas() {
+    if (this._canvas) this._canvas.remove();
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('part', 'canvas');
+    canvas.setAttribute('aria-hidden', 'true');
+    canvas.addEventListener('pointerdown', (e) => this._pointer(e));
+    canvas.addEventListener('pointermove', (e) => this._pointer(e));
+    canvas.addEventListener('pointerup', (e) => this._pointer(e));
+    canvas.addEventListener('pointercancel', (e) => this._pointer(e));
+    canvas.addEventListener('lostpointercapture', () => { this._drag = null; });
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();  // asks the browser to restore it
+      if (!this._core) return;
+      this._core.ccall('gm_context_lost', null, [], []);
+      this._showMessage('The graphics context was lost; waiting for the browser to restore it\u2026');
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      if (!this._core) return;
+      if (this._core.ccall('gm_context_restored', 'number', [], [])) {
+        this._showMessage('');
+        this._schedule();
+      } else this._fail(`the restored graphics context failed: ${this._call('gm_error')}`);
+    });
+    this._root.insertBefore(canvas, this._message);
+    this._canvas = canvas;
+    this._sizeCanvas();
+    return canvas;
+  }
+
+  async _start() {
+    if (this._state !== 'idle' || !this.isConnected) return;
+    this._state = 'loading';
+    if (this._nearScreen) { this._nearScreen.disconnect(); this._nearScreen = null; }
+    const canvas = this._newCanvas();
+    if (!hasWebGL2(canvas)) {
+      this._fail('This browser does not offer WebGL2, which the meadow needs, so it cannot be shown here.');
+      return;
+    }
+    const session = this._session = {};
+    let core;
+    try {
+      core = await createMeadowCore({
+        canvas,
+        noExitRuntime: true,
+        print: () => {},
+        printErr: (text) => console.warn(`${this._describe()}: ${text}`),
+        instantiateWasm: (imports, receive) => {
+          compileCore().then((m) => WebAssembly.instantiate(m, imports).then((instance) => receive(instance, m)))
+            .catch((e) => this._session === session && this._fail(`the meadow's WebAssembly could not be loaded: ${e.message || e}`));
+          return {};
+        },
+      });
+    } catch (e) {
+      if (this._session === session && this._state !== 'failed') this._fail(`the meadow could not start: ${e.message || e}`);
+      return;
+    }
+    if (this._session !== session || !this.isConnected) return;  // removed meanwhile
+    this._core = core;
+    this._frames = 0;
+    this._defaults = readSettings(this._call('gm_defaults'));
+    if (!core.ccall('gm_create', 'number', ['string'], [''])) {
+      const why = this._call('gm_error');
+      this._core = null;
+      this._fail(`the meadow could not start: ${why}`);
+      return;
+    }
+    // The attributes, the quality level first (it sets several settings the others may refine).
+    const attrs = [...ATTRIBUTE_TO_SETTING.keys()].filter((a) => this.hasAttribute(a));
+    attrs.sort((a, b) => (a === 'quality' ? -1 : b === 'quality' ? 1 : 0));
+    for (const a of attrs) this._applySetting(ATTRIBUTE_TO_SETTING.get(a), a, this.getAttribute(a));
+    this._applyCameraAttribute();
+    this._state = 'running';
+    this._lastFrameAt = performance.now();
+    this._schedule();
+  }
+
+  _shutDown() {
+    if (this._raf) cancelAnimationFrame(this._raf);
+    this._raf = 0;
+    this._session = null;
+    const core = this._core;
+    this._core = null;
+    if (core) {
+      try { core.ccall('gm_destroy', null, [], []); } catch (e) { /* the instance is dropped anyway */ }
+    }
+    if (this._canvas) {
+      // Frees the context now rather than when the garbage collector gets to it: the browser keeps
+      // only so many (about 16) and drops the oldest.
+      const gl = this._canvas.getContext('webgl2');
+      const lose = gl && gl.getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();
+      this._canvas.remove();
+      this._canvas = null;
+    }
+    for (const c of this._captures.splice(0)) c.reject(new Error(`${this._describe()} was removed from the page`));
+    this._setKeys(0);
+    this._drag = null;
+    if (this._state !== 'failed') this._state = 'idle';
+    this._loaded = false;
+  }
+
+  _schedule() {
+    const want = this._visible && this._state === 'running' && this._core;
+    if (want && !this._raf) this._raf = requestAnimationFrame(this._frame);
+    if (!want && this._raf) { cancelAnimationFrame(this._raf); this._raf = 0; }
+  }
+
+  _resized(entry) {
+    const box = entry.contentBoxSize && entry.contentBoxSize[0];
+    const w = box ? box.inlineSize : entry.contentRect.width;
+    const h = box ? box.blockSize : entry.contentRect.height;
+    this._cssSize = { w, h };
+    this._sizeCanvas();
+  }
+
+  _sizeCanvas() {
+    if (!this._canvas || !this._cssSize) return;
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const width = Math.max(1, Math.round(this._cssSize.w * ratio));
+    const height = Math.max(1, Math.round(this._cssSize.h * ratio));
+    if (this._canvas.width !== width) this._canvas.width = width;
+    if (this._canvas.height !== height) this._canvas.height = height;
+    this._size = { width, height };
+  }
+
+  _frame(now) {
+    this._raf = 0;
+    if (!this._core || this._state !== 'running') return;
+    for (const c of this._captures) {
+      if (!c.requested) { this._core.ccall('gm_request_capture', null, ['number'], [c.coverage ? 1 : 0]); c.requested = true; break; }
+    }
+    const dt = Math.max(0, (now - this._lastFrameAt) / 1000);
+    this._lastFrameAt = now;
+    const turn = this._drag ? 0 : this.autoTurn;
+    const r = this._core.ccall('gm_frame', 'number', ['number', 'number', 'number', 'number', 'number'],
+      [this._size.width, this._size.height, this._seconds(), dt, turn]);
+    if (r < 0) {
+      this._fail(`the meadow cannot draw: ${this._call('gm_error') || 'its graphics context is gone'}`);
+      return;
+    }
+    if (r > 0) {
+      this._frames += 1;
+      this._takeCapture();
+      if (!this._loaded) {
+        this._loaded = true;
+        this._showMessage('');
+        this.dispatchEvent(new Event('load'));
+      }
+      const frames = this._frames;
+      this._waiters = this._waiters.filter(([target, resolve]) => (frames >= target ? (resolve(frames), false) : true));
+    }
+    this._schedule();
+  }
+
+  _takeCapture() {
+    const c = this._captures[0];
+    if (!c || !c.requested) return;
+    if (!this._core.ccall('gm_take_capture', 'number', [], [])) return;
+    const width = this._core.ccall('gm_capture_width', 'number', [], []);
+    const height = this._core.ccall('gm_capture_height', 'number', [], []);
+    const ptr = this._core.ccall('gm_capture_ptr', 'number', [], []);
+    const data = this._core.HEAPU8.slice(ptr, ptr + width * height * 4);
+    this._core.ccall('gm_capture_free', null, [], []);
+    this._captures.shift();
+    c.resolve({ width, height, data });
+  }
+
+  _setKeys(bits) {
+    this._keys = bits;
+    if (this._core) this._core.ccall('gm_keys', null, ['number'], [bits]);
+  }
+
+  _onKey(e) {
+    const bit = { KeyW: 1, ArrowUp: 1, KeyS: 2, ArrowDown: 2, KeyA: 4, ArrowLeft: 4, KeyD: 8, ArrowRight: 8,
+      ShiftLeft: 16, ShiftRight: 16 }[e.code];
+    if (!bit || e.ctrlKey || e.metaKey || e.altKey) return;
+    e.preventDefault();  // the arrows would scroll the page while the visitor walks
+    this._setKeys(e.type === 'keydown' ? this._keys | bit : this._keys & ~bit);
+  }
+
+  _pointer(e) {
+    if (this.controls === 'none' || !this._core) return;
+    if (e.type === 'pointerdown') {
+      if (e.button !== 0) return;
+      this._drag = { id: e.pointerId, x: e.clientX, y: e.clientY };
+      this._canvas.setPointerCapture(e.pointerId);
+      if (this.controls === 'walk') this.focus({ preventScroll: true });
+    } else if (e.type === 'pointermove') {
+      if (!this._drag || this._drag.id !== e.pointerId) return;
+      // Dragging moves the view as the page's drag-look does.
+      this._core.ccall('gm_look', null, ['number', 'number'], [e.clientX - this._drag.x, e.clientY - this._drag.y]);
+      this._drag.x = e.clientX;
+      this._drag.y = e.clientY;
+    } else if (this._drag && this._drag.id === e.pointerId) {
+      this._drag = null;
+    }
+  }
+}
+
+// Properties for every setting, in step with the attributes: reading gives the meadow's current
+// value (the attribute's text before the meadow has started), writing sets the attribute.
+for (const [name, type] of Object.entries(SETTINGS)) {
+  const attr = kebab(name);
+  Object.defineProperty(GrassMeadowElement.prototype, name, {
+    configurable: true,
+    enumerable: true,
+    get() {
+      if (this._core) return readSettings(this._call('gm_settings'))[name];
+      const text = this.getAttribute(attr);
+      if (text === null) return this._defaults ? this._defaults[name] : undefined;
+      if (type === 'number') return Number(text);
+      if (type === 'boolean') return text !== 'false';
+      return text;
+    },
+    set(value) {
+      if (value === null || value === undefined) this.removeAttribute(attr);
+      else this.setAttribute(attr, String(value));
+    },
+  });
+}
+
+if (!customElements.get('grass-meadow')) customElements.define('grass-meadow', GrassMeadowElement);
