@@ -24,22 +24,11 @@
 // stored. It draws only while on screen (and the tab visible), and frees its context and heap when
 // removed from the page.
 import createMeadowCore from './grass-meadow-core.js';
+import { SETTINGS, VIEW_ATTRIBUTES, kebab } from './grass-meadow-settings.js';
 
-// Every setting the meadow takes, with the type of its value (include/grass/Settings.h; a test
-// checks this list against the module's own).
-export const SETTINGS = Object.freeze({
-  quality: 'string', timeOfDay: 'number', latitude: 'number', daySpeed: 'number', lightPitch: 'number',
-  lightYaw: 'number', lightIntensity: 'number', lightColor: 'string', ambientOcclusion: 'number',
-  bladeCount: 'number', skyColor: 'string', mouseSensitivity: 'number', shadows: 'boolean',
-  windDirection: 'number', windSpeed: 'number', gustiness: 'number', cloudCover: 'number', seed: 'number',
-  lightType: 'string', pointLightPosition: 'string', shadowMapSize: 'number', ui: 'boolean',
-  terrainSize: 'number', reference: 'boolean', multiDraw: 'boolean', bladeCache: 'boolean',
-  antiAliasing: 'string', bladeTransparency: 'boolean', renderScale: 'number|string', targetFrameMs: 'number',
-  shadowCascades: 'number', shadowDebug: 'boolean', trampling: 'boolean', clumping: 'number',
-  flowers: 'number', colorVariation: 'number', contactShadows: 'boolean', legacyPasses: 'boolean',
-});
-// The element's own attributes, beside the settings.
-export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt']);
+// Every setting, its type and what it does (web/grass-meadow-settings.js).
+export { SETTINGS, VIEW_ATTRIBUTES };
+const TYPES = Object.fromEntries(Object.entries(SETTINGS).map(([name, [type]]) => [name, type]));
 const CONTROLS = ['none', 'look', 'walk'];
 const DEFAULT_TURN = 3;       // degrees a second for a bare auto-turn attribute
 const MAX_PIXEL_RATIO = 2;    // the canvas's pixels per CSS pixel at most (as the page)
@@ -48,7 +37,6 @@ const MAX_PIXEL_RATIO = 2;    // the canvas's pixels per CSS pixel at most (as t
 // significant digits give back what was set.
 const fromFloat = (key, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(7)) : v);
 const readSettings = (json) => JSON.parse(json, fromFloat);
-const kebab = (name) => name.replace(/[A-Z]/g, (c) => '-' + c.toLowerCase());
 const ATTRIBUTE_TO_SETTING = new Map(Object.keys(SETTINGS).map((n) => [kebab(n), n]));
 
 // The compiled module, shared by every element of the page.
@@ -309,7 +297,7 @@ export class GrassMeadowElement extends HTMLElement {
     const before = readSettings(this._call('gm_settings'));
     // A bare boolean attribute (<grass-meadow shadows>) means true; a removed one, the default.
     let text = value === null ? String(this._defaults[setting]) : String(value);
-    if (SETTINGS[setting] === 'boolean' && text.trim() === '') text = 'true';
+    if (TYPES[setting] === 'boolean' && text.trim() === '') text = 'true';
     const r = JSON.parse(this._call('gm_set', ['string'], [`${setting}=${text}`]), fromFloat);
     for (const w of r.warnings)
       console.warn(`${this._describe()}: attribute ${attr}="${value}": ${w}; ${setting} is ${JSON.stringify(r.settings[setting])}` +
@@ -543,7 +531,7 @@ export class GrassMeadowElement extends HTMLElement {
 
 // Properties for every setting, in step with the attributes: reading gives the meadow's current
 // value (the attribute's text before the meadow has started), writing sets the attribute.
-for (const [name, type] of Object.entries(SETTINGS)) {
+for (const [name, type] of Object.entries(TYPES)) {
   const attr = kebab(name);
   Object.defineProperty(GrassMeadowElement.prototype, name, {
     configurable: true,

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, engine } from '../lib/harness.mjs';
-import { differsFraction, laplacianEnergy, lumaStdDev, meanColor } from '../lib/pixels.mjs';
+import { differsFraction, greenFraction, lumaStdDev, meanColor } from '../lib/pixels.mjs';
 import { bound } from '../lib/bounds.mjs';
 
 const env = useBrowser();
@@ -58,7 +58,7 @@ test('two meadows beside an article: each its own attributes and picture; the on
       const a = h.stats().frame;
       await d.frames(8);
       return { header: [a, h.stats().frame], dawnFrames: d.stats().frame, seed: [h.seed, d.seed],
-        tod: [h.timeOfDay, d.timeOfDay], controls: [h.controls, d.controls], camera: d.camera() };
+        tod: [h.timeOfDay, d.timeOfDay], controls: [h.controls, d.controls], camera: d.camera(), bladesDrawn: d.stats().bladesDrawn };
     });
     // Out of view, the header draws nothing at all while the other draws 8 frames.
     bound('header out of view: frames drawn while the other drew 8', after.header[1] - after.header[0], '==', 0);
@@ -72,15 +72,16 @@ test('two meadows beside an article: each its own attributes and picture; the on
     const dawnShot = await shot(page, '#dawn');
     for (const [name, img] of [['header', header], ['dawn', dawnShot]]) {
       bound(`${name}: luma standard deviation (not blank)`, lumaStdDev(img), '>', 10);
-      // Blades, not a flat ground: the lower third's fine detail (measured 20 at dawn, 52 in the afternoon).
-      bound(`${name}: blade detail in the lower third (Laplacian energy)`, laplacianEnergy(img, { y0: 0.67 }), '>', 6);
-      const ground = meanColor(img, { y0: 0.67 });
-      bound(`${name}: the lower third, green over blue`, ground.g, '>', ground.b);
       const sky = meanColor(img, { y0: 0, y1: 0.12 });
       bound(`${name}: the sky, blue over red`, sky.b, '>', sky.r);
     }
     // Different attributes, different pictures: the late afternoon's sky against dawn's.
     const a = meanColor(header, { y0: 0, y1: 0.3 }), b = meanColor(dawnShot, { y0: 0, y1: 0.3 });
+    // Grass, not bare ground: the afternoon's lower third is 8 % grass-green, bare ground's 0 at
+    // every hour (measured with blade-count 0). Dawn's low light leaves no pixel grass-green, so
+    // there the meadow's own count of blades in view says it.
+    bound('header: grass-green share of the lower third', greenFraction(header, { y0: 0.67 }), '>', 0.02);
+    bound('dawn: blades in view', after.bladesDrawn, '>', 5000);
     bound('two meadows: sky colour difference', Math.abs(a.r - b.r) + Math.abs(a.g - b.g) + Math.abs(a.b - b.b), '>', 6);
     noWarnings(p.messages);
   } finally {
@@ -229,7 +230,8 @@ test('four in view at once each draw their own meadow; twelve added and removed 
     bound('twelve in turn: the last one still drawing (frames over 5 waited)', turn.drawing, '>=', 5);
     const last = await shot(page, '#t11');
     bound('twelve in turn: the last one not blank', lumaStdDev(last), '>', 8);
-    bound('twelve in turn: the last one, blade detail in the lower third (Laplacian energy)', laplacianEnergy(last, { y0: 0.67 }), '>', 6);
+    // Measured 5 %; bare ground (blade-count 0) 0.
+    bound('twelve in turn: the last one, grass-green share of the lower third', greenFraction(last, { y0: 0.67 }), '>', 0.01);
     // No 'Too many active WebGL contexts' (Chromium's warning as contexts are dropped) nor any other.
     noWarnings(p.messages);
   } finally {
@@ -338,7 +340,7 @@ test('the element lists every setting the meadow has', { skip: engine !== 'chrom
       const defaults = m.defaults();
       const typeOf = (v) => (typeof v === 'string' ? 'string' : typeof v);
       return { listed: Object.keys(SETTINGS).sort(), module: Object.keys(defaults).sort(),
-        wrongType: Object.keys(defaults).filter((k) => SETTINGS[k] && !SETTINGS[k].split('|').includes(typeOf(defaults[k]))) };
+        wrongType: Object.keys(defaults).filter((k) => SETTINGS[k] && !SETTINGS[k][0].split('|').includes(typeOf(defaults[k]))) };
     });
     assert.deepEqual(r.listed, r.module);
     assert.deepEqual(r.wrongType, []);

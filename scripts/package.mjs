@@ -1,0 +1,190 @@
+// npm run package: the npm package of <grass-meadow>, build/package/grass-meadow-<version>.tgz.
+// Its package.json names it grass-meadow and exports the element's module; inside are the module,
+// the settings list it imports, the WebAssembly module behind it and its loader, a TypeScript
+// declaration of the element (attributes, properties, methods, events; written here from
+// web/grass-meadow-settings.js) and a README. The version is the library's (include/grass/Meadow.h).
+// Builds the web target first unless --no-build is given (the web build must then be current).
+//   node scripts/package.mjs [--no-build] [--out DIR]
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { SETTINGS, kebab } from '../web/grass-meadow-settings.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const args = process.argv.slice(2);
+const fail = (msg) => { console.error(`[package] ERROR: ${msg}`); process.exit(1); };
+let build = true, outDir = path.join(ROOT, 'build/package');
+for (let i = 0; i < args.length; ++i) {
+  if (args[i] === '--no-build') build = false;
+  else if (args[i] === '--out' && args[i + 1]) outDir = path.resolve(args[++i]);
+  else fail(`unknown argument '${args[i]}' (--no-build, --out DIR)`);
+}
+
+const header = fs.readFileSync(path.join(ROOT, 'include/grass/Meadow.h'), 'utf8');
+const m = header.match(/kVersionMajor = (\d+), kVersionMinor = (\d+), kVersionPatch = (\d+)/);
+if (!m) fail('include/grass/Meadow.h holds no kVersionMajor/Minor/Patch');
+const version = `${m[1]}.${m[2]}.${m[3]}`;
+
+if (build) execFileSync('bash', [path.join(ROOT, 'scripts/build.sh'), 'web'], { stdio: 'inherit' });
+const WEB = path.join(ROOT, 'build/web');
+const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-meadow-core.js', 'grass-meadow-core.wasm'];
+for (const f of FILES) if (!fs.existsSync(path.join(WEB, f))) fail(`build/web/${f} is missing: build the web target (bash scripts/build.sh web)`);
+
+const stage = path.join(outDir, 'grass-meadow');
+fs.rmSync(stage, { recursive: true, force: true });
+fs.mkdirSync(stage, { recursive: true });
+for (const f of FILES) fs.copyFileSync(path.join(WEB, f), path.join(stage, f));
+
+const pkg = {
+  name: 'grass-meadow',
+  version,
+  description: '<grass-meadow>: a real-time meadow of wind-blown grass on endless hills, as a web component (WebAssembly, WebGL2)',
+  license: 'MIT',
+  type: 'module',
+  main: './grass-meadow.js',
+  module: './grass-meadow.js',
+  types: './grass-meadow.d.ts',
+  exports: {
+    '.': { types: './grass-meadow.d.ts', default: './grass-meadow.js' },
+    './grass-meadow-settings.js': './grass-meadow-settings.js',
+    './grass-meadow-core.wasm': './grass-meadow-core.wasm',
+    './package.json': './package.json',
+  },
+  files: [...FILES, 'grass-meadow.d.ts', 'README.md'],
+  sideEffects: ['./grass-meadow.js'],
+  keywords: ['web-component', 'custom-element', 'webgl2', 'webassembly', 'grass', 'terrain'],
+};
+fs.writeFileSync(path.join(stage, 'package.json'), JSON.stringify(pkg, null, 2) + '\n');
+
+// --- the TypeScript declaration -------------------------------------------------------------
+const settingProps = Object.entries(SETTINGS).map(([name, [, ts, what]]) =>
+  `  /** ${what}. Attribute: \`${kebab(name)}\`. */\n  ${name}: ${ts};`).join('\n');
+const settingsType = Object.entries(SETTINGS).map(([name, [, ts]]) => `  ${name}: ${ts};`).join('\n');
+const attributeNames = Object.keys(SETTINGS).map((n) => `  | '${kebab(n)}'`).join('\n');
+const dts = `// <grass-meadow> ${version}: the element's attributes, properties, methods and events.
+// Written by scripts/package.mjs from the element's settings list.
+
+/** Every setting of the meadow, with the value the element's properties give. */
+export interface GrassMeadowSettings {
+${settingsType}
+}
+
+/** The element's attributes: every setting in kebab-case, and the view's own. */
+export type GrassMeadowAttribute =
+${attributeNames}
+  | 'controls' | 'camera' | 'auto-turn' | 'loading' | 'alt';
+
+/** Where the camera stands and looks: metres (y follows the ground) and degrees. */
+export interface GrassMeadowCamera {
+  x: number;
+  y: number;
+  z: number;
+  /** degrees; 0 looks towards -z, 90 towards +x */
+  yaw: number;
+  /** degrees, -89 to 89; positive looks up */
+  pitch: number;
+}
+
+/** A picture read back from the element: RGBA, rows top first. */
+export interface GrassMeadowCapture {
+  width: number;
+  height: number;
+  data: Uint8Array;
+}
+
+/** What the last frame drew (the library's statistics as JSON, plus the frames drawn and the size). */
+export interface GrassMeadowStats {
+  frame: number;
+  renderer?: string;
+  width?: number;
+  height?: number;
+  instancesDrawn?: number;
+  drawCalls?: number;
+  bladesDrawn?: number;
+  [field: string]: unknown;
+}
+
+export interface GrassMeadowEventMap extends Omit<HTMLElementEventMap, 'load' | 'error'> {
+  /** The first frame was drawn. */
+  load: Event;
+  /** The meadow cannot be shown (no WebGL2, the module failed to load, a shader failed). */
+  error: CustomEvent<{ message: string }>;
+}
+
+export declare const SETTINGS: Readonly<Record<keyof GrassMeadowSettings, readonly [string, string, string]>>;
+export declare const VIEW_ATTRIBUTES: readonly string[];
+
+export declare class GrassMeadowElement extends HTMLElement {
+${settingProps}
+  /** none (default), look (drag to turn) or walk (drag, and W A S D / arrows / Shift while focused). */
+  controls: 'none' | 'look' | 'walk';
+  /** lazy (default: starts within a screen of the viewport) or eager. */
+  loading: 'lazy' | 'eager';
+  /** The label screen readers read. */
+  alt: string;
+  /** Degrees a second of slow automatic turn (0: none). */
+  autoTurn: number;
+  /** True once the first frame was drawn. */
+  readonly loaded: boolean;
+
+  /** The current settings (before the meadow starts: the attributes given). */
+  settings(): Partial<GrassMeadowSettings>;
+  /** The defaults, once the meadow has started (null before). */
+  defaults(): GrassMeadowSettings | null;
+  /** Applies settings by their camelCase names, as the attributes do; returns the settings after. */
+  set(settings: Partial<GrassMeadowSettings>): Partial<GrassMeadowSettings>;
+  /** Gets, or sets and returns, the camera (null before the meadow has started). */
+  camera(pose?: Partial<GrassMeadowCamera>): GrassMeadowCamera | null;
+  stats(): GrassMeadowStats;
+  /** Resolves with the frame count after n more frames (drawn only while on screen). */
+  frames(n?: number): Promise<number>;
+  /** Holds the animation clock at t seconds, or lets it run on (null); returns the clock. */
+  freeze(t: number | null): number;
+  /** The ground's height in metres at a world point (NaN before the meadow has started). */
+  heightAt(x: number, z: number): number;
+  /** The next frame's picture; with coverage the G-buffer's albedo (alpha 0 where the sky shows). */
+  capture(options?: { coverage?: boolean }): Promise<GrassMeadowCapture>;
+  /** A PNG of the next frame. */
+  screenshot(): Promise<Blob>;
+  /** The WebAssembly heap: its size and the bytes in use (null before the meadow has started). */
+  memory(): { heapBytes: number; usedBytes: number } | null;
+
+  addEventListener<K extends keyof GrassMeadowEventMap>(type: K,
+    listener: (this: GrassMeadowElement, ev: GrassMeadowEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
+  removeEventListener<K extends keyof GrassMeadowEventMap>(type: K,
+    listener: (this: GrassMeadowElement, ev: GrassMeadowEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'grass-meadow': GrassMeadowElement;
+  }
+}
+`;
+fs.writeFileSync(path.join(stage, 'grass-meadow.d.ts'), dts);
+
+fs.writeFileSync(path.join(stage, 'README.md'), `# grass-meadow ${version}
+
+A real-time meadow of wind-blown grass on endless hills, as a web component: WebAssembly and WebGL2,
+no dependencies.
+
+\`\`\`html
+<script type="module">import 'grass-meadow';</script>
+<grass-meadow time-of-day="18" blade-count="300000" alt="A meadow at dusk"></grass-meadow>
+\`\`\`
+
+Import it by name through a bundler or an import map; it loads \`grass-meadow-core.wasm\` from next
+to itself (\`new URL(..., import.meta.url)\`), so serve the package's folder as it is. Every setting is
+an attribute in kebab-case and a property in camelCase; \`grass-meadow.d.ts\` declares them all, with
+the element's methods and its \`load\` and \`error\` events.
+`);
+
+fs.mkdirSync(outDir, { recursive: true });
+const tgz = path.join(outDir, `grass-meadow-${version}.tgz`);
+fs.rmSync(tgz, { force: true });
+const packed = execFileSync('npm', ['pack', '--silent', '--pack-destination', outDir], { cwd: stage, encoding: 'utf8' }).trim().split('\n').pop();
+if (path.join(outDir, packed) !== tgz) fail(`npm pack wrote ${packed}, expected ${path.basename(tgz)}`);
+console.log(`[package] ${path.relative(process.cwd(), tgz)} (${(fs.statSync(tgz).size / 1024).toFixed(0)} KiB)`);

@@ -1,0 +1,128 @@
+// The npm package as a site that is not ours takes it: `npm run package`'s tarball installed by path
+// into a scratch project (npm install, offline), imported by name through an import map, and its
+// page shows two meadows with different attributes. The package's TypeScript declaration types a
+// program that uses the element, and rejects one that misuses it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFile } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ROOT, engine, launchBrowser, startServer } from '../lib/harness.mjs';
+import { differsFraction, greenFraction, lumaStdDev } from '../lib/pixels.mjs';
+import { bound } from '../lib/bounds.mjs';
+
+const skip = engine !== 'chromium' ? 'Chromium only (tests/browser/engines.txt)' : false;
+let dir, site, tgz;
+
+const run = (cmd, args, cwd) => new Promise((resolve) => {
+  execFile(cmd, args, { cwd, timeout: 300000, maxBuffer: 32 << 20 }, (err, stdout, stderr) =>
+    resolve({ code: err ? (err.code ?? 1) : 0, stdout, stderr }));
+});
+const ok = (r, what) => assert.equal(r.code, 0, `${what} failed:\n${r.stdout}\n${r.stderr}`);
+
+before(async () => {
+  if (skip) return;
+  dir = fs.mkdtempSync(path.join(os.tmpdir(), 'grass-package-'));
+  ok(await run('node', [path.join(ROOT, 'scripts/package.mjs'), '--no-build', '--out', path.join(dir, 'dist')], ROOT), 'npm run package');
+  const made = fs.readdirSync(path.join(dir, 'dist')).filter((f) => /^grass-meadow-\d+\.\d+\.\d+\.tgz$/.test(f));
+  assert.equal(made.length, 1, `the tarball: ${made}`);
+  tgz = path.join(dir, 'dist', made[0]);
+  site = path.join(dir, 'site');
+  fs.mkdirSync(site);
+  fs.writeFileSync(path.join(site, 'package.json'), JSON.stringify({ name: 'scratch-site', private: true, type: 'module' }));
+  ok(await run('npm', ['install', '--offline', '--no-audit', '--no-fund', '--ignore-scripts', tgz], site), 'npm install <tarball>');
+  fs.writeFileSync(path.join(site, 'index.html'), `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>scratch</title><link rel="icon" href="data:,">
+<script type="importmap">{ "imports": { "grass-meadow": "./node_modules/grass-meadow/grass-meadow.js" } }</script>
+<script type="module">import 'grass-meadow';</script>
+<style>body { margin: 0; display: flex } grass-meadow { width: 320px; height: 180px }</style>
+</head><body>
+<grass-meadow id="noon" time-of-day="12" blade-count="40000" loading="eager"></grass-meadow>
+<grass-meadow id="evening" time-of-day="17" blade-count="40000" cloud-cover="0.5" loading="eager"></grass-meadow>
+</body></html>
+`);
+});
+after(() => { if (dir) fs.rmSync(dir, { recursive: true, force: true }); });
+
+test('the tarball holds the element, its wasm and its types, and names itself grass-meadow', { skip }, () => {
+  const pkgDir = path.join(site, 'node_modules/grass-meadow');
+  const pkg = JSON.parse(fs.readFileSync(path.join(pkgDir, 'package.json'), 'utf8'));
+  assert.equal(pkg.name, 'grass-meadow');
+  assert.equal(path.basename(tgz), `grass-meadow-${pkg.version}.tgz`);
+  assert.equal(pkg.exports['.'].default, './grass-meadow.js');
+  assert.equal(pkg.exports['.'].types, './grass-meadow.d.ts');
+  for (const f of ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-meadow-core.js', 'grass-meadow-core.wasm', 'grass-meadow.d.ts'])
+    assert.ok(fs.existsSync(path.join(pkgDir, f)), `${f} in the package`);
+  const wasm = fs.readFileSync(path.join(pkgDir, 'grass-meadow-core.wasm'));
+  assert.equal(wasm.subarray(0, 4).toString('latin1'), '\0asm');
+});
+
+test('a scratch project imports it by name and its page shows two different meadows', { skip }, async () => {
+  const browser = await launchBrowser();
+  const server = await startServer('/', site);
+  try {
+    const page = await browser.newPage({ viewport: { width: 640, height: 180 } });
+    const messages = [];
+    page.on('console', (m) => { if (m.type() === 'warning' || m.type() === 'error') messages.push(`${m.type()}: ${m.text()}`); });
+    page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
+    await page.goto(server.url);
+    await page.waitForFunction(() => ['noon', 'evening'].every((id) => document.getElementById(id).loaded), null, { timeout: 120000 });
+    const shots = {};
+    for (const id of ['noon', 'evening']) {
+      const r = await page.evaluate(async (sel) => {
+        const m = document.getElementById(sel);
+        m.freeze(2);
+        await m.frames(2);
+        const c = await m.capture();
+        let s = '';
+        for (let i = 0; i < c.data.length; i += 0x8000) s += String.fromCharCode.apply(null, c.data.subarray(i, i + 0x8000));
+        return { width: c.width, height: c.height, b64: btoa(s), tod: m.timeOfDay };
+      }, id);
+      shots[id] = { width: r.width, height: r.height, data: Buffer.from(r.b64, 'base64'), tod: r.tod };
+    }
+    assert.equal(shots.noon.tod, 12);
+    assert.equal(shots.evening.tod, 17);
+    for (const [id, img] of Object.entries(shots)) {
+      assert.equal(img.width, 320);
+      bound(`package, ${id}: luma standard deviation (not blank)`, lumaStdDev(img), '>', 8);
+      // Grass, not bare ground (blade-count 0 leaves no pixel grass-green).
+      bound(`package, ${id}: grass-green share of the lower third`, greenFraction(img, { y0: 0.67 }), '>', 0.01);
+    }
+    // Different attributes, different pictures (noon under a clear sky, 17:00 under half cover).
+    bound('package: share of pixels that differ between the two', differsFraction(shots.noon, shots.evening), '>', 0.2);
+    assert.deepEqual(messages, []);
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+});
+
+test("the package's TypeScript declaration types the element, and rejects its misuse", { skip }, async () => {
+  const tsc = path.join(ROOT, 'node_modules/.bin/tsc');
+  const flags = ['--noEmit', '--strict', '--target', 'es2020', '--module', 'esnext', '--moduleResolution', 'bundler',
+    '--lib', 'es2020,dom'];
+  fs.writeFileSync(path.join(site, 'good.ts'), `import 'grass-meadow';
+import type { GrassMeadowElement, GrassMeadowSettings } from 'grass-meadow';
+const m: GrassMeadowElement = document.createElement('grass-meadow');
+m.timeOfDay = 18;
+m.antiAliasing = 'taa';
+m.controls = 'walk';
+m.addEventListener('error', (e) => console.log(e.detail.message));
+const s: Partial<GrassMeadowSettings> = m.set({ bladeCount: 300000, cloudCover: 0.5 });
+m.frames(3).then((n: number) => m.capture()).then((c) => console.log(c.width, c.data.length, s.bladeCount));
+const found = document.querySelector('grass-meadow');
+if (found) found.freeze(null);
+`);
+  ok(await run(tsc, [...flags, 'good.ts'], site), 'tsc on a program that uses the element');
+  fs.writeFileSync(path.join(site, 'bad.ts'), `import 'grass-meadow';
+const m = document.createElement('grass-meadow');
+m.timeOfDay = 'noon';
+m.antiAliasing = 'msaa';
+m.fly();
+`);
+  const r = await run(tsc, [...flags, 'bad.ts'], site);
+  assert.notEqual(r.code, 0, 'tsc accepted a misuse');
+  // One error for each misuse, on its line.
+  for (const line of [3, 4, 5]) assert.match(r.stdout, new RegExp(`bad\\.ts\\(${line},`), r.stdout);
+});
