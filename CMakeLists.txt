@@ -188,7 +188,7 @@ set(APP_SOURCES
   src/ui/UiPass.cpp)
 
 if(EMSCRIPTEN)
-  list(APPEND APP_SOURCES src/platform/PlatformWeb.cpp)
+  list(APPEND APP_SOURCES src/platform/PlatformWeb.cpp src/element/MeadowCore.cpp)
 else()
   list(APPEND APP_SOURCES src/platform/PlatformNative.cpp src/platform/ImageWriter.cpp)
 endif()

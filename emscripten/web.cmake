@@ -1,19 +1,28 @@
 # Emscripten link settings for the web build (Debian's Emscripten 3.1.6). Included by CMakeLists.txt.
 # - GLFW 3 and WebGL 2 must be asked for explicitly (3.1.6 defaults to GLFW 2 and WebGL 1).
+# - 16 MB of heap to start with: the meadow mallocs about 1 MB (the page 1.1 MB, an element 0.8 MB,
+#   at 250,000 and at 1,000,000 blades alike: the blades live on the GPU), and every element has a
+#   heap of its own; it grows where a reference field needs more.
 # - Linked to .js (not .html: Debian has no html minifier); the page is our own web/index.html.
-# - MODULARIZE: web/app.js creates the module, so the page needs no inline script (strict CSP).
-#   It also loads grass.wasm itself (instantiateWasm) and calls main (callMain) once the page has
-#   shown that it is preparing the meadow.
+# - MODULARIZE and EXPORT_ES6: grass.js is an ES module whose factory web/grass-module.js imports,
+#   so the page needs no inline script (strict CSP) and leaves no global name. The same module is
+#   behind the page and behind <grass-meadow>: the page calls main (callMain, the program with its
+#   panel) once it has shown that it is preparing the meadow; each element calls the gm_* entry
+#   points of src/element/MeadowCore.cpp (the library and the walker) and never main. The wasm is
+#   compiled once a page and instantiated for each user (web/grass-module.js, instantiateWasm).
 set(WEB_EXPORTS
   _main _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
   _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
   _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at _grass_frame_times _grass_gl_errors _grass_memory _grass_probe
-  _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch)
+  _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch
+  _gm_create _gm_error _gm_destroy _gm_context_lost _gm_context_restored _gm_set _gm_settings _gm_defaults
+  _gm_camera _gm_set_camera _gm_keys _gm_look _gm_frame _gm_stats _gm_height_at _gm_request_capture
+  _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB
-  -sMODULARIZE=1 -sEXPORT_NAME=createGrassModule -sENVIRONMENT=web
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=16MB -sMAXIMUM_MEMORY=2GB
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createGrassModule -sENVIRONMENT=web
   -sDYNAMIC_EXECUTION=0 -sMINIFY_HTML=0 -sEXIT_RUNTIME=0
   -sEXPORTED_FUNCTIONS=${WEB_EXPORTS_CSV}
   -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8,callMain
@@ -32,25 +41,3 @@ add_custom_target(web_page ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_WEB_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-web/"
   COMMENT "Copying the page (web/, assets/, examples/embed-web/) into ${GRASS_OUTPUT_DIR}")
 
-# The module behind <grass-meadow> (web/grass-meadow.js): the library and the walker, no panel and
-# no GLFW. An ES module (EXPORT_ES6) whose factory the element imports: no global names in the host
-# page; one instance per element, each with its own heap and context. The element compiles
-# grass-meadow-core.wasm once and instantiates it per element (instantiateWasm).
-set(CORE_EXPORTS
-  _main _malloc _free _gm_create _gm_error _gm_destroy _gm_context_lost _gm_context_restored _gm_set
-  _gm_settings _gm_defaults _gm_camera _gm_set_camera _gm_keys _gm_look _gm_frame _gm_stats
-  _gm_height_at _gm_request_capture _gm_take_capture _gm_capture_ptr _gm_capture_width
-  _gm_capture_height _gm_capture_free _gm_memory)
-list(JOIN CORE_EXPORTS "," CORE_EXPORTS_CSV)
-add_executable(grass_meadow_core src/element/MeadowCore.cpp)
-target_link_libraries(grass_meadow_core PRIVATE grass_app_core)
-target_compile_options(grass_meadow_core PRIVATE -Wall -Wextra)
-target_link_options(grass_meadow_core PRIVATE
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=32MB -sMAXIMUM_MEMORY=2GB
-  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createMeadowCore -sENVIRONMENT=web
-  -sDYNAMIC_EXECUTION=0 -sEXIT_RUNTIME=0 -sINVOKE_RUN=1
-  -sEXPORTED_FUNCTIONS=${CORE_EXPORTS_CSV}
-  -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
-  "$<$<CONFIG:Debug>:-sASSERTIONS=2;-g>")
-set_target_properties(grass_meadow_core PROPERTIES OUTPUT_NAME grass-meadow-core SUFFIX ".js"
-  RUNTIME_OUTPUT_DIRECTORY "${GRASS_OUTPUT_DIR}")

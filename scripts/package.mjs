@@ -1,6 +1,7 @@
 // npm run package: the npm package of <grass-meadow>, build/package/grass-meadow-<version>.tgz.
 // Its package.json names it grass-meadow and exports the element's module; inside are the module,
-// the settings list it imports, the WebAssembly module behind it and its loader, a TypeScript
+// the settings list it imports, the WebAssembly module behind it (grass.js, grass.wasm) and its
+// loader (grass-module.js), a TypeScript
 // declaration of the element (attributes, properties, methods, events; written here from
 // web/grass-meadow-settings.js) and a README. The version is the library's (include/grass/Meadow.h).
 // Builds the web target first unless --no-build is given (the web build must then be current).
@@ -28,7 +29,7 @@ const version = `${m[1]}.${m[2]}.${m[3]}`;
 
 if (build) execFileSync('bash', [path.join(ROOT, 'scripts/build.sh'), 'web'], { stdio: 'inherit' });
 const WEB = path.join(ROOT, 'build/web');
-const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-meadow-core.js', 'grass-meadow-core.wasm'];
+const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass.js', 'grass.wasm'];
 for (const f of FILES) if (!fs.existsSync(path.join(WEB, f))) fail(`build/web/${f} is missing: build the web target (bash scripts/build.sh web)`);
 
 const stage = path.join(outDir, 'grass-meadow');
@@ -48,7 +49,8 @@ const pkg = {
   exports: {
     '.': { types: './grass-meadow.d.ts', default: './grass-meadow.js' },
     './grass-meadow-settings.js': './grass-meadow-settings.js',
-    './grass-meadow-core.wasm': './grass-meadow-core.wasm',
+    './grass-module.js': './grass-module.js',
+    './grass.wasm': './grass.wasm',
     './package.json': './package.json',
   },
   files: [...FILES, 'grass-meadow.d.ts', 'README.md'],
@@ -176,7 +178,7 @@ no dependencies.
 <grass-meadow time-of-day="18" blade-count="300000" alt="A meadow at dusk"></grass-meadow>
 \`\`\`
 
-Import it by name through a bundler or an import map; it loads \`grass-meadow-core.wasm\` from next
+Import it by name through a bundler or an import map; it loads \`grass.js\` and \`grass.wasm\` from next
 to itself (\`new URL(..., import.meta.url)\`), so serve the package's folder as it is. Every setting is
 an attribute in kebab-case and a property in camelCase; \`grass-meadow.d.ts\` declares them all, with
 the element's methods and its \`load\` and \`error\` events.

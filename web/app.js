@@ -2,6 +2,7 @@
 // URL's settings, follows its stages, context loss and failures, and exposes window.grass, the
 // automation interface used by the tests and the bench. The rest of the page is one module per
 // concern, loaded as ES modules (no build step):
+//   grass-module.js  the WebAssembly module (grass.js, grass.wasm), shared with <grass-meadow>
 //   storage.js   the stored settings and the URL's          probe.js    the start-up probe
 //   overlays.js  status, notices, controls card, toolbar   input.js    pointers, touch stick, the page as an app
 // window.grass:
@@ -35,6 +36,7 @@ import { loadStored, moduleArguments, createStore, isPlainObject } from './stora
 import { runProbe, PROBE_SETTINGS } from './probe.js';
 import * as overlays from './overlays.js';
 import { initInput, isTouchDevice } from './input.js';
+import { createGrassInstance } from './grass-module.js';
 
 const canvas = document.getElementById('canvas');
 const { showStatus, hideStatus, showNotice } = overlays;
@@ -174,10 +176,6 @@ function start() {
          'and check that hardware acceleration is enabled in its settings.');
     return;
   }
-  if (typeof createGrassModule !== 'function') {
-    fail('The renderer (grass.js) did not load. If you host this page, check that grass.js and grass.wasm are next to index.html.');
-    return;
-  }
 
   const params = new URLSearchParams(window.location.search);
   const stored = loadStored();
@@ -219,35 +217,6 @@ function start() {
         for (const name of PROBE_SETTINGS) if (name in now) probedSettings[name] = now[name];
       },
     });
-  }
-
-  // grass.wasm compiles while it downloads (instantiateStreaming, where it is served as
-  // application/wasm); the bytes received so far show in the status.
-  function instantiateWasm(imports, receive) {
-    stage('download');
-    fetch('grass.wasm', { credentials: 'same-origin' }).then((response) => {
-      if (!response.ok) throw new Error('grass.wasm: HTTP ' + response.status + ' ' + response.statusText);
-      const total = Number(response.headers.get('Content-Length')) || 0;
-      const streaming = typeof WebAssembly.instantiateStreaming === 'function' && response.body &&
-        typeof TransformStream === 'function' && /^application\/wasm\b/.test(response.headers.get('Content-Type') || '');
-      if (!streaming) {
-        // Served with another type (or an old browser): download, then compile.
-        return response.arrayBuffer().then((bytes) => { stage('compile'); return WebAssembly.instantiate(bytes, imports); });
-      }
-      let received = 0;
-      const counted = response.body.pipeThrough(new TransformStream({
-        transform(chunk, controller) {
-          received += chunk.byteLength;
-          if (total) stage('download', Math.min(99, Math.round(100 * received / total)) + '%');
-          controller.enqueue(chunk);
-        },
-        flush() { stage('compile'); },
-      }));
-      return WebAssembly.instantiateStreaming(new Response(counted, { headers: response.headers }), imports);
-    }).then((result) => receive(result.instance, result.module),
-      (err) => fail('The renderer (grass.wasm) could not be loaded: ' + (err && err.message ? err.message : err) +
-                    '. If you host this page, check that grass.wasm is next to index.html.'));
-    return {};  // the exports come through receive()
   }
 
   const args = moduleArguments(params, stored);
@@ -305,7 +274,6 @@ function start() {
     },
     onFatal(message) { fail(message); },
     onStage(name) { stage(name); },
-    instantiateWasm,
     noInitialRun: true,  // main() runs from startMain(), after the page said it is preparing the meadow
     // The module object is this config object, extended; it is usable once main() has built the
     // App, which is before the first frame.
@@ -326,7 +294,15 @@ function start() {
       setTimeout(startMain, 100);
     },
   };
-  createGrassModule(config).catch((err) => fail('The renderer failed to start: ' + err));
+  // The same module, and the same start-up, as every <grass-meadow> (grass-module.js): downloaded
+  // and compiled while the status counts the bytes, then main() runs the program with its panel.
+  createGrassInstance(config, { onStage: stage }).catch((err) => {
+    if (err.stage === 'script')
+      fail('The renderer (grass.js) did not load. If you host this page, check that grass.js and grass.wasm are next to index.html.');
+    else if (err.stage === 'wasm')
+      fail('The renderer (grass.wasm) could not be loaded: ' + err.message + '. If you host this page, check that grass.wasm is next to index.html.');
+    else fail('The renderer failed to start: ' + (err && err.message ? err.message : err));
+  });
 
   canvas.addEventListener('webglcontextlost', (e) => e.preventDefault());
   window.addEventListener('pagehide', persist);

@@ -3,9 +3,9 @@
 //   <script type="module" src="grass-meadow.js"></script>
 //   <grass-meadow time-of-day="18" blade-count="300000" alt="A meadow at dusk"></grass-meadow>
 //
-// Each element runs its own instance of the WebAssembly module behind it (grass-meadow-core.js,
-// compiled once per page and instantiated per element) on its own canvas and WebGL2 context, in
-// its own shadow root. It finds its files next to this module (import.meta.url), so it works from
+// Each element runs its own instance of the WebAssembly module behind the project's page (grass.js
+// and grass.wasm through grass-module.js: compiled once a page, instantiated per element) on its own
+// canvas and WebGL2 context, in its own shadow root. It finds its files next to this module (import.meta.url), so it works from
 // any folder and from another origin that serves them with CORS. docs/EMBEDDING.md lists every
 // attribute, property, method and event; in short:
 //   every setting          an attribute in kebab-case (time-of-day) and a property in camelCase
@@ -23,7 +23,7 @@
 // pointer capture), the wheel scrolls the page, keys reach it only while it has focus, nothing is
 // stored. It draws only while on screen (and the tab visible), and frees its context and heap when
 // removed from the page.
-import createMeadowCore from './grass-meadow-core.js';
+import { createGrassInstance } from './grass-module.js';
 import { SETTINGS, VIEW_ATTRIBUTES, kebab } from './grass-meadow-settings.js';
 
 // Every setting, its type and what it does (web/grass-meadow-settings.js).
@@ -38,22 +38,6 @@ const MAX_PIXEL_RATIO = 2;    // the canvas's pixels per CSS pixel at most (as t
 const fromFloat = (key, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(7)) : v);
 const readSettings = (json) => JSON.parse(json, fromFloat);
 const ATTRIBUTE_TO_SETTING = new Map(Object.keys(SETTINGS).map((n) => [kebab(n), n]));
-
-// The compiled module, shared by every element of the page.
-let compiled = null;
-function compileCore() {
-  if (!compiled) {
-    const url = new URL('grass-meadow-core.wasm', import.meta.url);
-    const fromBytes = () => fetch(url).then((r) => {
-      if (!r.ok) throw new Error(`could not load ${url.href} (HTTP ${r.status})`);
-      return r.arrayBuffer();
-    }).then((bytes) => WebAssembly.compile(bytes));
-    // compileStreaming needs the server to send application/wasm; otherwise the bytes are compiled.
-    compiled = (WebAssembly.compileStreaming ? WebAssembly.compileStreaming(fetch(url)).catch(fromBytes) : fromBytes());
-    compiled.catch(() => { compiled = null; });  // a later element tries again
-  }
-  return compiled;
-}
 
 function hasWebGL2(canvas) {
   try {
@@ -124,7 +108,8 @@ export class GrassMeadowElement extends HTMLElement {
     // On screen: draw. Within a screen of it (lazy loading): start.
     this._onScreen = new IntersectionObserver((entries) => {
       this._visible = entries[entries.length - 1].isIntersecting;
-      this._schedule();
+      if (this._visible && this._lost) this._restart();
+      else this._schedule();
     });
     this._onScreen.observe(this);
     if (this.loading === 'eager') this._start();
@@ -342,12 +327,23 @@ export class GrassMeadowElement extends HTMLElement {
     canvas.addEventListener('lostpointercapture', () => { this._drag = null; });
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();  // asks the browser to restore it
-      if (!this._core) return;
+      if (!this._core || this._canvas !== canvas) return;
       this._core.ccall('gm_context_lost', null, [], []);
-      this._showMessage('The graphics context was lost; waiting for the browser to restore it\u2026');
+      this._lost = true;
+      this._showMessage('The graphics context was lost; the meadow comes back when the browser restores it.');
+      // A browser that keeps too many contexts drops the oldest and never gives it back: once the
+      // meadow is on screen again (or still is, a moment later) it starts over on a new canvas.
+      clearTimeout(this._lostTimer);
+      // Not again by this timer within 10 s: more meadows on screen than the browser keeps contexts
+      // would otherwise take turns dropping one another.
+      this._lostTimer = setTimeout(() => {
+        if (this._lost && this._visible && !(performance.now() - this._restartedAt < 10000)) this._restart();
+      }, 2000);
     });
     canvas.addEventListener('webglcontextrestored', () => {
-      if (!this._core) return;
+      if (!this._core || this._canvas !== canvas) return;
+      this._lost = false;
+      clearTimeout(this._lostTimer);
       if (this._core.ccall('gm_context_restored', 'number', [], [])) {
         this._showMessage('');
         this._schedule();
@@ -371,19 +367,19 @@ export class GrassMeadowElement extends HTMLElement {
     const session = this._session = {};
     let core;
     try {
-      core = await createMeadowCore({
+      // The page's own module (grass-module.js): compiled once, one instance per element, which
+      // never runs the program's main() but the element's entry points (src/element/MeadowCore.cpp).
+      core = await createGrassInstance({
         canvas,
-        noExitRuntime: true,
+        noInitialRun: true,
         print: () => {},
         printErr: (text) => console.warn(`${this._describe()}: ${text}`),
-        instantiateWasm: (imports, receive) => {
-          compileCore().then((m) => WebAssembly.instantiate(m, imports).then((instance) => receive(instance, m)))
-            .catch((e) => this._session === session && this._fail(`the meadow's WebAssembly could not be loaded: ${e.message || e}`));
-          return {};
-        },
       });
     } catch (e) {
-      if (this._session === session && this._state !== 'failed') this._fail(`the meadow could not start: ${e.message || e}`);
+      if (this._session === session && this._state !== 'failed')
+        this._fail(e.stage === 'script' ? `grass.js, next to grass-meadow.js, did not load: ${e.message}`
+          : e.stage === 'wasm' ? `grass.wasm, next to grass-meadow.js, could not be loaded: ${e.message}`
+          : `the meadow could not start: ${e.message || e}`);
       return;
     }
     if (this._session !== session || !this.isConnected) return;  // removed meanwhile
@@ -401,12 +397,25 @@ export class GrassMeadowElement extends HTMLElement {
     attrs.sort((a, b) => (a === 'quality' ? -1 : b === 'quality' ? 1 : 0));
     for (const a of attrs) this._applySetting(ATTRIBUTE_TO_SETTING.get(a), a, this.getAttribute(a));
     this._applyCameraAttribute();
+    if (this._resumeCamera) this.camera(this._resumeCamera);
+    this._resumeCamera = null;
     this._state = 'running';
     this._lastFrameAt = performance.now();
     this._schedule();
   }
 
+  // Starts over on a new canvas and context, keeping the settings (the attributes) and the camera.
+  _restart() {
+    this._restartedAt = performance.now();
+    const camera = this._core ? this.camera() : null;
+    this._shutDown();
+    this._resumeCamera = camera;
+    this._start();
+  }
+
   _shutDown() {
+    clearTimeout(this._lostTimer);
+    this._lost = false;
     if (this._raf) cancelAnimationFrame(this._raf);
     this._raf = 0;
     this._session = null;
@@ -466,6 +475,7 @@ export class GrassMeadowElement extends HTMLElement {
     const turn = this._drag ? 0 : this.autoTurn;
     const r = this._core.ccall('gm_frame', 'number', ['number', 'number', 'number', 'number', 'number'],
       [this._size.width, this._size.height, this._seconds(), dt, turn]);
+    if (r === -2) return;  // the context is lost: drawing resumes when it is restored
     if (r < 0) {
       this._fail(`the meadow cannot draw: ${this._call('gm_error') || 'its graphics context is gone'}`);
       return;

@@ -1,8 +1,11 @@
-// The WebAssembly module behind <grass-meadow> (web/grass-meadow.js): one grass::Meadow on the
-// element's own canvas, driven by the element. The element owns the loop (requestAnimationFrame
+// <grass-meadow>'s side of the web module (web/grass-meadow.js): one grass::Meadow on the element's
+// own canvas, driven by the element. The same grass.wasm holds the project's page (main() and
+// src/platform/PlatformWeb.cpp, which an element never calls); this file uses the library's public
+// API and the walker only. The element owns the loop (requestAnimationFrame
 // while it is on screen), the canvas size, the clock and the input; this module turns them into a
 // camera (app::Walker, app::mapControls: the same walk and look as the project's page) and a frame.
 // One module instance per element: each has its own heap, its own WebGL2 context and this state.
+// (The page's instance runs main() and leaves this unused.)
 //
 // Every entry point is plain C (ccall from the element). Strings returned stay valid until the
 // next call that returns one.
@@ -202,9 +205,10 @@ EMSCRIPTEN_KEEPALIVE void gm_look(double dx, double dy) {
 // Draws one frame of `width` x `height` pixels at the clock's `seconds`, `dt` seconds after the
 // last (the walk and the turns), with `turnRate` degrees a second of automatic turn. Returns 1
 // when a frame was drawn, 0 while the first frame's shader programs are still building (nothing
-// drawn yet), -1 when the meadow cannot draw (gm_error()).
+// drawn yet), -1 when the meadow cannot draw (gm_error()), -2 while the context is lost.
 EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double dt, double turnRate) {
-  if (!core || !core->created || core->contextLost) return -1;
+  if (core && core->contextLost) return -2;
+  if (!core || !core->created) return -1;
   emscripten_webgl_make_context_current(core->context);
   width = std::max(width, 1);
   height = std::max(height, 1);
@@ -259,4 +263,3 @@ EMSCRIPTEN_KEEPALIVE const char* gm_memory() {
 
 }  // extern "C"
 
-int main() { return 0; }

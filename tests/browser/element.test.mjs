@@ -348,3 +348,49 @@ test('the element lists every setting the meadow has', { skip: engine !== 'chrom
     await p.close();
   }
 });
+
+test('more meadows than the browser keeps contexts: one dropped out of view starts again when scrolled back', async () => {
+  const p = await emptyPage(env.server.url, { width: 640, height: 360 });
+  try {
+    const { page } = p;
+    // Eighteen in a column, each added once the one before has drawn; Chromium keeps 16 WebGL
+    // contexts and drops the oldest (measured: the 17th drops the first, the 18th the second).
+    const r = await page.evaluate(async () => {
+      const grid = document.getElementById('grid');
+      grid.style.cssText = 'display: block';
+      const els = [];
+      for (let i = 0; i < 18; ++i) {
+        const m = document.createElement('grass-meadow');
+        m.id = `c${i}`;
+        m.bladeCount = 5000;
+        m.loading = 'eager';
+        m.style.cssText = 'width: 200px; height: 110px; margin-bottom: 300px';
+        grid.append(m);
+        els.push(m);
+        m.scrollIntoView();
+        await new Promise((res, rej) => {
+          m.addEventListener('load', res, { once: true });
+          m.addEventListener('error', (e) => rej(new Error(e.detail.message)), { once: true });
+        });
+        await m.frames(1);
+      }
+      await new Promise((res) => setTimeout(res, 500));
+      const lost = els.filter((m) => m.shadowRoot.querySelector('canvas').getContext('webgl2').isContextLost()).map((m) => m.id);
+      const first = els[0];
+      first.scrollIntoView();
+      if (!first.loaded) await new Promise((res) => first.addEventListener('load', res, { once: true }));
+      const f0 = first.stats().frame;
+      await first.frames(3);
+      return { lost, drew: first.stats().frame - f0, message: first.shadowRoot.querySelector('.message').hidden };
+    });
+    console.log(`contexts dropped by the browser: ${r.lost.join(' ') || 'none'}`);
+    bound('the first meadow, scrolled back: frames drawn over 3 waited', r.drew, '>=', 3);
+    assert.equal(r.message, true, 'no message left over it');
+    const img = await shot(page, '#c0');
+    bound('the first meadow, scrolled back: not blank', lumaStdDev(img), '>', 8);
+    // The browser's own warning as it drops a context is expected here; nothing else.
+    noWarnings(p.messages.filter((m) => !/Too many active WebGL contexts/.test(m) && !/graphics context was lost/.test(m)));
+  } finally {
+    await p.close();
+  }
+});

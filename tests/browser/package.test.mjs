@@ -52,9 +52,9 @@ test('the tarball holds the element, its wasm and its types, and names itself gr
   assert.equal(path.basename(tgz), `grass-meadow-${pkg.version}.tgz`);
   assert.equal(pkg.exports['.'].default, './grass-meadow.js');
   assert.equal(pkg.exports['.'].types, './grass-meadow.d.ts');
-  for (const f of ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-meadow-core.js', 'grass-meadow-core.wasm', 'grass-meadow.d.ts'])
+  for (const f of ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass.js', 'grass.wasm', 'grass-meadow.d.ts'])
     assert.ok(fs.existsSync(path.join(pkgDir, f)), `${f} in the package`);
-  const wasm = fs.readFileSync(path.join(pkgDir, 'grass-meadow-core.wasm'));
+  const wasm = fs.readFileSync(path.join(pkgDir, 'grass.wasm'));
   assert.equal(wasm.subarray(0, 4).toString('latin1'), '\0asm');
 });
 
