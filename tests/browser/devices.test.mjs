@@ -22,6 +22,10 @@ function standInGamepad() {
   navigator.getGamepads = () => (window.__pad.present ? [window.__pad.pad, null, null, null] : [null, null, null, null]);
 }
 
+// The documented speeds: Walker::kWalkSpeed (src/app/Walker.h); the right stick at the rim,
+// kPadLookRate and kPadPitchRate (src/app/Controls.h).
+const kWalkSpeed = 4, kPadLookRate = 150, kPadPitchRate = 100;
+
 const camera = (page) => page.evaluate(() => window.grass.camera());
 const frames = (page, n) => page.evaluate((k) => window.grass.frames(k), n);
 const setPad = (page, patch) => page.evaluate((pt) => {
@@ -34,15 +38,17 @@ const setPad = (page, patch) => page.evaluate((pt) => {
 
 // Metres walked over `n` frames with the pad as set, the camera before and after, and the seconds
 // those frames moved by (each frame's step, as the app limits it). All in one call in the page, so
-// no frame runs between the readings and the frames counted.
-async function over(page, n) {
-  const r = await page.evaluate(async (k) => {
+// no frame runs between the readings and the frames counted. `pose` (optional) is set just before
+// the first reading (a yaw and pitch from which the turn neither wraps nor meets the +-89 limit).
+async function over(page, n, pose) {
+  const r = await page.evaluate(async ({ k, pose }) => {
+    if (pose) window.grass.camera(pose);
     window.grass.frameTimes();
     const a = window.grass.camera();
     await window.grass.frames(k);
     const b = window.grass.camera();
     return { a, b, times: window.grass.frameTimes() };
-  }, n);
+  }, { k: n, pose });
   const seconds = r.times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
   return { a: r.a, b: r.b, seconds, frames: r.times.length, walked: Math.hypot(r.b.x - r.a.x, r.b.z - r.a.z) };
 }
@@ -74,7 +80,15 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     // The frames walked are the frames timed.
     bound('left stick up, frames timed over 8 drawn', r.frames, '==', 8);
     const walkSeconds = r.seconds;
-    bound('left stick up, metres walked', r.walked, '>', 0.05);
+    // Rates over the seconds the frames stepped, not distances: a distance grows with the frames'
+    // wall time, which a loaded machine moves most (the metres walked were 1.1 to 4.2 here). The
+    // walk is the documented speed (Walker::kWalkSpeed, 4 m/s) times each frame's step, so the
+    // ratio is 1 but for rounding; a stick that does not walk gives 0, one at a wrong speed (a
+    // run, 3x) lands outside 0.9 to 1.1.
+    bound('left stick up, walking speed over the documented (low)', r.walked / walkSeconds / kWalkSpeed, '>', 0.9,
+      `${r.walked} m in ${walkSeconds} s`);
+    bound('left stick up, walking speed over the documented (high)', r.walked / walkSeconds / kWalkSpeed, '<', 1.1,
+      `${r.walked} m in ${walkSeconds} s`);
     const dir = Math.atan2(r.b.x - r.a.x, -(r.b.z - r.a.z)) * 180 / Math.PI;
     bound('left stick up, direction off the view (deg)', Math.abs(((dir - r.a.yaw + 540) % 360) - 180), '<', 5,
       `walked ${dir} deg facing ${r.a.yaw} deg`);
@@ -89,14 +103,27 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     bound('shoulder button, run speed over walk speed (high)', ratio, '<', 3.6);
     await setPad(page, { axes: [0, 0, 0, 0], buttons: { 5: false } });
 
-    // Right stick to the right: turns right; down: looks down.
+    // Right stick to the right: turns right; down: looks down. Rates over the frames' seconds, as
+    // the walk: the rim turns kPadLookRate (150 deg/s) in yaw and two thirds of it in pitch, times
+    // each frame's step. From yaw 0 the turn of 4 frames (at most 1 s, 150 deg) does not wrap;
+    // from pitch 60 the look down (at most 100 deg) does not meet the -89 limit.
     await setPad(page, { axes: [0, 0, 1, 0] });
-    r = await over(page, 4);
-    bound('right stick right, yaw after against before + 1', r.b.yaw, '>', r.a.yaw + 1, `turned ${r.a.yaw} -> ${r.b.yaw}`);
+    await frames(page, 1);
+    r = await over(page, 4, { yaw: 0, pitch: 0 });
+    const yawRate = (r.b.yaw - r.a.yaw) / r.seconds;
+    bound('right stick right, yaw rate over the documented (low)', yawRate / kPadLookRate, '>', 0.9,
+      `turned ${r.a.yaw} -> ${r.b.yaw} deg in ${r.seconds} s`);
+    bound('right stick right, yaw rate over the documented (high)', yawRate / kPadLookRate, '<', 1.1,
+      `turned ${r.a.yaw} -> ${r.b.yaw} deg in ${r.seconds} s`);
     bound('right stick right, metres walked', r.walked, '<', 1e-6);
     await setPad(page, { axes: [0, 0, 0, 1] });
-    r = await over(page, 4);
-    bound('right stick down, pitch after against before - 1', r.b.pitch, '<', r.a.pitch - 1, `looked down ${r.a.pitch} -> ${r.b.pitch}`);
+    await frames(page, 1);
+    r = await over(page, 4, { pitch: 60 });
+    const pitchRate = (r.a.pitch - r.b.pitch) / r.seconds;  // positive: looking down
+    bound('right stick down, pitch rate down over the documented (low)', pitchRate / kPadPitchRate, '>', 0.9,
+      `looked down ${r.a.pitch} -> ${r.b.pitch} deg in ${r.seconds} s`);
+    bound('right stick down, pitch rate down over the documented (high)', pitchRate / kPadPitchRate, '<', 1.1,
+      `looked down ${r.a.pitch} -> ${r.b.pitch} deg in ${r.seconds} s`);
 
     // Unplugged while pushed: the walker stops, the card forgets the pad; plugged back in: it walks.
     await setPad(page, { axes: [0, -1, 0, 0], present: false });
@@ -108,7 +135,12 @@ test('a gamepad walks with the left stick, looks with the right, runs with a sho
     await setPad(page, { present: true });
     await frames(page, 2);
     r = await over(page, 4);
-    bound('pad plugged back in, metres walked', r.walked, '>', 0.02);
+    // Its speed, as the first walk's (0.32 to 0.84 m here as a distance): a replugged pad that
+    // does not walk gives 0.
+    bound('pad plugged back in, walking speed over the documented (low)', r.walked / r.seconds / kWalkSpeed, '>', 0.9,
+      `${r.walked} m in ${r.seconds} s`);
+    bound('pad plugged back in, walking speed over the documented (high)', r.walked / r.seconds / kWalkSpeed, '<', 1.1,
+      `${r.walked} m in ${r.seconds} s`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
