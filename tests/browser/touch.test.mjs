@@ -128,22 +128,37 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
     // The stick shows where the thumb is while held, and goes when it lifts.
     assert.equal(await page.evaluate(() => document.getElementById('stick').hidden), true);
 
-    // Two thumbs: the stick walks while the other finger looks.
-    c0 = await camera(page);
+    // Two thumbs: the stick walks while the other finger looks. The walk is read from the frame
+    // after the stick is pushed (40 px up: 2/3 of the radius) to the frame after the last look, the
+    // camera and the frames' times in one call each, so every frame counted walked.
     await p.touch('touchStart', [{ x: 90, y: 640, id: 3 }]);
     await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }]);
     await frames(page, 1);
     assert.equal(await page.evaluate(() => document.getElementById('stick').hidden), false, 'the stick is drawn');
+    c0 = await page.evaluate(() => { window.grass.frameTimes(); return window.grass.camera(); });
     await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }, { x: 300, y: 400, id: 4 }]);
     for (let i = 1; i <= 6; ++i) {
       await p.touch('touchMove', [{ x: 90, y: 600, id: 3 }, { x: 300 - 10 * i, y: 400, id: 4 }]);
       await frames(page, 1);
     }
+    const both = await page.evaluate(() => ({ times: window.grass.frameTimes(), c: window.grass.camera() }));
+    c1 = both.c;
     await p.touch('touchEnd', []);
     await frames(page, 2);
-    c1 = await camera(page);
-    bound('two thumbs, metres walked while looking', Math.hypot(c1.x - c0.x, c1.z - c0.z), '>', 0.2, JSON.stringify([c0, c1]));
-    bound('two thumbs, yaw change turning left (deg)', c1.yaw - c0.yaw, '<', -4, `${c0.yaw} -> ${c1.yaw}`);
+    // A speed over the frames' seconds, not metres (0.7 to 12 m here as a distance, with the
+    // frames' wall time): against the documented speed for the push, 1 but for rounding. Thumbs
+    // that do not walk give 0; a walk at a wrong speed (a run, 4.3x) lands outside 0.9 to 1.1.
+    const seconds = both.times.reduce((a, t) => a + Math.min(t, 250), 0) / 1000;
+    const speed = Math.hypot(c1.x - c0.x, c1.z - c0.z) / seconds;
+    bound('two thumbs, walking speed while looking over the documented (low)', speed / stickSpeed(40 / RADIUS), '>', 0.9,
+      `${speed.toFixed(3)} m/s over ${seconds.toFixed(3)} s; documented ${stickSpeed(40 / RADIUS).toFixed(3)} m/s`);
+    bound('two thumbs, walking speed while looking over the documented (high)', speed / stickSpeed(40 / RADIUS), '<', 1.1,
+      `${speed.toFixed(3)} m/s over ${seconds.toFixed(3)} s; documented ${stickSpeed(40 / RADIUS).toFixed(3)} m/s`);
+    // The look finger's 60 px to the left turn as far as 60 px of the mouse (mouseSensitivity
+    // degrees a pixel, kTouchLookScale 1), whatever the frames' times: off by at most 15 %, as the
+    // swipe. No turn, or one to the right, is off by 100 % or more.
+    bound("two thumbs, yaw turning left off the drag's turn (deg)", Math.abs(c1.yaw - c0.yaw - -60 * sensitivity), '<=', 0.15 * 60 * sensitivity,
+      `${c0.yaw} -> ${c1.yaw}; 60 px at ${sensitivity} deg/px`);
     assert.deepEqual(p.messages, []);
   } finally {
     await p.close();
