@@ -53,11 +53,11 @@ async function holdStick(p, push, ms) {
   await p.touch('touchStart', [{ x, y, id: 7 }]);
   await p.touch('touchMove', [{ x, y: y - push * RADIUS, id: 7 }]);
   await frames(p.page, 1);
-  const before = await camera(p.page);
-  await p.page.evaluate(() => window.grass.frameTimes());  // forget the earlier frames
+  // The camera and the frames' times read in one call each, so that no frame walks uncounted
+  // between them; the first call forgets the earlier frames.
+  const before = await p.page.evaluate(() => { window.grass.frameTimes(); return window.grass.camera(); });
   await new Promise((r) => setTimeout(r, ms));
-  const times = await p.page.evaluate(() => window.grass.frameTimes());
-  const after = await camera(p.page);
+  const { times, after } = await p.page.evaluate(() => ({ times: window.grass.frameTimes(), after: window.grass.camera() }));
   await p.touch('touchEnd', []);
   await frames(p.page, 2);
   const simSeconds = times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
