@@ -116,13 +116,12 @@ test('renderScale=auto converges to the target frame time and holds it without o
       { width: 480, height: 270 });
     try {
       // What a frame costs at the top and the bottom of auto's range, fixed; the target between.
+      // window.__medianAt(scale): the median of 15 frames at a fixed scale (after 5 to settle);
+      // window.__pairAt(a, b): the medians of 24 frames at each of two scales, taken in turns of 8
+      // (after 3 to settle), so that a drift of the machine's speed falls on both alike.
       const range = await p.page.evaluate(async () => {
         const g = window.grass;
-        g.set({ renderScale: 'auto' });
-        await g.frames(1);
-        const [minAutoScale, renderScale] = g.stats().autoScaleRange;
-        const level = { minAutoScale, renderScale };
-        const median = async (scale) => {
+        window.__medianAt = async (scale) => {
           g.set({ renderScale: scale });
           await g.frames(5);
           g.frameTimes();
@@ -130,10 +129,28 @@ test('renderScale=auto converges to the target frame time and holds it without o
           const t = g.frameTimes().sort((a, b) => a - b);
           return t[t.length >> 1];
         };
-        return { level, top: await median(level.renderScale), bottom: await median(level.minAutoScale) };
+        window.__pairAt = async (a, b) => {
+          const ta = [], tb = [];
+          for (let round = 0; round < 3; ++round) {
+            for (const [scale, into] of [[a, ta], [b, tb]]) {
+              g.set({ renderScale: scale });
+              await g.frames(3);
+              g.frameTimes();
+              await g.frames(8);
+              into.push(...g.frameTimes());
+            }
+          }
+          const median = (t) => t.sort((x, y) => x - y)[t.length >> 1];
+          return [median(ta), median(tb)];
+        };
+        g.set({ renderScale: 'auto' });
+        await g.frames(1);
+        const [minAutoScale, renderScale] = g.stats().autoScaleRange;
+        const level = { minAutoScale, renderScale };
+        return { level, top: await window.__medianAt(level.renderScale), bottom: await window.__medianAt(level.minAutoScale) };
       });
       const targetMs = Math.sqrt(range.top * range.bottom);
-      const r = await p.page.evaluate(async (target) => {
+      const r = await p.page.evaluate(async ({ target, level }) => {
         const g = window.grass;
         g.set({ renderScale: 'auto', targetFrameMs: target });
         await g.frames(120);  // converge: a few steps of settle (12 frames) and cool-down (20) each
@@ -142,14 +159,20 @@ test('renderScale=auto converges to the target frame time and holds it without o
         const scales = [];
         for (let i = 0; i < 10; ++i) { await g.frames(20); scales.push(g.stats().renderScale); }
         const times = g.frameTimes();
-        return { s0, s1: g.stats(), times, scales };
-      }, targetMs);
+        const s1 = g.stats();
+        // The top's and the bottom's frame again, right after: the machine's speed drifts over the
+        // minute between (a run settled at the top, which met the target by then: 1 < 1 failed).
+        const [top, bottom] = await window.__pairAt(level.renderScale, level.minAutoScale);
+        const now = { top, bottom };
+        return { s0, s1, times, scales, now };
+      }, { target: targetMs, level: range.level });
       const within = r.times.filter((t) => Math.abs(t - targetMs) <= 0.2 * targetMs).length / r.times.length;
       console.log(`auto scale: ${range.top.toFixed(1)} ms at ${range.level.renderScale}, ${range.bottom.toFixed(1)} ms at ` +
         `${range.level.minAutoScale}; target ${targetMs.toFixed(1)} ms; scale ${r.s0.renderScale} -> ${r.scales.join(' ')}; ` +
         `${(within * 100).toFixed(0)} % of ${r.times.length} frames within 20 % ` +
         `(frames ${[0.1, 0.5, 0.9, 1].map((q) => [...r.times].sort((a, b) => a - b)[Math.min(r.times.length - 1, Math.floor(q * r.times.length))].toFixed(0)).join('/')} ms at 10/50/90/100 %); ` +
-        `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding`);
+        `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding; then ${r.now.top.toFixed(1)} ms at the top, ` +
+        `${r.now.bottom.toFixed(1)} ms at the bottom`);
       assert.equal(r.s1.autoScale, true);
       bound('auto scale: scale changes once converged', r.s1.autoScaleChanges - r.s0.autoScaleChanges, '<=', 3);
       // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
@@ -159,10 +182,22 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // band (15 %) around the target, the geometric mean: top / target = sqrt(top / bottom) > 1.15
       // needs bottom < 0.756 top; 0.7 leaves a margin.
       if (range.bottom < 0.7 * range.top) {
-        bound('auto scale: converged scale (low)', r.s1.renderScale, '>', range.level.minAutoScale);
-        bound('auto scale: converged scale (high)', r.s1.renderScale, '<', range.level.renderScale);
-        bound('auto scale: share of frames within 20 % of the target', within, '>=', 0.6,
-          `target ${targetMs.toFixed(1)} ms`);
+        // Where the scale settled, judged by the frames of the same minute (r.now, measured right
+        // after the holding): at the top of the range, the top's frame must be within the
+        // controller's band (15 %) around the target (the machine got faster: staying there is
+        // right); a controller stuck at the top while the top is slower than that fails. At the
+        // floor, the floor's frame must be no more than the band under the target (a controller
+        // stuck at the floor with room to climb fails). Between them, the frames held the target.
+        const top = r.s1.renderScale >= range.level.renderScale, floor = r.s1.renderScale <= range.level.minAutoScale;
+        if (top)
+          bound("auto scale: settled at the top, the top's frame then against the target (high)", r.now.top / targetMs, '<=', 1.15,
+            `target ${targetMs.toFixed(1)} ms, the top's frame then ${r.now.top.toFixed(1)} ms`);
+        else if (floor)
+          bound("auto scale: settled at the floor, the floor's frame then against the target (low)", r.now.bottom / targetMs, '>=', 0.85,
+            `target ${targetMs.toFixed(1)} ms, the floor's frame then ${r.now.bottom.toFixed(1)} ms`);
+        else
+          bound('auto scale: share of frames within 20 % of the target', within, '>=', 0.6,
+            `target ${targetMs.toFixed(1)} ms`);
       } else {
         t.diagnostic(`frame time does not follow the scale here (${range.top.toFixed(0)} ms at the top, ` +
           `${range.bottom.toFixed(0)} ms at the bottom): convergence not checked`);
@@ -170,36 +205,88 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // A target no scale reaches (half the bottom's frame): lowering the resolution stops where it
       // stops buying frame time, so the scale comes back up from the floor to where a frame is at
       // most 15 % slower than the floor's.
-      const out = await p.page.evaluate(async (target) => {
+      const out = await p.page.evaluate(async ({ target, level }) => {
         const g = window.grass;
         g.set({ renderScale: 'auto', targetFrameMs: target });
         // From the top: steps of 0.8 down to the floor (seven on this range, about 19 frames each
-        // with frames this slow), one back.
-        await g.frames(190);
+        // with frames this slow), one back; then 30 frames held. Every frame's time, and the scale
+        // and the goal after it.
         g.frameTimes();
-        await g.frames(30);
-        const t = g.frameTimes().sort((a, b) => a - b);
+        const course = [];
+        for (let i = 0; i < 220; ++i) {
+          await g.frames(1);
+          const st = g.stats();
+          course.push([st.renderScale, st.autoScaleGoalMs]);
+        }
+        const times = g.frameTimes();
         const s = g.stats();
-        // The floor's frame again, right after: the machine's speed drifts over the minutes between.
-        g.set({ renderScale: s.autoScaleRange[0] });
-        await g.frames(5);
-        g.frameTimes();
-        await g.frames(15);
-        const f = g.frameTimes().sort((a, b) => a - b);
-        return { s, median: t[t.length >> 1], floor: f[f.length >> 1] };
-      }, range.bottom * 0.5);
-      console.log(`auto scale out of reach (target ${(range.bottom * 0.5).toFixed(1)} ms): scale ${out.s.renderScale}, ` +
-        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, median frame ${out.median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes; ` +
-        `the floor's frame then ${out.floor.toFixed(1)} ms`);
-      bound('auto scale out of reach: goal (ms), against the target', out.s.autoScaleGoalMs, '>', range.bottom * 0.5);
-      bound('auto scale out of reach: scale, against the floor', out.s.renderScale, '>', 1.05 * range.level.minAutoScale);
+        // The floor's and the top's frame again, right after (the machine's speed drifts over the
+        // minutes between), in turns.
+        const [floor, top] = await window.__pairAt(level.minAutoScale, level.renderScale);
+        return { s, course, times, floor, top };
+      }, { target: range.bottom * 0.5, level: range.level });
+      assert.equal(out.times.length, out.course.length, 'one frame time for every frame sampled');
+      const sorted = (a) => [...a].sort((x, y) => x - y);
+      const median = sorted(out.times.slice(-30))[15];
+      // The cost model of AutoScale.h, fitted to the floor's and the top's frames of the same
+      // minute, taken in turns: frame = floor + perPixel * (scale^2 - floor scale^2).
+      const [lo, hi] = [range.level.minAutoScale, range.level.renderScale];
+      const perPixel = Math.max(0, (out.top - out.floor) / (hi * hi - lo * lo));
+      const msAt = (scale) => out.floor + perPixel * (scale * scale - lo * lo);
+      // The goal's reference: the floor's frame when the goal was last set. The controller raises
+      // it from its smoothed frame time at the scale it was at (AutoScale.cpp: 2 frames skipped
+      // after a move, the median of 5, then a running mean at weight 1/n down to 0.1, each frame at
+      // most 3x the mean), worked out here from the same frames; moved to the floor by the model's
+      // ratio (about 1 where the frame is mostly fixed cost), that is the floor's frame of the same
+      // seconds. A goal never raised: the floor's frame measured after.
+      const target = range.bottom * 0.5;
+      let raisedAt = -1;
+      for (let i = out.course.length - 1; i >= 0; --i) {
+        if (out.course[i][1] > target && (i === 0 || out.course[i - 1][1] !== out.course[i][1])) { raisedAt = i; break; }
+      }
+      let goalFloor = out.floor, raisedFrom = null;
+      if (raisedAt > 0) {
+        // Frame i's time is the frame before it, drawn at the scale the course has at i - 1.
+        raisedFrom = out.course[raisedAt - 1][0];
+        let from = raisedAt;
+        while (from > 1 && out.course[from - 2][0] === raisedFrom) --from;
+        const seen = out.times.slice(from, raisedAt + 1).slice(2);
+        let smoothed = sorted(seen.slice(0, 5))[Math.min(5, seen.length) >> 1];
+        for (let n = 2, i = 5; i < seen.length; ++i, ++n)
+          smoothed += (Math.min(seen[i], 3 * smoothed) - smoothed) * Math.max(0.1, 1 / n);
+        goalFloor = smoothed * out.floor / msAt(raisedFrom);
+      }
+      // The scale a healthy controller climbs back to: where the model gives 1.15 x the floor's
+      // frame (the top, where even the top is no slower than that).
+      const modelScale = perPixel > 0 ? Math.min(hi, Math.sqrt(lo * lo + 0.15 * out.floor / perPixel)) : hi;
+      const climbed = Math.log(out.s.renderScale / lo) / Math.log(modelScale / lo);
+      console.log(`auto scale out of reach (target ${target.toFixed(1)} ms): scale ${out.s.renderScale}, ` +
+        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms (set at frame ${raisedAt} from scale ${raisedFrom}: the floor's frame then ${goalFloor.toFixed(1)} ms), ` +
+        `median frame ${median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes; then the floor's frame ${out.floor.toFixed(1)} ms, ` +
+        `the top's ${out.top.toFixed(1)} ms: the model's scale for 1.15 x the floor ${modelScale.toFixed(3)}; ` +
+        `course ${out.course.filter((c, i) => i === 0 || c[0] !== out.course[i - 1][0]).map((c) => c[0].toFixed(3)).join(' ')}`);
+      // The goal, raised past a target no scale reaches to 1.15 x the floor's frame (AutoScale.h),
+      // against the floor's frame of the seconds it was set in (measured 1.22 to 1.39: the
+      // controller's own model puts the floor a little higher). Catches a goal never raised: it
+      // stays at the target, half the bottom's frame, about 0.5 of the floor's. The bound is midway.
+      bound("auto scale out of reach: goal against the floor's frame it was set from", out.s.autoScaleGoalMs / goalFloor, '>', (0.5 + 1.15) / 2,
+        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, the floor's frame ${goalFloor.toFixed(1)} ms`);
+      // The scale, against the one the model gives for that goal, as the share of the way from the
+      // floor it climbed (in steps of scale, as the controller moves). Catches a scale pinned at the
+      // floor: 0, whatever the split of the cost (a bound on the scale alone, such as 1.05 x the
+      // floor, sits next to the healthy scale where the cost is mostly pixels: 1.07 x the floor).
+      // A healthy one about 1 (measured 0.77 to 1.36): it follows a model of its own, fitted to
+      // the frames of its descent seconds earlier, and any scale whose frame lies within its band
+      // around the goal is one it keeps; the bound is midway.
+      bound("auto scale out of reach: scale's climb from the floor, against the model's", climbed, '>', 0.5,
+        `scale ${out.s.renderScale}, the model's ${modelScale.toFixed(3)}, the floor ${lo}`);
       // Against the floor's frame measured right after it (the machine's speed drifts: seen, a floor
       // of 90.6 ms measured minutes before and a median of 141.5 ms, slower than the top's own
       // 115.8 ms). Only where the frame clearly follows the scale (as for convergence above): where
       // the floor's frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the
       // floor's and the bound measures nothing.
       if (range.bottom < 0.7 * range.top)
-        bound("auto scale out of reach: median frame (ms), against the floor's", out.median, '<', 1.4 * out.floor,
+        bound("auto scale out of reach: median frame (ms), against the floor's", median, '<', 1.4 * out.floor,
           `the floor's frame ${out.floor.toFixed(1)} ms`);
       else
         t.diagnostic(`the frame at the floor is ${(range.bottom / range.top).toFixed(2)} of the top's: the out-of-reach frame time is not checked`);
