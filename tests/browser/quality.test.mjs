@@ -156,8 +156,8 @@ test('renderScale=auto converges to the target frame time and holds it without o
         await g.frames(120);  // converge: a few steps of settle (12 frames) and cool-down (20) each
         const s0 = g.stats();
         g.frameTimes();
-        const scales = [];
-        for (let i = 0; i < 10; ++i) { await g.frames(20); scales.push(g.stats().renderScale); }
+        const scales = [];  // every frame's
+        for (let i = 0; i < 200; ++i) { await g.frames(1); scales.push(g.stats().renderScale); }
         const times = g.frameTimes();
         const s1 = g.stats();
         // The top's and the bottom's frame again, right after: the machine's speed drifts over the
@@ -166,15 +166,25 @@ test('renderScale=auto converges to the target frame time and holds it without o
         const now = { top, bottom };
         return { s0, s1, times, scales, now };
       }, { target: targetMs, level: range.level });
+      // Turns of the scale's course while holding: a move against the one before. A controller that
+      // oscillates turns at nearly every move (a move takes about 19 frames: some 9 turns in 200);
+      // one following a machine whose speed drifts moves one way (seen: 4 moves, one down and three
+      // up to the top as the machine got faster: 4 changes against the count's bound of 3, which
+      // failed), and a tried step up that overshoots comes back once.
+      const scales = [r.s0.renderScale, ...r.scales];
+      const course = scales.filter((x, i) => i === 0 || x !== scales[i - 1]);
+      let turns = 0;
+      for (let i = 2; i < course.length; ++i) if ((course[i] - course[i - 1]) * (course[i - 1] - course[i - 2]) < 0) ++turns;
       const within = r.times.filter((t) => Math.abs(t - targetMs) <= 0.2 * targetMs).length / r.times.length;
       console.log(`auto scale: ${range.top.toFixed(1)} ms at ${range.level.renderScale}, ${range.bottom.toFixed(1)} ms at ` +
-        `${range.level.minAutoScale}; target ${targetMs.toFixed(1)} ms; scale ${r.s0.renderScale} -> ${r.scales.join(' ')}; ` +
+        `${range.level.minAutoScale}; target ${targetMs.toFixed(1)} ms; scale ${course.map((x) => x.toFixed(3)).join(' -> ')}; ` +
         `${(within * 100).toFixed(0)} % of ${r.times.length} frames within 20 % ` +
         `(frames ${[0.1, 0.5, 0.9, 1].map((q) => [...r.times].sort((a, b) => a - b)[Math.min(r.times.length - 1, Math.floor(q * r.times.length))].toFixed(0)).join('/')} ms at 10/50/90/100 %); ` +
         `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} changes while holding; then ${r.now.top.toFixed(1)} ms at the top, ` +
         `${r.now.bottom.toFixed(1)} ms at the bottom`);
       assert.equal(r.s1.autoScale, true);
-      bound('auto scale: scale changes once converged', r.s1.autoScaleChanges - r.s0.autoScaleChanges, '<=', 3);
+      bound('auto scale: turns of the scale once converged', turns, '<=', 2,
+        `${r.s1.autoScaleChanges - r.s0.autoScaleChanges} moves: ${course.join(' ')}`);
       // Converging needs frames whose cost follows the scale. On a machine shared with other jobs
       // the frame time may not (measured once here: 685 ms at scale 1, 1308 ms at 0.25): then only
       // the absence of oscillation is checked, and the unit tests (AutoScaleTest) hold the rest.
