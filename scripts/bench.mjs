@@ -34,7 +34,7 @@
 // The sky scenario times the default view (250,000 blades) with the clouds and gusts off and on;
 // with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
-//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto]
+//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -215,6 +215,7 @@ async function benchWeb() {
     }
     if (!only || only === 'walking') results.push(...await benchWebWalking(browser, server));
     if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
+    if (!only || only === 'elements') results.push(await benchWebElements(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
     if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
@@ -235,6 +236,60 @@ async function benchWeb() {
     await server.close();
   }
   return results;
+}
+
+// <grass-meadow> (web/grass-meadow.js) on a page: two elements of half the area each against one
+// of the full area, at the default settings with the clock frozen. Both layouts are on one page
+// and blocks of frames alternate between them (the other layout hidden: it draws nothing). An
+// element's frames are requestAnimationFrame ticks, each waited for until the GPU has drawn it
+// (the element's benchmark attribute): a block's time over its frames is what a frame costs.
+async function benchWebElements(browser, server) {
+  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  try {
+    await page.goto(`${server.url}examples/embed-web/dynamic.html`);
+    await page.waitForFunction(() => customElements.get('grass-meadow'), null, { timeout: 60000 });
+    const r = await page.evaluate(async ({ w, h, rounds, frames }) => {
+      document.body.replaceChildren();
+      document.body.style.cssText = 'margin: 0; padding: 0; overflow: hidden';  // the two side by side, both in view
+      const make = (width) => {
+        const m = document.createElement('grass-meadow');
+        m.loading = 'eager';
+        m.setAttribute('benchmark', '');  // every frame waited for, as the page's benchmark=true
+        m.style.cssText = `width: ${width}px; height: ${h}px; float: left`;
+        return m;
+      };
+      const one = document.createElement('div'), two = document.createElement('div');
+      one.append(make(w));
+      two.append(make(w / 2), make(w / 2));
+      two.style.display = 'none';
+      document.body.append(one, two);
+      const block = async (show, hide) => {
+        hide.style.display = 'none';
+        show.style.display = 'block';
+        const m = show.lastElementChild;
+        await m.frames(4);  // the other layout's observers have stopped it; this one has started
+        for (const e of show.children) e.freeze(10);
+        const f0 = m.stats().frame, t0 = performance.now();
+        await m.frames(frames);
+        return (performance.now() - t0) / (m.stats().frame - f0);
+      };
+      const times = { one: [], two: [] };
+      for (let i = 0; i < rounds; ++i) {
+        times.one.push(await block(one, two));
+        times.two.push(await block(two, one));
+      }
+      return { times, one: one.firstElementChild.stats(), two: two.firstElementChild.stats() };
+    }, { w: WIDTH, h: HEIGHT, rounds: quick ? 3 : 6, frames: quick ? 10 : 20 });
+    const result = {
+      target: 'web', kind: 'elements', oneMs: +median(r.times.one).toFixed(2), twoMs: +median(r.times.two).toFixed(2),
+      blocks: r.times, renderer: r.one.renderer, bladesDrawn: { one: r.one.bladesDrawn, twoEach: r.two.bladesDrawn },
+    };
+    console.log(`web elements: one of ${WIDTH}x${HEIGHT} ${result.oneMs} ms a frame, two of ${WIDTH / 2}x${HEIGHT} ` +
+      `${result.twoMs} ms (blocks: ${r.times.one.map((t) => t.toFixed(1)).join(' ')} / ${r.times.two.map((t) => t.toFixed(1)).join(' ')})`);
+    return result;
+  } finally {
+    await page.close();
+  }
 }
 
 // The walking run: `frames` frames of scene::walkingPose, every one waited for.
@@ -486,6 +541,9 @@ function print(r) {
 }
 
 function ratios(results) {
+  const el = results.find((r) => r.kind === 'elements');
+  if (el) console.log(`web: two <grass-meadow> of half the area / one of the full area: ${(el.twoMs / el.oneMs).toFixed(2)}x ` +
+    `(${el.oneMs} -> ${el.twoMs} ms a frame)`);
   for (const t of ['web', 'native']) {
     const get = (mode, n, shadows = true) => results.find((r) => r.target === t && r.mode === mode && r.bladeCount === n && r.shadows === shadows);
     const ref = get('reference', 1000000), optim = get('optimized', 1000000), big = get('optimized', 16000000);

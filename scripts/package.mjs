@@ -75,7 +75,7 @@ ${settingsType}
 /** The element's attributes: every setting in kebab-case, and the view's own. */
 export type GrassMeadowAttribute =
 ${attributeNames}
-  | 'controls' | 'camera' | 'auto-turn' | 'loading' | 'alt';
+  | 'controls' | 'camera' | 'auto-turn' | 'loading' | 'alt' | 'benchmark';
 
 /** Where the camera stands and looks: metres (y follows the ground) and degrees. */
 export interface GrassMeadowCamera {

@@ -44,5 +44,5 @@ export const SETTINGS = Object.freeze({
   legacyPasses: ['boolean', 'boolean', 'the benchmark\'s yardstick passes'],
 });
 // The element's own attributes, beside the settings.
-export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt']);
+export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt', 'benchmark']);
 export const kebab = (name) => name.replace(/[A-Z]/g, (c) => '-' + c.toLowerCase());

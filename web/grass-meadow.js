@@ -16,6 +16,7 @@
 //   auto-turn              degrees a second of slow turn (the attribute alone: 3)
 //   loading                lazy (default: starts within a screen of the viewport) | eager
 //   alt                    the label screen readers read
+//   benchmark              each frame waits until the GPU has drawn it (timing; slower)
 //   methods                settings() set(obj) camera(pose?) stats() frames(n) freeze(t|null)
 //                          heightAt(x, z) capture({coverage}) screenshot()
 //   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message)
@@ -473,8 +474,8 @@ export class GrassMeadowElement extends HTMLElement {
     const dt = Math.max(0, (now - this._lastFrameAt) / 1000);
     this._lastFrameAt = now;
     const turn = this._drag ? 0 : this.autoTurn;
-    const r = this._core.ccall('gm_frame', 'number', ['number', 'number', 'number', 'number', 'number'],
-      [this._size.width, this._size.height, this._seconds(), dt, turn]);
+    const r = this._core.ccall('gm_frame', 'number', ['number', 'number', 'number', 'number', 'number', 'number'],
+      [this._size.width, this._size.height, this._seconds(), dt, turn, this.hasAttribute('benchmark') ? 1 : 0]);
     if (r === -2) return;  // the context is lost: drawing resumes when it is restored
     if (r < 0) {
       this._fail(`the meadow cannot draw: ${this._call('gm_error') || 'its graphics context is gone'}`);

@@ -203,10 +203,11 @@ EMSCRIPTEN_KEEPALIVE void gm_look(double dx, double dy) {
 }
 
 // Draws one frame of `width` x `height` pixels at the clock's `seconds`, `dt` seconds after the
-// last (the walk and the turns), with `turnRate` degrees a second of automatic turn. Returns 1
+// last (the walk and the turns), with `turnRate` degrees a second of automatic turn; with `wait`,
+// until the GPU has drawn it (a pixel read back: glFinish only flushes in browsers). Returns 1
 // when a frame was drawn, 0 while the first frame's shader programs are still building (nothing
 // drawn yet), -1 when the meadow cannot draw (gm_error()), -2 while the context is lost.
-EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double dt, double turnRate) {
+EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double dt, double turnRate, int wait) {
   if (core && core->contextLost) return -2;
   if (!core || !core->created) return -1;
   emscripten_webgl_make_context_current(core->context);
@@ -226,6 +227,10 @@ EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double 
   if (!core->meadow.shaderError().empty() && core->frame == 0) {
     core->error = core->meadow.shaderError();
     return -1;
+  }
+  if (wait) {
+    std::uint8_t px[4];
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
   }
   ++core->frame;
   return 1;
