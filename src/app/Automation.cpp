@@ -1,40 +1,16 @@
 // The automation interface of App: what window.grass (web) and the command-line flags (native) call.
 // Everything crosses as strings (name=value pairs in, JSON out) so both targets share one parser.
 #include "app/App.h"
+#include "app/Json.h"
 
 #include <cmath>
 #include <cstdio>
 
 namespace app {
 
-namespace {
-std::string num(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", std::isfinite(v) ? v : 0.0);
-  return buf;
-}
-// A JSON string literal of `s`.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') out += std::string("\\") + ch;
-    else if (ch == '\n') out += "\\n";
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else out += ch;
-  }
-  return out + "\"";
-}
-// Positions: centimetres anywhere in the +-1,000,000 m world.
-std::string coord(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.10g", std::isfinite(v) ? v : 0.0);
-  return buf;
-}
-}  // namespace
+using json::coord;
+using json::quoted;
+const auto num = json::number;
 
 std::vector<std::string> App::applySettings(const std::string& pairs, bool urlDecode) {
   std::vector<std::string> warnings = grass::applySettings(meadow_.settings(), pairs, urlDecode);

@@ -10,6 +10,7 @@
 // Every entry point is plain C (ccall from the element). Strings returned stay valid until the
 // next call that returns one.
 #include "app/Controls.h"
+#include "app/Json.h"
 #include "app/Walker.h"
 
 #include <grass/Meadow.h>
@@ -49,26 +50,8 @@ const char* out(std::string s) {
   return g_out.c_str();
 }
 
-std::string num(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.10g", std::isfinite(v) ? v : 0.0);
-  return buf;
-}
-
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') o += std::string("\\") + ch;
-    else if (ch == '\n') o += "\\n";
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else o += ch;
-  }
-  return o + "\"";
-}
+using app::json::quoted;
+const auto num = app::json::coord;  // positions and angles, as the camera gives them
 
 app::HeightAt heights() {
   return [](double x, double z) { return core->meadow.heightAt(x, z); };
