@@ -57,7 +57,22 @@ export function useBrowser(prefix = '/') {
   return env;
 }
 
-export async function openPage(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
+//
+// A browser process that dies while the page loads (the driver marks its error `browserLost`: so
+// far only WebKitGTK's MiniBrowser, once in a CI run, under load) is started again once, with a
+// line saying so and what the browser last printed; a second loss fails the test. Nothing the test
+// measures has happened yet at that point, and a loss after the page is up fails the test at once.
+export async function openPage(browser, url, options = {}) {
+  try {
+    return await openPageOnce(browser, url, options);
+  } catch (e) {
+    if (!e.browserLost) throw e;
+    console.log(`[${engine}] the browser lost the page while it loaded; starting it again once:\n${e.message}`);
+    return openPageOnce(browser, url, options);
+  }
+}
+
+async function openPageOnce(browser, url, { width = 320, height = 180, timeout = 60000, probe = false,
   init = null, initArg = undefined, deviceScaleFactor = 1, wait = true, mobile = false } = {}) {
   if (mobile && !driver.caps.mobile) throw new Error(`openPage: the ${engine} driver emulates no phone (caps.mobile)`);
   const u = new URL(url);

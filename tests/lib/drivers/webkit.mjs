@@ -223,6 +223,21 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     try { process.kill(-server.proc.pid, 'SIGKILL'); } catch { /* ended already */ }
     throw new Error(`webkit driver: no session: ${e.message}\n${server.stderr()}`);
   }
+  // A session that ends under a command ("session deleted because of page crash or hang": the
+  // browser process is gone or WebKit ended a page that stopped answering) says so with what the
+  // driver and the browser last printed, and is marked for openPage (tests/lib/harness.mjs).
+  const execute = driver.execute.bind(driver);
+  driver.execute = async (command) => {
+    try {
+      return await execute(command);
+    } catch (e) {
+      if (e.name === 'NoSuchSessionError' || /page crash or hang|invalid session id/i.test(e.message)) {
+        e.browserLost = true;
+        e.message += `\n[webkit] what WebKitWebDriver and MiniBrowser last printed:\n${server.stderr().trim() || '(nothing)'}`;
+      }
+      throw e;
+    }
+  };
 
   const id = crypto.randomUUID();
   preloads.set(id, `(${collector.toString()})();\n` + (init ? `(${init.toString()})(${JSON.stringify(initArg)});\n` : ''));
