@@ -31,6 +31,7 @@ import path from 'node:path';
 import selenium from 'selenium-webdriver';
 import seleniumHttp from 'selenium-webdriver/http/index.js';
 import seleniumInput from 'selenium-webdriver/lib/input.js';
+import seleniumCommand from 'selenium-webdriver/lib/command.js';
 import { waitForDownload } from './common.mjs';
 
 const { WebDriver, By, Key, Button, Origin } = selenium;
@@ -223,17 +224,25 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     try { process.kill(-server.proc.pid, 'SIGKILL'); } catch { /* ended already */ }
     throw new Error(`webkit driver: no session: ${e.message}\n${server.stderr()}`);
   }
-  // A session that ends under a command ("session deleted because of page crash or hang": the
-  // browser process is gone or WebKit ended a page that stopped answering) says so with what the
-  // driver and the browser last printed, and is marked for openPage (tests/lib/harness.mjs).
+  // A session that ends under a command (the browser process is gone, or WebKit ended a page that
+  // stopped answering) says so with what the driver and the browser last printed, and is marked
+  // for openPage (tests/lib/harness.mjs). The command in flight when it ends may fail with a bare
+  // WebDriverError; the next one gets "session deleted because of page crash or hang", so any other
+  // failure is followed by a title request that tells the two apart.
   const execute = driver.execute.bind(driver);
+  const gone = (e) => e.name === 'NoSuchSessionError' || /page crash or hang|invalid session id/i.test(e.message);
   driver.execute = async (command) => {
     try {
       return await execute(command);
     } catch (e) {
-      if (e.name === 'NoSuchSessionError' || /page crash or hang|invalid session id/i.test(e.message)) {
+      let lost = gone(e);
+      if (!lost && e.name === 'WebDriverError') {
+        try { await execute(new seleniumCommand.Command(seleniumCommand.Name.GET_TITLE)); } catch (probe) { lost = gone(probe); }
+      }
+      if (lost) {
         e.browserLost = true;
-        e.message += `\n[webkit] what WebKitWebDriver and MiniBrowser last printed:\n${server.stderr().trim() || '(nothing)'}`;
+        e.message = `${e.message || e.name}: the browser lost the page (session ended)\n` +
+          `[webkit] what WebKitWebDriver and MiniBrowser last printed:\n${server.stderr().trim() || '(nothing)'}`;
       }
       throw e;
     }
