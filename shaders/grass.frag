@@ -16,6 +16,7 @@ in vec4 vSurface;             // uv, across, half width (grass.vert)
 in vec4 vUpOcclusion;
 in vec4 vFaceHead;
 flat in vec4 vTintDry;
+flat in vec3 vTurnTo;
 flat in vec4 vSideCoverage;
 flat in vec4 vHeadPixel;
 
@@ -48,9 +49,9 @@ void main() {
   }
   vec3 m = texture(uGrassMaterial, vUV).rgb;
   vec3 colour = albedo.rgb * vTint;
-  // Dry grass: the leaf's own light and shade, in straw.
+  // Dry grass (and the season's): the leaf's own light and shade, in straw, gold, rust or brown.
   float leaf = dot(albedo.rgb, vec3(0.3, 0.6, 0.1));
-  colour = mix(colour, vec3(1.0, 0.78, 0.3) * leaf * 1.9, vDry);
+  colour = mix(colour, vTurnTo * leaf * 1.9, vDry);
   colour = mix(colour, vHead.rgb, vHead.a);
   vec3 face = gl_FrontFacing ? vFace : -vFace;
   // Rounded across: the face normal turned towards the edge the pixel is nearest.

@@ -25,6 +25,7 @@
 #include "wind.glsl"
 #include "trample.glsl"
 #include "clipmap.glsl"
+#include "season.glsl"
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
@@ -95,7 +96,8 @@ out vec4 vSurface;             // uv, across (-1 / +1 on the drawn side edges, 0
                                // tip), the blade's own half width here (metres)
 out vec4 vUpOcclusion;         // the blade's axis here, canopy occlusion at this height
 out vec4 vFaceHead;            // the face normal, how much of the head's colour here
-flat out vec4 vTintDry;        // colour multiplier of the blade's albedo, how far it has dried to straw (0..1)
+flat out vec4 vTintDry;        // colour multiplier of the blade's albedo, how far it has turned (0..1)
+flat out vec3 vTurnTo;         // what it turns to: straw, or the season's gold, rust or brown (season.glsl)
 flat out vec4 vSideCoverage;   // the across direction (for the rounded normal), coverage (< 1 where the
                                // blade was widened to the minimum width)
 flat out vec4 vHeadPixel;      // the head's albedo (seed head or flower), metres per pixel at the
@@ -345,7 +347,10 @@ void main() {
   } else if (kind == 3) {
     float hd = clamp((t - 0.76) / 0.24, 0.0, 1.0);
     headAmount = step(0.74, t);
-    taper = t < 0.74 ? 0.6 : 5.0 * (1.0 - abs(hd - 0.5) * 2.0) * step(t, 0.999);
+    // In flower (a share uSeason.w of them, all at the default day): the head, fuller in early
+    // summer's flush; gone to seed: a small dry head.
+    float headSize = variation < uSeason.w ? 5.0 * (1.0 + 0.6 * uFlush) : 2.0;
+    taper = t < 0.74 ? 0.6 : headSize * (1.0 - abs(hd - 0.5) * 2.0) * step(t, 0.999);
   }
   // Soft edges: the strip is drawn half a pixel wider on each side, and grass.frag turns each
   // pixel's distance to the blade's own edge into coverage (so the blade keeps its width on average).
@@ -367,12 +372,16 @@ void main() {
   tint *= mix(vec3(1.0), mix(vec3(0.86, 1.04, 0.86), vec3(1.16, 1.04, 0.74), b.clumpHue), 0.9 * variety * clumping);
   tint = mix(tint, tint * vec3(0.78, 1.04, 0.72), b.lushness * 0.6);
   if (kind == 1) tint *= vec3(0.92, 1.0, 0.95);
-  vec3 headColour = vec3(0.30, 0.22, 0.10);  // seed heads: straw-brown (linear)
-  if (kind == 3) {
+  // Seed heads: straw-brown (linear), paler as they ripen in late summer.
+  vec3 headColour = mix(vec3(0.30, 0.22, 0.10), vec3(0.55, 0.45, 0.26), uSeason.x);
+  if (kind == 3 && variation < uSeason.w) {
     int hue = int(variation2 * 5.0);
     headColour = hue == 0 ? vec3(0.75, 0.55, 0.02) : hue == 1 ? vec3(0.78, 0.78, 0.72)
                : hue == 2 ? vec3(0.30, 0.12, 0.62) : hue == 3 ? vec3(0.72, 0.16, 0.38) : vec3(0.62, 0.05, 0.03);
   }
+  // Autumn and winter darken every head.
+  headColour = mix(headColour, vec3(0.16, 0.11, 0.06), max(uSeason.y, uSeason.z) * 0.7);
+  vec4 turn = seasonTurn(b.dryness * (0.55 + 0.35 * variation2), variation, variation2);
 
 #ifdef SHADOW_PASS
   vUV = aTexCoord;
@@ -383,7 +392,8 @@ void main() {
   vSurface = vec4(aTexCoord, sign(aPosition.x), halfWidth);
   vUpOcclusion = vec4(tangent, occlusion);
   vFaceHead = vec4(face, headAmount);
-  vTintDry = vec4(tint, b.dryness * (0.55 + 0.35 * variation2));
+  vTintDry = vec4(tint, turn.a);
+  vTurnTo = turn.rgb;
   vSideCoverage = vec4(side, coverage);
   vHeadPixel = vec4(headColour, pixel);
 #endif

@@ -10,6 +10,9 @@
 #include "common.glsl"
 #include "pbr.glsl"
 #include "sky.glsl"
+#ifdef FOG
+#include "fog.glsl"
+#endif
 
 in vec2 vUV;
 out vec4 outColor;
@@ -189,7 +192,11 @@ void main() {
   // never get here (sky.frag draws them): the sky is not compiled in at all, since a rasteriser
   // that runs both sides of a branch (llvmpipe) would pay for it in every lit pixel.
   if (depth >= 1.0) {
+#ifdef FOG
+    outColor = vec4(pow(acesFilm(fogged(skyRadiance(-V), -V, kSkyFogReach)), vec3(1.0 / 2.2)), 1.0);
+#else
     outColor = skyPixel(-V);
+#endif
     return;
   }
 #endif
@@ -256,6 +263,9 @@ void main() {
   // Aerial perspective: what the air lets through, plus its own light.
   vec3 through = airTransmittance(length(toCamera));
   color = color * through + skyHorizon(-V.xz) * (1.0 - through);
+#ifdef FOG
+  color = fogged(color, -V, length(toCamera));
+#endif
   outColor = vec4(pow(acesFilm(color), vec3(1.0 / 2.2)), 1.0);
 #ifndef POINT_LIGHT
   if (uShadowDebug) {

@@ -95,8 +95,11 @@ vec3 withClouds(vec3 dir, vec3 behind) {
 }
 
 // The stars: a hashed cell grid on the turning sphere of the stars, about one pixel each, fading
-// towards the horizon (the air's extinction) and under the sky's light.
-vec3 stars(vec3 dir) {
+// towards the horizon (the air's extinction). A star shows only where it outshines the sky behind
+// it (`behind`, exposed) by enough to be seen: none in a bright twilight, the brightest first as it
+// darkens, all of them in full night. Its peak stays under the tone map's shoulder, so a star is
+// a point of a pixel or two at any exposure, never a white blob.
+vec3 stars(vec3 dir, vec3 behind) {
   // By day even the brightest (12.3 times uStarGlow) would not show: nothing to do.
   if (uStarGlow < 2e-4 || dir.y <= 0.0) return vec3(0.0);  // 2e-4: AtmospherePass kStarsShow
   vec3 q = uStarTurn * dir * 220.0;
@@ -108,9 +111,16 @@ vec3 stars(vec3 dir) {
   if (u > kShare) return vec3(0.0);
   vec3 at = cell + 0.5 + (vec3(unitFloat(hash32(h)), unitFloat(hash32(h + 1u)), unitFloat(hash32(h + 2u))) - 0.5) * 0.6;
   float core = exp(-dot(q - at, q - at) * 6.0);
-  float bright = pow(1.0 - u / kShare, 6.0) * 12.0 + 0.3;  // a few bright ones, many faint
+  float bright = (pow(1.0 - u / kShare, 6.0) * 12.0 + 0.3) * uStarGlow;  // a few bright ones, many faint
+  float sky = dot(behind, vec3(0.2126, 0.7152, 0.0722));
+  // Twilight: the sky near a sun less than 18 degrees down is brighter than the air's own light
+  // says (the eye's contrast, not the picture's exposure): about 5 magnitudes between the end of
+  // civil twilight (-6 degrees) and the start of night (-18), as a twilight sky brightens.
+  float depression = -degrees(asin(clamp(uSunDir.y, -1.0, 1.0)));
+  float twilight = pow(10.0, -2.0 * clamp((18.0 - depression) / 12.0, 0.0, 1.0));
+  float seen = smoothstep(2.0, 6.0, bright * twilight / max(sky, 1e-7));
   vec3 tint = mix(vec3(1.0, 0.85, 0.7), vec3(0.75, 0.85, 1.0), unitFloat(hash32(h + 3u)));
-  return tint * (core * bright * uStarGlow * smoothstep(0.0, 0.25, dir.y));
+  return tint * (core * min(bright, 0.8) * seen * smoothstep(0.0, 0.25, dir.y));
 }
 
 vec3 skyRadiance(vec3 dir) {
@@ -121,7 +131,7 @@ vec3 skyRadiance(vec3 dir) {
   float muMoon = dot(dir, uMoonDir);
   sky += uMoonDisc * smoothstep(0.99993, 0.99996, muMoon) * step(-0.02, uMoonDir.y);
 #ifdef SKY_STARS
-  sky += stars(dir);
+  sky += stars(dir, sky);
 #endif
 #ifdef SKY_CLOUDS
   return withClouds(dir, sky);

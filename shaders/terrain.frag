@@ -15,6 +15,7 @@
 #include "common.glsl"
 #include "gbuffer_out.glsl"
 #include "wind.glsl"
+#include "season.glsl"
 
 in vec3 vWorld;
 in vec3 vNormal;
@@ -83,6 +84,9 @@ void main() {
   float meadow = max(far, canopy);
   albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * meadow);
   albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
+  // The season turns the far meadow as it turns the blades (season.glsl), as an average blade does.
+  vec4 turn = seasonTurn(0.0, 0.5, 0.5);
+  albedo = mix(albedo, turn.rgb * dot(albedo, vec3(0.3, 0.6, 0.1)) * 1.9, turn.a * meadow);
 
   // Gusts (wind.glsl) roll through the far meadow as patches of bent, paler grass: the blades lie
   // over and show their sheen. Calm wind shows none.

@@ -187,8 +187,17 @@ bool applyQuality(Settings& s, const std::string& name);
 std::string qualityOf(const Settings& s);
 // The levels as a JSON array of objects with the settings' public names.
 std::string qualityLevelsJson();
-// Puts the sun on its day's path for s.timeOfDay and s.latitude (sets lightPitch and lightYaw),
-// as the settings' parser does when either is set by name.
+// Puts the sun on its day's path for s.timeOfDay, s.latitude and s.dayOfYear (sets lightPitch and
+// lightYaw), as the settings' parser does when any of them is set by name.
 void placeSunOnPath(Settings& s);
+// When the sun rises and sets (local solar hours) on s.dayOfYear at s.latitude: sunrise < 12 <
+// sunset; in a polar day 0 and 24, in a polar night both 12.
+struct Daylight {
+  float sunrise = 6.0f, sunset = 18.0f;
+  bool polarDay = false, polarNight = false;
+};
+Daylight daylightOf(const Settings& s);
+// "20 Mar": day 1..365 of a year of 365 days as a date.
+std::string dateOfDay(std::int64_t dayOfYear);
 
 }  // namespace grass

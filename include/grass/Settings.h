@@ -46,12 +46,14 @@ struct Settings {
   Float3 pointLightPosition{0.0f, 2.5f, -6.0f};     // x, height above the ground, z (metres)
   std::int64_t shadowMapSize = 2048;             // texels per side of each shadow map (face)
   bool ui = true;                                // show the settings panel
-  // The day (scene/Sky.h): the sun's path, the day passing, clouds and gusts.
-  float timeOfDay = 10.0f;                       // hours, local solar time, 0..24 (the equinox)
+  // The day and the year (scene/Sky.h): the sun's path, the day passing, the season; the weather.
+  float timeOfDay = 10.0f;                       // hours, local solar time, 0..24
   float latitude = 52.5f;                        // degrees north (negative: south)
+  std::int64_t dayOfYear = 80;                   // 1..365: the sun's declination and the season (80: the March equinox)
   float daySpeed = 0.0f;                         // hours of the day per minute (0: the clock stands)
   float cloudCover = 0.35f;                      // 0..1: the share of the sky the cloud layer covers
   float gustiness = 0.6f;                        // 0..1: how much the wind comes in travelling gusts
+  float fog = 0.0f;                              // 0..1: height fog pooling in the valleys (0: none)
   // Scale.
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)

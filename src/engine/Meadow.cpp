@@ -575,4 +575,23 @@ std::string qualityOf(const Settings& s) { return scene::qualityName(scene::qual
 std::string qualityLevelsJson() { return scene::qualityLevelsJson(); }
 void placeSunOnPath(Settings& s) { scene::placeSunOnPath(s); }
 
+Daylight daylightOf(const Settings& s) {
+  const scene::Daylight d = scene::daylight(s.latitude, scene::solarDeclination(static_cast<float>(s.dayOfYear)));
+  Daylight out;
+  out.sunrise = d.sunrise;
+  out.sunset = d.sunset;
+  out.polarDay = d.polarDay;
+  out.polarNight = d.polarNight;
+  return out;
+}
+
+std::string dateOfDay(std::int64_t dayOfYear) {
+  static const int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  static const char* kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  int d = static_cast<int>(std::clamp<std::int64_t>(dayOfYear, 1, 365));
+  int m = 0;
+  while (d > kDays[m]) d -= kDays[m++];
+  return std::to_string(d) + " " + kMonths[m];
+}
+
 }  // namespace grass

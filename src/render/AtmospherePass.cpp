@@ -204,6 +204,11 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   p.set("uCloudOffset", scene::mapOffset(ctx.origin, s, ctx.time, scene::kCloudMetres, scene::kCloudDrift));
   p.set("uCloudLight", (sky.sunClouds + sky.moonClouds) * sky.exposure);
   p.set("uCloudHeight", scene::kCloudHeight - static_cast<float>(ctx.origin.y));
+  // The height fog (fog.glsl): the mist's and the haze's densities at the base, and the base.
+  const float fog = std::clamp(s.fog, 0.0f, 1.0f);
+  p.set("uFog", glm::vec3(scene::kFogDensity * fog, scene::kFogHaze * fog, scene::kFogBase - static_cast<float>(ctx.origin.y)));
+  p.set("uFogLight", ctx.light.radiance);
+  p.set("uFogLightDir", ctx.light.direction);
 }
 
 void AtmospherePass::setGustUniforms(const gfx::Program& p, const scene::Settings& s, float time,

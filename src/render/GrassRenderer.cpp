@@ -5,6 +5,7 @@
 #include "render/ClipmapTerrain.h"
 #include "scene/Clumps.h"
 #include "scene/Materials.h"
+#include "scene/Sky.h"
 #include "scene/Trail.h"
 
 #include <algorithm>
@@ -141,6 +142,15 @@ void GrassRenderer::dropReferenceBlades() {
   referenceBlades_ = 0;
 }
 
+namespace {
+// The season (scene::seasonOf; shaders/season.glsl), for the blades and the far meadow alike.
+void setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) {
+  const scene::Season season = scene::seasonOf(static_cast<float>(s.dayOfYear), s.latitude);
+  p.set("uSeason", glm::vec4(season.straw, season.autumn, season.winter, season.bloom));
+  p.set("uFlush", season.flush);
+}
+}  // namespace
+
 void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scene::Settings& s,
                                      const glm::dvec3& origin) const {
   patchMap_.bind(unit);
@@ -148,6 +158,7 @@ void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scen
   const double pm = scene::kPatchMapMetres;
   p.set("uMapOrigin", glm::vec4(0.0f, 0.0f, static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
   p.set("uVariety", s.colorVariation);
+  setSeasonUniforms(p, s);
 }
 
 void GrassRenderer::bindMaterials(int albedoUnit, int materialUnit) const {
@@ -193,6 +204,7 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uMapOrigin", glm::vec4(static_cast<float>(std::fmod(origin.x, cm)), static_cast<float>(std::fmod(origin.z, cm)),
                                 static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
   p.set("uLook", glm::vec3(s.clumping, s.flowers, s.colorVariation));
+  setSeasonUniforms(p, s);
 }
 
 void GrassRenderer::setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout,

@@ -18,6 +18,7 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
   const auto with = [](std::vector<std::string> d, int variant, const char* extra) {
     if (variant & kClouds) d.push_back("SKY_CLOUDS");
     if (variant & kStars) d.push_back("SKY_STARS");
+    if (variant & kFog) d.push_back("FOG");
     if (extra) d.push_back(extra);
     return d;
   };
@@ -25,13 +26,14 @@ bool LightingPass::create(bool floatNormals, std::string& error) {
     skySun_.emplace_back("fullscreen.vert", "sky.frag", with(base, v, nullptr));
     skyPoint_.emplace_back("fullscreen.vert", "sky.frag", with(base, v, "POINT_LIGHT"));
     sunLegacy_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "LEGACY_PASSES"));
-    if (v & kStars) continue;
-    point_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v, "POINT_LIGHT"));
+    // (The point light's and the sun's lit programs take no stars: their variants with kStars are
+    // never drawn, and never compiled, programs being built when first drawn or listed.)
+    point_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v & ~kStars, "POINT_LIGHT"));
   }
-  // The sun's lit programs, indexed kClouds | kOneCascade: with or without the clouds, for one shadow
-  // map or for cascades.
+  // The sun's lit programs, indexed by kClouds, kFog and kOneCascade (in kStars' place): with or
+  // without the clouds and the fog, for one shadow map or for cascades.
   for (int v = 0; v < kLitVariants; ++v)
-    sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v & kClouds, (v & kOneCascade) ? "ONE_CASCADE" : nullptr));
+    sun_.emplace_back("fullscreen.vert", "lighting.frag", with(lit, v & (kClouds | kFog), (v & kOneCascade) ? "ONE_CASCADE" : nullptr));
   for (const auto* list : {&sun_, &sunLegacy_, &point_, &skySun_, &skyPoint_})
     for (const gfx::Program& p : *list)
       if (!p) {
@@ -48,14 +50,15 @@ void LightingPass::release() {
 int LightingPass::skyVariant(const scene::Settings& s) {
   int v = s.cloudCover > 0.0f ? kClouds : 0;
   if (AtmospherePass::starsShow(s, scene::skyLight(s))) v |= kStars;
+  if (s.fog > 0.0f) v |= kFog;
   return v;
 }
 
 const gfx::Program& LightingPass::program(const scene::Settings& s) const {
   const int v = skyVariant(s);
-  if (s.lightType == scene::LightType::Point) return point_[v & kClouds];
+  if (s.lightType == scene::LightType::Point) return point_[v & ~kStars];
   if (s.legacyPasses) return sunLegacy_[v];
-  return sun_[(v & kClouds) | (ShadowPass::cascadeCount(s) == 1 ? kOneCascade : 0)];
+  return sun_[(v & (kClouds | kFog)) | (ShadowPass::cascadeCount(s) == 1 ? kOneCascade : 0)];
 }
 
 const gfx::Program& LightingPass::skyProgram(const scene::Settings& s) const {

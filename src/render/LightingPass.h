@@ -33,11 +33,12 @@ class LightingPass {
 
  private:
   // What of the sky a program draws (sky.glsl): the cloud layer (and its shadows) where cloudCover
-  // is above 0, the stars where they can show. Each costs every pixel it is compiled into.
-  enum Sky { kClouds = 1, kStars = 2, kSkyVariants = 4 };
+  // is above 0, the stars where they can show, the height fog (fog.glsl) where fog is above 0.
+  // Each costs every pixel it is compiled into.
+  enum Sky { kClouds = 1, kStars = 2, kFog = 4, kSkyVariants = 8 };
   // The sun's lit programs also come with one shadow map (ONE_CASCADE: no cascade choice or
-  // cross-fade compiled in) and with cascades.
-  enum Lit { kOneCascade = 2, kLitVariants = 4 };
+  // cross-fade compiled in) and with cascades; they take no stars, so kOneCascade takes kStars' bit.
+  enum Lit { kOneCascade = 2, kLitVariants = 8 };
   static int skyVariant(const scene::Settings& s);
   void drawSky(FrameContext& ctx, const AtmospherePass& atmosphere) const;
   const gfx::Program& program(const scene::Settings& s) const;
@@ -48,7 +49,7 @@ class LightingPass {
   // draws the sky itself, so it comes in every sky variant; the others only with and without the
   // clouds (their sky is only the indirect light and the haze), sun_ each also for one shadow map
   // and for cascades.
-  std::vector<gfx::Program> sun_, sunLegacy_, point_;  // sun_: by kClouds | kOneCascade; point_: by & kClouds
+  std::vector<gfx::Program> sun_, sunLegacy_, point_;  // sun_: by kClouds | kFog | kOneCascade; point_: by the sky's variant less kStars
   std::vector<gfx::Program> skySun_, skyPoint_;
 };
 

@@ -32,7 +32,8 @@ bool Settings::operator==(const Settings& o) const {
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
          contactShadows == o.contactShadows && legacyPasses == o.legacyPasses && timeOfDay == o.timeOfDay &&
-         latitude == o.latitude && daySpeed == o.daySpeed && cloudCover == o.cloudCover && gustiness == o.gustiness;
+         latitude == o.latitude && dayOfYear == o.dayOfYear && daySpeed == o.daySpeed && cloudCover == o.cloudCover &&
+         gustiness == o.gustiness && fog == o.fog;
 }
 
 namespace {
@@ -175,6 +176,7 @@ const std::vector<Field>& fields() {
       // yaw (the same values, or a sun moved off the path by hand) apply over it.
       onPath(floatField("timeOfDay", &Settings::timeOfDay, 0.0, 24.0)),
       onPath(floatField("latitude", &Settings::latitude, -89.0, 89.0)),
+      onPath(intField("dayOfYear", &Settings::dayOfYear, 1, 365)),
       floatField("daySpeed", &Settings::daySpeed, 0.0, kMaxDaySpeed),
       floatField("lightPitch", &Settings::lightPitch, -90.0, 90.0),
       floatField("lightYaw", &Settings::lightYaw, -180.0, 180.0),
@@ -189,6 +191,7 @@ const std::vector<Field>& fields() {
       floatField("windSpeed", &Settings::windSpeed, 0.0, 20.0),
       floatField("gustiness", &Settings::gustiness, 0.0, 1.0),
       floatField("cloudCover", &Settings::cloudCover, 0.0, 1.0),
+      floatField("fog", &Settings::fog, 0.0, 1.0),
       intField("seed", &Settings::seed, 0, kMaxSeed),
       {"lightType",
        [](Settings& s, const std::string& v, std::string& why) {

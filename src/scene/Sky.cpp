@@ -96,16 +96,69 @@ Atmosphere atmosphereFor(const Settings& s) {
   return a;
 }
 
-glm::vec3 sunDirection(float hours, float latitudeDegrees) {
-  // Hour angle H (15 degrees an hour from solar noon), declination 0 (the equinox), latitude phi:
-  // east = -sin H, north = -sin phi cos H, up = cos phi cos H.
+glm::vec3 sunDirection(float hours, float latitudeDegrees, float declination) {
+  // Hour angle H (15 degrees an hour from solar noon), declination delta, latitude phi:
+  // east = -cos delta sin H, north = cos phi sin delta - sin phi cos delta cos H,
+  // up = sin phi sin delta + cos phi cos delta cos H (at delta 0 exactly the equinox's path).
   const float H = glm::radians(15.0f * (hours - 12.0f));
-  const float phi = glm::radians(latitudeDegrees);
-  const float east = -std::sin(H), north = -std::sin(phi) * std::cos(H), up = std::cos(phi) * std::cos(H);
+  const float phi = glm::radians(latitudeDegrees), delta = glm::radians(declination);
+  const float cd = std::cos(delta), sd = std::sin(delta);
+  const float east = -cd * std::sin(H);
+  const float north = std::cos(phi) * sd - std::sin(phi) * cd * std::cos(H);
+  const float up = std::sin(phi) * sd + std::cos(phi) * cd * std::cos(H);
   return glm::normalize(glm::vec3(-east, up, north));
 }
 
-glm::vec3 moonDirection(float hours, float latitudeDegrees) { return sunDirection(hours + 12.0f, latitudeDegrees); }
+glm::vec3 moonDirection(float hours, float latitudeDegrees, float declination) {
+  return sunDirection(hours + 12.0f, latitudeDegrees, -declination);
+}
+
+float solarDeclination(float dayOfYear) {
+  return 23.44f * std::sin(2.0f * kPi * (dayOfYear - 80.0f) / 365.0f);
+}
+
+Daylight daylight(float latitudeDegrees, float declination) {
+  // The hour angle at which the sun's centre meets the horizon: cos H0 = -tan phi tan delta.
+  const double c = -std::tan(glm::radians(static_cast<double>(latitudeDegrees))) *
+                   std::tan(glm::radians(static_cast<double>(declination)));
+  Daylight d;
+  if (c <= -1.0) {
+    d.polarDay = true;
+    d.sunrise = 0.0f;
+    d.sunset = 24.0f;
+  } else if (c >= 1.0) {
+    d.polarNight = true;
+    d.sunrise = d.sunset = 12.0f;
+  } else {
+    const float h0 = static_cast<float>(glm::degrees(std::acos(c)) / 15.0);
+    d.sunrise = 12.0f - h0;
+    d.sunset = 12.0f + h0;
+  }
+  return d;
+}
+
+Season seasonOf(float dayOfYear, float latitudeDegrees) {
+  // The northern year's calendar; south of the equator the same half a year later.
+  float d = dayOfYear;
+  if (latitudeDegrees < 0.0f) d = std::fmod(d + 182.0f, 365.0f);
+  // A ramp up over [a, b] and down over [c, e] (days), wrapping over the new year where e < a.
+  const auto hump = [d](float a, float b, float c, float e) {
+    float x = d;
+    if (e < a) {  // over the new year: count on into the next one
+      if (x < a) x += 365.0f;
+      if (c < a) c += 365.0f;
+      e += 365.0f;
+    }
+    return glm::smoothstep(a, b, x) * (1.0f - glm::smoothstep(c, e, x));
+  };
+  Season s;
+  s.straw = hump(185.0f, 225.0f, 255.0f, 285.0f);                   // July to September
+  s.autumn = hump(255.0f, 290.0f, 320.0f, 345.0f);                  // October, November
+  s.winter = hump(320.0f, 345.0f, 45.0f, 78.0f);                    // December to March
+  s.bloom = 1.0f - hump(205.0f, 240.0f, 45.0f, 78.0f);              // gone to seed from August to March
+  s.flush = hump(120.0f, 150.0f, 180.0f, 205.0f);                   // May to mid-July
+  return s;
+}
 
 glm::vec2 pitchYawOf(const glm::vec3& dir) {
   const glm::vec3 d = glm::normalize(dir);
@@ -115,7 +168,7 @@ glm::vec2 pitchYawOf(const glm::vec3& dir) {
 }
 
 void placeSunOnPath(Settings& s) {
-  const glm::vec2 py = pitchYawOf(sunDirection(s.timeOfDay, s.latitude));
+  const glm::vec2 py = pitchYawOf(sunDirection(s.timeOfDay, s.latitude, solarDeclination(static_cast<float>(s.dayOfYear))));
   s.lightPitch = py.x;
   s.lightYaw = py.y;
 }

@@ -35,10 +35,36 @@ struct Atmosphere {
 inline constexpr glm::vec3 kDefaultSkyColor{0.45f, 0.64f, 0.90f};
 Atmosphere atmosphereFor(const Settings& s);
 
-// The day: the equinox (the sun rises at 6:00 due east, is highest at 12:00 due south in the
-// northern hemisphere, sets at 18:00 due west), local solar time. The moon is full: opposite the sun.
-glm::vec3 sunDirection(float hours, float latitudeDegrees);   // towards the sun, unit
-glm::vec3 moonDirection(float hours, float latitudeDegrees);  // towards the moon, unit
+// The day, in local solar time: the sun is highest at 12:00, due south in the northern hemisphere.
+// `declination` (degrees) is the sun's on the day of the year (solarDeclination): 0 at the
+// equinoxes (it rises at 6:00 due east and sets at 18:00 due west), +23.44 at the June solstice
+// (at 52.5 degrees north: 61 degrees up at noon, a day of 16.4 hours), -23.44 at December's (14
+// degrees, 8 hours). The moon is full: opposite the sun.
+glm::vec3 sunDirection(float hours, float latitudeDegrees, float declination = 0.0f);   // towards the sun, unit
+glm::vec3 moonDirection(float hours, float latitudeDegrees, float declination = 0.0f);  // towards the moon, unit
+// The sun's declination (degrees) on day `dayOfYear` (1..365): a sine through the year, 0 on day
+// 80 (20 March, the default: the equinox's picture), +23.44 on day 171, -23.44 on day 354.
+float solarDeclination(float dayOfYear);
+// When the sun's centre crosses the horizon (local solar hours): sunrise < 12 < sunset; in a polar
+// day 0 and 24, in a polar night both 12.
+struct Daylight {
+  float sunrise = 6.0f, sunset = 18.0f;
+  bool polarDay = false, polarNight = false;
+};
+Daylight daylight(float latitudeDegrees, float declination);
+
+// The meadow through the year (docs/WEATHER.md): how far the grass has gone from spring's green to
+// late summer's straw, autumn's gold and brown and winter's dull brown, and the wildflowers: the
+// share in flower and how full their heads are. All 0 and bloom 1 at the default day (80, the
+// March equinox: today's picture); the seasons turn half a year later south of the equator.
+struct Season {
+  float straw = 0.0f;   // 0..1: seed heads and dry leaves of late summer
+  float autumn = 0.0f;  // 0..1: gold and brown
+  float winter = 0.0f;  // 0..1: dull, dead brown
+  float bloom = 1.0f;   // 0..1: the share of the wildflowers in flower (the rest gone to seed)
+  float flush = 0.0f;   // 0..1: early summer's fullest flowering (bigger, more open heads)
+};
+Season seasonOf(float dayOfYear, float latitudeDegrees);
 // lightPitch / lightYaw (degrees) of a direction, as scene::directionFromAngles reads them.
 glm::vec2 pitchYawOf(const glm::vec3& dir);
 // Puts the sun where timeOfDay and latitude say: sets lightPitch and lightYaw.
@@ -63,6 +89,12 @@ inline constexpr float kCloudHeight = 1800.0f;
 inline constexpr double kCloudMetres = 9000.0;
 inline constexpr double kGustMetres = 240.0;
 inline constexpr double kCloudDrift = 3.0;  // clouds move at this many times the wind's speed
+// The height fog (the fog setting; shaders/fog.glsl): at fog 1, kFogDensity per metre of mist at
+// kFogBase metres (near the valley floors; the hills lie within +-9.5 m), thinning by a factor e
+// every 2.5 m higher, and kFogHaze per metre of haze thinning every 120 m.
+inline constexpr float kFogBase = -5.0f;
+inline constexpr float kFogDensity = 0.05f;
+inline constexpr float kFogHaze = 0.0008f;
 // Where a map stands: the render origin's place in its period, less the wind's travel since the
 // clock started (a fraction of the period, worked out in double so it neither jumps nor drifts).
 glm::vec2 mapOffset(const glm::dvec3& origin, const Settings& s, double time, double period, double drift);

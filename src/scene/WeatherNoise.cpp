@@ -42,7 +42,10 @@ void equalise(const std::vector<float>& v, std::vector<std::uint8_t>& out, int c
 
 std::vector<std::uint8_t> weatherNoise(int size) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(size) * size * 2);
-  equalise(fbm(size, 6, 4.0f, 3.1f), out, 0);
+  // The clouds: fair-weather cumulus, a few hundred metres to about 2 km across with gaps between
+  // them: the lowest octave repeats 8 times a map (1.1 km over kCloudMetres), the finest 64 times
+  // (140 m). Neighbouring texels' correlation falls to a half about 300 m apart (tests/unit/SkyTest).
+  equalise(fbm(size, 3, 12.0f, 3.1f), out, 0);
   equalise(fbm(size, 4, 4.0f, 41.7f), out, 1);
   return out;
 }

@@ -1,5 +1,5 @@
-// The weather's noise: one square texture that tiles seamlessly, red the cloud layer's fBm (six
-// octaves), green the gusts' (four octaves), each from GLM's periodic Perlin noise and
+// The weather's noise: one square texture that tiles seamlessly, red the cloud layer's fBm (four
+// octaves, clouds a few hundred metres to 2 km across), green the gusts' (four octaves), each from GLM's periodic Perlin noise and
 // rank-equalised, so a value's share of the texels is uniform on [0, 1]: a threshold of 1 - c
 // covers a share c of the sky (cloudCover means what it says). No GL.
 #pragma once

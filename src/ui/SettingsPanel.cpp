@@ -215,9 +215,28 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
       s.latitude = std::clamp(s.latitude, -89.0f, 89.0f);
       grass::placeSunOnPath(s);
     }
+    // The day of the year moves the sun's path (its declination) and the season.
+    int day = static_cast<int>(s.dayOfYear);
+    if (ImGui::SliderInt("Day of year", &day, 1, 365, grass::dateOfDay(day).c_str())) {
+      s.dayOfYear = std::clamp(day, 1, 365);
+      grass::placeSunOnPath(s);
+    }
+    const grass::Daylight light = grass::daylightOf(s);
+    if (light.polarDay) ImGui::TextDisabled("The sun does not set (polar day)");
+    else if (light.polarNight) ImGui::TextDisabled("The sun does not rise (polar night)");
+    else {
+      const auto hm = [](float h) {
+        const int m = static_cast<int>(std::lround(h * 60.0f));
+        char t[8];
+        std::snprintf(t, sizeof t, "%02d:%02d", m / 60 % 24, m % 60);
+        return std::string(t);
+      };
+      ImGui::TextDisabled("Sunrise %s, sunset %s", hm(light.sunrise).c_str(), hm(light.sunset).c_str());
+    }
     ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, grass::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
     s.daySpeed = std::clamp(s.daySpeed, 0.0f, grass::kMaxDaySpeed);
     ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Fog", &s.fog, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Pitch", &s.lightPitch, -90.0f, 90.0f, "%.1f deg");
     note("Pitch");
     ImGui::SliderFloat("Yaw", &s.lightYaw, -180.0f, 180.0f, "%.1f deg");

@@ -183,6 +183,28 @@ TEST(Weather, NoiseIsEqualisedAndTiles) {
   }
 }
 
+TEST(Weather, CloudsAreHundredsOfMetresAcross) {
+  // The cloud layer's patches (and so its shadows) are fair-weather cumulus, not kilometre-wide
+  // sheets: along the map the clouds' values decorrelate to a half within 150 to 600 m (with the
+  // lowest octave once a map, as before, that took about 700 m, and a view over the hills lay in
+  // one shadow or none).
+  const int n = 256;  // render::AtmospherePass::kWeatherSize
+  const auto noise = weatherNoise(n);
+  double mean = 0.0, var = 0.0;
+  for (int i = 0; i < n * n; ++i) mean += noise[i * 2];
+  mean /= n * n;
+  for (int i = 0; i < n * n; ++i) var += (noise[i * 2] - mean) * (noise[i * 2] - mean);
+  double halfAt = -1.0;
+  for (int lag = 1; lag < n / 2 && halfAt < 0.0; ++lag) {
+    double c = 0.0;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) c += (noise[(y * n + x) * 2] - mean) * (noise[(y * n + (x + lag) % n) * 2] - mean);
+    if (c / var < 0.5) halfAt = lag * kCloudMetres / n;
+  }
+  EXPECT_GT(halfAt, 150.0);
+  EXPECT_LT(halfAt, 600.0);
+}
+
 TEST(Weather, CloudMapKeepsTheCoverAndTiles) {
   const int n = 64, scale = 4, m = n * scale;
   const auto noise = weatherNoise(n);
