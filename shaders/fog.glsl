@@ -7,7 +7,7 @@
 uniform vec3 uFog;        // per metre at the base: the mist, the haze; the base's height (render space)
 uniform vec3 uFogLight;   // the shadow-casting light's radiance at the ground, exposed (uLightColor)
 uniform vec3 uFogLightDir;
-const float kFogHeight = 2.5;     // metres: the mist's density falls by a factor e every this much higher
+const float kFogHeight = 3.0;     // metres: the mist's density falls by a factor e every this much higher
 const float kHazeHeight = 120.0;  // ... and the haze's
 const float kSkyFogReach = 3700.0;  // metres of fog in front of the sky: as far as the terrain is drawn
 

@@ -43,45 +43,53 @@ float miePhase(float c, float g) {
   return k * (1.0f + c * c) / std::pow(std::max(1.0f + g2 - 2.0f * g * c, 1e-4f), 1.5f);
 }
 
-// The sky's light on a level surface at the ground for a unit sun in `sun`: single scattering over
-// the upper hemisphere (6 x 8 directions, 10 steps each), raised by the share multiple scattering
-// adds at this sun (about 30 %, more in twilight; Hillaire's multiple-scattering LUT gives it per
-// pixel on the GPU).
-float skyIlluminanceOf(const Atmosphere& a, const glm::vec3& sun) {
+// The air's own light (single scattering, 10 steps) seen from the ground in direction `dir` for a
+// unit sun in `sun`.
+glm::vec3 skyRadianceOf(const Atmosphere& a, const glm::vec3& dir, const glm::vec3& sun) {
+  constexpr int kSteps = 10;
   const float r0 = a.groundRadius + 0.05f;
+  const float len = std::min(toSphere(r0, dir.y, a.topRadius), 300.0f);
+  const float ds = len / kSteps;
+  const float c = glm::dot(dir, sun);
+  glm::vec3 depth(0.0f), radiance(0.0f);
+  for (int i = 0; i < kSteps; ++i) {
+    const float t = (static_cast<float>(i) + 0.5f) * ds;
+    const glm::vec3 p = glm::vec3(0.0f, r0, 0.0f) + dir * t;
+    const float r = glm::length(p);
+    const float h = r - a.groundRadius;
+    const glm::vec3 ext = extinctionAt(a, h);
+    depth += ext * (0.5f * ds);
+    const glm::vec3 up = p / r;
+    const glm::vec3 toSun = transmittanceAlong(a, r, glm::dot(up, sun));
+    const glm::vec3 scatter = a.rayleighScattering * std::exp(-h / a.rayleighHeight) * rayleighPhase(c) +
+                              glm::vec3(a.mieScattering * std::exp(-h / a.mieHeight) * miePhase(c, a.mieG));
+    radiance += glm::exp(-depth) * toSun * scatter * ds;
+    depth += ext * (0.5f * ds);
+  }
+  return radiance;
+}
+
+// The share multiple scattering adds to single scattering at this sun (about 30 %, more in
+// twilight; Hillaire's multiple-scattering LUT gives it per pixel on the GPU).
+float multipleScattering(const glm::vec3& sun) { return 1.3f + 0.5f * glm::smoothstep(0.1f, -0.1f, sun.y); }
+
+// The sky's light on a level surface at the ground for a unit sun in `sun`: single scattering over
+// the upper hemisphere (6 x 8 directions), raised by multiple scattering's share.
+float skyIlluminanceOf(const Atmosphere& a, const glm::vec3& sun) {
   float sum = 0.0f;
-  constexpr int kEl = 6, kAz = 8, kSteps = 10;
+  constexpr int kEl = 6, kAz = 8;
   for (int e = 0; e < kEl; ++e) {
     const float cosEl = (static_cast<float>(e) + 0.5f) / kEl;  // uniform in cos: cosine-weighted below
     const float sinEl = std::sqrt(1.0f - cosEl * cosEl);
     for (int z = 0; z < kAz; ++z) {
       const float az = (static_cast<float>(z) + 0.5f) / kAz * 2.0f * kPi;
       const glm::vec3 dir(sinEl * std::cos(az), cosEl, sinEl * std::sin(az));
-      const float len = std::min(toSphere(r0, dir.y, a.topRadius), 300.0f);
-      const float ds = len / kSteps;
-      const float c = glm::dot(dir, sun);
-      glm::vec3 depth(0.0f), radiance(0.0f);
-      for (int i = 0; i < kSteps; ++i) {
-        const float t = (static_cast<float>(i) + 0.5f) * ds;
-        const glm::vec3 p = glm::vec3(0.0f, r0, 0.0f) + dir * t;
-        const float r = glm::length(p);
-        const float h = r - a.groundRadius;
-        const glm::vec3 ext = extinctionAt(a, h);
-        depth += ext * (0.5f * ds);
-        const glm::vec3 up = p / r;
-        const glm::vec3 toSun = transmittanceAlong(a, r, glm::dot(up, sun));
-        const glm::vec3 scatter = a.rayleighScattering * std::exp(-h / a.rayleighHeight) * rayleighPhase(c) +
-                                  glm::vec3(a.mieScattering * std::exp(-h / a.mieHeight) * miePhase(c, a.mieG));
-        radiance += glm::exp(-depth) * toSun * scatter * ds;
-        depth += ext * (0.5f * ds);
-      }
       // Uniform in cos(elevation from zenith) = cosine-weighted with pdf cos/pi: E = pi * mean(L).
-      sum += luminance(radiance) * cosEl;
+      sum += luminance(skyRadianceOf(a, dir, sun)) * cosEl;
     }
   }
   const float single = 2.0f * kPi * sum / (kEl * kAz);
-  const float multiple = 1.3f + 0.5f * glm::smoothstep(0.1f, -0.1f, sun.y);
-  return single * multiple;
+  return single * multipleScattering(sun);
 }
 
 }  // namespace
@@ -241,11 +249,31 @@ SkyLight skyLight(const Settings& s) {
   const float sunOnGround = luminance(l.sunGround) / unit * std::max(l.sunDirection.y, 0.0f);
   const float moonOnGround = luminance(l.moonGround) / unit * std::max(l.moonDirection.y, 0.0f);
   l.illuminance = sunOnGround + moonOnGround + l.skyIlluminance + kAirglow;
+  // The brightest of the sky a view takes in: the air just above the horizon below the sun (its
+  // glow at sunset and in the afterglow), as radiance times pi, for the meter below.
+  const glm::vec2 along(l.sunDirection.x, l.sunDirection.z);
+  const glm::vec2 h = glm::length(along) > 1e-6f ? glm::normalize(along) : glm::vec2(1.0f, 0.0f);
+  const glm::vec3 towardsSun = glm::normalize(glm::vec3(h.x, 0.035f, h.y));
+  l.horizonGlow = kPi * luminance(skyRadianceOf(a, towardsSun, l.sunDirection)) * multipleScattering(l.sunDirection);
   // Exposure: the eye adapts, but not all the way: the picture's brightness follows the light
   // level to the power 0.15, so night stays darker than day and dusk reads as dusk. 1 at a sun
   // about 35 degrees up.
-  constexpr float kReference = 0.62f;
-  l.exposure = std::pow(kReference / l.illuminance, 0.85f);
+  // The meter takes in the sky as a view across the land does, not only the light on a level
+  // surface: near sunset the glow above the horizon below the sun is many times brighter than the
+  // ground's light, and metered on the ground alone it burns out to a pale yellow-white (the
+  // sunset sky's orange lost in the tone map's shoulder). A quarter of the glow's pi * radiance is
+  // a floor under the level illuminance: through the day it stays below it (at 10:00 0.08 against
+  // 0.46) and changes nothing; with the sun under 10 degrees it takes over.
+  // In twilight the meter also has a floor the air's single scattering above does not give: the
+  // light of the twilight sky (multiply scattered; the GPU's multiple-scattering LUT draws it),
+  // which falls about tenfold every 2.9 degrees of the sun's depression (about 400 lux at sunset,
+  // 3 at the end of civil twilight, 0.01 at the end of nautical), from the level illuminance at
+  // sunset (0.011 for this air). Without it the exposure leapt 136-fold between 18:30 and 19:00
+  // and burnt the afterglow above the western hills out to white.
+  constexpr float kReference = 0.62f, kGlowMeter = 0.25f, kSunsetIlluminance = 0.011f;
+  const float depression = -glm::degrees(std::asin(std::clamp(l.sunDirection.y, -1.0f, 1.0f)));
+  const float twilight = depression > 0.0f && depression < 18.0f ? kSunsetIlluminance * std::pow(10.0f, -depression / 2.9f) : 0.0f;
+  l.exposure = std::pow(kReference / std::max({l.illuminance, kGlowMeter * l.horizonGlow, twilight}), 0.85f);
   last = s;
   cached = l;
   have = true;

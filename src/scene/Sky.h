@@ -90,11 +90,11 @@ inline constexpr double kCloudMetres = 9000.0;
 inline constexpr double kGustMetres = 240.0;
 inline constexpr double kCloudDrift = 3.0;  // clouds move at this many times the wind's speed
 // The height fog (the fog setting; shaders/fog.glsl): at fog 1, kFogDensity per metre of mist at
-// kFogBase metres (near the valley floors; the hills lie within +-9.5 m), thinning by a factor e
-// every 2.5 m higher, and kFogHaze per metre of haze thinning every 120 m.
-inline constexpr float kFogBase = -5.0f;
-inline constexpr float kFogDensity = 0.05f;
-inline constexpr float kFogHaze = 0.0008f;
+// kFogBase metres (in the valleys; the hills lie within +-9.5 m), thinning by a factor e every
+// 3 m higher, and kFogHaze per metre of haze (a visibility of about a kilometre) thinning every 120 m.
+inline constexpr float kFogBase = -3.0f;
+inline constexpr float kFogDensity = 0.06f;
+inline constexpr float kFogHaze = 0.003f;
 // Where a map stands: the render origin's place in its period, less the wind's travel since the
 // clock started (a fraction of the period, worked out in double so it neither jumps nor drifts).
 glm::vec2 mapOffset(const glm::dvec3& origin, const Settings& s, double time, double period, double drift);
@@ -109,6 +109,7 @@ struct SkyLight {
   glm::vec3 sunClouds{0.0f}, moonClouds{0.0f};  // ... at the cloud layer
   float skyIlluminance = 0.0f;       // the sky's light on a level surface (relative: sun above air = 1)
   float illuminance = 1.0f;          // all light on a level surface (sun, moon, sky, night floor)
+  float horizonGlow = 0.0f;          // pi times the air's light just above the horizon below the sun
   float exposure = 1.0f;             // the multiplier of every radiance before tone mapping
   bool moonLights = false;           // the moon, not the sun, is the shadow-casting light
 };

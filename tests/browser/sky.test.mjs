@@ -1,6 +1,7 @@
 // The sky and the day (scene/Sky.h, render/AtmospherePass.h), told on pixels: a blue zenith darker
 // than the horizon at noon, a low sun that warms the grass, every hour readable, stars at midnight,
-// clouds that change the sky and move their shadows over the ground, gusts that roll through the far
+// stars that come out with the dusk, clouds that change the sky and sweep their shadows over the
+// hills, fog in the valleys, the year's sun and seasons, gusts that roll through the far
 // meadow, far hills lighter and bluer than near ones, skyColor tinting the zenith, and the LUTs
 // redrawn only when the sun moves.
 import { test, before, after } from 'node:test';
@@ -24,7 +25,8 @@ after(async () => {
 });
 
 // Everything a test here changes, at its default: each shot starts from the same state.
-const DEFAULTS = { timeOfDay: 10, latitude: 52.5, cloudCover: 0.35, gustiness: 0.6, windSpeed: 3, skyColor: '#73a3e6', bladeCount: 250000, daySpeed: 0 };
+const DEFAULTS = { timeOfDay: 10, latitude: 52.5, dayOfYear: 80, cloudCover: 0.35, fog: 0, gustiness: 0.6, windSpeed: 3,
+  skyColor: '#73a3e6', bladeCount: 250000, daySpeed: 0 };
 const UP = { ...GOLDEN.camera, pitch: 89 };      // the zenith fills the frame
 const LEVEL = { ...GOLDEN.camera, pitch: 0 };    // the horizon across the middle
 
@@ -123,25 +125,47 @@ test('every hour of the day gives a picture a person can read', async () => {
   assert.deepEqual(bad, []);
 });
 
-test('at midnight the sky shows stars', async () => {
-  // A star: a pixel well above the mean of its eight neighbours.
-  const count = (img) => {
-    let n = 0;
-    const L = (x, y) => { const i = (y * img.width + x) * 4; return luma([img.data[i], img.data[i + 1], img.data[i + 2]]); };
-    for (let y = 1; y < img.height * 0.6; ++y)
-      for (let x = 1; x < img.width - 1; ++x) {
-        let s = 0;
-        for (let dy = -1; dy <= 1; ++dy) for (let dx = -1; dx <= 1; ++dx) if (dx || dy) s += L(x + dx, y + dy);
-        if (L(x, y) > s / 8 + 25) ++n;
-      }
-    return n;
-  };
-  // Looking north, away from the noon sun and the midnight moon.
+// A star: a pixel well above the mean of its eight neighbours, in the upper 60 % of the frame.
+function countStars(img) {
+  let n = 0;
+  const L = (x, y) => { const i = (y * img.width + x) * 4; return luma([img.data[i], img.data[i + 1], img.data[i + 2]]); };
+  for (let y = 1; y < img.height * 0.6; ++y)
+    for (let x = 1; x < img.width - 1; ++x) {
+      let s = 0;
+      for (let dy = -1; dy <= 1; ++dy) for (let dx = -1; dx <= 1; ++dx) if (dx || dy) s += L(x + dx, y + dy);
+      if (L(x, y) > s / 8 + 25) ++n;
+    }
+  return n;
+}
+// The share of pixels of the upper 60 % with every channel at 245 or more: clipped to white.
+function whiteShare(img) {
+  let n = 0, all = 0;
+  for (let y = 0; y < img.height * 0.6; ++y)
+    for (let x = 0; x < img.width; ++x, ++all) {
+      const i = (y * img.width + x) * 4;
+      if (img.data[i] >= 245 && img.data[i + 1] >= 245 && img.data[i + 2] >= 245) ++n;
+    }
+  return n / all;
+}
+
+test('the stars come out with the dusk: none in daylight, a few in nautical twilight, all at night, never a white blob', async () => {
+  // Looking north, away from the noon sun and the midnight moon; at 19:00 the sun is 9 degrees
+  // down (nautical twilight), at 20:00 17.7, at 0:00 37.5. Measured in Chromium at 320 x 180 (noon,
+  // 18:30, 19:00, 20:00, midnight): 0, 0, 40, 126, 218 stars. Before the stars knew the twilight,
+  // 19:00 held 246 of 354 (0.7 of midnight's), and 1.3 % of a view west was clipped white.
   const sky = { ...GOLDEN.camera, yaw: 200, pitch: 40 };
-  const night = count(await shot({ timeOfDay: 0, cloudCover: 0 }, { camera: sky }));
-  const day = count(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: sky }));
-  bound('stars at midnight', night, '>=', 30);
-  bound('star-like points at noon', day, '<=', 2);
+  const at = async (timeOfDay, camera = sky) => shot({ timeOfDay, cloudCover: 0 }, { camera });
+  const noon = await at(12), dusk = await at(18.5), nautical = await at(19), later = await at(20), night = await at(0);
+  const n = { noon: countStars(noon), dusk: countStars(dusk), nautical: countStars(nautical), later: countStars(later), night: countStars(night) };
+  bound('stars at midnight', n.night, '>=', 30);
+  bound('star-like points at noon', n.noon, '<=', 2);
+  bound('stars at 18:30 (sun 4.6 degrees down)', n.dusk, '<=', 2);
+  bound('stars at 19:00 against midnight (a few)', n.nautical / n.night, '<=', 0.35);
+  bound('stars at 20:00 against 19:00 (more as it darkens)', n.later / Math.max(n.nautical, 1), '>', 1.5);
+  // No clipped white anywhere in the sky at dusk and night, also looking west into the afterglow.
+  const west = { ...GOLDEN.camera, yaw: 60, pitch: 25 };
+  for (const [label, img] of [['19:00 north', nautical], ['midnight north', night], ['19:00 west', await at(19, west)], ['20:00 west', await at(20, west)]])
+    bound(`${label}: share of the sky clipped white`, whiteShare(img), '<', 0.0005);
 });
 
 test('clouds change the sky and the ground, and their shadows move with the wind', async () => {
@@ -149,24 +173,110 @@ test('clouds change the sky and the ground, and their shadows move with the wind
   const cloudy = await shot({ cloudCover: 0.6 });
   const sky = { x0: 0, y0: 0, x1: 1, y1: 0.3 };
   bound('clouds: sky luma difference', lumaDiff(clear, cloudy, sky), '>', 12);
-  bound('clouds: near ground luma difference', lumaDiff(clear, cloudy, NEAR), '>', 2);
-  // No blades and no gusts: the ground changes in time only where cloud shadows cross it. The
-  // layer's clouds are kilometres wide, so over the few hundred metres of ground in view a shadow
-  // comes and goes as a whole: the ground's mean luma, every 20 s for 4 minutes of a wind of 8 m/s
-  // (the layer drifts 24 m/s, 5.8 km in all), must swing between lit and shadowed. Measured in
-  // Chromium: 29.0 to 74.2.
-  const still = { bladeCount: 0, gustiness: 0 };
-  const ground = { x0: 0, y0: 0.45, x1: 1, y1: 1 };
-  const series = async (settings) => {
-    const out = [];
-    for (let k = 0; k <= 12; ++k) out.push(luma(meanColor(await shot({ ...still, ...settings }, { time: 1.5 + 20 * k }), ground)));
-    return out;
+  // A sky with clouds in it is never the clear sky's: the clouds' own pixels differ by far more.
+  bound('clouds: share of the sky changed by more than 20', changedShare(clear, cloudy, sky, 20), '>', 0.1);
+});
+
+// Per pixel of `region`, the luma of `a` over that of `b` (b: the same view without clouds).
+function lumaRatio(a, b, { x0, y0, x1, y1 }) {
+  const out = [];
+  for (let y = Math.floor(y0 * a.height); y < Math.ceil(y1 * a.height); ++y)
+    for (let x = Math.floor(x0 * a.width); x < Math.ceil(x1 * a.width); ++x) {
+      const i = (y * a.width + x) * 4;
+      out.push(luma([a.data[i], a.data[i + 1], a.data[i + 2]]) / Math.max(luma([b.data[i], b.data[i + 1], b.data[i + 2]]), 1));
+    }
+  return out;
+}
+function changedShare(a, b, { x0, y0, x1, y1 }, by) {
+  let n = 0, all = 0;
+  for (let y = Math.floor(y0 * a.height); y < Math.ceil(y1 * a.height); ++y)
+    for (let x = Math.floor(x0 * a.width); x < Math.ceil(x1 * a.width); ++x, ++all) {
+      const i = (y * a.width + x) * 4;
+      if (Math.abs(luma([a.data[i], a.data[i + 1], a.data[i + 2]]) - luma([b.data[i], b.data[i + 1], b.data[i + 2]])) > by) ++n;
+    }
+  return n / all;
+}
+
+test('cloud shadows are patches hundreds of metres across that sweep over the hills within 30 s', async () => {
+  // Bare ground, no gusts: the ground changes only where cloud shadows cross it. Sixteen views
+  // 120 m apart along a line of 1.8 km, each against the same view without clouds: the near
+  // ground under a cloud keeps under 80 % of its light. Clouds hundreds of metres across (the
+  // layer's, at cloudCover 0.5) put the line's views in and out of shadow several times; 30 s later
+  // (a 5 m/s wind drifts the clouds 450 m) several views have changed. Before the clouds took
+  // their cumulus sizes, views a few hundred metres apart lay under one shadow or none, and two
+  // frames 28 s apart differed by nothing.
+  const still = { bladeCount: 0, gustiness: 0, windSpeed: 5 };
+  const ground = { x0: 0, y0: 0.55, x1: 1, y1: 1 };
+  const views = Array.from({ length: 16 }, (_, k) => ({ ...GOLDEN.camera, x: GOLDEN.camera.x + 120 * k, pitch: -8 }));
+  const mean = (r) => r.reduce((a, v) => a + v, 0) / r.length;
+  const lit = [], later = [];
+  for (const camera of views) {
+    const clear = await shot({ ...still, cloudCover: 0 }, { camera });
+    lit.push(mean(lumaRatio(await shot({ ...still, cloudCover: 0.5 }, { camera }), clear, ground)));
+    later.push(mean(lumaRatio(await shot({ ...still, cloudCover: 0.5 }, { camera, time: GOLDEN.time + 30 }), clear, ground)));
+  }
+  const state = (v) => v.map((x) => x < 0.8);
+  const turns = (st) => st.slice(1).filter((x, i) => x !== st[i]).length;
+  const now = state(lit), then = state(later);
+  const detail = `${lit.map((v) => v.toFixed(2)).join(' ')} | 30 s later ${later.map((v) => v.toFixed(2)).join(' ')}`;
+  bound('cloud shadows: changes between lit and shadowed along 1.8 km', turns(now), '>=', 3, detail);
+  bound('cloud shadows: views in shadow (of 16)', now.filter(Boolean).length, '>=', 3, detail);
+  bound('cloud shadows: views in sun (of 16)', now.filter((x) => !x).length, '>=', 3, detail);
+  bound('cloud shadows: views that changed within 30 s (of 16)', now.filter((x, i) => x !== then[i]).length, '>=', 3, detail);
+  // Shadowed means shadowed: the darkest view keeps well under the threshold.
+  bound('cloud shadows: the darkest view\'s light against clear', Math.min(...lit, ...later), '<', 0.65, detail);
+  // Nothing else moves: without clouds the same 30 s change nothing.
+  const calm = lumaRatio(await shot({ ...still, cloudCover: 0 }, { camera: views[0], time: GOLDEN.time + 30 }),
+    await shot({ ...still, cloudCover: 0 }, { camera: views[0] }), ground);
+  bound('no clouds: largest change of the ground in 30 s', Math.max(...calm.map((v) => Math.abs(v - 1))), '<', 0.02);
+});
+
+test('fog lowers the far hills\' contrast and leaves the near grass readable', async () => {
+  // The far ground (the hills past 90 m) and the near grass, their luma's standard deviation with
+  // fog 0.7 against none, no clouds and no wind (the same blades in both).
+  const still = { cloudCover: 0, gustiness: 0, windSpeed: 0 };
+  const clear = await shot({ ...still, fog: 0 }), foggy = await shot({ ...still, fog: 0.7 });
+  const spread = (img, region) => {
+    const v = [];
+    for (let y = Math.floor(region.y0 * img.height); y < Math.ceil(region.y1 * img.height); ++y)
+      for (let x = Math.floor(region.x0 * img.width); x < Math.ceil(region.x1 * img.width); ++x) {
+        const i = (y * img.width + x) * 4;
+        v.push(luma([img.data[i], img.data[i + 1], img.data[i + 2]]));
+      }
+    const m = v.reduce((a, b) => a + b, 0) / v.length;
+    return Math.sqrt(v.reduce((a, b) => a + (b - m) * (b - m), 0) / v.length);
   };
-  const swing = (v) => Math.max(...v) - Math.min(...v);
-  const moving = await series({ cloudCover: 0.6, windSpeed: 8 });
-  bound("cloud shadows: swing of the ground's luma", swing(moving), '>', 20, moving.map((v) => v.toFixed(1)).join(', '));
-  const calm = (await series({ cloudCover: 0, windSpeed: 0 })).map((v, i, a) => Math.abs(v - a[0]));
-  bound("no clouds, no wind: largest change of the ground's luma", Math.max(...calm), '<', 0.05);
+  // The far hills against the sky just above them: in fog they fade towards it.
+  const HORIZON_SKY = { x0: 0, y0: 0.3, x1: 1, y1: 0.37 };
+  const against = (img) => Math.abs(luma(meanColor(img, FAR_GROUND)) - luma(meanColor(img, HORIZON_SKY)));
+  const far = against(foggy) / against(clear);
+  const near = spread(foggy, NEAR) / spread(clear, NEAR);
+  const detail = `far hills against the sky: ${against(clear).toFixed(1)} clear, ${against(foggy).toFixed(1)} in fog; near grass's spread ${spread(clear, NEAR).toFixed(1)}, ${spread(foggy, NEAR).toFixed(1)}`;
+  // Measured in Chromium: 0.62 and 0.96 (no fog: 1 and 1).
+  bound('fog 0.7: far hills\' contrast with the sky, against none', far, '<', 0.8, detail);
+  bound('fog 0.7: near grass\'s contrast, against none', near, '>', 0.8, detail);
+});
+
+test('dayOfYear moves the noon sun through the year and turns the meadow with the seasons', async () => {
+  // 52.5 degrees north: the noon sun 61 degrees up at the June solstice, 14 at December's, 37.5 at
+  // the equinox (the default day, 80).
+  const noonPitch = (dayOfYear) => p.page.evaluate((d) => { window.grass.set({ timeOfDay: 12, dayOfYear: d }); return window.grass.settings().lightPitch; }, dayOfYear);
+  bound('day 172: noon sun height (degrees), low', await noonPitch(172), '>', 60.4);
+  bound('day 172: noon sun height (degrees), high', await noonPitch(172), '<', 61.4);
+  bound('day 355: noon sun height (degrees), low', await noonPitch(355), '>', 13.6);
+  bound('day 355: noon sun height (degrees), high', await noonPitch(355), '<', 14.6);
+  bound('day 80: noon sun height (degrees), off 37.5', Math.abs(await noonPitch(80) - 37.5), '<', 0.05);
+  // The near meadow's colour in spring (day 80) and in autumn (day 290), the same sun: greens turn
+  // to gold and brown (red over green rises).
+  const still = { cloudCover: 0, gustiness: 0, windSpeed: 0, timeOfDay: 11 };
+  const keepSun = async (dayOfYear) => {
+    const img = await shot({ ...still, dayOfYear, lightPitch: 35, lightYaw: -20 });
+    return meanColor(img, NEAR);
+  };
+  const spring = await keepSun(80), autumn = await keepSun(290);
+  bound('spring: near meadow red over green', spring[0] / spring[1], '<', 0.95);
+  // Measured in Chromium: 1.26 (no season at all: 1.00).
+  bound('autumn: near meadow red over green, against spring', (autumn[0] / autumn[1]) / (spring[0] / spring[1]), '>', 1.15);
 });
 
 test('gusts roll through the far meadow; without gustiness it stands still', async (t) => {
