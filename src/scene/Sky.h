@@ -38,8 +38,8 @@ Atmosphere atmosphereFor(const Settings& s);
 // The day, in local solar time: the sun is highest at 12:00, due south in the northern hemisphere.
 // `declination` (degrees) is the sun's on the day of the year (solarDeclination): 0 at the
 // equinoxes (it rises at 6:00 due east and sets at 18:00 due west), +23.44 at the June solstice
-// (at 52.5 degrees north: 61 degrees up at noon, a day of 16.4 hours), -23.44 at December's (14
-// degrees, 8 hours). The moon is full: opposite the sun.
+// (at 52.5 degrees north: 61 degrees up at noon, a day of 16.6 hours), -23.44 at December's (14
+// degrees, 7.4 hours). The moon is full: opposite the sun.
 glm::vec3 sunDirection(float hours, float latitudeDegrees, float declination = 0.0f);   // towards the sun, unit
 glm::vec3 moonDirection(float hours, float latitudeDegrees, float declination = 0.0f);  // towards the moon, unit
 // The sun's declination (degrees) on day `dayOfYear` (1..365): a sine through the year, 0 on day

@@ -1,6 +1,7 @@
 // The sky and the day on the desktop: the same atmosphere as in the browser (a blue zenith at noon,
 // a low sun warming the grass, stars and a readable meadow at midnight under the moon), and the day
-// passing with daySpeed: the sun moves along its path, the sky-view LUT is redrawn as it does.
+// passing with daySpeed: the sun moves along its path, the sky-view LUT is redrawn as it does; fog
+// and the seasons as the browser shows them.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
@@ -56,4 +57,24 @@ test('daySpeed lets the day pass: the sun moves and the sky is redrawn', async (
   // A still day draws its sky once.
   bound('still day: sky-view draws in 40 frames', still.stats.sky.skyLuts, '==', 1);
   bound('still day: time of day after 40 frames', still.stats.sky.timeOfDay, '==', 17);
+});
+
+test('natively too: fog fades the far hills into the sky, and autumn turns the meadow gold', async () => {
+  // The browser's checks (tests/browser/sky.test.mjs) on the desktop build: the far hills against
+  // the sky just above them with fog 0.7 and without (measured 0.62 in Chromium; no fog 1), the near
+  // meadow's red over green on day 290 against day 80 under the same sun (1.26 in Chromium).
+  const still = { gustiness: 0, windSpeed: 0 };
+  const shot = async (settings) => {
+    const r = await runNative(base(GOLDEN.camera, { ...still, ...settings }), size);
+    assert.equal(r.code, 0, r.stderr);
+    return r.image;
+  };
+  const against = (img) => Math.abs(meanColor(img, { y0: 0.4, y1: 0.467 }).luma - meanColor(img, { y0: 0.3, y1: 0.37 }).luma);
+  const clear = await shot({ fog: 0 }), foggy = await shot({ fog: 0.7 });
+  bound('native fog 0.7: far hills\' contrast with the sky, against none', against(foggy) / against(clear), '<', 0.8,
+    `${against(clear).toFixed(1)} clear, ${against(foggy).toFixed(1)} in fog`);
+  const sun = { timeOfDay: 11, lightPitch: 35, lightYaw: -20 };
+  const spring = meanColor(await shot({ ...sun, dayOfYear: 80 }), { y0: 0.6, y1: 1 });
+  const autumn = meanColor(await shot({ ...sun, dayOfYear: 290 }), { y0: 0.6, y1: 1 });
+  bound('native autumn: near meadow red over green, against spring', (autumn.r / autumn.g) / (spring.r / spring.g), '>', 1.15);
 });

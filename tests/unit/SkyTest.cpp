@@ -239,3 +239,81 @@ TEST(Weather, CloudMapKeepsTheCoverAndTiles) {
     for (int x = 0; x < m; ++x) (x == m - 1 ? edgeStep : innerStep) += std::abs(at((x + 1) % m, y) - at(x, y));
   EXPECT_LT(edgeStep / m, 2.5 * innerStep / (m * (m - 1)));
 }
+
+TEST(Year, DeclinationMovesTheNoonSun) {
+  // Day 80 is the equinox exactly (the default: today's picture), the solstices +-23.44 degrees.
+  EXPECT_EQ(solarDeclination(80.0f), 0.0f);
+  EXPECT_NEAR(solarDeclination(171.0f), 23.44f, 0.01f);
+  EXPECT_NEAR(solarDeclination(354.0f), -23.44f, 0.02f);
+  // At declination 0 the path is the equinox's, bit for bit.
+  for (float h : {6.0f, 9.5f, 12.0f, 17.7f, 23.0f}) {
+    const glm::vec3 a = sunDirection(h, 52.5f), b = sunDirection(h, 52.5f, solarDeclination(80.0f));
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.z, b.z);
+  }
+  // The noon sun at 52.5 degrees north: 90 - 52.5 + declination.
+  EXPECT_NEAR(pitchYawOf(sunDirection(12.0f, 52.5f, solarDeclination(172.0f))).x, 60.94f, 0.05f);
+  EXPECT_NEAR(pitchYawOf(sunDirection(12.0f, 52.5f, solarDeclination(355.0f))).x, 14.07f, 0.05f);
+  // In June the sun rises north of east (render space: +Z north, -X east).
+  const glm::vec3 rise = sunDirection(scene::daylight(52.5f, 23.44f).sunrise, 52.5f, 23.44f);
+  EXPECT_NEAR(rise.y, 0.0f, 1e-3f);
+  EXPECT_GT(rise.z, 0.3f);
+  EXPECT_LT(rise.x, 0.0f);
+}
+
+TEST(Year, SunriseAndSunset) {
+  const scene::Daylight equinox = scene::daylight(52.5f, 0.0f);
+  EXPECT_NEAR(equinox.sunrise, 6.0f, 1e-4f);
+  EXPECT_NEAR(equinox.sunset, 18.0f, 1e-4f);
+  // 52.5 degrees north: 16.6 hours of day at midsummer, 7.4 at midwinter (the sun's centre, no refraction).
+  const scene::Daylight june = scene::daylight(52.5f, 23.44f), december = scene::daylight(52.5f, -23.44f);
+  EXPECT_NEAR(june.sunset - june.sunrise, 16.59f, 0.02f);
+  EXPECT_NEAR(december.sunset - december.sunrise, 7.41f, 0.02f);
+  EXPECT_NEAR(june.sunrise + june.sunset, 24.0f, 1e-4f);
+  // Past the polar circle: a day that never ends, and one that never comes.
+  EXPECT_TRUE(scene::daylight(80.0f, 23.44f).polarDay);
+  EXPECT_TRUE(scene::daylight(80.0f, -23.44f).polarNight);
+  EXPECT_FALSE(scene::daylight(60.0f, 23.44f).polarDay);
+}
+
+TEST(Year, SeasonsTurnTheMeadow) {
+  // The default day: spring's green, every flower in bloom, nothing else (today's picture).
+  const scene::Season spring = seasonOf(80.0f, 52.5f);
+  EXPECT_EQ(spring.straw, 0.0f);
+  EXPECT_EQ(spring.autumn, 0.0f);
+  EXPECT_EQ(spring.winter, 0.0f);
+  EXPECT_EQ(spring.bloom, 1.0f);
+  EXPECT_EQ(spring.flush, 0.0f);
+  EXPECT_GT(seasonOf(165.0f, 52.5f).flush, 0.9f);   // mid-June: the fullest flowering
+  EXPECT_GT(seasonOf(235.0f, 52.5f).straw, 0.9f);   // late August: straw
+  EXPECT_LT(seasonOf(235.0f, 52.5f).bloom, 0.2f);
+  EXPECT_GT(seasonOf(300.0f, 52.5f).autumn, 0.9f);  // late October: gold and brown
+  EXPECT_GT(seasonOf(10.0f, 52.5f).winter, 0.9f);   // January: dull brown
+  EXPECT_EQ(seasonOf(10.0f, 52.5f).bloom, 0.0f);
+  // South of the equator the seasons turn half a year later: January is summer there.
+  EXPECT_LT(seasonOf(10.0f, -35.0f).winter, 0.1f);
+  EXPECT_GT(seasonOf(10.0f + 182.0f, -35.0f).winter, 0.9f);
+  // Every weight within 0..1 all year.
+  for (int d = 1; d <= 365; ++d) {
+    const scene::Season s = seasonOf(static_cast<float>(d), 52.5f);
+    for (float w : {s.straw, s.autumn, s.winter, s.bloom, s.flush}) {
+      EXPECT_GE(w, 0.0f) << d;
+      EXPECT_LE(w, 1.0f) << d;
+    }
+  }
+}
+
+TEST(Year, DayOfYearIsASettingThatPlacesTheSun) {
+  grass::Settings s;
+  std::string why;
+  EXPECT_EQ(setSetting(s, "timeOfDay", "12", &why), SetResult::Applied);
+  EXPECT_EQ(setSetting(s, "dayOfYear", "172", &why), SetResult::Applied);
+  EXPECT_NEAR(s.lightPitch, 60.94f, 0.05f);
+  EXPECT_EQ(setSetting(s, "dayOfYear", "400", &why), SetResult::Clamped);
+  EXPECT_EQ(s.dayOfYear, 365);
+  EXPECT_EQ(setSetting(s, "dayOfYear", "spring", &why), SetResult::Invalid);
+  EXPECT_EQ(s.dayOfYear, 365);
+  EXPECT_EQ(setSetting(s, "fog", "-1", &why), SetResult::Clamped);
+  EXPECT_EQ(s.fog, 0.0f);
+}
