@@ -98,6 +98,9 @@ const MODES = {
   // The day's weather (scene/Sky.h): the clouds and the gusts off, and at their defaults.
   'weather=off': { cloudCover: 0, gustiness: 0 },
   'weather=on': { cloudCover: 0.35, gustiness: 0.6 },
+  // The height fog (shaders/fog.glsl): none, the default, against a misty day.
+  'fog=off': { fog: 0 },
+  'fog=on': { fog: 0.6 },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -116,9 +119,10 @@ const PASSES = [
 const FIXED = { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['scale=1', 'scale=0.5', 'scale=0.25'] };
 // The per-blade cache against placement per vertex, at 0, 250,000 and 1,000,000 blades.
 const CACHE = [0, 250000, 1000000].map((bladeCount) => ({ bladeCount, terrainSize: 100, shadows: true, modes: ['cache=off', 'cache=on'] }));
-// The sky: the default view (250,000 blades) with the clouds and gusts off and on, and (with
-// --baseline) against the earlier build's frame, whose sky was the analytic dome.
-const SKY = [{ bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['weather=off', 'weather=on'] }];
+// The sky: the default view (250,000 blades) with the clouds and gusts off and on, without fog and
+// with fog 0.6, and (with --baseline) against the earlier build's frame.
+const SKY = [{ bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['weather=off', 'weather=on'] },
+  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['fog=off', 'fog=on'] }];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.

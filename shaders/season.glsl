@@ -14,7 +14,7 @@ vec4 seasonTurn(float dry, float v, float w) {
   float turn = max(dry, uSeason.x * (0.3 + 0.7 * w));
   to = mix(to, mix(vec3(1.2, 0.66, 0.16), vec3(0.7, 0.32, 0.12), v), uSeason.y);
   turn = mix(turn, 0.55 + 0.45 * w, uSeason.y);
-  to = mix(to, vec3(0.5, 0.4, 0.27), uSeason.z);
+  to = mix(to, vec3(0.34, 0.27, 0.17), uSeason.z);
   turn = mix(turn, 0.8 + 0.2 * w, uSeason.z);
   return vec4(to, turn);
 }
