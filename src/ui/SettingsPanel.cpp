@@ -231,7 +231,7 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
         std::snprintf(t, sizeof t, "%02d:%02d", m / 60 % 24, m % 60);
         return std::string(t);
       };
-      ImGui::TextDisabled("Sunrise %s, sunset %s", hm(light.sunrise).c_str(), hm(light.sunset).c_str());
+      ImGui::TextDisabled("Sunrise %s, sunset %s (solar time)", hm(light.sunrise).c_str(), hm(light.sunset).c_str());
     }
     ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, grass::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
     s.daySpeed = std::clamp(s.daySpeed, 0.0f, grass::kMaxDaySpeed);
