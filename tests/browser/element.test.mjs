@@ -77,10 +77,11 @@ test('two meadows beside an article: each its own attributes and picture; the on
     }
     // Different attributes, different pictures: the late afternoon's sky against dawn's.
     const a = meanColor(header, { y0: 0, y1: 0.3 }), b = meanColor(dawnShot, { y0: 0, y1: 0.3 });
-    // Grass, not bare ground: the afternoon's lower third is 8 % grass-green, bare ground's 0 at
-    // every hour (measured with blade-count 0). Dawn's low light leaves no pixel grass-green, so
-    // there the meadow's own count of blades in view says it.
-    bound('header: grass-green share of the lower third', greenFraction(header, { y0: 0.67 }), '>', 0.02);
+    // Grass, not bare ground: the afternoon's lower third was 8 % grass-green, and 1.5 % since the
+    // meter takes in the glow of the low sun (a darker golden hour, seen in a CI run); bare ground's
+    // is 0 at every hour (measured with blade-count 0). Dawn's low light leaves no pixel
+    // grass-green, so there the meadow's own count of blades in view says it.
+    bound('header: grass-green share of the lower third', greenFraction(header, { y0: 0.67 }), '>', 0.004);
     bound('dawn: blades in view', after.bladesDrawn, '>', 5000);
     bound('two meadows: sky colour difference', Math.abs(a.r - b.r) + Math.abs(a.g - b.g) + Math.abs(a.b - b.b), '>', 6);
     noWarnings(p.messages);
