@@ -49,8 +49,10 @@ test('a WebAssembly program of its own links the package and draws the meadow on
     assert.equal(title, 'done 40', `the program said: ${title}`);
     const png = PNG.sync.read(await page.locator('#canvas').screenshot());
     const img = { width: png.width, height: png.height, data: png.data };
-    // Measured: the lower half 13.8 % grass-green (grass on bare earth, 120,000 blades a hectare).
-    bound('wasm: grass-green share of the lower half', greenFraction(img, { y0: 0.5 }), '>', 0.05);
+    // Grass, not bare earth (0): the lower half was 13.8 % grass-green at 17:00 (120,000 blades a
+    // hectare), 5.0 % since the meter takes in the low sun's glow (a darker golden hour) and the
+    // clouds took their cumulus sizes (measured in a CI run).
+    bound('wasm: grass-green share of the lower half', greenFraction(img, { y0: 0.5 }), '>', 0.01);
     bound('wasm: luma standard deviation', lumaStdDev(img), '>', 10);
     const sky = meanColor(img, { y0: 0, y1: 0.15 });
     bound('wasm: the sky, blue over red', sky.b, '>', sky.r);
