@@ -77,18 +77,21 @@ test('a scratch project imports it by name and its page shows two different mead
         const c = await m.capture();
         let s = '';
         for (let i = 0; i < c.data.length; i += 0x8000) s += String.fromCharCode.apply(null, c.data.subarray(i, i + 0x8000));
-        return { width: c.width, height: c.height, b64: btoa(s), tod: m.timeOfDay };
+        return { width: c.width, height: c.height, b64: btoa(s), tod: m.timeOfDay, blades: m.stats().bladesDrawn };
       }, id);
-      shots[id] = { width: r.width, height: r.height, data: Buffer.from(r.b64, 'base64'), tod: r.tod };
+      shots[id] = { width: r.width, height: r.height, data: Buffer.from(r.b64, 'base64'), tod: r.tod, blades: r.blades };
     }
     assert.equal(shots.noon.tod, 12);
     assert.equal(shots.evening.tod, 17);
     for (const [id, img] of Object.entries(shots)) {
       assert.equal(img.width, 320);
       bound(`package, ${id}: luma standard deviation (not blank)`, lumaStdDev(img), '>', 8);
-      // Grass, not bare ground (blade-count 0 leaves no pixel grass-green).
-      bound(`package, ${id}: grass-green share of the lower third`, greenFraction(img, { y0: 0.67 }), '>', 0.01);
+      bound(`package, ${id}: blades in view`, img.blades, '>', 5000);
     }
+    // Grass, not bare ground (blade-count 0 leaves no pixel grass-green) in the noon light; 17:00's
+    // golden light under half cover leaves few pixels that green (0.5 % in a CI run), so there the
+    // meadow's own count of blades in view says it.
+    bound('package, noon: grass-green share of the lower third', greenFraction(shots.noon, { y0: 0.67 }), '>', 0.01);
     // Different attributes, different pictures (noon under a clear sky, 17:00 under half cover).
     bound('package: share of pixels that differ between the two', differsFraction(shots.noon, shots.evening), '>', 0.2);
     assert.deepEqual(messages, []);

@@ -99,7 +99,9 @@ test('the cached panel looks like the panel drawn every frame, and is redrawn on
       const r0 = g.stats().uiRedraws, t0 = performance.now();
       await g.frames(8);
       const r1 = g.stats().uiRedraws, t1 = performance.now();
-      g.set({ lightPitch: 50 });
+      // A setting whose slider is in view at the top of the open panel (one scrolled out of view,
+      // as the sun's pitch now is at this size, draws nothing new).
+      g.set({ timeOfDay: 12 });
       await g.frames(1);
       return { during: r1 - r0, ms: t1 - t0, afterChange: g.stats().uiRedraws - r1 };
     });
