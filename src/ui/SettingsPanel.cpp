@@ -235,8 +235,6 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
     }
     ImGui::SliderFloat("Day speed", &s.daySpeed, 0.0f, grass::kMaxDaySpeed, "%.2f h/min", ImGuiSliderFlags_Logarithmic);
     s.daySpeed = std::clamp(s.daySpeed, 0.0f, grass::kMaxDaySpeed);
-    ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
-    ImGui::SliderFloat("Fog", &s.fog, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Pitch", &s.lightPitch, -90.0f, 90.0f, "%.1f deg");
     note("Pitch");
     ImGui::SliderFloat("Yaw", &s.lightYaw, -180.0f, 180.0f, "%.1f deg");
@@ -251,6 +249,10 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
     }
     ImGui::SliderFloat("Ambient occlusion", &s.ambientOcclusion, 0.0f, 1.0f, "%.2f");
     ImGui::ColorEdit3("Sky colour", &s.skyColor.x);
+  }
+  if (ImGui::CollapsingHeader("Weather", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Fog", &s.fog, 0.0f, 1.0f, "%.2f");
   }
   if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
     int blades = static_cast<int>(s.bladeCount);

@@ -183,7 +183,7 @@ async function tap(p, x, y) {
   await frames(p.page, 3);
 }
 
-test('the panel starts folded; a tap opens it, a slider drags by touch and is stored at once, a tap folds it', async () => {
+test('the panel starts folded; a tap opens it, a slider drags by touch and is stored at once, a tap folds it', async (t) => {
   const p = await openPage(env.browser, env.server.url + QUERY, { ...PHONE, ...OPEN });
   try {
     const { page } = p;
@@ -208,6 +208,7 @@ test('the panel starts folded; a tap opens it, a slider drags by touch and is st
     const pitch = item(l, 'Pitch');
     assert.ok(pitch, JSON.stringify(pitch));
     bound('pitch slider height (CSS px)', pitch.h, '>=', 30, JSON.stringify(pitch));
+    t.diagnostic(`pitch slider at ${JSON.stringify(pitch)}, viewport ${JSON.stringify(await page.evaluate(() => [innerWidth, innerHeight]))}`);
     // The toolbar gives way to the open panel on a phone held upright, and nothing of the page's
     // overlays lies over it (the controls card, not yet dismissed on the emulated phone, included).
     assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('toolbar')).display), 'none');
