@@ -94,6 +94,7 @@ add_library(grass_library STATIC
   src/scene/Clumps.cpp
   src/scene/Sky.cpp
   src/scene/WeatherNoise.cpp
+  src/scene/Weather.cpp
   src/gfx/VertexFormat.cpp
   src/gfx/MipChain.cpp
   src/gfx/Gl.cpp
@@ -112,6 +113,7 @@ add_library(grass_library STATIC
   src/render/BladeCache.cpp
   src/render/ShadowPass.cpp
   src/render/TrailPass.cpp
+  src/render/RainPass.cpp
   src/render/GBufferPass.cpp
   src/render/AtmospherePass.cpp
   src/render/LightingPass.cpp
@@ -212,6 +214,7 @@ else()
     add_executable(unit_tests
       tests/unit/SettingsTest.cpp
       tests/unit/SkyTest.cpp
+      tests/unit/RainTest.cpp
       tests/unit/TerrainTest.cpp
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp

@@ -11,6 +11,7 @@
 // FXAA smooths and TAA averages.
 #include "common.glsl"
 #include "gbuffer_out.glsl"
+#include "season.glsl"
 
 in vec4 vSurface;             // uv, across, half width (grass.vert)
 in vec4 vUpOcclusion;
@@ -59,6 +60,8 @@ void main() {
   vec3 rounded = face * cos(turn) + normalize(vSide) * sin(turn);
   vec3 n = normalize(normalize(vUp) + 0.5 * rounded);
   float rough = mix(m.r, 0.65, vHead.a);
+  colour *= mix(1.0, kWetDarkGrass, uWet);
+  rough *= mix(1.0, kWetRough, uWet);
   outAlbedo = vec4(encodeAlbedo(colour), 1.0);
   outNormal = encodeNormal(n, 1.0);
   outMaterial = vec4(rough, m.g * vOcclusion, m.b * (1.0 - 0.5 * vHead.a), 1.0);

@@ -321,7 +321,10 @@ void main() {
   vec3 side = vec3(cos(b.rotation), 0.0, -sin(b.rotation));
 
   // Total bend: the blade's lean plus the wind and the walker's push.
-  vec2 bend = b.lean + windBend(root.xz, variation) + trampleBend(root.xz);
+  // Wet, the blade is heavier: it hangs further over along its lean and sways less.
+  float leanLength = length(b.lean);
+  vec2 bend = b.lean + (b.lean / max(leanLength, 1e-4)) * (0.35 * uWet) + windBend(root.xz, variation) * (1.0 - 0.3 * uWet) +
+              trampleBend(root.xz);
   float phi = clamp(length(bend), 1e-4, 1.5);
   vec2 dir = bend / max(length(bend), 1e-4);
 

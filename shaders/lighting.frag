@@ -26,6 +26,7 @@ uniform mat4 uInvViewProj;
 uniform vec3 uLightColor;      // the light's radiance at the ground, exposed
 uniform float uAmbient;        // the ambientOcclusion setting: strength of the indirect light
 uniform bool uShadows;
+uniform float uWet;            // the meadow's wetness (scene::wetnessAfter): wet blades shine more
 
 #ifdef POINT_LIGHT
 uniform samplerCubeShadow uShadowCube;
@@ -73,7 +74,7 @@ float cloudShadow(vec3 world, vec3 L) {
 #endif
   if (uCloudCover <= 0.0) return 1.0;
   vec3 q = world + L * ((uCloudHeight - world.y) / max(L.y, 0.08));
-  return 1.0 - 0.8 * cloudDensity(q.xz, false);
+  return 1.0 - uCloudBlock * cloudDensity(q.xz, false);
 }
 
 #ifndef POINT_LIGHT
@@ -234,7 +235,8 @@ void main() {
   cookTorranceParts(N, V, L, albedo, roughness, radiance, diffuse, specular);
   // Grass (no indirect specular): its sheen is spread over many thin, tilted blades, so a highlight
   // stays dim and never blows out.
-  if (noIndirectSpecular) specular = min(specular * 0.45, radiance * 0.1);
+  // Wet, the film of water on each blade gives a sharper, brighter glint.
+  if (noIndirectSpecular) specular = min(specular * (0.45 + 0.3 * uWet), radiance * (0.1 + 0.12 * uWet));
   vec3 direct = diffuse + specular;
   // Thin leaves let light through: seen against the light, lit blades glow in the colour of the leaf.
   float back = clamp(dot(-V, L), 0.0, 1.0);

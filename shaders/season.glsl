@@ -1,8 +1,13 @@
-// The meadow through the year (scene::seasonOf, docs/WEATHER.md): what a leaf turns to and how far.
+// The meadow through the year (scene::seasonOf, docs/WEATHER.md): what a leaf turns to and how far;
+// and how wet it is after rain.
 // Shared by grass.vert (each blade, with its own variations) and terrain.frag (the far meadow, as
 // an average blade). At the default day every weight is 0 and bloom 1: spring's green, as ever.
 uniform vec4 uSeason;  // straw (late summer), autumn (gold, brown), winter (dull brown), bloom (0..1)
 uniform float uFlush;  // 0..1: early summer's fullest flowering
+uniform float uWet;    // 0..1: the meadow's wetness after rain (scene::wetnessAfter)
+
+// Wet leaves and soil: darker (the film of water lets less light scatter back out) and glossier.
+const float kWetDarkGrass = 0.72, kWetDarkSoil = 0.55, kWetRough = 0.45;
 
 const vec3 kStraw = vec3(1.0, 0.78, 0.3);  // dry grass: the leaf's own light and shade in straw
 

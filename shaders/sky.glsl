@@ -28,6 +28,8 @@ uniform float uCloudCover;     // 0..1
 uniform vec2 uCloudOffset;     // the cloud map's place (scene::mapOffset)
 uniform vec3 uCloudLight;      // sunlight and moonlight at the cloud layer, exposed
 uniform float uCloudHeight;    // the layer's height in render space (metres)
+uniform vec4 uOvercast;        // the rain's overcast (scene::Overcast): the grey sky's zenith radiance, exposed; how far it has closed (0..1)
+uniform float uCloudBlock;     // how much of the direct light a cloud stops
 
 const float kCloudMetres = 9000.0;  // scene::kCloudMetres
 const float kCloudMapLow = 0.11, kCloudMapRange = 1.22;  // scene::cloudMap's encoding
@@ -39,12 +41,18 @@ float phaseHG(float cosTheta, float g) {
   return (1.0 - g2) / (4.0 * PI * x * sqrt(x));
 }
 
+// The overcast sky's radiance at elevation sin h = `up` (as the CIE overcast sky, brighter towards
+// the zenith, but with the rain's haze only halving it at the horizon); below it, the horizon's.
+vec3 overcastSky(float up) { return uOvercast.rgb * (0.5 + 0.5 * max(up, 0.0)); }
+
 vec3 skyAmbient() {
 #ifdef SKY_AMBIENT_VARYING
-  return decodeLut(vSkyAmbient);
+  vec3 clear = decodeLut(vSkyAmbient);
 #else
-  return decodeLut(texelFetch(uSkyAmbient, ivec2(0), 0).rgb);
+  vec3 clear = decodeLut(texelFetch(uSkyAmbient, ivec2(0), 0).rgb);
 #endif
+  // Under that sky a level surface gets E = pi Lz (1/2 + 1/3): its ambient (E / pi) is 5/6 Lz.
+  return mix(clear, uOvercast.rgb * (5.0 / 6.0), uOvercast.a);
 }
 
 // The cosine of the angle along the ground between the horizontal direction `h` and the sun.
@@ -57,13 +65,15 @@ float azimuthCosTo(vec2 h) {
 // ground hides the air beyond (the endless terrain, or past the report's field the haze): the
 // horizon's colour in that direction.
 vec3 skyDome(vec3 dir) {
-  return decodeLut(texture(uSkyView, skyViewUv(dir.y, azimuthCosTo(dir.xz))).rgb);
+  vec3 clear = decodeLut(texture(uSkyView, skyViewUv(dir.y, azimuthCosTo(dir.xz))).rgb);
+  return mix(clear, overcastSky(dir.y), uOvercast.a);
 }
 
 // The sky just above the horizon (3 % up) towards the horizontal direction `h`: the light of a
 // long path through the air near the ground, which the aerial perspective of far hills takes on.
 vec3 skyHorizon(vec2 h) {
-  return decodeLut(texture(uSkyView, skyViewUv(0.03, azimuthCosTo(h))).rgb);
+  vec3 clear = decodeLut(texture(uSkyView, skyViewUv(0.03, azimuthCosTo(h))).rgb);
+  return mix(clear, overcastSky(0.03), uOvercast.a);
 }
 
 // The cloud layer's density at a point of the layer (render-space x, z), thresholded so that a share
@@ -90,6 +100,8 @@ vec3 withClouds(vec3 dir, vec3 behind) {
   // Lit by the sun through the air: a bright forward-scattering rim around the sun, thicker parts
   // darker underneath; the sky lights them from all round.
   vec3 lit = uCloudLight * (0.11 + 0.9 * phaseHG(mu, 0.5)) * (1.0 - 0.5 * d) + skyAmbient() * (1.4 - 0.6 * d);
+  // A rain deck: thick grey cloud lit through itself, darker where it is thickest.
+  lit = mix(lit, uOvercast.rgb * (1.12 - 0.45 * d), uOvercast.a);
   vec3 cloud = mix(lit, behind, smoothstep(6000.0, 30000.0, t) * 0.6);
   return mix(behind, cloud, alpha);
 }
@@ -127,11 +139,13 @@ vec3 skyRadiance(vec3 dir) {
   vec3 sky = skyDome(dir);
   // The discs (about half a degree across) with soft rims; the moon's shows its round limb.
   float mu = dot(dir, uSunDir);
-  sky += uSunDisc * smoothstep(0.99993, 0.99997, mu) * step(-0.02, uSunDir.y);
+  // (An overcast hides them, the horizon's band too.)
+  float open = 1.0 - uOvercast.a;
+  sky += uSunDisc * (smoothstep(0.99993, 0.99997, mu) * step(-0.02, uSunDir.y) * open);
   float muMoon = dot(dir, uMoonDir);
-  sky += uMoonDisc * smoothstep(0.99993, 0.99996, muMoon) * step(-0.02, uMoonDir.y);
+  sky += uMoonDisc * (smoothstep(0.99993, 0.99996, muMoon) * step(-0.02, uMoonDir.y) * open);
 #ifdef SKY_STARS
-  sky += stars(dir, sky);
+  sky += stars(dir, sky) * open;
 #endif
 #ifdef SKY_CLOUDS
   return withClouds(dir, sky);

@@ -100,6 +100,10 @@ void main() {
   ao *= 1.0 - 0.3 * uGrassTint * (1.0 - canopy) * (1.0 - far);
 #endif
 
+  // Wet after rain (season.glsl): the meadow's ground as its blades, bare soil darker still.
+  albedo *= mix(1.0, mix(kWetDarkSoil, kWetDarkGrass, max(far, canopy)), uWet);
+  rough *= mix(1.0, kWetRough, uWet);
+
   outAlbedo = vec4(encodeAlbedo(albedo), 1.0);
   // The meadow's ground is grass seen from afar: like the blades it takes no indirect specular and
   // only a capped sheen (lighting.frag), so it never glares towards a low sun.

@@ -23,6 +23,7 @@ export const SETTINGS = Object.freeze({
   gustiness: ['number', 'number', '0 to 1'],
   cloudCover: ['number', 'number', '0 (clear) to 1 (overcast)'],
   fog: ['number', 'number', 'height fog in the valleys, 0 (none) to 1'],
+  rain: ['number', 'number', 'rain, 0 (dry) to 1 (a downpour): the sky closes over and the meadow gets wet'],
   seed: ['number', 'number', 'the hills\' and the meadow\'s random seed'],
   lightType: ['string', "'sun' | 'point'", 'the light: the sun, or a point light'],
   pointLightPosition: ['string', 'string', '"x,y,z": metres on the field, y above the ground'],

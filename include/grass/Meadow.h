@@ -143,6 +143,10 @@ class Meadow {
   void removeMesh(MeshId id);
 
   const Stats& stats() const;
+  // How wet the meadow is (0 dry .. 1 soaked): it follows settings().rain on the clock render() is
+  // given, wet within half a minute of a downpour, dry a few minutes after it stops (docs/WEATHER.md).
+  // The first frame, and a clock set back, start it where the rain then is (dry without rain).
+  float wetness() const;
   // The GL renderer's name (GL_RENDERER), once created.
   const std::string& rendererName() const;
   // The largest framebuffer side the context renders (min of its texture, renderbuffer and

@@ -54,6 +54,7 @@ struct Settings {
   float cloudCover = 0.35f;                      // 0..1: the share of the sky the cloud layer covers
   float gustiness = 0.6f;                        // 0..1: how much the wind comes in travelling gusts
   float fog = 0.0f;                              // 0..1: height fog pooling in the valleys (0: none)
+  float rain = 0.0f;                             // 0..1: rain (the sky closes over, streaks fall, the meadow gets wet)
   // Scale.
   float terrainSize = 100.0f;                    // side of the square field, metres
   bool reference = false;                        // draw like the report (per-blade buffer, no culling/LOD)

@@ -23,6 +23,7 @@
 #include "scene/Sky.h"
 #include "scene/Terrain.h"
 #include "scene/Trail.h"
+#include "scene/Weather.h"
 #include "scene/WorldOrigin.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -129,6 +130,9 @@ class Meadow::Impl {
   std::optional<double> lastClock;
   double lastWall = -1.0;
   float time = 0.0f;
+  // The meadow's wetness (scene::wetnessAfter), following the rain on the caller's clock; below 0
+  // until the first frame, which starts it where the rain it opens with has taken it.
+  float wetness = -1.0f;
   std::uint64_t frameIndex = 0;
   scene::AutoScale autoScale;
   bool autoScaleOn = false;
@@ -364,6 +368,11 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   m.lastWall = wall;
   const double clock = std::isfinite(seconds) ? seconds : 0.0;
   const float dt = m.lastClock ? static_cast<float>(std::clamp(clock - *m.lastClock, 0.0, static_cast<double>(scene::kTrailMaxDt))) : 0.0f;
+  // The wetness follows the clock's whole step (drying takes minutes; a caller may jump the clock
+  // ahead). The first frame, or a clock set back (a caller starting its clock over), starts it where
+  // the rain now takes it: the meadow cannot know the weather before.
+  if (m.wetness < 0.0f || !m.lastClock || clock < *m.lastClock) m.wetness = scene::wetnessFor(m.settings.rain);
+  else m.wetness = scene::wetnessAfter(m.wetness, m.settings.rain, std::max(clock - *m.lastClock, 0.0));
   m.lastClock = clock;
   m.time = static_cast<float>(clock);
 
@@ -388,6 +397,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   render::FrameContext ctx{m.settings, camera, *m.terrain, m.layout, tiles, m.clipmap, m.origin,
                            scene::makeLight(m.settings, *m.terrain, m.origin), {}, {}, {}, sw, sh, m.time, {}};
   ctx.dt = dt;
+  ctx.wetness = m.wetness;
   ctx.stamps = m.stamps(world.eye);
   ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
   // The view in render space: the caller's (double) view with the origin moved into it.
@@ -457,6 +467,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
 }
 
 const Stats& Meadow::stats() const { return impl_->stats; }
+float Meadow::wetness() const { return std::max(impl_->wetness, 0.0f); }
 const std::string& Meadow::rendererName() const { return impl_->renderer.rendererName(); }
 int Meadow::maxFramebufferSize() const { return impl_->renderer.maxFramebufferSize(); }
 const std::string& Meadow::error() const {
@@ -513,7 +524,9 @@ std::string Meadow::skyJson() const {
   return "{\"timeOfDay\":" + num(m.settings.timeOfDay) + ",\"sunPitch\":" + num(sun.x) + ",\"sunYaw\":" + num(sun.y) +
          ",\"exposure\":" + num(sky.exposure) + ",\"illuminance\":" + num(sky.illuminance) +
          ",\"moonLights\":" + (sky.moonLights ? "true" : "false") + ",\"airLuts\":" + std::to_string(counts.air) +
-         ",\"skyLuts\":" + std::to_string(counts.sky) + "}";
+         ",\"skyLuts\":" + std::to_string(counts.sky) + ",\"cloudCover\":" + num(scene::cloudCoverOf(m.settings)) +
+         ",\"overcast\":" + num(scene::overcastOf(m.settings.rain)) + ",\"wetness\":" + num(wetness()) +
+         ",\"rainDrops\":" + std::to_string(m.renderer.rain().dropsDrawn()) + "}";
 }
 
 std::string Meadow::statsJson() const {

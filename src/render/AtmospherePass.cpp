@@ -1,6 +1,7 @@
 #include "render/AtmospherePass.h"
 
 #include "scene/Sky.h"
+#include "scene/Weather.h"
 #include "scene/WeatherNoise.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -200,14 +201,19 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   const float phi = glm::radians(s.latitude);
   const glm::vec3 pole(0.0f, std::sin(phi), std::cos(phi));
   p.set("uStarTurn", glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(15.0f * s.timeOfDay), pole)));
-  p.set("uCloudCover", s.cloudCover);
+  const scene::Overcast overcast = scene::overcastFor(s, sky);
+  p.set("uCloudCover", overcast.cover);
+  p.set("uCloudBlock", overcast.block);
+  p.set("uOvercast", glm::vec4(overcast.zenith, overcast.amount));
   p.set("uCloudOffset", scene::mapOffset(ctx.origin, s, ctx.time, scene::kCloudMetres, scene::kCloudDrift));
   p.set("uCloudLight", (sky.sunClouds + sky.moonClouds) * sky.exposure);
   p.set("uCloudHeight", scene::kCloudHeight - static_cast<float>(ctx.origin.y));
   // The height fog (fog.glsl): the mist's and the haze's densities at the base, and the base.
   const float fog = std::clamp(s.fog, 0.0f, 1.0f);
-  p.set("uFog", glm::vec3(scene::kFogDensity * fog, scene::kFogHaze * fog, scene::kFogBase - static_cast<float>(ctx.origin.y)));
-  p.set("uFogLight", ctx.light.radiance);
+  // Rain thickens the haze; under its overcast the light's glow through the fog goes.
+  const float haze = scene::kFogHaze * fog + scene::kRainHaze * std::clamp(s.rain, 0.0f, 1.0f);
+  p.set("uFog", glm::vec3(scene::kFogDensity * fog, haze, scene::kFogBase - static_cast<float>(ctx.origin.y)));
+  p.set("uFogLight", ctx.light.radiance * (1.0f - overcast.block * overcast.amount));
   p.set("uFogLightDir", ctx.light.direction);
 }
 

@@ -64,6 +64,7 @@ struct FrameContext {
   std::vector<TrailStamp> stamps{};  // what tramples the grass this frame (at most TrailPass::kMaxStamps are drawn)
   const Meshes* meshes = nullptr;  // the embedding program's meshes (render/Meshes.h), drawn by the shadow and G-buffer passes
   scene::ScreenDensity screenDensity{};  // what the screen can show: caps on the drawn blade density
+  float wetness = 0.0f;           // the meadow's wetness after rain (scene::wetnessAfter), 0..1
 
   bool reference() const { return settings.reference; }
 };

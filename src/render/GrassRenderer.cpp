@@ -142,14 +142,14 @@ void GrassRenderer::dropReferenceBlades() {
   referenceBlades_ = 0;
 }
 
-namespace {
-// The season (scene::seasonOf; shaders/season.glsl), for the blades and the far meadow alike.
-void setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) {
+// The season (scene::seasonOf; shaders/season.glsl) and the wetness, for the blades and the far
+// meadow alike.
+void GrassRenderer::setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) const {
   const scene::Season season = scene::seasonOf(static_cast<float>(s.dayOfYear), s.latitude);
   p.set("uSeason", glm::vec4(season.straw, season.autumn, season.winter, season.bloom));
   p.set("uFlush", season.flush);
+  p.set("uWet", wet_);
 }
-}  // namespace
 
 void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scene::Settings& s,
                                      const glm::dvec3& origin) const {

@@ -58,6 +58,8 @@ class GrassRenderer {
     trail_ = trail;
     trailOrigin_ = origin;
   }
+  // The meadow's wetness this frame (scene::wetnessAfter), for the blades and the far meadow.
+  void setWetness(float wet) { wet_ = wet; }
   // Optimized-mode uniforms that stay for the frame (seed, camera, density); the heights come from
   // ClipmapTerrain::bind.
   void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::ScreenDensity& screen) const;
@@ -102,6 +104,9 @@ class GrassRenderer {
   std::size_t referenceBlades_ = 0;
   const gfx::Texture* trail_ = nullptr;
   glm::vec2 trailOrigin_{0.0f};
+  float wet_ = 0.0f;
+  // The season (scene::seasonOf) and the wetness (shaders/season.glsl).
+  void setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) const;
   std::string error_;
 };
 

@@ -1,6 +1,7 @@
 #include "render/LightingPass.h"
 
 #include "scene/Sky.h"
+#include "scene/Weather.h"
 
 #include <algorithm>
 
@@ -48,9 +49,9 @@ void LightingPass::release() {
 }
 
 int LightingPass::skyVariant(const scene::Settings& s) {
-  int v = s.cloudCover > 0.0f ? kClouds : 0;
+  int v = scene::cloudCoverOf(s) > 0.0f ? kClouds : 0;
   if (AtmospherePass::starsShow(s, scene::skyLight(s))) v |= kStars;
-  if (s.fog > 0.0f) v |= kFog;
+  if (s.fog > 0.0f || s.rain > 0.0f) v |= kFog;  // rain thickens the haze (scene::kRainHaze)
   return v;
 }
 
@@ -104,6 +105,7 @@ void LightingPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Shado
   atmosphere.setSkyUniforms(p, ctx);
   p.set("uAmbient", ctx.settings.ambientOcclusion);
   p.set("uShadows", ctx.settings.shadows ? 1 : 0);
+  p.set("uWet", ctx.wetness);
   if (point) {
     p.set("uLightPos", ctx.light.position);
     p.set("uLightFar", ctx.light.range);

@@ -24,7 +24,7 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals and the atmosphere's LUTs fall back to RGBA8\n");
 
   if (!atmosphere_.create(floatNormals_, error) || !trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
-      !lighting_.create(floatNormals_, error) || !post_.create(error))
+      !lighting_.create(floatNormals_, error) || !rain_.create(error) || !post_.create(error))
     return false;
   prepare(first);
   terrain_.createMaterials();
@@ -41,6 +41,7 @@ void Renderer::release() {
   shadow_.release();
   gbufferPass_.release();
   lighting_.release();
+  rain_.release();
   post_.release();
   gbuffer_.release();
   terrain_.release();
@@ -92,6 +93,7 @@ gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
   shadow_.listPrograms(s, programs);
   gbufferPass_.listPrograms(s, programs);
   lighting_.listPrograms(s, programs);
+  rain_.listPrograms(s, programs);
   post_.listPrograms(s, programs);
   if (meshes_) meshes_->listPrograms(s.lightType == scene::LightType::Point, programs);
   return programs;
@@ -124,6 +126,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   atmosphere_.render(ctx);
   trail_.render(ctx);
   grass_.setTrail(trail_.current(), trail_.origin());
+  grass_.setWetness(ctx.wetness);
 
   // 1. The blade cache: tiles coming into reach get their blades' placement and look computed once.
   grass_.cache().update(ctx, [&](const gfx::Program& p) {
@@ -152,6 +155,8 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   // 4. Deferred lighting into the scene target.
   timer_.begin(kPassLighting);
   lighting_.render(ctx, gbuffer_, shadow_.map(), atmosphere_, post_.sceneTarget(), ctx.width, ctx.height);
+  // The rain's streaks over the lit scene, hidden by what stands in front of them.
+  rain_.render(ctx, gbuffer_, atmosphere_, post_.sceneTarget(), ctx.width, ctx.height);
   timer_.end(kPassLighting);
 
   // 5. Anti-aliasing, then the present into the default framebuffer at the output size.

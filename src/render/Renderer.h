@@ -35,6 +35,7 @@
 #include "render/LightingPass.h"
 #include "render/PostPass.h"
 #include "render/ShadowPass.h"
+#include "render/RainPass.h"
 #include "render/TrailPass.h"
 #include "render/TerrainMesh.h"
 
@@ -91,6 +92,7 @@ class Renderer {
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
   const AtmospherePass& atmosphere() const { return atmosphere_; }
+  const RainPass& rain() const { return rain_; }
   // How many times the sun's kept terrain shadow map was drawn (ShadowPass.h).
   std::uint64_t shadowTerrainRenders() const { return shadow_.terrainRenders(); }
   bool floatNormals() const { return floatNormals_; }
@@ -117,6 +119,7 @@ class Renderer {
   ShadowPass shadow_;
   GBufferPass gbufferPass_;
   LightingPass lighting_;
+  RainPass rain_;
   PostPass post_;
   gfx::GpuTimer timer_;
   const Meshes* meshes_ = nullptr;

@@ -33,7 +33,7 @@ bool Settings::operator==(const Settings& o) const {
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
          contactShadows == o.contactShadows && legacyPasses == o.legacyPasses && timeOfDay == o.timeOfDay &&
          latitude == o.latitude && dayOfYear == o.dayOfYear && daySpeed == o.daySpeed && cloudCover == o.cloudCover &&
-         gustiness == o.gustiness && fog == o.fog;
+         gustiness == o.gustiness && fog == o.fog && rain == o.rain;
 }
 
 namespace {
@@ -192,6 +192,7 @@ const std::vector<Field>& fields() {
       floatField("gustiness", &Settings::gustiness, 0.0, 1.0),
       floatField("cloudCover", &Settings::cloudCover, 0.0, 1.0),
       floatField("fog", &Settings::fog, 0.0, 1.0),
+      floatField("rain", &Settings::rain, 0.0, 1.0),
       intField("seed", &Settings::seed, 0, kMaxSeed),
       {"lightType",
        [](Settings& s, const std::string& v, std::string& why) {

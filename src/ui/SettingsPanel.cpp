@@ -253,6 +253,7 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
   if (ImGui::CollapsingHeader("Weather", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Fog", &s.fog, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Rain", &s.rain, 0.0f, 1.0f, "%.2f");
   }
   if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
     int blades = static_cast<int>(s.bladeCount);

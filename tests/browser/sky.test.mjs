@@ -1,7 +1,8 @@
 // The sky and the day (scene/Sky.h, render/AtmospherePass.h), told on pixels: a blue zenith darker
 // than the horizon at noon, a low sun that warms the grass, every hour readable, stars at midnight,
 // stars that come out with the dusk, clouds that change the sky and sweep their shadows over the
-// hills, fog in the valleys, the year's sun and seasons, gusts that roll through the far
+// hills, fog in the valleys, rain (a grey sky, streaks that fall with the wind, a wet meadow that
+// dries), the year's sun and seasons, gusts that roll through the far
 // meadow, far hills lighter and bluer than near ones, skyColor tinting the zenith, and the LUTs
 // redrawn only when the sun moves.
 import { test, before, after } from 'node:test';
@@ -25,8 +26,8 @@ after(async () => {
 });
 
 // Everything a test here changes, at its default: each shot starts from the same state.
-const DEFAULTS = { timeOfDay: 10, latitude: 52.5, dayOfYear: 80, cloudCover: 0.35, fog: 0, gustiness: 0.6, windSpeed: 3,
-  skyColor: '#73a3e6', bladeCount: 250000, daySpeed: 0 };
+const DEFAULTS = { timeOfDay: 10, latitude: 52.5, dayOfYear: 80, cloudCover: 0.35, fog: 0, rain: 0, gustiness: 0.6, windSpeed: 3,
+  windDirection: 30, skyColor: '#73a3e6', bladeCount: 250000, daySpeed: 0 };
 const UP = { ...GOLDEN.camera, pitch: 89 };      // the zenith fills the frame
 const LEVEL = { ...GOLDEN.camera, pitch: 0 };    // the horizon across the middle
 
@@ -255,6 +256,83 @@ test('fog lowers the far hills\' contrast and leaves the near grass readable', a
   // Measured in Chromium: 0.62 and 0.96 (no fog: 1 and 1).
   bound('fog 0.7: far hills\' contrast with the sky, against none', far, '<', 0.8, detail);
   bound('fog 0.7: near grass\'s contrast, against none', near, '>', 0.8, detail);
+});
+
+// The streaks' lean on screen from a picture of their change (two frames 0.1 s apart, where only
+// the drops moved): the structure tensor of its gradients over `region` gives the dominant
+// gradient's angle (image y down), and a streak runs across its gradient, so the streak leans that
+// many degrees from the vertical: 0 for a drop falling straight, positive for one drifting to the
+// right as it falls. With the tensor's coherence (0: no direction at all, 1: one).
+function streakSlant(a, b, { x0, y0, x1, y1 }) {
+  const w = a.width, X0 = Math.floor(x0 * w), X1 = Math.ceil(x1 * w), Y0 = Math.floor(y0 * a.height), Y1 = Math.ceil(y1 * a.height);
+  const d = (x, y) => { const i = (y * w + x) * 4; return luma([a.data[i], a.data[i + 1], a.data[i + 2]]) - luma([b.data[i], b.data[i + 1], b.data[i + 2]]); };
+  let xx = 0, yy = 0, xy = 0;
+  for (let y = Y0 + 1; y < Y1 - 1; ++y)
+    for (let x = X0 + 1; x < X1 - 1; ++x) {
+      const gx = (d(x + 1, y) - d(x - 1, y)) / 2, gy = (d(x, y + 1) - d(x, y - 1)) / 2;
+      xx += gx * gx; yy += gy * gy; xy += gx * gy;
+    }
+  const angle = -0.5 * Math.atan2(2 * xy, xx - yy) * 180 / Math.PI;
+  const coherence = Math.sqrt((xx - yy) ** 2 + 4 * xy * xy) / Math.max(xx + yy, 1e-9);
+  return { angle, coherence };
+}
+
+test('rain greys the sky, falls with the wind, darkens the meadow, and the meadow dries after it', async () => {
+  // No wind (the blades held still) and no clouds: between two frames 0.1 s apart only the rain
+  // moves. A minute of rain soaks the meadow (the clock frozen and stepped: the wetness follows it).
+  const still = { cloudCover: 0, gustiness: 0, windSpeed: 0 };
+  const t0 = GOLDEN.time, wetAt = GOLDEN.time + 60;
+  const dry = await shot({ ...still, rain: 0 });
+  const wetness = async () => (await stats()).sky.wetness;
+  const dryWetness = await wetness();
+  const raining = await shot({ ...still, rain: 1 }, { time: wetAt });
+  const rainSky = await stats();
+  const moved = await shot({ ...still, rain: 1 }, { time: wetAt + 0.1 });
+  const calm = await shot({ ...still, rain: 0 }, { time: t0 + 0.1 });
+  const SKY = { x0: 0, y0: 0, x1: 1, y1: 0.3 };
+  const saturation = (c) => (Math.max(...c) - Math.min(...c)) / Math.max(...c);
+  const drySky = meanColor(dry, SKY), greySky = meanColor(raining, SKY);
+  bound('rain: the dry sky\'s saturation (blue)', saturation(drySky), '>', 0.25, `rgb ${drySky.map((v) => v.toFixed(0))}`);
+  bound('rain 1: the sky\'s saturation (grey)', saturation(greySky), '<', 0.1, `rgb ${greySky.map((v) => v.toFixed(0))}`);
+  bound('rain 1: the sky closed over (overcast)', rainSky.sky.overcast, '==', 1);
+  bound('rain 1: drops drawn', rainSky.sky.rainDrops, '>', 1000);
+  bound('no rain: the meadow\'s wetness', dryWetness, '==', 0);
+  bound('rain 1: the meadow\'s wetness after a minute', rainSky.sky.wetness, '>', 0.95);
+  // The near meadow darker, wet and under the grey sky (no wind: the same blades).
+  const near = luma(meanColor(raining, NEAR)) / luma(meanColor(dry, NEAR));
+  bound('rain 1: the near meadow\'s luma, against dry', near, '<', 0.85);
+  bound('rain 1: the near meadow\'s luma, against dry (readable)', near, '>', 0.3);
+  // The drops move: 0.1 s later many pixels changed; without rain none did (nothing else moves).
+  const WHOLE = { x0: 0, y0: 0, x1: 1, y1: 1 };
+  bound('rain 1: share of the picture changed within 0.1 s', changedShare(raining, moved, WHOLE, 2), '>', 0.005);
+  bound('no rain, no wind: share of the picture changed within 0.1 s', changedShare(dry, calm, WHOLE, 2), '==', 0);
+  // With a wind across the view the streaks lean with it: a wind of 6 m/s to the camera's right
+  // leans them atan(6 / 6.5) = 43 degrees to the right, one to its left as far to the left; without
+  // wind they fall straight. Measured in Chromium: 44.4, -44.7 and 0.1.
+  const slant = async (windDirection, windSpeed) => {
+    const s = { ...still, rain: 1, windSpeed, windDirection };
+    const a = await shot(s, { time: wetAt }), b = await shot(s, { time: wetAt + 0.1 });
+    return streakSlant(a, b, SKY);
+  };
+  const right = await slant(GOLDEN.camera.yaw + 90, 6), left = await slant(GOLDEN.camera.yaw - 90, 6), none = await slant(0, 0);
+  const detail = `right ${right.angle.toFixed(1)} (coherence ${right.coherence.toFixed(2)}), left ${left.angle.toFixed(1)} (${left.coherence.toFixed(2)}), calm ${none.angle.toFixed(1)} (${none.coherence.toFixed(2)})`;
+  bound('rain in a wind to the right: the streaks\' lean (degrees)', right.angle, '>', 20, detail);
+  bound('rain in a wind to the left: the streaks\' lean (degrees)', left.angle, '<', -20, detail);
+  bound('rain without wind: the streaks\' lean (degrees, off vertical)', Math.abs(none.angle), '<', 8, detail);
+  // After the rain the meadow dries over minutes: a minute after it stopped it is still darker than
+  // dry, five minutes after it is back to within 3 % (the sky clear again).
+  await shot({ ...still, rain: 1 }, { time: wetAt });
+  const after1 = await shot({ ...still, rain: 0 }, { time: wetAt + 60 });
+  const wet1 = await wetness();
+  const after5 = await shot({ ...still, rain: 0 }, { time: wetAt + 300 });
+  const wet5 = await wetness();
+  const l1 = luma(meanColor(after1, NEAR)) / luma(meanColor(dry, NEAR)), l5 = luma(meanColor(after5, NEAR)) / luma(meanColor(dry, NEAR));
+  const dried = `wetness ${wet1.toFixed(3)} a minute after, ${wet5.toFixed(3)} five minutes after; near luma ${l1.toFixed(3)}, ${l5.toFixed(3)} of dry`;
+  bound('a minute after the rain: wetness', wet1, '>', 0.3, dried);
+  bound('a minute after the rain: wetness (drying)', wet1, '<', 0.6, dried);
+  bound('five minutes after the rain: wetness', wet5, '<', 0.05, dried);
+  bound('a minute after the rain: near meadow\'s luma against dry', l1, '<', 0.97, dried);
+  bound('five minutes after the rain: near meadow\'s luma against dry, off 1', Math.abs(l5 - 1), '<', 0.03, dried);
 });
 
 test('dayOfYear moves the noon sun through the year and turns the meadow with the seasons', async () => {
