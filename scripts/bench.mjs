@@ -31,7 +31,8 @@
 // (render/BladeCache.h) on and off; with --baseline DIR (a checkout of an earlier commit, built with
 // scripts/build.sh web native) also that build's frame, in alternating blocks of fresh pages (web)
 // or processes (native), so the pair 'this build / the earlier one' comes from one run.
-// The sky scenario times the default view (250,000 blades) with the clouds and gusts off and on;
+// The sky scenario times the default view (250,000 blades) with the clouds and gusts off and on,
+// fog off and on, rain off and on;
 // with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
 //                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements]
@@ -101,6 +102,10 @@ const MODES = {
   // The height fog (shaders/fog.glsl): none, the default, against a misty day.
   'fog=off': { fog: 0 },
   'fog=on': { fog: 0.6 },
+  // Rain (scene/Weather.h): none, the default, against a steady rain (9,600 drops, the overcast,
+  // the rain's haze, a wet meadow).
+  'rain=off': { rain: 0 },
+  'rain=on': { rain: 0.6 },
 };
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -120,9 +125,10 @@ const FIXED = { bladeCount: 0, terrainSize: 100, shadows: true, modes: ['scale=1
 // The per-blade cache against placement per vertex, at 0, 250,000 and 1,000,000 blades.
 const CACHE = [0, 250000, 1000000].map((bladeCount) => ({ bladeCount, terrainSize: 100, shadows: true, modes: ['cache=off', 'cache=on'] }));
 // The sky: the default view (250,000 blades) with the clouds and gusts off and on, without fog and
-// with fog 0.6, and (with --baseline) against the earlier build's frame.
+// with fog 0.6, without rain and with rain 0.6, and (with --baseline) against the earlier build's frame.
 const SKY = [{ bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['weather=off', 'weather=on'] },
-  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['fog=off', 'fog=on'] }];
+  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['fog=off', 'fog=on'] },
+  { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['rain=off', 'rain=on'] }];
 const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250000, 1000000] };
 // renderScale=auto: the frames timed at each end of the range, the frames it may take to settle, the
 // frames counted.

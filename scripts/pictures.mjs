@@ -8,7 +8,8 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { launchBrowser, startServer, openPage, capture, ROOT } from '../tests/lib/harness.mjs';
 
-// name, settings, camera (over the start view), clock
+// name, settings, camera (over the start view), clock, and a frame drawn first (its settings and
+// clock: a rain before the picture, whose wetness the picture's clock then dries)
 const PICTURES = [
   ['sky-dawn', { timeOfDay: 6.5 }, { yaw: -90 }],
   ['sky-morning', {}, {}],
@@ -23,6 +24,9 @@ const PICTURES = [
   ['weather-dawn-mist', { timeOfDay: 6.6, fog: 0.8, cloudCover: 0.2 }, { yaw: -70, pitch: -2 }],
   ['weather-fog', { fog: 0.6 }, { pitch: -3 }],
   ['weather-twilight', { timeOfDay: 19, cloudCover: 0 }, { yaw: 60, pitch: 25 }],
+  ['weather-rain', { rain: 1, windSpeed: 4 }, { pitch: -3 }, 61.5],
+  ['weather-shower', { rain: 0.15, windSpeed: 4 }, { pitch: 8 }, 61.5],
+  ['weather-after-rain', { cloudCover: 0.2, timeOfDay: 15 }, { yaw: 150, pitch: -10 }, 91.5, [{ rain: 1, cloudCover: 0.2, timeOfDay: 15 }, 61.5]],
   ['season-spring', { dayOfYear: 110, cloudCover: 0 }, {}],
   ['season-summer', { dayOfYear: 165, cloudCover: 0 }, {}],
   ['season-late-summer', { dayOfYear: 230, cloudCover: 0 }, {}],
@@ -45,14 +49,21 @@ try {
   const defaults = await p.page.evaluate(() => window.grass.defaults());
   delete defaults.lightPitch;
   delete defaults.lightYaw;
-  for (const [name, settings, camera, time = 1.5] of PICTURES) {
+  for (const [name, settings, camera, time = 1.5, before = null] of PICTURES) {
     if (wanted.length && !wanted.includes(name)) continue;
-    await p.page.evaluate(async ({ all, camera, time }) => {
-      window.grass.set(all);
-      window.grass.camera(camera);
-      window.grass.freeze(time);
-      await window.grass.frames(4);
-    }, { all: { ...defaults, ui: false, ...settings }, camera: { ...start, ...camera }, time });
+    // The clock back at 0 without rain first: the meadow's wetness starts over, dry.
+    const steps = [...(before ? [[before[0], before[1]]] : []), [settings, time]];
+    await p.page.evaluate(async ({ steps, camera }) => {
+      window.grass.set({ rain: 0 });
+      window.grass.freeze(0);
+      await window.grass.frames(1);
+      for (const [all, time] of steps) {
+        window.grass.set(all);
+        window.grass.camera(camera);
+        window.grass.freeze(time);
+        await window.grass.frames(4);
+      }
+    }, { steps: steps.map(([s, t]) => [{ ...defaults, ui: false, ...s }, t]), camera: { ...start, ...camera } });
     const img = await capture(p.page);
     const png = new PNG({ width: img.width, height: img.height });
     img.data.copy(png.data);

@@ -1,7 +1,7 @@
 // The sky and the day on the desktop: the same atmosphere as in the browser (a blue zenith at noon,
 // a low sun warming the grass, stars and a readable meadow at midnight under the moon), and the day
 // passing with daySpeed: the sun moves along its path, the sky-view LUT is redrawn as it does; fog
-// and the seasons as the browser shows them.
+// and the seasons, and rain, as the browser shows them.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
@@ -77,4 +77,26 @@ test('natively too: fog fades the far hills into the sky, and autumn turns the m
   const spring = meanColor(await shot({ ...sun, dayOfYear: 80 }), { y0: 0.6, y1: 1 });
   const autumn = meanColor(await shot({ ...sun, dayOfYear: 290 }), { y0: 0.6, y1: 1 });
   bound('native autumn: near meadow red over green, against spring', (autumn.r / autumn.g) / (spring.r / spring.g), '>', 1.15);
+});
+
+test('natively too: rain greys the sky, falls, and darkens the wet meadow', async () => {
+  // No wind (the same blades): a downpour against a dry day. Natively the first frame starts the
+  // meadow as wet as the rain it opens with.
+  const still = { gustiness: 0, windSpeed: 0 };
+  const dry = await runNative(base(GOLDEN.camera, still), size);
+  const wet = await runNative(base(GOLDEN.camera, { ...still, rain: 1 }), size);
+  assert.equal(wet.code, 0, wet.stderr);
+  bound('natively, rain 1: drops drawn', wet.stats.sky.rainDrops, '>', 1000);
+  bound('natively, rain 1: the meadow\'s wetness', wet.stats.sky.wetness, '==', 1);
+  bound('natively, no rain: the meadow\'s wetness', dry.stats.sky.wetness, '==', 0);
+  const sky = { y0: 0, y1: 0.3 }, near = { y0: 0.6, y1: 1 };
+  const saturation = (c) => (Math.max(c.r, c.g, c.b) - Math.min(c.r, c.g, c.b)) / Math.max(c.r, c.g, c.b);
+  const drySky = meanColor(dry.image, sky), wetSky = meanColor(wet.image, sky);
+  const detail = `sky rgb ${[drySky.r, drySky.g, drySky.b].map((v) => v.toFixed(0))} dry, ${[wetSky.r, wetSky.g, wetSky.b].map((v) => v.toFixed(0))} in rain`;
+  bound('natively, dry: the sky\'s saturation (blue)', saturation(drySky), '>', 0.25, detail);
+  bound('natively, rain 1: the sky\'s saturation (grey)', saturation(wetSky), '<', 0.1, detail);
+  // Measured: 0.55 (as in the browsers).
+  const ratio = luma(meanColor(wet.image, near)) / luma(meanColor(dry.image, near));
+  bound('natively, rain 1: the near meadow\'s luma, against dry', ratio, '<', 0.85);
+  bound('natively, rain 1: the near meadow\'s luma, against dry (readable)', ratio, '>', 0.3);
 });
