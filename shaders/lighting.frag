@@ -246,7 +246,8 @@ void main() {
 
   // Indirect: the sky above and the lit meadow below for diffuse, the sky for specular; scaled by
   // AO, unshadowed. Thin leaves pass the sky's light through too.
-  vec3 sky = skyAmbient();
+  // (In twilight with the fill of the twilight sky's light the LUT lacks; 0 by day.)
+  vec3 sky = skyAmbient() + uAmbientFill;
 #ifdef POINT_LIGHT
   vec3 groundLight = sky;
 #else

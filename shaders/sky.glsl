@@ -30,6 +30,8 @@ uniform vec3 uCloudLight;      // sunlight and moonlight at the cloud layer, exp
 uniform float uCloudHeight;    // the layer's height in render space (metres)
 uniform vec4 uOvercast;        // the rain's overcast (scene::Overcast): the grey sky's zenith radiance, exposed; how far it has closed (0..1)
 uniform float uCloudBlock;     // how much of the direct light a cloud stops
+uniform vec3 uAmbientFill;     // the twilight sky's light the LUT lacks, as an ambient, exposed (scene::SkyLight::twilightFill):
+                               // the lighting adds it to the meadow's indirect light
 
 const float kCloudMetres = 9000.0;  // scene::kCloudMetres
 const float kCloudMapLow = 0.11, kCloudMapRange = 1.22;  // scene::cloudMap's encoding

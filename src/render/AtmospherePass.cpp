@@ -205,6 +205,9 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   p.set("uCloudCover", overcast.cover);
   p.set("uCloudBlock", overcast.block);
   p.set("uOvercast", glm::vec4(overcast.zenith, overcast.amount));
+  // The twilight sky's light the LUT's level light lacks (scene::SkyLight::twilightFill), as an
+  // ambient (E / pi) of the twilight's deep blue (unit luminance times the fill).
+  p.set("uAmbientFill", glm::vec3(0.80f, 1.01f, 1.45f) * (sky.twilightFill * sky.exposure / 3.14159265f));
   p.set("uCloudOffset", scene::mapOffset(ctx.origin, s, ctx.time, scene::kCloudMetres, scene::kCloudDrift));
   p.set("uCloudLight", (sky.sunClouds + sky.moonClouds) * sky.exposure);
   p.set("uCloudHeight", scene::kCloudHeight - static_cast<float>(ctx.origin.y));

@@ -274,6 +274,12 @@ SkyLight skyLight(const Settings& s) {
   const float depression = -glm::degrees(std::asin(std::clamp(l.sunDirection.y, -1.0f, 1.0f)));
   const float twilight = depression > 0.0f && depression < 18.0f ? kSunsetIlluminance * std::pow(10.0f, -depression / 2.9f) : 0.0f;
   l.exposure = std::pow(kReference / std::max({l.illuminance, kGlowMeter * l.horizonGlow, twilight}), 0.85f);
+  // The same twilight light falls on the meadow: where the level illuminance above (single
+  // scattering) is less than the twilight sky's, the rest comes as a fill of the sky's blue light
+  // (AtmospherePass: added to the meadow's indirect light, not to the sky's clouds). Without it the meadow under the 19:00 sky
+  // was exposed for the twilight's light but lit only by the single-scattered part: a black
+  // silhouette, darker on the screen than the moonlit night an hour later.
+  l.twilightFill = std::max(twilight - l.illuminance, 0.0f);
   last = s;
   cached = l;
   have = true;

@@ -111,6 +111,7 @@ struct SkyLight {
   float illuminance = 1.0f;          // all light on a level surface (sun, moon, sky, night floor)
   float horizonGlow = 0.0f;          // pi times the air's light just above the horizon below the sun
   float exposure = 1.0f;             // the multiplier of every radiance before tone mapping
+  float twilightFill = 0.0f;         // the twilight sky's light on a level surface that skyIlluminance lacks (relative)
   bool moonLights = false;           // the moon, not the sun, is the shadow-casting light
 };
 SkyLight skyLight(const Settings& s);
