@@ -23,6 +23,7 @@ uniform vec3 uMoonDir;
 uniform vec3 uSunDisc;         // the sun's disc and the moon's, exposed
 uniform vec3 uMoonDisc;
 uniform float uStarGlow;       // a star's radiance, exposed
+uniform float uStarTwilight;   // how far the twilight sky's brightness lowers the stars' contrast (1 at night)
 uniform mat3 uStarTurn;        // the sky's directions to the stars' sphere (the hour's turn)
 uniform float uCloudCover;     // 0..1
 uniform vec2 uCloudOffset;     // the cloud map's place (scene::mapOffset)
@@ -127,12 +128,8 @@ vec3 stars(vec3 dir, vec3 behind) {
   float core = exp(-dot(q - at, q - at) * 6.0);
   float bright = (pow(1.0 - u / kShare, 6.0) * 12.0 + 0.3) * uStarGlow;  // a few bright ones, many faint
   float sky = dot(behind, vec3(0.2126, 0.7152, 0.0722));
-  // Twilight: the sky near a sun less than 18 degrees down is brighter than the air's own light
-  // says (the eye's contrast, not the picture's exposure): about 5 magnitudes between the end of
-  // civil twilight (-6 degrees) and the start of night (-18), as a twilight sky brightens.
-  float depression = -degrees(asin(clamp(uSunDir.y, -1.0, 1.0)));
-  float twilight = pow(10.0, -2.0 * clamp((18.0 - depression) / 12.0, 0.0, 1.0));
-  float seen = smoothstep(2.0, 6.0, bright * twilight / max(sky, 1e-7));
+  // Twilight lowers a star's contrast against the sky (uStarTwilight, AtmospherePass).
+  float seen = smoothstep(2.0, 6.0, bright * uStarTwilight / max(sky, 1e-7));
   vec3 tint = mix(vec3(1.0, 0.85, 0.7), vec3(0.75, 0.85, 1.0), unitFloat(hash32(h + 3u)));
   return tint * (core * min(bright, 0.8) * seen * smoothstep(0.0, 0.25, dir.y));
 }

@@ -197,6 +197,12 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   p.set("uSunDisc", sky.sunGround * (sky.exposure * 40.0f));
   p.set("uMoonDisc", sky.moonGround * (sky.exposure * 900.0f));
   p.set("uStarGlow", starGlow(s, sky));
+  // Twilight: the sky near a sun less than 18 degrees down is brighter than the air's own light
+  // says (the eye's contrast, not the picture's exposure): about 5 magnitudes between the end of
+  // civil twilight (-6 degrees) and the start of night (-18), as a twilight sky brightens. The same
+  // for the whole sky, so worked out here rather than per star pixel (sky.glsl's stars()).
+  const float depression = -glm::degrees(std::asin(std::clamp(sky.sunDirection.y, -1.0f, 1.0f)));
+  p.set("uStarTwilight", std::pow(10.0f, -2.0f * std::clamp((18.0f - depression) / 12.0f, 0.0f, 1.0f)));
   // The stars turn about the celestial pole (north, at the latitude's height) 15 degrees an hour.
   const float phi = glm::radians(s.latitude);
   const glm::vec3 pole(0.0f, std::sin(phi), std::cos(phi));
