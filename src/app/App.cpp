@@ -173,6 +173,7 @@ bool App::frame(const FrameInput& in) {
     view.z = camera_.pose.z;
     view.endless = !settings_.reference;
     view.sceneScale = meadow_.stats().renderScale;
+    view.wetness = meadow_.wetness();
     const ui::PanelAction action = panel_.draw(settings_, view);
     if (action == ui::PanelAction::Reset) resetSettings();
     if (action == ui::PanelAction::ReturnToStart) {

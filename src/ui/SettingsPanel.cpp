@@ -254,6 +254,8 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
     ImGui::SliderFloat("Cloud cover", &s.cloudCover, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Fog", &s.fog, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Rain", &s.rain, 0.0f, 1.0f, "%.2f");
+    // The meadow wets in the rain and dries after it, on the clock: shown while it is wet.
+    if (s.rain > 0.0f || view.wetness >= 0.005f) ImGui::TextDisabled("The meadow is %.0f %% wet", view.wetness * 100.0f);
   }
   if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
     int blades = static_cast<int>(s.bladeCount);

@@ -29,6 +29,7 @@ struct PanelView {
   float sceneScale = 1.0f;  // the scene resolution's scale this frame (renderScale=auto's, when on)
   bool touch = false;       // the controls to name: a touch screen's
   bool gamepad = false;     // and a connected gamepad's
+  float wetness = 0.0f;     // how wet the meadow is (grass::Meadow::wetness)
 };
 
 // Where a control of the panel was drawn last frame, in the panel's pixels (for automation: a test
