@@ -205,9 +205,19 @@ test('renderScale=auto converges to the target frame time and holds it without o
         else if (floor)
           bound("auto scale: settled at the floor, the floor's frame then against the target (low)", r.now.bottom / targetMs, '>=', 0.85,
             `target ${targetMs.toFixed(1)} ms, the floor's frame then ${r.now.bottom.toFixed(1)} ms`);
-        else
-          bound('auto scale: share of frames within 20 % of the target', within, '>=', 0.6,
-            `target ${targetMs.toFixed(1)} ms`);
+        else {
+          // Between them, the frames held the target: their median within a third of it. (The
+          // share of frames within 20 %, held at 0.6 before, is the frames' spread as much as the
+          // controller's: 0.605 in a run on a machine busier than one loaded core, whose median
+          // was 1.16 x the target.) Catches a controller that settled away from the target: one
+          // that stopped moving holds the top's or the floor's frame, 1.2 x or 0.83 x the
+          // target at the least (the range's ends are clear of the band, above).
+          const held = [...r.times].sort((a, b) => a - b)[r.times.length >> 1] / targetMs;
+          bound('auto scale: median frame while holding, against the target (low)', held, '>', 0.75,
+            `target ${targetMs.toFixed(1)} ms; ${(within * 100).toFixed(0)} % of the frames within 20 %`);
+          bound('auto scale: median frame while holding, against the target (high)', held, '<', 1.33,
+            `target ${targetMs.toFixed(1)} ms; ${(within * 100).toFixed(0)} % of the frames within 20 %`);
+        }
       } else {
         t.diagnostic(`frame time does not follow the scale here (${range.top.toFixed(0)} ms at the top, ` +
           `${range.bottom.toFixed(0)} ms at the bottom): convergence not checked`);
@@ -285,11 +295,22 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // floor it climbed (in steps of scale, as the controller moves). Catches a scale pinned at the
       // floor: 0, whatever the split of the cost (a bound on the scale alone, such as 1.05 x the
       // floor, sits next to the healthy scale where the cost is mostly pixels: 1.07 x the floor).
-      // A healthy one about 1 (measured 0.77 to 1.36): it follows a model of its own, fitted to
-      // the frames of its descent seconds earlier, and any scale whose frame lies within its band
-      // around the goal is one it keeps; the bound is midway.
-      bound("auto scale out of reach: scale's climb from the floor, against the model's", climbed, '>', 0.5,
-        `scale ${out.s.renderScale}, the model's ${modelScale.toFixed(3)}, the floor ${lo}`);
+      // A healthy one about 1 (measured 0.77 to 1.36 on a quiet machine): it follows a model of its
+      // own, fitted to the frames of its descent seconds earlier, and any scale whose frame lies
+      // within its band around the goal is one it keeps.
+      // The fault gives 0 (the scale at the floor); a healthy controller ends at least one of its
+      // steps (1 / 0.8) above the floor, 0.19 of the way to a model's scale of 0.79, and where the
+      // frame is mostly fixed cost it stops its descent before the floor (seen under a load of more
+      // than one busy core: 1 -> 0.8 -> 0.64 -> 0.49 -> 0.39, climbed 0.39, which failed the bound
+      // of 0.5 held before). The bound lies midway between the fault and one step. Where the
+      // model's own scale is less than one step above the floor (a frame that is mostly pixels),
+      // staying at the floor is right and nothing is held.
+      const oneStep = Math.log(1 / 0.8) / Math.log(modelScale / lo);
+      if (modelScale > lo / 0.8)
+        bound("auto scale out of reach: scale's climb from the floor, against the model's", climbed, '>', oneStep / 2,
+          `scale ${out.s.renderScale}, the model's ${modelScale.toFixed(3)}, the floor ${lo}; one step up ${oneStep.toFixed(3)}`);
+      else
+        t.diagnostic(`the model's scale ${modelScale.toFixed(3)} is within a step of the floor ${lo}: the climb is not held`);
       // Against the floor's frame measured right after it (the machine's speed drifts: seen, a floor
       // of 90.6 ms measured minutes before and a median of 141.5 ms, slower than the top's own
       // 115.8 ms). Only where the frame clearly follows the scale (as for convergence above): where
