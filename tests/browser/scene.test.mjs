@@ -115,10 +115,27 @@ test('W walks the camera forward and its height follows the terrain', async () =
   await camera({ x: 0, z: 0, yaw: 90, pitch: 0 });  // looking towards +X
   const start = await camera();
   await p.page.keyboard.down('KeyW');
-  await p.page.evaluate(() => window.grass.frames(20));
+  // The key is down from the frame before the timed ones on: the camera and the frames' times are
+  // read in one call at each end, so the metres walked belong to exactly the frames timed.
+  await p.page.evaluate(() => window.grass.frames(1));
+  const r = await p.page.evaluate(async () => {
+    window.grass.frameTimes();
+    const a = window.grass.camera();
+    await window.grass.frames(20);
+    return { a, b: window.grass.camera(), times: window.grass.frameTimes() };
+  });
   await p.page.keyboard.up('KeyW');
   const end = await camera();
-  bound('W for 20 frames: metres walked along +X', end.x - start.x, '>', 0.3);
+  // A rate over the seconds the frames stepped (each clamped to 0.25 s, as the app clamps them),
+  // not a distance: the metres grow with the frames' wall time (7.2 to 11.8 m in two runs, one of
+  // them on a busy machine). The walk is Walker::kWalkSpeed (4 m/s) times each frame's step, so the
+  // ratio is 1 but for rounding; W that does not walk gives 0, a run (3x) lands outside.
+  const seconds = r.times.reduce((s, ms) => s + Math.min(ms, 250), 0) / 1000;
+  const walkSpeed = (r.b.x - r.a.x) / seconds / 4;
+  const detail = `${(r.b.x - r.a.x).toFixed(3)} m along +X in ${seconds.toFixed(3)} s over ${r.times.length} frames`;
+  bound('W for 20 frames: frames timed', r.times.length, '==', 20, detail);
+  bound('W: walking speed along +X over the documented (low)', walkSpeed, '>', 0.9, detail);
+  bound('W: walking speed along +X over the documented (high)', walkSpeed, '<', 1.1, detail);
   bound('W for 20 frames: sideways drift (m)', Math.abs(end.z - start.z), '<', 0.01);
   const ground = await p.page.evaluate(([x, z]) => window.grass.heightAt(x, z), [end.x, end.z]);
   bound('after walking: eye height error (m)', Math.abs(end.y - (ground + 1.65)), '<', 1e-3, `eye height ${end.y} over ground ${ground}`);
