@@ -1,5 +1,5 @@
 // The sky and the day (scene/Sky.h, render/AtmospherePass.h), told on pixels: a blue zenith darker
-// than the horizon at noon, a low sun that warms the grass, every hour readable, stars at midnight,
+// than the horizon at noon, a low sun that warms the grass, an orange sunset, every hour readable, stars at midnight,
 // stars that come out with the dusk, clouds that change the sky and sweep their shadows over the
 // hills, fog in the valleys, rain (a grey sky, streaks that fall with the wind, a wet meadow that
 // dries), the year's sun and seasons, gusts that roll through the far
@@ -103,6 +103,23 @@ test('a low sun warms the light on the grass', async () => {
   const ratio = (c) => c[0] / Math.max(c[2], 1);
   bound('grass red over blue at a 3 degree sun, against noon', ratio(low), '>=', 1.5 * ratio(noon),
     `${ratio(noon).toFixed(2)} at noon`);
+});
+
+test('the sky above the horizon towards a setting sun is orange, at noon blue', async () => {
+  // Looking west at 17:51 (the sun 1.4 degrees up) and at noon: the band of sky just above the
+  // hills. Before the exposure took in the glow above the sunset (scene::skyLight), this band burnt
+  // out to a pale yellow-white in the tone map's shoulder.
+  const west = { ...GOLDEN.camera, yaw: 90, pitch: 4 };
+  const band = { x0: 0, y0: 0.45, x1: 1, y1: 0.555 };
+  const sunset = meanColor(await shot({ timeOfDay: 17.85, cloudCover: 0 }, { camera: west }), band);
+  const noon = meanColor(await shot({ timeOfDay: 12, cloudCover: 0 }, { camera: west }), band);
+  const saturation = (c) => (Math.max(...c) - Math.min(...c)) / Math.max(...c);
+  const detail = `sunset rgb ${sunset.map((v) => v.toFixed(0))}, noon rgb ${noon.map((v) => v.toFixed(0))}`;
+  // Measured in Chromium: hue 41, saturation 0.33 (noon: hue 202).
+  bound('sunset: the horizon band\'s hue (low)', hue(sunset), '>', 15, detail);
+  bound('sunset: the horizon band\'s hue (high: not yellow)', hue(sunset), '<', 50, detail);
+  bound('sunset: the horizon band\'s saturation (not white)', saturation(sunset), '>', 0.25, detail);
+  bound('noon: the same band\'s hue (blue)', hue(noon), '>', 180, detail);
 });
 
 test('every hour of the day gives a picture a person can read', async () => {
