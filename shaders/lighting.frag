@@ -74,7 +74,8 @@ float cloudShadow(vec3 world, vec3 L) {
 #endif
   if (uCloudCover <= 0.0) return 1.0;
   vec3 q = world + L * ((uCloudHeight - world.y) / max(L.y, 0.08));
-  return 1.0 - uCloudBlock * cloudDensity(q.xz, false);
+  // A rain's deck is closed: its shadow lies everywhere, not only under the layer's thick parts.
+  return 1.0 - uCloudBlock * max(cloudDensity(q.xz, false), uOvercast.a);
 }
 
 #ifndef POINT_LIGHT

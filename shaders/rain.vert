@@ -23,8 +23,6 @@ out float vAlong;           // 0 at the drop, 1 at the streak's tail
 const float kDropWidth = 0.004;  // metres: a drop with the blur of its fall
 const float kOpacity = 0.55;     // a drop is clear water: the sky through it, bent
 
-vec3 acesFilm(vec3 x);
-
 void main() {
   int drop = gl_VertexID / 6;
   int corner = gl_VertexID - drop * 6;
