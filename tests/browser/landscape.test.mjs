@@ -35,11 +35,15 @@ async function holes(page, from = 0.5) {
   return n;
 }
 
-// A step's frames look slow when a frame beside its longest, or the longest itself, is past what
-// the assertions below allow against the standing frame.
+// A step's frames look slow when a frame beside its longest, or the longest itself, comes near what
+// the assertions below allow against the median frame (2x and 3x): past 1.6x and 2.4x the standing
+// frame, a fifth inside them. Such a step is walked once more and the second measurement counts:
+// a real cost of moving comes back, a hiccup of the machine does not. (The thresholds were the
+// bounds themselves: a run beside a second full test suite had a frame beside a jump at 630 ms
+// against a bound of 659 and a re-walk threshold of 669, 1.9x the median, and was not re-walked.)
 function slow(ft, still) {
   const sorted = [...ft].sort((a, b) => b - a);
-  return sorted[0] > 3 * still || (sorted.length > 1 && sorted[1] > 2 * still);
+  return sorted[0] > 2.4 * still || (sorted.length > 1 && sorted[1] > 1.6 * still);
 }
 
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
