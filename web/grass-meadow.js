@@ -17,8 +17,8 @@
 //   loading                lazy (default: starts within a screen of the viewport) | eager
 //   alt                    the label screen readers read
 //   benchmark              each frame waits until the GPU has drawn it (timing; slower)
-//   methods                settings() set(obj) camera(pose?) stats() frames(n) freeze(t|null)
-//                          heightAt(x, z) capture({coverage}) screenshot()
+//   methods                settings() set(obj) camera(pose?) stats() frames(n) frameTimes()
+//                          freeze(t|null) heightAt(x, z) capture({coverage}) screenshot()
 //   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message)
 // A good guest: no global names, no listeners outside its box (a drag keeps its pointer through
 // pointer capture), the wheel scrolls the page, keys reach it only while it has focus, nothing is
@@ -84,6 +84,7 @@ export class GrassMeadowElement extends HTMLElement {
     this._drag = null;
     this._clock = { frozen: null, offset: 0 };
     this._lastFrameAt = 0;
+    this._frameTimes = [];      // frameTimes(): ms between the frames stepped since the last call
     this._size = { width: 1, height: 1 };
     this._onKey = this._onKey.bind(this);
     this._onBlur = () => this._setKeys(0);
@@ -205,6 +206,13 @@ export class GrassMeadowElement extends HTMLElement {
     const target = this._frameCount() + count;
     if (count === 0) return Promise.resolve(this._frameCount());
     return new Promise((resolve) => this._waiters.push([target, resolve]));
+  }
+  // The milliseconds between the frames since the last call: the steps the walk and the turns
+  // moved by (each clamped to 0.25 s there). At most the last 600.
+  frameTimes() {
+    const times = this._frameTimes;
+    this._frameTimes = [];
+    return times;
   }
   // Holds the animation clock at t seconds (the wind, the clouds, the trail), or lets it run on
   // from where it is (null).
@@ -477,6 +485,10 @@ export class GrassMeadowElement extends HTMLElement {
     const r = this._core.ccall('gm_frame', 'number', ['number', 'number', 'number', 'number', 'number', 'number'],
       [this._size.width, this._size.height, this._seconds(), dt, turn, this.hasAttribute('benchmark') ? 1 : 0]);
     if (r === -2) return;  // the context is lost: drawing resumes when it is restored
+    if (r >= 0) {
+      this._frameTimes.push(dt * 1000);
+      if (this._frameTimes.length > 600) this._frameTimes.shift();
+    }
     if (r < 0) {
       this._fail(`the meadow cannot draw: ${this._call('gm_error') || 'its graphics context is gone'}`);
       return;

@@ -283,10 +283,28 @@ test('a good guest: no global names, the wheel scrolls the page, keys only while
     bound('W without focus: metres walked', Math.hypot(cam1.x - cam0.x, cam1.z - cam0.z), '<', 1e-6);
     await page.evaluate(() => document.getElementById('g').focus());
     await page.keyboard.down('KeyW');
-    await page.evaluate(() => document.getElementById('g').frames(6));
+    // As the page's W test (scene.test.mjs): the key is down from the frame before the timed ones
+    // on, and the camera and the frames' times are read in one call at each end, so the metres
+    // belong to exactly the frames timed. A speed, not a distance: the metres grow with the frames'
+    // wall time (1.0 to 3.9 m over 6 frames in five runs of each engine, beside other work).
+    await page.evaluate(() => document.getElementById('g').frames(1));
+    const w = await page.evaluate(async () => {
+      const g = document.getElementById('g');
+      g.frameTimes();
+      const a = g.camera();
+      await g.frames(6);
+      return { a, b: g.camera(), times: g.frameTimes() };
+    });
     await page.keyboard.up('KeyW');
-    const cam2 = await page.evaluate(() => document.getElementById('g').camera());
-    bound('W with focus: metres walked', Math.hypot(cam2.x - cam1.x, cam2.z - cam1.z), '>', 0.05);
+    // Each step clamped to 0.25 s, as the element clamps it; the walk is Walker::kWalkSpeed (4 m/s)
+    // times each step, so the ratio is 1 but for rounding. Keys that do not reach a focused
+    // element give 0; a run (3x) lands outside.
+    const seconds = w.times.reduce((sum, ms) => sum + Math.min(ms, 250), 0) / 1000;
+    const metres = Math.hypot(w.b.x - w.a.x, w.b.z - w.a.z);
+    const detail = `${metres.toFixed(3)} m in ${seconds.toFixed(3)} s over ${w.times.length} frames`;
+    bound('W with focus: frames timed', w.times.length, '==', 6, detail);
+    bound('W with focus: walking speed over the documented (low)', metres / seconds / 4, '>', 0.9, detail);
+    bound('W with focus: walking speed over the documented (high)', metres / seconds / 4, '<', 1.1, detail);
     noWarnings(p.messages);
   } finally {
     await p.close();

@@ -285,11 +285,19 @@ test('renderScale=auto converges to the target frame time and holds it without o
         `median frame ${median.toFixed(1)} ms, ${out.s.autoScaleChanges} changes; then the floor's frame ${out.floor.toFixed(1)} ms, ` +
         `the top's ${out.top.toFixed(1)} ms: the model's scale for 1.15 x the floor ${modelScale.toFixed(3)}; ` +
         `course ${out.course.filter((c, i) => i === 0 || c[0] !== out.course[i - 1][0]).map((c) => c[0].toFixed(3)).join(' ')}`);
-      // The goal, raised past a target no scale reaches to 1.15 x the floor's frame (AutoScale.h),
-      // against the floor's frame of the seconds it was set in (measured 1.22 to 1.39: the
-      // controller's own model puts the floor a little higher). Catches a goal never raised: it
-      // stays at the target, half the bottom's frame, about 0.5 of the floor's. The bound is midway.
-      bound("auto scale out of reach: goal against the floor's frame it was set from", out.s.autoScaleGoalMs / goalFloor, '>', (0.5 + 1.15) / 2,
+      // The goal, raised past a target no scale reaches, against that target. Catches a goal never
+      // raised (or dropped back to the target): exactly 1. AutoScale.cpp raises it only once the
+      // frame it aims from (the floor's, settled, or its model's) is over the goal by the band,
+      // and to that frame plus the band, so a raised goal is more than 1.15^2 = 1.32 x the target
+      // whatever the machine's speed; the bound is the midway 1.15. Measured 2.33 in a first run.
+      bound('auto scale out of reach: goal against the target', out.s.autoScaleGoalMs / target, '>', 1.15,
+        `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, target ${target.toFixed(1)} ms`);
+      // The goal against the floor's frame of the seconds it was set in: the controller aims for a
+      // frame the band (1.15 x) over the floor's. Catches a goal raised past what the floor asks
+      // (a scale held high with a frame slower than it need be). Measured 1.04 to 1.39 (1.04 to
+      // 1.16 under two suites at once: the floor's frame moves between the goal's setting and its
+      // measurement); the bound is twice the aim (2 x 1.15).
+      bound("auto scale out of reach: goal against the floor's frame it was set from", out.s.autoScaleGoalMs / goalFloor, '<', 2.3,
         `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, the floor's frame ${goalFloor.toFixed(1)} ms`);
       // The scale, against the one the model gives for that goal, as the share of the way from the
       // floor it climbed (in steps of scale, as the controller moves). Catches a scale pinned at the

@@ -87,8 +87,8 @@ test('WEBGL_multi_draw batches the tile draws and draws the same picture; withou
 // 100 m field, 1,700 blades a square metre) must leave the page answering.
 test('past the screen\'s cap more blades cost no more and cover as much', async (t) => {
   const view = async (bladeCount) => {
+    const started = Date.now();  // from the set on: work the count asks for at once counts too
     await p.page.evaluate((n) => { window.grass.set({ bladeCount: n }); window.grass.camera({ x: 0, z: 0, yaw: 0, pitch: -8 }); }, bladeCount);
-    const started = Date.now();
     const img = await capture(p.page);
     const ms = Date.now() - started;
     return { img, ms, stats: await p.page.evaluate(() => window.grass.stats()) };
@@ -110,7 +110,17 @@ test('past the screen\'s cap more blades cost no more and cover as much', async 
   // denser canopy hides more of the bright flowers and ground texture between the blades).
   bound('16.7 M blades: lower frame cover, against 1 M', cover(huge), '>=', cover(m1) * 0.9, `1 M ${cover(m1).toFixed(3)}`);
   bound('1 M blades: lower frame cover', cover(m1), '>', 0.5);
-  bound('16.7 M blades: capture time (ms)', huge.ms, '<', 15000);
+  // The page answers at the absurd count as at 4 M: each count set and its picture taken once
+  // more, in turns, and the quicker of each count's two held against the other. A wall time alone
+  // moved with the machine (2.3 to 11.5 s over five runs beside other work, against a bound of
+  // 15 s); the two counts of the same minute move together. Catches work that grows with the
+  // count (placing or storing 16.7 M blades, 4.2x the 4 M's), which the instances drawn above do
+  // not see.
+  const m4b = await view(4000000);
+  const hugeB = await view(16777216);  // the clamped count itself: the clamp is reported once
+  const ratio = Math.min(huge.ms, hugeB.ms) / Math.min(m4.ms, m4b.ms);
+  bound('16.7 M blades: capture time, against 4 M in turns', ratio, '<', 3,
+    `16.7 M ${huge.ms} and ${hugeB.ms} ms, 4 M ${m4.ms} and ${m4b.ms} ms`);
   await p.page.evaluate(() => window.grass.set({ bladeCount: 300000 }));
   // The one message expected: the clamp of the absurd count.
   assert.deepEqual(p.messages.filter((m) => !/'bladeCount': '1e12': out of range \[0, 16777216\], clamped to 16777216/.test(m)), []);
