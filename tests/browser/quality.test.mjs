@@ -319,16 +319,15 @@ test('renderScale=auto converges to the target frame time and holds it without o
           `scale ${out.s.renderScale}, the model's ${modelScale.toFixed(3)}, the floor ${lo}; one step up ${oneStep.toFixed(3)}`);
       else
         t.diagnostic(`the model's scale ${modelScale.toFixed(3)} is within a step of the floor ${lo}: the climb is not held`);
-      // Against the floor's frame measured right after it (the machine's speed drifts: seen, a floor
-      // of 90.6 ms measured minutes before and a median of 141.5 ms, slower than the top's own
-      // 115.8 ms). Only where the frame clearly follows the scale (as for convergence above): where
-      // the floor's frame is 0.7 of the top's or more, every scale's frame lies within 1.43x of the
-      // floor's and the bound measures nothing.
-      if (range.bottom < 0.7 * range.top)
-        bound("auto scale out of reach: median frame (ms), against the floor's", median, '<', 1.4 * out.floor,
-          `the floor's frame ${out.floor.toFixed(1)} ms`);
-      else
-        t.diagnostic(`the frame at the floor is ${(range.bottom / range.top).toFixed(2)} of the top's: the out-of-reach frame time is not checked`);
+      // The frame it holds, against its own goal: the controller moves once its smoothed frame
+      // leaves the band (15 %) around the goal for a few frames, so the median of the last 30
+      // frames lies within about the band. Catches a controller that holds a frame over the goal
+      // it set (climbing back towards the top regardless): the bound is twice the band. Held
+      // against the floor's frame measured after it before, it failed a healthy run under load:
+      // the goal, set from a floor of 96.9 ms, held a frame of 125.8 ms, 1.015 x the goal, while
+      // the machine had meanwhile sped up to a floor of 85.0 ms (1.48 x, against 1.4).
+      bound('auto scale out of reach: median frame, against the goal', median / out.s.autoScaleGoalMs, '<', 1.3,
+        `median ${median.toFixed(1)} ms, goal ${out.s.autoScaleGoalMs.toFixed(1)} ms`);
       // Fixed numbers still fix the scale.
       const fixed = await p.page.evaluate(async () => {
         window.grass.set({ renderScale: 0.5 });
