@@ -185,11 +185,18 @@ test('four in view at once each draw their own meadow; twelve added and removed 
         return m;
       });
       await Promise.all(els.map((m) => new Promise((res) => (m.loaded ? res() : m.addEventListener('load', res, { once: true })))));
-      await Promise.all(els.map((m) => m.frames(3)));
-      return els.map((m) => ({ frame: m.stats().frame, tod: m.timeOfDay }));
+      // All loaded: the frames each draws while the first draws 6 (each element asks for its own
+      // animation frames, and the browser runs all four in the same ones). The count at the end
+      // alone could not fail: frames(n) resolves only after n frames, so a meadow that stopped
+      // would time the test out rather than fail it.
+      const before = els.map((m) => m.stats().frame);
+      await els[0].frames(6);
+      return els.map((m, i) => ({ drawn: m.stats().frame - before[i], tod: m.timeOfDay }));
     });
+    // Measured 6 for each in Chromium, Firefox and WebKit (one frame either way would be the
+    // order of the four in a frame). A meadow that stops drawing: 0.
     for (const [i, m] of four.entries()) {
-      bound(`four at once: frames drawn by meadow ${i}`, m.frame, '>=', 3);
+      bound(`four at once: frames drawn by meadow ${i} while the first drew 6`, m.drawn, '>=', 3);
     }
     const shots = [];
     for (let i = 0; i < 4; ++i) shots.push(await shot(page, `#q${i}`));

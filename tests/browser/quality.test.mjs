@@ -289,8 +289,11 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // raised (or dropped back to the target): exactly 1. AutoScale.cpp raises it only once the
       // frame it aims from (the floor's, settled, or its model's) is over the goal by the band,
       // and to that frame plus the band, so a raised goal is more than 1.15^2 = 1.32 x the target
-      // whatever the machine's speed; the bound is the midway 1.15. Measured 2.33 in a first run.
-      bound('auto scale out of reach: goal against the target', out.s.autoScaleGoalMs / target, '>', 1.15,
+      // whatever the machine's speed. Counted in steps of the band (the controller's steps are
+      // multiplications): a goal never raised gives 0, a raised one more than 2; the bound is 1,
+      // midway. Measured 6.0 to 7.7 (2.33 to 2.95 x the target) in four runs, three of them with
+      // one core kept busy.
+      bound('auto scale out of reach: goal over the target, in steps of the band', Math.log(out.s.autoScaleGoalMs / target) / Math.log(1.15), '>', 1,
         `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, target ${target.toFixed(1)} ms`);
       // The goal against the floor's frame of the seconds it was set in: the controller aims for a
       // frame the band (1.15 x) over the floor's. Catches a goal raised past what the floor asks
@@ -312,10 +315,13 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // than one busy core: 1 -> 0.8 -> 0.64 -> 0.49 -> 0.39, climbed 0.39, which failed the bound
       // of 0.5 held before). The bound lies midway between the fault and one step. Where the
       // model's own scale is less than one step above the floor (a frame that is mostly pixels),
-      // staying at the floor is right and nothing is held.
+      // staying at the floor is right and nothing is held. A climb past the model's scale counts
+      // as 1: this bound judges the climb from the floor only (the median against the goal, below,
+      // judges a climb too far), and the controller keeps any scale in its band, so past 1 the
+      // value only spread (0.99 to 1.56 in four runs).
       const oneStep = Math.log(1 / 0.8) / Math.log(modelScale / lo);
       if (modelScale > lo / 0.8)
-        bound("auto scale out of reach: scale's climb from the floor, against the model's", climbed, '>', oneStep / 2,
+        bound("auto scale out of reach: scale's climb from the floor, against the model's (at most 1)", Math.min(climbed, 1), '>', oneStep / 2,
           `scale ${out.s.renderScale}, the model's ${modelScale.toFixed(3)}, the floor ${lo}; one step up ${oneStep.toFixed(3)}`);
       else
         t.diagnostic(`the model's scale ${modelScale.toFixed(3)} is within a step of the floor ${lo}: the climb is not held`);
