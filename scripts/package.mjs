@@ -141,6 +141,8 @@ ${settingProps}
   stats(): GrassMeadowStats;
   /** Resolves with the frame count after n more frames (drawn only while on screen). */
   frames(n?: number): Promise<number>;
+  /** The milliseconds between the frames drawn since the last call (the last 600 at most). */
+  frameTimes(): number[];
   /** Holds the animation clock at t seconds, or lets it run on (null); returns the clock. */
   freeze(t: number | null): number;
   /** The ground's height in metres at a world point (NaN before the meadow has started). */

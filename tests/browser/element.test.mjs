@@ -193,8 +193,9 @@ test('four in view at once each draw their own meadow; twelve added and removed 
       await els[0].frames(6);
       return els.map((m, i) => ({ drawn: m.stats().frame - before[i], tod: m.timeOfDay }));
     });
-    // Measured 6 for each in Chromium, Firefox and WebKit (one frame either way would be the
-    // order of the four in a frame). A meadow that stops drawing: 0.
+    // Measured 5 or 6 for each in Chromium, Firefox and WebKit, with one core kept busy (the
+    // first's frames(6) resolves in its own frame, before the others have drawn theirs). A meadow
+    // that stops drawing: 0.
     for (const [i, m] of four.entries()) {
       bound(`four at once: frames drawn by meadow ${i} while the first drew 6`, m.drawn, '>=', 3);
     }

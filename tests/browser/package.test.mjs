@@ -114,7 +114,7 @@ m.antiAliasing = 'taa';
 m.controls = 'walk';
 m.addEventListener('error', (e) => console.log(e.detail.message));
 const s: Partial<GrassMeadowSettings> = m.set({ bladeCount: 300000, cloudCover: 0.5 });
-m.frames(3).then((n: number) => m.capture()).then((c) => console.log(c.width, c.data.length, s.bladeCount));
+m.frames(3).then((n: number) => { const times: number[] = m.frameTimes(); console.log(n, times.length); return m.capture(); }).then((c) => console.log(c.width, c.data.length, s.bladeCount));
 const found = document.querySelector('grass-meadow');
 if (found) found.freeze(null);
 `);

@@ -44,12 +44,20 @@ test('natively too: a blue zenith at noon, a warm low sun, a readable night with
 });
 
 test('daySpeed lets the day pass: the sun moves and the sky is redrawn', async () => {
-  // Six hours a minute for 40 frames of the running clock (at most 0.25 s a frame: 1 hour).
-  const run = await runNative(['--set', 'ui=false', '--set', 'daySpeed=6', '--set', 'timeOfDay=17'], { ...size, frames: 40 });
+  // Six hours a minute for 40 frames of the running clock.
+  const run = await runNative(['--set', 'ui=false', '--set', 'daySpeed=6', '--set', 'timeOfDay=17', '--benchmark'], { ...size, frames: 40 });
   assert.equal(run.code, 0, run.stderr);
   const sky = run.stats.sky;
-  bound('daySpeed 6: time of day after 40 frames (low)', sky.timeOfDay, '>', 17);
-  bound('daySpeed 6: time of day after 40 frames (high)', sky.timeOfDay, '<=', 18.01);
+  // A rate over the seconds the frames stepped (each counted at most 0.25 s, as the meadow counts
+  // its clock's steps; the first frame steps none), not an hour: the hour grew with the frames'
+  // wall time (17.51 to 17.88 over five runs). The day passes by daySpeed (6 hours a minute, 0.1
+  // an hour a second) times each step, so the ratio is 1 but for rounding; a day that stands
+  // gives 0, one counted in hours a second 60.
+  const seconds = run.stats.frameTimes.reduce((sum, ms) => sum + Math.min(ms, 250), 0) / 1000;
+  const detail = `${(sky.timeOfDay - 17).toFixed(4)} h in ${seconds.toFixed(3)} s over ${run.stats.frameTimes.length} steps`;
+  bound('daySpeed 6: steps timed in 40 frames', run.stats.frameTimes.length, '==', 39, detail);
+  bound('daySpeed 6: hours passed a second, over 0.1 (low)', (sky.timeOfDay - 17) / seconds / 0.1, '>', 0.9, detail);
+  bound('daySpeed 6: hours passed a second, over 0.1 (high)', (sky.timeOfDay - 17) / seconds / 0.1, '<', 1.1, detail);
   bound('daySpeed 6: sky-view redraws in 40 frames', sky.skyLuts, '>=', 20);
   // The air itself did not change.
   bound('daySpeed 6: air LUT draws in 40 frames', sky.airLuts, '==', 1);
