@@ -291,7 +291,7 @@ test('renderScale=auto converges to the target frame time and holds it without o
       // and to that frame plus the band, so a raised goal is more than 1.15^2 = 1.32 x the target
       // whatever the machine's speed. Counted in steps of the band (the controller's steps are
       // multiplications): a goal never raised gives 0, a raised one more than 2; the bound is 1,
-      // midway. Measured 6.0 to 7.7 (2.33 to 2.95 x the target) in four runs, three of them with
+      // midway. Measured 6.2 to 7.7 (2.4 to 2.9 x the target) in five runs, three of them with
       // one core kept busy.
       bound('auto scale out of reach: goal over the target, in steps of the band', Math.log(out.s.autoScaleGoalMs / target) / Math.log(1.15), '>', 1,
         `goal ${out.s.autoScaleGoalMs.toFixed(1)} ms, target ${target.toFixed(1)} ms`);
