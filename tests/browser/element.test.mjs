@@ -213,6 +213,13 @@ test('four in view at once each draw their own meadow; twelve added and removed 
       grid.replaceChildren();
       let last = null;
       const firstFrames = [];
+      // Each wait bounded: a meadow that never loads or draws fails the test with its state
+      // rather than holding it until the driver's script timeout.
+      const within = (promise, m, what) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
+        const shown = m.shadowRoot ? m.shadowRoot.textContent.replace(/\s+/g, ' ').trim().slice(0, 160) : '(closed root)';
+        reject(new Error(`${m.id}: ${what} within 120 s (loaded ${m.loaded}, frame ${m.stats().frame}, ` +
+          `${grid.children.length} in the grid, shows "${shown}")`));
+      }, 120000))]);
       for (let i = 0; i < 12; ++i) {
         const m = document.createElement('grass-meadow');
         m.id = `t${i}`;
@@ -221,17 +228,17 @@ test('four in view at once each draw their own meadow; twelve added and removed 
         m.loading = 'eager';
         m.style.cssText = 'width: 320px; height: 180px';
         grid.append(m);
-        await new Promise((res, rej) => {
+        await within(new Promise((res, rej) => {
           m.addEventListener('load', res, { once: true });
           m.addEventListener('error', (e) => rej(new Error(e.detail.message)), { once: true });
-        });
-        await m.frames(2);
+        }), m, 'no load');
+        await within(m.frames(2), m, 'not 2 frames');
         firstFrames.push(m.stats().frame);
         if (last) last.remove();
         last = m;
       }
       const f0 = last.stats().frame;
-      await last.frames(5);
+      await within(last.frames(5), last, 'not 5 frames');
       return { firstFrames, drawing: last.stats().frame - f0, left: grid.children.length };
     });
     assert.equal(turn.left, 1);
