@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage } from '../lib/harness.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -49,7 +49,7 @@ async function over(page, n, pose) {
     const b = window.grass.camera();
     return { a, b, times: window.grass.frameTimes() };
   }, { k: n, pose });
-  const seconds = r.times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+  const seconds = steppedSeconds(r.times);
   return { a: r.a, b: r.b, seconds, frames: r.times.length, walked: Math.hypot(r.b.x - r.a.x, r.b.z - r.a.z) };
 }
 

@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, engine } from '../lib/harness.mjs';
 import { differsFraction, greenFraction, lumaStdDev, meanColor } from '../lib/pixels.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 const ARTICLE = 'examples/embed-web/article.html';
@@ -314,7 +314,7 @@ test('a good guest: no global names, the wheel scrolls the page, keys only while
     // Each step clamped to 0.25 s, as the element clamps it; the walk is Walker::kWalkSpeed (4 m/s)
     // times each step, so the ratio is 1 but for rounding. Keys that do not reach a focused
     // element give 0; a run (3x) lands outside.
-    const seconds = w.times.reduce((sum, ms) => sum + Math.min(ms, 250), 0) / 1000;
+    const seconds = steppedSeconds(w.times);
     const metres = Math.hypot(w.b.x - w.a.x, w.b.z - w.a.z);
     const detail = `${metres.toFixed(3)} m in ${seconds.toFixed(3)} s over ${w.times.length} frames`;
     bound('W with focus: frames timed', w.times.length, '==', 6, detail);

@@ -4,7 +4,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startServer, openPage, capture } from '../lib/harness.mjs';
 import { meanColor, greenFraction, compare } from '../lib/pixels.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 import { GOLDEN, HILL_SHADOW, cameraArg, query } from '../lib/scenes.mjs';
 
 let browser, server, p;
@@ -130,7 +130,7 @@ test('W walks the camera forward and its height follows the terrain', async () =
   // not a distance: the metres grow with the frames' wall time (7.2 to 11.8 m in two runs, one of
   // them on a busy machine). The walk is Walker::kWalkSpeed (4 m/s) times each frame's step, so the
   // ratio is 1 but for rounding; W that does not walk gives 0, a run (3x) lands outside.
-  const seconds = r.times.reduce((s, ms) => s + Math.min(ms, 250), 0) / 1000;
+  const seconds = steppedSeconds(r.times);
   const walkSpeed = (r.b.x - r.a.x) / seconds / 4;
   const detail = `${(r.b.x - r.a.x).toFixed(3)} m along +X in ${seconds.toFixed(3)} s over ${r.times.length} frames`;
   bound('W for 20 frames: frames timed', r.times.length, '==', 20, detail);

@@ -9,7 +9,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, caps } from '../lib/harness.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 
 const env = useBrowser();
 
@@ -60,7 +60,7 @@ async function holdStick(p, push, ms) {
   const { times, after } = await p.page.evaluate(() => ({ times: window.grass.frameTimes(), after: window.grass.camera() }));
   await p.touch('touchEnd', []);
   await frames(p.page, 2);
-  const simSeconds = times.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+  const simSeconds = steppedSeconds(times);
   const wallSeconds = times.reduce((s, t) => s + t, 0) / 1000;
   return { walked: Math.hypot(after.x - before.x, after.z - before.z), expected: stickSpeed(push) * simSeconds,
     wallSeconds, yaw: [before.yaw, after.yaw], dir: Math.atan2(after.x - before.x, -(after.z - before.z)) * 180 / Math.PI };
@@ -148,7 +148,7 @@ test('a swipe turns the view as far as the mouse does; a thumb on the stick walk
     // A speed over the frames' seconds, not metres (0.7 to 12 m here as a distance, with the
     // frames' wall time): against the documented speed for the push, 1 but for rounding. Thumbs
     // that do not walk give 0; a walk at a wrong speed (a run, 4.3x) lands outside 0.9 to 1.1.
-    const seconds = both.times.reduce((a, t) => a + Math.min(t, 250), 0) / 1000;
+    const seconds = steppedSeconds(both.times);
     const speed = Math.hypot(c1.x - c0.x, c1.z - c0.z) / seconds;
     bound('two thumbs, walking speed while looking over the documented (low)', speed / stickSpeed(40 / RADIUS), '>', 0.9,
       `${speed.toFixed(3)} m/s over ${seconds.toFixed(3)} s; documented ${stickSpeed(40 / RADIUS).toFixed(3)} m/s`);

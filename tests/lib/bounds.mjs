@@ -51,3 +51,10 @@ export function bound(label, value, op, limit, detail = '') {
   }
   assert.ok(ok, `${label}: ${fmt(value)} is not ${op} ${fmt(limit)}${detail ? ` (${detail})` : ''}`);
 }
+
+// The seconds a run of frames stepped the walk, the turns and the clocks by: each frame's time
+// (ms) counted at most 0.25 s, as the program and the element clamp a frame's step
+// (scene::kTrailMaxDt).
+export function steppedSeconds(frameTimes) {
+  return frameTimes.reduce((sum, ms) => sum + Math.min(ms, 250), 0) / 1000;
+}

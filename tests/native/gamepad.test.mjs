@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 
 const START = ['--camera', '-8,0,22,20,-6', '--set', 'bladeCount=2000', '--set', 'shadows=false', '--benchmark'];
 
@@ -14,7 +14,7 @@ async function hold(pad, frames = 20) {
   assert.equal(r.code, 0, r.stderr);
   const c = r.stats.camera;
   // frameTimes[i]: the time between frame starts i and i+1; the first frame walks for none.
-  const seconds = r.stats.frameTimes.reduce((s, t) => s + Math.min(t, 250), 0) / 1000;
+  const seconds = steppedSeconds(r.stats.frameTimes);
   return { c, walked: Math.hypot(c.x + 8, c.z - 22), seconds, stderr: r.stderr };
 }
 

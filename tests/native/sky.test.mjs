@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { runNative } from '../lib/native.mjs';
 import { meanColor } from '../lib/pixels.mjs';
 import { GOLDEN, cameraArg, setArgs } from '../lib/scenes.mjs';
-import { bound } from '../lib/bounds.mjs';
+import { bound, steppedSeconds } from '../lib/bounds.mjs';
 
 const size = { width: GOLDEN.width, height: GOLDEN.height, frames: 3 };
 const base = (camera, settings) => ['--camera', cameraArg(camera), '--time', String(GOLDEN.time), ...setArgs({ ...GOLDEN.settings, cloudCover: 0, ...settings })];
@@ -53,7 +53,7 @@ test('daySpeed lets the day pass: the sun moves and the sky is redrawn', async (
   // wall time (17.51 to 17.88 over five runs). The day passes by daySpeed (6 hours a minute, 0.1
   // an hour a second) times each step, so the ratio is 1 but for rounding; a day that stands
   // gives 0, one counted in hours a second 60.
-  const seconds = run.stats.frameTimes.reduce((sum, ms) => sum + Math.min(ms, 250), 0) / 1000;
+  const seconds = steppedSeconds(run.stats.frameTimes);
   const detail = `${(sky.timeOfDay - 17).toFixed(4)} h in ${seconds.toFixed(3)} s over ${run.stats.frameTimes.length} steps`;
   bound('daySpeed 6: steps timed in 40 frames', run.stats.frameTimes.length, '==', 39, detail);
   bound('daySpeed 6: hours passed a second, over 0.1 (low)', (sky.timeOfDay - 17) / seconds / 0.1, '>', 0.9, detail);
