@@ -33,6 +33,14 @@ const TYPES = Object.fromEntries(Object.entries(SETTINGS).map(([name, [type]]) =
 const CONTROLS = ['none', 'look', 'walk'];
 const DEFAULT_TURN = 3;       // degrees a second for a bare auto-turn attribute
 const MAX_PIXEL_RATIO = 2;    // the canvas's pixels per CSS pixel at most (as the page)
+// A context the browser drops for good: the meadow starts over on a new canvas RESTART_AFTER_MS
+// later. Lost again within LASTED_MS of that start, it waits RESTART_SPACING_MS from the start,
+// twice as long for each loss in a row after that (at most RESTART_SPACING_MAX_MS): more meadows on
+// screen than the browser keeps contexts would otherwise drop one another round and round at once.
+const RESTART_AFTER_MS = 2000;
+const LASTED_MS = 30000;
+const RESTART_SPACING_MS = 10000;
+const RESTART_SPACING_MAX_MS = 160000;
 
 // The meadow keeps its settings in single precision: 0.8 comes back as 0.800000012. Seven
 // significant digits give back what was set.
@@ -85,6 +93,8 @@ export class GrassMeadowElement extends HTMLElement {
     this._clock = { frozen: null, offset: 0 };
     this._lastFrameAt = 0;
     this._frameTimes = [];      // frameTimes(): ms between the frames stepped since the last call
+    this._restartedAt = -Infinity;  // when the meadow last started over after a lost context
+    this._quickLosses = 0;      // contexts lost in a row, each within LASTED_MS of its start
     this._size = { width: 1, height: 1 };
     this._onKey = this._onKey.bind(this);
     this._onBlur = () => this._setKeys(0);
@@ -338,16 +348,7 @@ export class GrassMeadowElement extends HTMLElement {
       e.preventDefault();  // asks the browser to restore it
       if (!this._core || this._canvas !== canvas) return;
       this._core.ccall('gm_context_lost', null, [], []);
-      this._lost = true;
-      this._showMessage('The graphics context was lost; the meadow comes back when the browser restores it.');
-      // A browser that keeps too many contexts drops the oldest and never gives it back: once the
-      // meadow is on screen again (or still is, a moment later) it starts over on a new canvas.
-      clearTimeout(this._lostTimer);
-      // Not again by this timer within 10 s: more meadows on screen than the browser keeps contexts
-      // would otherwise take turns dropping one another.
-      this._lostTimer = setTimeout(() => {
-        if (this._lost && this._visible && !(performance.now() - this._restartedAt < 10000)) this._restart();
-      }, 2000);
+      this._contextLost();
     });
     canvas.addEventListener('webglcontextrestored', () => {
       if (!this._core || this._canvas !== canvas) return;
@@ -392,6 +393,12 @@ export class GrassMeadowElement extends HTMLElement {
       return;
     }
     if (this._session !== session || !this.isConnected) return;  // removed meanwhile
+    if (canvas.getContext('webgl2').isContextLost()) {
+      // Dropped by the browser while the module loaded (its event came with nothing to tell yet):
+      // as a context lost while drawing, the meadow starts over on a new canvas.
+      this._contextLost();
+      return;
+    }
     this._core = core;
     this._frames = 0;
     this._defaults = readSettings(this._call('gm_defaults'));
@@ -413,10 +420,33 @@ export class GrassMeadowElement extends HTMLElement {
     this._schedule();
   }
 
+  // The context is lost: says so, and starts the timer that starts the meadow over unless the
+  // browser restores the context first.
+  _contextLost() {
+    this._lost = true;
+    this._showMessage('The graphics context was lost; the meadow comes back when the browser restores it.');
+    // A browser that keeps too many contexts drops the oldest and never gives it back: once the
+    // meadow is on screen again (or still is, a moment later) it starts over on a new canvas.
+    this._quickLosses = performance.now() - this._restartedAt < LASTED_MS ? this._quickLosses + 1 : 0;
+    clearTimeout(this._lostTimer);
+    this._lostTimer = setTimeout(() => this._restartLost(), RESTART_AFTER_MS);
+  }
+
+  // The lost context's timer: starts over if the meadow is on screen (off screen, the intersection
+  // observer starts it over when it comes back), not sooner than the spacing after its last start.
+  _restartLost() {
+    if (!this._lost || !this._visible) return;
+    const spacing = this._quickLosses === 0 ? 0
+      : Math.min(RESTART_SPACING_MS * 2 ** (this._quickLosses - 1), RESTART_SPACING_MAX_MS);
+    const wait = this._restartedAt + spacing - performance.now();
+    if (wait > 0) this._lostTimer = setTimeout(() => this._restartLost(), wait);
+    else this._restart();
+  }
+
   // Starts over on a new canvas and context, keeping the settings (the attributes) and the camera.
   _restart() {
     this._restartedAt = performance.now();
-    const camera = this._core ? this.camera() : null;
+    const camera = this._core ? this.camera() : this._resumeCamera;  // lost while loading: the one it had
     this._shutDown();
     this._resumeCamera = camera;
     this._start();
@@ -428,6 +458,9 @@ export class GrassMeadowElement extends HTMLElement {
     if (this._raf) cancelAnimationFrame(this._raf);
     this._raf = 0;
     this._session = null;
+    // frames(n) still waiting: the frames they wait for, counted from the new start's first.
+    const drawn = this._frameCount();
+    this._waiters = this._waiters.map(([target, resolve]) => [target - drawn, resolve]);
     const core = this._core;
     this._core = null;
     if (core) {

@@ -1,7 +1,8 @@
 // <grass-meadow> (web/grass-meadow.js) in pages that are not the project's: the article example with
 // two meadows of different attributes, attributes and properties in step and changed at run time,
 // a bad attribute, lazy start below the fold, no frame out of view, four in view at once, twelve
-// added and removed in turn, no global names, and a browser without WebGL2. In every engine.
+// added and removed in turn, no global names, a browser without WebGL2, and a lost context (restored,
+// dropped for good, twice in a row, while loading). In every engine.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage, engine } from '../lib/harness.mjs';
@@ -412,7 +413,13 @@ test('more meadows than the browser keeps contexts: one dropped out of view star
       const lost = els.filter((m) => m.shadowRoot.querySelector('canvas').getContext('webgl2').isContextLost()).map((m) => m.id);
       const first = els[0];
       first.scrollIntoView();
-      if (!first.loaded) await new Promise((res) => first.addEventListener('load', res, { once: true }));
+      // Started over on a new canvas (its lost one stays in until then) and drawing: counted from
+      // there, as frames(n) counts the frames of the new start.
+      const t0 = performance.now();
+      while (first.shadowRoot.querySelector('canvas').getContext('webgl2').isContextLost() || !first.loaded) {
+        if (performance.now() - t0 > 60000) throw new Error(`c0: not started over within 60 s of being scrolled back (loaded ${first.loaded})`);
+        await new Promise((res) => setTimeout(res, 20));
+      }
       const f0 = first.stats().frame;
       await first.frames(3);
       return { lost, drew: first.stats().frame - f0, message: first.shadowRoot.querySelector('.message').hidden };
@@ -424,6 +431,117 @@ test('more meadows than the browser keeps contexts: one dropped out of view star
     bound('the first meadow, scrolled back: not blank', lumaStdDev(img), '>', 8);
     // The browser's own warning as it drops a context is expected here; nothing else.
     noWarnings(p.messages.filter((m) => !/Too many active WebGL contexts/.test(m) && !/graphics context was lost/.test(m)));
+  } finally {
+    await p.close();
+  }
+});
+
+test('a lost context: restored, the meadow draws on; dropped for good, it starts over, again when dropped twice in a row, and when dropped while it loads', async () => {
+  const p = await emptyPage(env.server.url, { width: 640, height: 360 });
+  try {
+    const { page } = p;
+    const r = await page.evaluate(async () => {
+      const grid = document.getElementById('grid');
+      // Every wait bounded: a meadow that never comes back fails with its state.
+      const within = (promise, m, what, ms = 60000) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
+        reject(new Error(`${m.id}: ${what} within ${ms / 1000} s (loaded ${m.loaded}, ` +
+          `${m.canvasesAt.length} canvases put in, shows "${m.shadowRoot.querySelector('.message').textContent.slice(0, 120)}")`));
+      }, ms))]);
+      const loadOf = (m) => new Promise((res, rej) => {
+        if (m.loaded) { res(); return; }
+        m.addEventListener('load', res, { once: true });
+        m.addEventListener('error', (e) => rej(new Error(e.detail.message)), { once: true });
+      });
+      const add = (id) => {
+        const m = document.createElement('grass-meadow');
+        m.id = id;
+        m.bladeCount = 20000;
+        m.loading = 'eager';
+        m.style.cssText = 'width: 320px; height: 180px';
+        // The time each canvas is put in (the meadow starts on a new canvas each time it starts
+        // over), the first one too: it is put in as the element is added.
+        m.canvasesAt = [];
+        new MutationObserver((records) => {
+          for (const rec of records) for (const n of rec.addedNodes) if (n.localName === 'canvas') m.canvasesAt.push(performance.now());
+        }).observe(m.shadowRoot, { childList: true });
+        grid.replaceChildren(m);
+        return m;
+      };
+      const canvas = (m) => m.shadowRoot.querySelector('canvas');
+      const lose = (m) => {
+        const ext = canvas(m).getContext('webgl2').getExtension('WEBGL_lose_context');
+        ext.loseContext();
+        return ext;
+      };
+      const messageShown = (m) => !m.shadowRoot.querySelector('.message').hidden;
+      const out = {};
+
+      // Restored by the browser before the meadow gives up on it: the same canvas draws on.
+      let m = add('restored');
+      await within(loadOf(m), m, 'no load');
+      await within(m.frames(2), m, 'not 2 frames');
+      const first = canvas(m);
+      const ext = lose(m);
+      await within(new Promise((res) => first.addEventListener('webglcontextlost', res, { once: true })), m, 'no lost event', 10000);
+      await new Promise((res) => setTimeout(res, 50));
+      out.restoredMessageWhileLost = messageShown(m);
+      ext.restoreContext();
+      await within(m.frames(3), m, 'not 3 frames after its context was restored');
+      out.restoredSameCanvas = canvas(m) === first && m.shadowRoot.querySelectorAll('canvas').length === 1;
+      out.restoredMessageAfter = messageShown(m);
+
+      // Dropped for good twice in a row: it starts over after a moment, then after the spacing
+      // from that start; the camera it had goes with it.
+      m = add('dropped');
+      await within(loadOf(m), m, 'no load');
+      await within(m.frames(2), m, 'not 2 frames');
+      m.camera({ x: 12.5, z: -7.25, yaw: 40, pitch: -5 });
+      const camera = m.camera();
+      const waiting = m.frames(4);  // asked before the loss: counted over the new start's frames
+      const lost1 = performance.now();
+      lose(m);
+      await within(new Promise((res) => { if (m.canvasesAt.length >= 2) res(); else new MutationObserver(() => m.canvasesAt.length >= 2 && res()).observe(m.shadowRoot, { childList: true }); }), m, 'no new canvas after the first loss', 30000);
+      await within(loadOf(m), m, 'no load after the first loss');
+      // frames(n) resolves with the frame it reached: counted from the new start, 4 at most.
+      out.waitedTo = await within(waiting, m, 'the frames asked for before the loss never came');
+      out.firstRestartAfter = (m.canvasesAt[1] - lost1) / 1000;
+      const afterFirst = m.camera();
+      out.cameraKept = ['x', 'z', 'yaw', 'pitch'].map((k) => Math.abs(afterFirst[k] - camera[k]));
+      lose(m);
+      await within(new Promise((res) => { if (m.canvasesAt.length >= 3) res(); else new MutationObserver(() => m.canvasesAt.length >= 3 && res()).observe(m.shadowRoot, { childList: true }); }), m, 'no new canvas after the second loss');
+      await within(loadOf(m), m, 'no load after the second loss');
+      // Drawing again (a meadow that stopped fails this wait with its state).
+      await within(m.frames(3), m, 'not 3 frames after the second start');
+      out.secondRestartSpacing = (m.canvasesAt[2] - m.canvasesAt[1]) / 1000;
+      out.droppedMessageAfter = messageShown(m);
+
+      // Dropped while its module loads (before it has a context to tell): it starts over too.
+      m = add('early');
+      lose(m);
+      await within(loadOf(m), m, 'no load after its context was dropped while it loaded');
+      await within(m.frames(3), m, 'not 3 frames');
+      out.earlyCanvases = m.canvasesAt.length;
+      out.earlyMessageAfter = messageShown(m);
+      return out;
+    });
+    console.log(JSON.stringify(r));
+    assert.equal(r.restoredMessageWhileLost, true, 'the lost context is said in the box');
+    assert.equal(r.restoredSameCanvas, true, 'restored: drawn on the same canvas');
+    assert.equal(r.restoredMessageAfter, false, 'restored: no message left');
+    // The timers (2 s, then 10 s from the start before; measured 2.01-2.33 and 10.00-10.14 in the
+    // three engines, a timer fires late, never early): a meadow that starts over at once each time
+    // would read about 0 here.
+    bound('dropped: seconds from the first loss to the new start', r.firstRestartAfter, '>', 1);
+    bound('dropped: seconds between the two new starts', r.secondRestartSpacing, '>', 8);
+    // Counted on from the frames before the loss (3 or more by then), it would read 7 or more.
+    bound('dropped: the frame frames(4), asked before the loss, resolved at', r.waitedTo, '<=', 4);
+    for (const [i, d] of r.cameraKept.entries()) bound(`dropped: camera kept over the new start (${['x', 'z', 'yaw', 'pitch'][i]})`, d, '<', 1e-3);
+    assert.equal(r.droppedMessageAfter, false, 'dropped: no message left');
+    bound('dropped while loading: canvases it started on', r.earlyCanvases, '>=', 2);
+    assert.equal(r.earlyMessageAfter, false, 'dropped while loading: no message left');
+    const img = await shot(page, '#early');
+    bound('dropped while loading: not blank', lumaStdDev(img), '>', 8);
+    noWarnings(p.messages.filter((m) => !/graphics context was lost/.test(m)));
   } finally {
     await p.close();
   }
