@@ -217,7 +217,7 @@ test('four in view at once each draw their own meadow; twelve added and removed 
       // Each wait bounded: a meadow that never loads or draws fails the test with its state
       // rather than holding it until the driver's script timeout.
       const within = (promise, m, what) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
-        const shown = m.shadowRoot ? m.shadowRoot.textContent.replace(/\s+/g, ' ').trim().slice(0, 160) : '(closed root)';
+        const shown = m.shadowRoot.querySelector('.message').textContent.slice(0, 160);
         reject(new Error(`${m.id}: ${what} within 120 s (loaded ${m.loaded}, frame ${m.stats().frame}, ` +
           `${grid.children.length} in the grid, shows "${shown}")`));
       }, 120000))]);
