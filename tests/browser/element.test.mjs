@@ -33,6 +33,17 @@ async function emptyPage(url, options = {}) {
   await p.page.evaluate(() => { document.getElementById('grid').replaceChildren(); });
   return p;
 }
+// In the page: window.__within(promise, meadow, what, ms) waits at most ms (120 s unless told), and
+// fails with the meadow's state (loaded, frame, canvases put in where the test counts them, the
+// message in its box) rather than holding the test until the driver's script timeout.
+const defineWithin = (page) => page.evaluate(() => {
+  window.__within = (promise, m, what, ms = 120000) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
+    reject(new Error(`${m.id}: ${what} within ${ms / 1000} s (loaded ${m.loaded}, frame ${m.stats().frame}, ` +
+      `${m.canvasesAt ? `${m.canvasesAt.length} canvases put in, ` : ''}` +
+      `${m.parentElement ? m.parentElement.children.length : 0} in its parent, ` +
+      `shows "${m.shadowRoot.querySelector('.message').textContent.slice(0, 160)}")`));
+  }, ms))]);
+});
 const noWarnings = (messages) => assert.deepEqual(messages.filter((m) => !/favicon/.test(m)), []);
 
 test('two meadows beside an article: each its own attributes and picture; the one below the fold starts only when near', async () => {
@@ -209,18 +220,13 @@ test('four in view at once each draw their own meadow; twelve added and removed 
       bound(`four at once: sky of meadow ${i} against ${i + 1}`, Math.abs(a.r - b.r) + Math.abs(a.g - b.g) + Math.abs(a.b - b.b), '>', 3);
     }
     // Twelve in turn: each added, drawn, then the one before it removed.
+    await defineWithin(page);
     const turn = await page.evaluate(async () => {
       const grid = document.getElementById('grid');
       grid.replaceChildren();
       let last = null;
       const firstFrames = [];
-      // Each wait bounded: a meadow that never loads or draws fails the test with its state
-      // rather than holding it until the driver's script timeout.
-      const within = (promise, m, what) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
-        const shown = m.shadowRoot.querySelector('.message').textContent.slice(0, 160);
-        reject(new Error(`${m.id}: ${what} within 120 s (loaded ${m.loaded}, frame ${m.stats().frame}, ` +
-          `${grid.children.length} in the grid, shows "${shown}")`));
-      }, 120000))]);
+      const within = window.__within;
       for (let i = 0; i < 12; ++i) {
         const m = document.createElement('grass-meadow');
         m.id = `t${i}`;
@@ -440,13 +446,11 @@ test('a lost context: restored, the meadow draws on; dropped for good, it starts
   const p = await emptyPage(env.server.url, { width: 640, height: 360 });
   try {
     const { page } = p;
+    await defineWithin(page);
     const r = await page.evaluate(async () => {
       const grid = document.getElementById('grid');
-      // Every wait bounded: a meadow that never comes back fails with its state.
-      const within = (promise, m, what, ms = 60000) => Promise.race([promise, new Promise((_, reject) => setTimeout(() => {
-        reject(new Error(`${m.id}: ${what} within ${ms / 1000} s (loaded ${m.loaded}, ` +
-          `${m.canvasesAt.length} canvases put in, shows "${m.shadowRoot.querySelector('.message').textContent.slice(0, 120)}")`));
-      }, ms))]);
+      // Every wait bounded (60 s unless told): a meadow that never comes back fails with its state.
+      const within = (promise, m, what, ms = 60000) => window.__within(promise, m, what, ms);
       const loadOf = (m) => new Promise((res, rej) => {
         if (m.loaded) { res(); return; }
         m.addEventListener('load', res, { once: true });
