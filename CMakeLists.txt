@@ -33,7 +33,7 @@ endif()
 if(NOT EXISTS "/usr/include/glm/glm.hpp")
   message(FATAL_ERROR "GLM not found (/usr/include/glm): install Debian package libglm-dev (scripts/bootstrap.sh does)")
 endif()
-if(GRASS_APP AND NOT EXISTS "/usr/include/stb/stb_image_write.h")
+if(NOT EXISTS "/usr/include/stb/stb_image.h" OR (GRASS_APP AND NOT EXISTS "/usr/include/stb/stb_image_write.h"))
   message(FATAL_ERROR "stb not found (/usr/include/stb): install Debian package libstb-dev (scripts/bootstrap.sh does)")
 endif()
 
@@ -81,6 +81,8 @@ add_library(grass_library STATIC
   src/scene/Quality.cpp
   src/scene/AutoScale.cpp
   src/scene/Terrain.cpp
+  src/scene/Heightmap.cpp
+  src/scene/Land.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
   src/scene/Materials.cpp
@@ -216,6 +218,8 @@ else()
       tests/unit/SkyTest.cpp
       tests/unit/RainTest.cpp
       tests/unit/TerrainTest.cpp
+      tests/unit/HeightmapTest.cpp
+      tests/unit/LandTest.cpp
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp

@@ -17,7 +17,8 @@ set(WEB_EXPORTS
   _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch
   _gm_create _gm_error _gm_destroy _gm_context_lost _gm_context_restored _gm_set _gm_settings _gm_defaults
   _gm_camera _gm_set_camera _gm_keys _gm_look _gm_frame _gm_stats _gm_height_at _gm_request_capture
-  _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory)
+  _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory
+  _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2

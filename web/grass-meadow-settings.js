@@ -45,6 +45,13 @@ export const SETTINGS = Object.freeze({
   colorVariation: ['number', 'number', 'colour variation between blades, 0 to 1'],
   contactShadows: ['boolean', 'boolean', 'screen-space contact shadows'],
   legacyPasses: ['boolean', 'boolean', 'the benchmark\'s yardstick passes'],
+  heightmapFormat: ['string', "'auto' | 'gray16' | 'terrain-rgb' | 'terrarium'", 'how the heightmap PNG encodes heights (auto: by its type)'],
+  heightmapRange: ['string', 'string', '"min,max": the metres black and white stand for in a greyscale heightmap'],
+  heightmapSize: ['number', 'number', 'metres the heightmap\'s width spans'],
+  heightmapCenter: ['string', 'string', '"x,z": the world point of the heightmap\'s centre, metres'],
+  heightmapEdge: ['string', "'hills' | 'flat'", 'past the heightmap\'s edge: the hills go on, or its edge\'s height'],
+  terrainDetail: ['number', 'number', 'fine procedural detail on a coarse heightmap, 0 to 1'],
+  heightmap: ['string', 'string', 'a heightmap PNG\'s URL (16-bit grey, Terrain-RGB, Terrarium): the land instead of the hills'],
 });
 // The element's own attributes, beside the settings.
 export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt', 'benchmark']);

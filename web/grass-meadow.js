@@ -19,7 +19,12 @@
 //   benchmark              each frame waits until the GPU has drawn it (timing; slower)
 //   methods                settings() set(obj) camera(pose?) stats() frames(n) frameTimes()
 //                          freeze(t|null) heightAt(x, z) capture({coverage}) screenshot()
-//   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message)
+//                          setHeightmap(Float32Array, width, height) land()
+//   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message);
+//                          `landload` (a new land is in use), `landerror` (detail.message)
+// The land (heightmap="URL"): fetched (from another origin with CORS), decoded in the module, and
+// used once ready; until then the land it replaces stays drawn, and one that cannot be used warns,
+// fires landerror and leaves the land as it was.
 // A good guest: no global names, no listeners outside its box (a drag keeps its pointer through
 // pointer capture), the wheel scrolls the page, keys reach it only while it has focus, nothing is
 // stored. It draws only while on screen (and the tab visible), and frees its context and heap when
@@ -96,6 +101,8 @@ export class GrassMeadowElement extends HTMLElement {
     this._restartedAt = -Infinity;  // when the meadow last started over after a lost context
     this._quickLosses = 0;      // contexts lost in a row, each within LASTED_MS of its start
     this._size = { width: 1, height: 1 };
+    this._landToken = 0;        // the latest land asked for (an older fetch that ends later is dropped)
+    this._pendingArray = null;  // setHeightmap() before the meadow started
     this._onKey = this._onKey.bind(this);
     this._onBlur = () => this._setKeys(0);
     this._frame = this._frame.bind(this);
@@ -298,6 +305,7 @@ export class GrassMeadowElement extends HTMLElement {
   }
 
   _applySetting(setting, attr, value) {
+    if (setting === 'heightmap') { this._loadLand(value === null ? '' : String(value).trim(), attr); return; }
     const before = readSettings(this._call('gm_settings'));
     // A bare boolean attribute (<grass-meadow shadows>) means true; a removed one, the default.
     let text = value === null ? String(this._defaults[setting]) : String(value);
@@ -306,6 +314,79 @@ export class GrassMeadowElement extends HTMLElement {
     for (const w of r.warnings)
       console.warn(`${this._describe()}: attribute ${attr}="${value}": ${w}; ${setting} is ${JSON.stringify(r.settings[setting])}` +
         (JSON.stringify(r.settings[setting]) === JSON.stringify(before[setting]) ? ' (unchanged)' : ''));
+  }
+
+  // --- the land ---------------------------------------------------------------------------
+
+  // Heights in metres from code: a Float32Array of width x height, row 0 the north. Resolves with
+  // land() once in use; rejects (and fires landerror) with why it could not be.
+  setHeightmap(heights, width, height) {
+    return new Promise((resolve, reject) => {
+      const fail = (message) => { this._landFailed(`setHeightmap(): ${message}`); reject(new Error(`${this._describe()}: setHeightmap(): ${message}`)); };
+      if (!(heights instanceof Float32Array)) { fail('the heights must be a Float32Array'); return; }
+      const w = Number(width), h = Number(height);
+      if (!Number.isInteger(w) || !Number.isInteger(h) || w < 2 || h < 2) { fail(`the size ${width} x ${height} is not two whole numbers of at least 2`); return; }
+      if (heights.length !== w * h) { fail(`${heights.length} heights do not fill ${w} x ${h} (${w * h})`); return; }
+      const apply = () => {
+        const token = ++this._landToken;
+        const core = this._core;
+        const ptr = core.ccall('gm_malloc', 'number', ['number'], [heights.byteLength]);
+        if (!ptr) { fail(`no memory for ${heights.byteLength} bytes of heights`); return; }
+        core.HEAPF32.set(heights, ptr >> 2);
+        const r = JSON.parse(this._call('gm_set_heightmap_array', ['number', 'number', 'number'], [ptr, w, h]));
+        core.ccall('gm_free', null, ['number'], [ptr]);
+        this._pendingArray = null;
+        if (token !== this._landToken) return;
+        if (r.error) { this._landFailed(`setHeightmap(): ${r.error}`); reject(new Error(`${this._describe()}: ${r.error}`)); return; }
+        this._landArray = { heights: heights.slice(), w, h };  // given again after a new start
+        this._landLoaded(r, 'setHeightmap()');
+        resolve(r.land);
+      };
+      if (this._core) apply();
+      else this._pendingArray = apply;  // applied once the meadow has started
+    });
+  }
+  land() { return this._core ? JSON.parse(this._call('gm_land')) : null; }
+
+  // heightmap="URL": fetches it and hands the bytes to the module; '' goes back to the hills.
+  async _loadLand(url, attr) {
+    const token = ++this._landToken;
+    this._landArray = null;
+    const label = `attribute ${attr}="${url}"`;
+    if (!url) {
+      if (!this._core) return;
+      const r = JSON.parse(this._call('gm_clear_heightmap'));
+      this._landLoaded(r, label);
+      return;
+    }
+    let bytes;
+    try {
+      const response = await fetch(new URL(url, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
+      if (!response.ok) throw new Error(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
+      bytes = new Uint8Array(await response.arrayBuffer());
+    } catch (e) {
+      if (token === this._landToken && this._core) this._landFailed(`${label}: the heightmap could not be fetched: ${e.message}; the land stays as it was`);
+      return;
+    }
+    if (token !== this._landToken || !this._core) return;  // a newer land was asked for, or the meadow stopped
+    const core = this._core;
+    const ptr = core.ccall('gm_malloc', 'number', ['number'], [Math.max(bytes.length, 1)]);
+    if (!ptr) { this._landFailed(`${label}: no memory for the file's ${bytes.length} bytes; the land stays as it was`); return; }
+    core.HEAPU8.set(bytes, ptr);
+    const r = JSON.parse(this._call('gm_set_heightmap_png', ['number', 'number', 'string'], [ptr, bytes.length, url]));
+    core.ccall('gm_free', null, ['number'], [ptr]);
+    if (r.error) { this._landFailed(`${label}: ${r.error}`); return; }
+    this._landLoaded(r, label);
+  }
+
+  _landLoaded(r, label) {
+    for (const w of r.warnings) console.warn(`${this._describe()}: ${label}: ${w}`);
+    this.dispatchEvent(new CustomEvent('landload', { detail: r.land }));
+  }
+
+  _landFailed(message) {
+    console.warn(`${this._describe()}: ${message}`);
+    this.dispatchEvent(new CustomEvent('landerror', { detail: { message } }));
   }
 
   _applyCameraAttribute() {
@@ -412,6 +493,13 @@ export class GrassMeadowElement extends HTMLElement {
     const attrs = [...ATTRIBUTE_TO_SETTING.keys()].filter((a) => this.hasAttribute(a));
     attrs.sort((a, b) => (a === 'quality' ? -1 : b === 'quality' ? 1 : 0));
     for (const a of attrs) this._applySetting(ATTRIBUTE_TO_SETTING.get(a), a, this.getAttribute(a));
+    if (this._pendingArray) this._pendingArray();
+    else if (this._landArray && !this.getAttribute('heightmap')) {
+      // Started over (a lost context): the land from code comes back with it.
+      const { heights, w, h } = this._landArray;
+      this._landArray = null;
+      this.setHeightmap(heights, w, h).catch(() => {});
+    }
     this._applyCameraAttribute();
     if (this._resumeCamera) this.camera(this._resumeCamera);
     this._resumeCamera = null;

@@ -126,6 +126,30 @@ class Meadow {
 
   // The ground's height (metres) at a world point, as the terrain is drawn: stand things on it.
   float heightAt(double x, double z) const;
+
+  // The land (docs/EMBEDDING.md, "Your own land"): a heightmap instead of the procedural hills,
+  // laid where settings().heightmapSize, heightmapCenter and heightmapEdge say, with
+  // settings().terrainDetail on it. Each returns "" when the land is in use (heightAt() answers for
+  // it at once, the next frame draws it), or why it could not be used; the land then stays as it
+  // was. *warnings receives what was accepted with a caveat (an 8-bit map, a guessed encoding, a
+  // map shrunk to fit). Setting settings().heightmap to a file's path does the same natively at the
+  // next frame (the error then in landError()).
+  //   A PNG's bytes: 16-bit greyscale (settings().heightmapRange gives the metres of black and
+  //   white), Terrain-RGB, Terrarium or 8-bit greyscale, read as settings().heightmapFormat says;
+  //   `name` becomes settings().heightmap. Changing heightmapFormat or heightmapRange later decodes
+  //   the same bytes again.
+  std::string setHeightmapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name = "",
+                              std::vector<std::string>* warnings = nullptr);
+  //   Heights in metres, row-major, width x height, row 0 the north edge, column 0 the west.
+  std::string setHeightmap(const float* heights, int width, int height, std::vector<std::string>* warnings = nullptr);
+  // Back to the procedural hills.
+  void clearHeightmap();
+  bool hasHeightmap() const;
+  // Why the last land asked for could not be used ("" when it was).
+  const std::string& landError() const;
+  // The land in use as JSON: {heightmap, source, minHeight, maxHeight, and for a map width, height,
+  // spacing (metres between samples), its edges (west, east, north, south), bytes kept; warnings, error}.
+  std::string landJson() const;
   // In reference mode (settings().reference) the field is finite: [*lo, *hi] in x and in z. false
   // when the meadow is endless.
   bool fieldBounds(double* lo, double* hi) const;

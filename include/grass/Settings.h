@@ -18,7 +18,21 @@ struct Float3 {
   bool operator!=(const Float3& o) const { return !(*this == o); }
 };
 
+// Two floats: a range (min, max) or a point on the ground (x, z), in metres.
+struct Float2 {
+  float x = 0.0f, y = 0.0f;
+  bool operator==(const Float2& o) const { return x == o.x && y == o.y; }
+  bool operator!=(const Float2& o) const { return !(*this == o); }
+};
+
 enum class LightType : int { Sun = 0, Point = 1 };
+// How a heightmap PNG encodes its heights (docs/EMBEDDING.md, "Your own land"): Auto tells by the
+// PNG's type (16-bit grey: Gray16; 8-bit grey: 256 levels, with a warning; 8-bit colour:
+// Terrain-RGB or Terrarium by its red channel, with a warning).
+enum class HeightmapFormat : int { Auto = 0, Gray16 = 1, TerrainRgb = 2, Terrarium = 3 };
+// What lies past a heightmap's edge: the procedural hills, blended in over a margin, or the edge's
+// own height carried on.
+enum class HeightmapEdge : int { Hills = 0, Flat = 1 };
 // Post-process anti-aliasing of the lit picture (WebGL2 cannot sample multisampled targets).
 enum class AntiAliasing : int { Off = 0, Fxaa = 1, Taa = 2 };
 // The quality levels (scene/Quality.h), cheapest first; Custom: one of their settings set by hand.
@@ -77,6 +91,14 @@ struct Settings {
   float flowers = 0.4f;                          // 0..1: how many wildflowers grow (0: none)
   float colorVariation = 0.7f;                   // 0..1: patches of drier and lusher grass, clump and blade hues
   bool contactShadows = true;                    // screen-space shadows of the blades on each other and the ground
+  // The land (docs/EMBEDDING.md, "Your own land"): a heightmap instead of the procedural hills.
+  std::string heightmap;                         // a PNG's URL (page, element) or file path (natively); empty: the hills
+  HeightmapFormat heightmapFormat = HeightmapFormat::Auto;
+  Float2 heightmapRange{0.0f, 1000.0f};          // metres that black and white stand for (greyscale maps)
+  float heightmapSize = 2000.0f;                 // metres the map's width spans (its height in proportion)
+  Float2 heightmapCenter{0.0f, 0.0f};            // world (x, z) of the map's centre
+  HeightmapEdge heightmapEdge = HeightmapEdge::Hills;
+  float terrainDetail = 0.5f;                    // 0..1: fine procedural detail below a coarse map's spacing
   // The benchmark's yardstick: the fixed full-screen passes as they were before they were made
   // cheaper (lighting over every pixel, FXAA and the present as two passes, the panel drawn every frame).
   bool legacyPasses = false;
@@ -95,6 +117,9 @@ inline constexpr float kMaxRenderScale = 2.0f;
 inline constexpr float kMinTargetFrameMs = 4.0f;
 inline constexpr float kMaxTargetFrameMs = 1000.0f;  // a software GPU may take that long
 inline constexpr float kMaxDaySpeed = 60.0f;         // hours a minute: a day in 24 seconds
+inline constexpr float kMinHeightmapSize = 1.0f;      // metres a heightmap's width may span
+inline constexpr float kMaxHeightmapSize = 2000000.0f;
+inline constexpr float kMaxLandHeight = 12000.0f;     // |metres| a greyscale map's range may reach
 
 enum class SetResult { Applied, Clamped, Invalid, Unknown };
 
@@ -115,6 +140,9 @@ std::vector<std::string> settingNames();
 
 // "off" / "fxaa" / "taa": the names the parser accepts and toJson writes.
 const char* antiAliasingName(AntiAliasing a);
+// "auto" / "gray16" / "terrain-rgb" / "terrarium", and "hills" / "flat".
+const char* heightmapFormatName(HeightmapFormat f);
+const char* heightmapEdgeName(HeightmapEdge e);
 
 // "#rrggbb" <-> colour. parseColor returns false (and leaves `out`) for anything else.
 bool parseColor(const std::string& text, Float3& out);

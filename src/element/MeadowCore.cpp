@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <malloc.h>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -228,6 +229,42 @@ EMSCRIPTEN_KEEPALIVE const char* gm_stats() {
 }
 
 EMSCRIPTEN_KEEPALIVE double gm_height_at(double x, double z) { return core ? core->meadow.heightAt(x, z) : 0.0; }
+
+// Bytes on the heap for the element to hand over (a heightmap's PNG, an array of heights).
+EMSCRIPTEN_KEEPALIVE void* gm_malloc(int bytes) { return bytes > 0 ? std::malloc(static_cast<std::size_t>(bytes)) : nullptr; }
+EMSCRIPTEN_KEEPALIVE void gm_free(void* p) { std::free(p); }
+
+namespace {
+// What a land call did: {"error": null or why, "warnings": [...], "land": Meadow::landJson()}.
+const char* landResult(const std::string& error, const std::vector<std::string>& warnings) {
+  std::string w = "[";
+  for (const auto& line : warnings) w += (w.size() > 1 ? "," : "") + quoted(line);
+  if (error.empty()) core->walker.settle(heights(), walkArea());  // the view stands on the new ground
+  return out("{\"error\":" + (error.empty() ? std::string("null") : quoted(error)) + ",\"warnings\":" + w +
+             "],\"land\":" + core->meadow.landJson() + "}");
+}
+}  // namespace
+
+// A heightmap PNG's bytes (the element fetched them), named by its URL.
+EMSCRIPTEN_KEEPALIVE const char* gm_set_heightmap_png(const std::uint8_t* bytes, int size, const char* name) {
+  if (!core) return out("{\"error\":\"the meadow has not started\",\"warnings\":[],\"land\":null}");
+  std::vector<std::string> warnings;
+  const std::string error = core->meadow.setHeightmapPng(bytes, static_cast<std::size_t>(std::max(size, 0)), name ? name : "", &warnings);
+  return landResult(error, warnings);
+}
+// Heights in metres, width x height, row 0 the north.
+EMSCRIPTEN_KEEPALIVE const char* gm_set_heightmap_array(const float* heights, int width, int height) {
+  if (!core) return out("{\"error\":\"the meadow has not started\",\"warnings\":[],\"land\":null}");
+  std::vector<std::string> warnings;
+  const std::string error = core->meadow.setHeightmap(heights, width, height, &warnings);
+  return landResult(error, warnings);
+}
+EMSCRIPTEN_KEEPALIVE const char* gm_clear_heightmap() {
+  if (!core) return out("{}");
+  core->meadow.clearHeightmap();
+  return landResult({}, {});
+}
+EMSCRIPTEN_KEEPALIVE const char* gm_land() { return out(core ? core->meadow.landJson() : "null"); }
 
 // The next frame's picture is read back (coverage: the G-buffer's coverage instead).
 EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {

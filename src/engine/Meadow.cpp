@@ -14,6 +14,7 @@
 #include "scene/Camera.h"
 #include "scene/Clipmap.h"
 #include "scene/GrassField.h"
+#include "scene/Heightmap.h"
 #include "scene/Jitter.h"
 #include "scene/Light.h"
 #include "scene/Meadow.h"
@@ -32,6 +33,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 
@@ -105,9 +108,29 @@ class Meadow::Impl {
   Settings settings;
   Settings built;  // the settings the GPU scene was built from
   std::unique_ptr<scene::Terrain> terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed));
-  // heightAt() between a change of seed and the next frame asks this one, so that the scene's
-  // terrain changes only in syncScene (which then refills the clipmap and the meadow's tiles).
-  std::unique_ptr<scene::Terrain> query;
+  // The land (scene/Land.h): its decoded grid, the PNG's bytes (decoded again when the format or
+  // the range change), the settings().heightmap it came from, and how the last try went.
+  std::shared_ptr<const scene::HeightGridData> landGrid;
+  std::vector<std::uint8_t> landPng;
+  std::string landSource;
+  std::string landError;
+  std::vector<std::string> landWarnings;
+  std::uint64_t landGeneration = 0;
+  // What `terrain` was made from; a change (in ensureTerrain) makes a new one, counted by
+  // terrainGeneration, and syncScene then refills the clipmap and the meadow's tiles.
+  struct TerrainKey {
+    std::int64_t seed = -1;
+    std::uint64_t land = 0;
+    HeightmapFormat format = HeightmapFormat::Auto;
+    Float2 range, center;
+    float size = 0.0f, detail = 0.0f;
+    HeightmapEdge edge = HeightmapEdge::Hills;
+    bool operator==(const TerrainKey& o) const {
+      return seed == o.seed && land == o.land && format == o.format && range == o.range && center == o.center &&
+             size == o.size && detail == o.detail && edge == o.edge;
+    }
+  } terrainKey;
+  std::uint64_t terrainGeneration = 0, builtTerrainGeneration = 0;
   scene::GrassLayout layout{0, 100.0f, 0};
   std::unique_ptr<scene::HeightGrid> field;
   std::vector<scene::MeadowTile> fieldTiles;
@@ -146,16 +169,117 @@ class Meadow::Impl {
   bool warnedView = false;
 
   void syncScene();
+  void ensureTerrain();
+  TerrainKey keyOf(const Settings& s) const;
+  std::string useLand(scene::HeightmapDecode decoded, std::vector<std::uint8_t> png, const std::string& source,
+                      std::vector<std::string>* warnings);
   const std::vector<scene::MeadowTile>& follow(const glm::dvec3& eye);
   float scaleFor(float frameMs);
   std::vector<render::TrailStamp> stamps(const glm::dvec3& eye);
 };
 
+Meadow::Impl::TerrainKey Meadow::Impl::keyOf(const Settings& s) const {
+  TerrainKey k;
+  k.seed = s.seed;
+  if (landGrid) {
+    k.land = landGeneration;
+    k.format = s.heightmapFormat;
+    k.range = s.heightmapRange;
+    k.center = s.heightmapCenter;
+    k.size = s.heightmapSize;
+    k.detail = s.terrainDetail;
+    k.edge = s.heightmapEdge;
+  }
+  return k;
+}
+
+// Takes a decoded land into use (or says why not, leaving the land as it was).
+std::string Meadow::Impl::useLand(scene::HeightmapDecode decoded, std::vector<std::uint8_t> png, const std::string& source,
+                                  std::vector<std::string>* warnings) {
+  const std::string name = source.empty() ? std::string("the heightmap") : "heightmap '" + source + "'";
+  if (warnings) *warnings = decoded.warnings;
+  if (!decoded.ok) {
+    landError = name + ": " + decoded.error + "; the land stays as it was";
+    return landError;
+  }
+  landError.clear();
+  landWarnings.clear();
+  for (const std::string& w : decoded.warnings) landWarnings.push_back(name + ": " + w);
+  landGrid = std::make_shared<const scene::HeightGridData>(std::move(decoded.grid));
+  landPng = std::move(png);
+  landSource = source;
+  settings.heightmap = source;
+  ++landGeneration;
+  ensureTerrain();
+  return {};
+}
+
+void Meadow::Impl::ensureTerrain() {
+  // A new heightmap by name (natively a file; the web's doors fetch theirs and hand the bytes over).
+  if (settings.heightmap != landSource) {
+    const std::string path = settings.heightmap;
+    settings.heightmap = landSource;
+    if (path.empty()) {
+      landGrid.reset();
+      landPng.clear();
+      landSource.clear();
+      landError.clear();
+      landWarnings.clear();
+      ++landGeneration;
+    } else {
+      std::ifstream in(path, std::ios::binary);
+      std::vector<std::uint8_t> bytes;
+      if (in) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      if (!in.is_open()) {
+        landError = "heightmap '" + path + "': the file could not be opened; the land stays as it was";
+      } else {
+        std::vector<std::string> warnings;
+        useLand(scene::decodeHeightmapPng(bytes.data(), bytes.size(), scene::toScene(settings.heightmapFormat), settings.heightmapRange.x,
+                                          settings.heightmapRange.y),
+                std::move(bytes), path, &warnings);
+      }
+      if (!landError.empty()) std::fprintf(stderr, "[grass] %s\n", landError.c_str());
+      for (const std::string& w : landWarnings) std::fprintf(stderr, "[grass] %s\n", w.c_str());
+    }
+  }
+  TerrainKey key = keyOf(settings);
+  if (terrain && key == terrainKey) return;
+  // A new format or range is a new decode of the same PNG; one that fails keeps the old ones.
+  if (landGrid && !landPng.empty() && (key.format != terrainKey.format || key.range != terrainKey.range) &&
+      terrainKey.land == key.land) {
+    scene::HeightmapDecode d = scene::decodeHeightmapPng(landPng.data(), landPng.size(), scene::toScene(key.format), key.range.x, key.range.y);
+    if (!d.ok) {
+      landError = "heightmap '" + landSource + "' with heightmapFormat " + heightmapFormatName(key.format) + ": " + d.error +
+                  "; the land stays as it was";
+      std::fprintf(stderr, "[grass] %s\n", landError.c_str());
+      settings.heightmapFormat = terrainKey.format;
+      settings.heightmapRange = terrainKey.range;
+      key = keyOf(settings);
+      if (terrain && key == terrainKey) return;
+    } else {
+      landGrid = std::make_shared<const scene::HeightGridData>(std::move(d.grid));
+      landError.clear();
+    }
+  }
+  std::shared_ptr<const scene::Land> land;
+  if (landGrid) {
+    scene::LandPlacement p;
+    p.size = settings.heightmapSize;
+    p.center = glm::dvec2(settings.heightmapCenter.x, settings.heightmapCenter.y);
+    p.edge = settings.heightmapEdge;
+    p.detail = settings.terrainDetail;
+    land = std::make_shared<const scene::Land>(landGrid, p);
+  }
+  terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed), std::move(land));
+  terrainKey = key;
+  ++terrainGeneration;
+}
+
 void Meadow::Impl::syncScene() {
-  const bool seedChanged = settings.seed != built.seed;
-  const bool fieldChanged = seedChanged || settings.terrainSize != built.terrainSize || settings.reference != built.reference;
-  if (!terrain || terrain->seed() != static_cast<std::uint32_t>(settings.seed)) {
-    terrain = std::make_unique<scene::Terrain>(static_cast<std::uint32_t>(settings.seed));
+  ensureTerrain();
+  const bool terrainChanged = terrainGeneration != builtTerrainGeneration;
+  const bool fieldChanged = terrainChanged || settings.terrainSize != built.terrainSize || settings.reference != built.reference;
+  if (terrainChanged) {
     meadow.reset();
     clipmap = scene::Clipmap();  // every level refilled on the next frame
   }
@@ -184,6 +308,7 @@ void Meadow::Impl::syncScene() {
   }
   if (graphicsReady) {
     built = settings;
+    builtTerrainGeneration = terrainGeneration;
     sceneBuilt = true;
   }
 }
@@ -328,10 +453,52 @@ bool Meadow::ready(const View* view) {
 
 float Meadow::heightAt(double x, double z) const {
   Impl& m = *impl_;
-  const auto seed = static_cast<std::uint32_t>(m.settings.seed);
-  if (m.terrain && m.terrain->seed() == seed) return m.terrain->heightAt(x, z);
-  if (!m.query || m.query->seed() != seed) m.query = std::make_unique<scene::Terrain>(seed);
-  return m.query->heightAt(x, z);
+  m.ensureTerrain();  // the next frame's ground (syncScene refills the GPU's copy before it draws)
+  return m.terrain->heightAt(x, z);
+}
+
+std::string Meadow::setHeightmapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                                    std::vector<std::string>* warnings) {
+  Impl& m = *impl_;
+  std::vector<std::uint8_t> png(bytes, bytes + (bytes ? size : 0));
+  scene::HeightmapDecode d =
+      scene::decodeHeightmapPng(png.data(), png.size(), scene::toScene(m.settings.heightmapFormat), m.settings.heightmapRange.x,
+                                m.settings.heightmapRange.y);
+  return m.useLand(std::move(d), std::move(png), name, warnings);
+}
+
+std::string Meadow::setHeightmap(const float* heights, int width, int height, std::vector<std::string>* warnings) {
+  return impl_->useLand(scene::heightmapFromArray(heights, width, height), {}, "", warnings);
+}
+
+void Meadow::clearHeightmap() {
+  Impl& m = *impl_;
+  m.landSource = "(none)";  // differs from "": ensureTerrain drops the land
+  m.settings.heightmap.clear();
+  m.ensureTerrain();
+}
+
+bool Meadow::hasHeightmap() const { return impl_->landGrid != nullptr; }
+const std::string& Meadow::landError() const { return impl_->landError; }
+
+std::string Meadow::landJson() const {
+  Impl& m = *impl_;
+  m.ensureTerrain();
+  const scene::Terrain& t = *m.terrain;
+  std::string warnings = "[";
+  for (const std::string& w : m.landWarnings) warnings += (warnings.size() > 1 ? "," : "") + quoted(w);
+  warnings += "]";
+  std::string out = "{\"heightmap\":" + std::string(m.landGrid ? "true" : "false") + ",\"source\":" + quoted(m.landSource) +
+                    ",\"minHeight\":" + num(t.minHeight()) + ",\"maxHeight\":" + num(t.maxHeight());
+  if (const scene::Land* land = t.land()) {
+    out += ",\"width\":" + std::to_string(land->grid().width) + ",\"height\":" + std::to_string(land->grid().height) +
+           ",\"spacing\":" + num(land->spacing()) + ",\"mapMinHeight\":" + num(land->grid().minHeight) +
+           ",\"mapMaxHeight\":" + num(land->grid().maxHeight) + ",\"west\":" + num(land->maxCorner().x) +
+           ",\"east\":" + num(land->minCorner().x) + ",\"north\":" + num(land->maxCorner().y) +
+           ",\"south\":" + num(land->minCorner().y) + ",\"bytes\":" +
+           std::to_string(land->grid().metres.size() * sizeof(float) + m.landPng.size());
+  }
+  return out + ",\"warnings\":" + warnings + ",\"error\":" + (m.landError.empty() ? "null" : quoted(m.landError)) + "}";
 }
 
 bool Meadow::fieldBounds(double* lo, double* hi) const {

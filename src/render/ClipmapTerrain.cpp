@@ -71,6 +71,8 @@ std::vector<std::string> ClipmapTerrain::defines() {
 void ClipmapTerrain::update(const scene::Terrain& terrain, const scene::Clipmap& clipmap,
                             const std::vector<scene::SampleRect>& dirty) {
   if (!heights_ || samples_.empty()) return;
+  minHeight_ = terrain.minHeight();
+  maxHeight_ = terrain.maxHeight();
   auto sample = [&](int level, std::int64_t x, std::int64_t z) -> float& {
     return samples_[(static_cast<std::size_t>(level) * kT + scene::toroidal(z)) * kT + scene::toroidal(x)];
   };
@@ -140,18 +142,19 @@ void ClipmapTerrain::bind(const gfx::Program& p, int unit, const scene::Clipmap&
   glUniform4iv(p.uniform("uLevels"), scene::kClipmapLevels, levels);
 }
 
-scene::Aabb ClipmapTerrain::levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, int block) {
+scene::Aabb ClipmapTerrain::levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, float lo, float hi,
+                                     int block) {
   const double s = scene::levelSpacing(level);
   const glm::i64vec2 o = clipmap.origin(level);
-  glm::dvec2 lo(static_cast<double>(o.x) * s - origin.x, static_cast<double>(o.y) * s - origin.z);
+  glm::dvec2 corner(static_cast<double>(o.x) * s - origin.x, static_cast<double>(o.y) * s - origin.z);
   double side = kN * s;
   if (block >= 0) {
     side /= kBlocks;
-    lo += glm::dvec2(block % kBlocks, block / kBlocks) * side;
+    corner += glm::dvec2(block % kBlocks, block / kBlocks) * side;
   }
   const float f = static_cast<float>(side);
-  return {glm::vec3(static_cast<float>(lo.x), scene::Terrain::minHeight(), static_cast<float>(lo.y)),
-          glm::vec3(static_cast<float>(lo.x) + f, scene::Terrain::maxHeight(), static_cast<float>(lo.y) + f)};
+  return {glm::vec3(static_cast<float>(corner.x), lo, static_cast<float>(corner.y)),
+          glm::vec3(static_cast<float>(corner.x) + f, hi, static_cast<float>(corner.y) + f)};
 }
 
 bool ClipmapTerrain::Band::takes(const scene::Aabb& box) const {
@@ -167,11 +170,11 @@ int ClipmapTerrain::draw(const gfx::Program& p, const scene::Clipmap& clipmap, c
   const GLint level = p.uniform("uLevel");
   int drawn = 0;
   for (int l = std::max(firstLevel, 0); l <= std::min(lastLevel, scene::kClipmapLevels - 1); ++l) {
-    if (!frustum.intersects(levelBox(clipmap, l, origin))) continue;
+    if (!frustum.intersects(levelBox(clipmap, l, origin, minHeight_, maxHeight_))) continue;
     const int shape = l == 0 ? 0 : 1 + clipmap.holeVariant(l);
     glUniform1i(level, l);
     for (int b = 0; b < kBlocks * kBlocks; ++b) {
-      const scene::Aabb box = levelBox(clipmap, l, origin, b);
+      const scene::Aabb box = levelBox(clipmap, l, origin, minHeight_, maxHeight_, b);
       if (count_[shape][b] == 0 || !frustum.intersects(box) || (band && !band->takes(box))) continue;
       grid_->drawRange(0, first_[shape][b], count_[shape][b]);
       counters.drawCalls += 1;  // not instances: those count grass

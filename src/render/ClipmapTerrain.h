@@ -51,8 +51,10 @@ class ClipmapTerrain {
   int draw(const gfx::Program& p, const scene::Clipmap& clipmap, const glm::dvec3& origin, const scene::Frustum& frustum,
            DrawCounters& counters, int firstLevel = 0, int lastLevel = scene::kClipmapLevels - 1,
            const Band* band = nullptr) const;
-  // A level's box relative to the render origin, or one of its 4 x 4 blocks.
-  static scene::Aabb levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, int block = -1);
+  // A level's box relative to the render origin, or one of its 4 x 4 blocks, between the heights
+  // lo and hi.
+  static scene::Aabb levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, float lo, float hi,
+                              int block = -1);
   static constexpr int kBlocks = 4;  // per side
   std::uint64_t samplesComputed() const { return samplesComputed_; }
 
@@ -70,6 +72,7 @@ class ClipmapTerrain {
   std::vector<float> samples_;    // per level, T x T toroidal
   std::vector<float> staging_;    // RGBA texels of one upload
   std::uint64_t samplesComputed_ = 0;
+  float minHeight_ = -scene::kMaxTerrainHeight, maxHeight_ = scene::kMaxTerrainHeight;  // the terrain's, at update()
 };
 
 }  // namespace render

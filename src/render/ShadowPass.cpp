@@ -112,21 +112,31 @@ glm::mat4 lightView(const glm::vec3& lightDir, const glm::vec3& centre, float ba
   return glm::lookAt(centre + lightDir * back, centre, up);
 }
 
-scene::Aabb fieldBox(const scene::GrassLayout& layout, float top) {
+scene::Aabb fieldBox(const scene::GrassLayout& layout, float bottom, float top) {
   const float lo = static_cast<float>(layout.fieldMin()), hi = static_cast<float>(layout.fieldMin() + layout.fieldSide());
-  return {glm::vec3(lo, scene::Terrain::minHeight(), lo), glm::vec3(hi, top, hi)};
+  return {glm::vec3(lo, bottom, lo), glm::vec3(hi, top, hi)};
 }
 }  // namespace
 
-// The highest caster: the tallest blade on the highest ground, or the embedding program's tallest
-// mesh (render/Meshes.h), whichever is higher.
-float ShadowPass::casterTop(const FrameContext& ctx) {
-  const float ground = scene::Terrain::maxHeight() + scene::kBladeReach;
+glm::vec2 ShadowPass::groundRange(const FrameContext& ctx, float cover) {
+  if (ctx.reference()) {
+    const double half = ctx.layout.fieldSide() * 0.5;
+    const double c = ctx.layout.fieldMin() + half;
+    return ctx.terrain.rangeAround(c, c, half);
+  }
+  const glm::vec3 eye = ctx.camera.position();
+  return ctx.terrain.rangeAround(eye.x + ctx.origin.x, eye.z + ctx.origin.z, cover + kShadowCasterReach);
+}
+
+// The highest caster: the tallest blade on the highest ground near, or the embedding program's
+// tallest mesh (render/Meshes.h), whichever is higher.
+float ShadowPass::casterTop(const FrameContext& ctx, float cover) {
+  const float ground = groundRange(ctx, cover).y + scene::kBladeReach;
   return ctx.meshes ? std::max(ground, ctx.meshes->top(ctx.origin)) : ground;
 }
 
-glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float top) {
-  const scene::Aabb box = fieldBox(layout, top);
+glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float bottom, float top) {
+  const scene::Aabb box = fieldBox(layout, bottom, top);
   const glm::vec3 centre = (box.lo + box.hi) * 0.5f;
   glm::mat4 view = lightView(lightDir, centre, (box.hi.x - box.lo.x) * 2.0f);
   glm::vec3 a(1e30f), b(-1e30f);
@@ -142,7 +152,7 @@ glm::mat4 ShadowPass::fitSunToField(const glm::vec3& lightDir, const scene::Gras
 scene::Aabb ShadowPass::casterBox(const FrameContext& ctx, float cover) {
   const glm::vec3 eye = ctx.camera.position();
   const float r = cover + kShadowCasterReach;
-  return {glm::vec3(eye.x - r, scene::Terrain::minHeight(), eye.z - r), glm::vec3(eye.x + r, casterTop(ctx), eye.z + r)};
+  return {glm::vec3(eye.x - r, groundRange(ctx, cover).x, eye.z - r), glm::vec3(eye.x + r, casterTop(ctx, cover), eye.z + r)};
 }
 
 glm::mat4 ShadowPass::fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,
@@ -205,7 +215,7 @@ void ShadowPass::drawTerrain(FrameContext& ctx, const glm::mat4& viewProj, bool 
   const scene::Aabb casters = casterBox(ctx, map_.coverDistance);
   int last = 0;
   while (last + 1 < scene::kClipmapLevels) {
-    const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin);
+    const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin, casters.lo.y, casters.hi.y);
     if (b.lo.x <= casters.lo.x && b.lo.z <= casters.lo.z && b.hi.x >= casters.hi.x && b.hi.z >= casters.hi.z) break;
     ++last;
   }
@@ -338,13 +348,13 @@ void ShadowPass::render(FrameContext& ctx, const TerrainMesh& field, const Clipm
       map_.viewProj[f] = proj * glm::lookAt(light.position, light.position + kFaceDir[f], kFaceUp[f]);
     map_.coverDistance = 1e30f;
   } else if (ctx.reference()) {
-    map_.viewProj[0] = fitSunToField(light.direction, ctx.layout, casterTop(ctx));
+    map_.viewProj[0] = fitSunToField(light.direction, ctx.layout, groundRange(ctx, 0.0f).x, casterTop(ctx, 0.0f));
     map_.coverDistance = 1e30f;
     map_.splits[0] = 0.0f;
     map_.splits[1] = map_.coverDistance;
   } else if (map_.layers == 1) {
     map_.viewProj[0] = scene::fitSunAroundEye(light.direction, ctx.camera.position(), kShadowDistance,
-                                              scene::Terrain::minHeight(), casterTop(ctx),
+                                              groundRange(ctx, kShadowDistance).x, casterTop(ctx, kShadowDistance),
                                               ctx.origin);
     // The blades that cast are those a map fitted to the view's slice would hold.
     const float aspect = static_cast<float>(ctx.width) / static_cast<float>(std::max(ctx.height, 1));

@@ -81,8 +81,11 @@ class ShadowPass {
   std::uint64_t terrainRenders() const { return terrainRenders_; }
 
   // The sun's light-space matrix fitted around the whole reference field.
-  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float top);
-  static float casterTop(const FrameContext& ctx);
+  static glm::mat4 fitSunToField(const glm::vec3& lightDir, const scene::GrassLayout& layout, float bottom, float top);
+  // The ground's heights within `cover` (plus the casters' reach) of the eye, or over the
+  // reference field; and the highest caster there.
+  static glm::vec2 groundRange(const FrameContext& ctx, float cover);
+  static float casterTop(const FrameContext& ctx, float cover);
   // ... fitted around the slice [nearDist, farDist] of the camera's view (render space), snapped to
   // texels of a `resolution` map on the world's grid, deep enough for the casters in `casters`.
   static glm::mat4 fitSunToSlice(const glm::vec3& lightDir, const scene::Camera& camera, float aspect, float nearDist,

@@ -12,7 +12,7 @@ glm::vec2 Meadow::heightRange(const Terrain& terrain, TileKey key, bool sample) 
   const std::uint64_t k = pack(key);
   auto it = ranges_.find(k);
   if (it != ranges_.end()) return it->second;
-  if (!sample) return glm::vec2(Terrain::minHeight(), Terrain::maxHeight());
+  if (!sample) return glm::vec2(terrain.minHeight(), terrain.maxHeight());
   if (ranges_.size() >= kMaxCached) {
     // Drop the half farthest from where the walker was last: the cache never grows past its bound.
     for (auto i = ranges_.begin(); i != ranges_.end();) {

@@ -33,7 +33,9 @@ bool Settings::operator==(const Settings& o) const {
          clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
          contactShadows == o.contactShadows && legacyPasses == o.legacyPasses && timeOfDay == o.timeOfDay &&
          latitude == o.latitude && dayOfYear == o.dayOfYear && daySpeed == o.daySpeed && cloudCover == o.cloudCover &&
-         gustiness == o.gustiness && fog == o.fog && rain == o.rain;
+         gustiness == o.gustiness && fog == o.fog && rain == o.rain && heightmap == o.heightmap &&
+         heightmapFormat == o.heightmapFormat && heightmapRange == o.heightmapRange && heightmapSize == o.heightmapSize &&
+         heightmapCenter == o.heightmapCenter && heightmapEdge == o.heightmapEdge && terrainDetail == o.terrainDetail;
 }
 
 namespace {
@@ -72,6 +74,21 @@ std::string fmt(double v) {
 }
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+// A JSON string of any text (a URL or a path may hold quotes, backslashes, control characters).
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') out += std::string("\\") + ch;
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += ch;
+  }
+  return out + "\"";
+}
 
 // One entry per setting: how to parse it into Settings, how to print it.
 struct Field {
@@ -145,6 +162,13 @@ Field colorField(const char* name, Float3 Settings::*member) {
             return SetResult::Applied;
           },
           [=](const Settings& s) { return quote(formatColor(s.*member)); }};
+}
+
+// "a,b": two finite numbers.
+bool parsePair(const std::string& v, double& a, double& b) {
+  const auto comma = v.find(',');
+  if (comma == std::string::npos || v.find(',', comma + 1) != std::string::npos) return false;
+  return parseDouble(v.substr(0, comma), a) && parseDouble(v.substr(comma + 1), b);
 }
 
 // A setting of the sun's path: once applied (clamped or not), the sun moves to the path's point.
@@ -276,6 +300,97 @@ const std::vector<Field>& fields() {
       floatField("colorVariation", &Settings::colorVariation, 0.0, 1.0),
       boolField("contactShadows", &Settings::contactShadows),
       boolField("legacyPasses", &Settings::legacyPasses),
+      // The land. Its parts come before the map itself: a link or a record that gives them all
+      // lays the map where they say from the first.
+      {"heightmapFormat",
+       [](Settings& s, const std::string& v, std::string& why) {
+         const std::string t = trim(v);
+         for (HeightmapFormat f : {HeightmapFormat::Auto, HeightmapFormat::Gray16, HeightmapFormat::TerrainRgb, HeightmapFormat::Terrarium})
+           if (t == heightmapFormatName(f)) {
+             s.heightmapFormat = f;
+             return SetResult::Applied;
+           }
+         why = "expected auto, gray16, terrain-rgb or terrarium";
+         return SetResult::Invalid;
+       },
+       [](const Settings& s) { return quote(heightmapFormatName(s.heightmapFormat)); }},
+      {"heightmapRange",
+       [](Settings& s, const std::string& v, std::string& why) {
+         double a, b;
+         if (!parsePair(v, a, b)) {
+           why = "expected min,max (two numbers of metres)";
+           return SetResult::Invalid;
+         }
+         if (a > b) {
+           why = "the minimum is above the maximum";
+           return SetResult::Invalid;
+         }
+         const double lim = kMaxLandHeight;
+         const double ca = std::clamp(a, -lim, lim), cb = std::clamp(b, -lim, lim);
+         s.heightmapRange = Float2{static_cast<float>(ca), static_cast<float>(cb)};
+         if (ca != a || cb != b) {
+           why = "out of range [" + fmt(-lim) + ", " + fmt(lim) + "] metres, clamped to " + fmt(ca) + "," + fmt(cb);
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(fmt(s.heightmapRange.x) + "," + fmt(s.heightmapRange.y)); }},
+      {"heightmapSize",
+       [](Settings& s, const std::string& v, std::string& why) {
+         double d;
+         if (!parseDouble(v, d)) {
+           why = "expected a number of metres";
+           return SetResult::Invalid;
+         }
+         if (d <= 0.0) {
+           why = "a map must span more than 0 metres";
+           return SetResult::Invalid;
+         }
+         const double c = std::clamp(d, static_cast<double>(kMinHeightmapSize), static_cast<double>(kMaxHeightmapSize));
+         s.heightmapSize = static_cast<float>(c);
+         if (c != d) {
+           why = "out of range [" + fmt(kMinHeightmapSize) + ", " + fmt(kMaxHeightmapSize) + "] metres, clamped to " + fmt(c);
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return fmt(s.heightmapSize); }},
+      {"heightmapCenter",
+       [](Settings& s, const std::string& v, std::string& why) {
+         double x, z;
+         if (!parsePair(v, x, z)) {
+           why = "expected x,z (two numbers of metres)";
+           return SetResult::Invalid;
+         }
+         const double lim = 1000000.0;
+         const double cx = std::clamp(x, -lim, lim), cz = std::clamp(z, -lim, lim);
+         s.heightmapCenter = Float2{static_cast<float>(cx), static_cast<float>(cz)};
+         if (cx != x || cz != z) {
+           why = "out of range [-1000000, 1000000] metres, clamped to " + fmt(cx) + "," + fmt(cz);
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(fmt(s.heightmapCenter.x) + "," + fmt(s.heightmapCenter.y)); }},
+      {"heightmapEdge",
+       [](Settings& s, const std::string& v, std::string& why) {
+         const std::string t = trim(v);
+         if (t == "hills") s.heightmapEdge = HeightmapEdge::Hills;
+         else if (t == "flat") s.heightmapEdge = HeightmapEdge::Flat;
+         else {
+           why = "expected hills or flat";
+           return SetResult::Invalid;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(heightmapEdgeName(s.heightmapEdge)); }},
+      floatField("terrainDetail", &Settings::terrainDetail, 0.0, 1.0),
+      {"heightmap",
+       [](Settings& s, const std::string& v, std::string&) {
+         s.heightmap = trim(v);
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return jsonString(s.heightmap); }},
   };
   return table;
 }
@@ -301,6 +416,17 @@ std::string urlDecode(const std::string& s) {
 
 }  // namespace
 
+const char* heightmapFormatName(HeightmapFormat f) {
+  switch (f) {
+    case HeightmapFormat::Gray16: return "gray16";
+    case HeightmapFormat::TerrainRgb: return "terrain-rgb";
+    case HeightmapFormat::Terrarium: return "terrarium";
+    default: return "auto";
+  }
+}
+
+const char* heightmapEdgeName(HeightmapEdge e) { return e == HeightmapEdge::Flat ? "flat" : "hills"; }
+
 const char* antiAliasingName(AntiAliasing a) {
   return a == AntiAliasing::Taa ? "taa" : a == AntiAliasing::Fxaa ? "fxaa" : "off";
 }
@@ -324,7 +450,8 @@ std::string formatColor(const Float3& c) {
 }
 
 SetResult setSetting(Settings& s, const std::string& name, const std::string& value, std::string* warning) {
-  constexpr std::size_t kMaxValue = 256;
+  // A heightmap's URL may be long (a signed link, a data: URL of a small map).
+  const std::size_t kMaxValue = name == "heightmap" ? 65536 : 256;
   std::string shownValue = value.size() > 40 ? value.substr(0, 40) + "..." : value;
   for (const auto& f : fields()) {
     if (name != f.name) continue;

@@ -4,6 +4,8 @@
 
 #include <grass/Settings.h>
 
+#include "scene/Heightmap.h"
+
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -11,7 +13,9 @@
 namespace scene {
 
 using grass::AntiAliasing;
+using grass::Float2;
 using grass::Float3;
+using grass::HeightmapEdge;
 using grass::LightType;
 using grass::Quality;
 using grass::SetResult;
@@ -32,6 +36,10 @@ using grass::kMaxRenderScale;
 using grass::kMinTargetFrameMs;
 using grass::kMaxTargetFrameMs;
 using grass::kMaxDaySpeed;
+
+// The public encoding names as the decoder's (scene/Heightmap.h keeps no dependency on the API).
+inline HeightmapFormat toScene(grass::HeightmapFormat f) { return static_cast<HeightmapFormat>(static_cast<int>(f)); }
+static_assert(static_cast<int>(grass::HeightmapFormat::Terrarium) == static_cast<int>(HeightmapFormat::Terrarium), "one order");
 
 inline glm::vec3 toVec3(const Float3& v) { return {v.x, v.y, v.z}; }
 inline Float3 toFloat3(const glm::vec3& v) { return {v.x, v.y, v.z}; }

@@ -16,7 +16,12 @@ constexpr double kBaseAmplitude = 5.5;    // metres; the octaves' amplitudes sum
 constexpr double kGain = 0.42, kLacunarity = 2.1;
 }  // namespace
 
-Terrain::Terrain(std::uint32_t seed) : seed_(seed) {
+Terrain::Terrain(std::uint32_t seed, std::shared_ptr<const Land> land) : seed_(seed), land_(std::move(land)) {
+  if (land_) {
+    const bool hills = land_->placement().edge == LandEdge::Hills;
+    minHeight_ = land_->minHeight() - (hills ? kMaxTerrainHeight : 0.0f);
+    maxHeight_ = land_->maxHeight() + (hills ? kMaxTerrainHeight : 0.0f);
+  }
   // The seed picks a far-away window into the noise per octave, so seeds give unrelated hills.
   for (int o = 0; o < kOctaves; ++o) {
     std::uint32_t h = hash32(seed_ * 16u + static_cast<std::uint32_t>(o) + 1u);
@@ -32,6 +37,41 @@ double Terrain::noiseHeight(double x, double z) const {
     freq *= kLacunarity;
   }
   return h;
+}
+
+double Terrain::surfaceHeight(double x, double z) const {
+  if (!land_) return noiseHeight(x, z);
+  const double w = land_->hillsWeight(x, z);
+  const double h = land_->mapHeight(x, z);
+  return w > 0.0 ? h + w * noiseHeight(x, z) : h;
+}
+
+glm::vec2 Terrain::rangeAround(double x, double z, double radius) const {
+  if (!land_) return glm::vec2(minHeight_, maxHeight_);
+  // Asked again from within an eighth of the square: the last answer, which was padded for that.
+  const double slack = radius * 0.125;
+  if (std::abs(x - rangeKey_.x) < slack && std::abs(z - rangeKey_.y) < slack && radius == rangeKey_.z) return range_;
+  constexpr int kSamples = 24;
+  const double r = radius + slack, step = 2.0 * r / kSamples;
+  float lo = 1e30f, hi = -1e30f, steepest = 0.0f;
+  std::vector<float> row(kSamples + 1), prev;
+  for (int j = 0; j <= kSamples; ++j) {
+    for (int i = 0; i <= kSamples; ++i) {
+      const float h = static_cast<float>(surfaceHeight(x - r + i * step, z - r + j * step));
+      row[i] = h;
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+      if (i > 0) steepest = std::max(steepest, std::abs(h - row[i - 1]));
+      if (!prev.empty()) steepest = std::max(steepest, std::abs(h - prev[i]));
+    }
+    prev = row;
+  }
+  // Between samples the ground may rise above them by about half the steepest step seen, and the
+  // detail and the grid's triangles add a little.
+  const float pad = 0.5f * steepest + 2.0f + land_->detailAmplitude();
+  rangeKey_ = glm::dvec3(x, z, radius);
+  range_ = glm::vec2(std::max(lo - pad, minHeight_), std::min(hi + pad, maxHeight_));
+  return range_;
 }
 
 float Terrain::heightAt(double x, double z) const {

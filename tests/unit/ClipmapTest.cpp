@@ -182,7 +182,7 @@ TEST(Meadow, TilesAroundTheWalkerWithExactHeightRanges) {
   const auto& first = fresh.around(t, -5000.0, 0.0, 90.0, renderOrigin(-5000.0, 0.0));
   EXPECT_EQ(fresh.cached(), static_cast<std::size_t>(Meadow::kTilesPerFrame));
   int loose = 0;
-  for (const auto& tile : first) loose += tile.box.lo.y == Terrain::minHeight();
+  for (const auto& tile : first) loose += tile.box.lo.y == t.minHeight();
   EXPECT_EQ(loose, static_cast<int>(first.size()) - Meadow::kTilesPerFrame);
   EXPECT_LE(m.cached(), Meadow::kMaxCached);
 }

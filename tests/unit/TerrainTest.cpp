@@ -33,8 +33,8 @@ TEST(Terrain, HasRollingHillsWithinTheBound) {
       hi = std::max(hi, h);
     }
   EXPECT_GT(hi - lo, 6.0f);
-  EXPECT_GE(lo, Terrain::minHeight());
-  EXPECT_LE(hi, Terrain::maxHeight());
+  EXPECT_GE(lo, t.minHeight());
+  EXPECT_LE(hi, t.maxHeight());
 }
 
 TEST(Terrain, IsContinuousNearAndFar) {
