@@ -33,8 +33,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
 
@@ -170,6 +168,7 @@ class Meadow::Impl {
 
   void syncScene();
   void ensureTerrain();
+  void dropLand();
   TerrainKey keyOf(const Settings& s) const;
   std::string useLand(scene::HeightmapDecode decoded, std::vector<std::uint8_t> png, const std::string& source,
                       std::vector<std::string>* warnings);
@@ -214,29 +213,38 @@ std::string Meadow::Impl::useLand(scene::HeightmapDecode decoded, std::vector<st
   return {};
 }
 
+void Meadow::Impl::dropLand() {
+  landGrid.reset();
+  landPng.clear();
+  landSource.clear();
+  landError.clear();
+  landWarnings.clear();
+  settings.heightmap.clear();
+  ++landGeneration;
+}
+
 void Meadow::Impl::ensureTerrain() {
   // A new heightmap by name (natively a file; the web's doors fetch theirs and hand the bytes over).
   if (settings.heightmap != landSource) {
     const std::string path = settings.heightmap;
     settings.heightmap = landSource;
     if (path.empty()) {
-      landGrid.reset();
-      landPng.clear();
-      landSource.clear();
-      landError.clear();
-      landWarnings.clear();
-      ++landGeneration;
+      dropLand();
     } else {
-      std::ifstream in(path, std::ios::binary);
       std::vector<std::uint8_t> bytes;
-      if (in) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      if (!in.is_open()) {
+      std::FILE* f = std::fopen(path.c_str(), "rb");
+      if (f) {
+        std::uint8_t buf[65536];
+        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
+        std::fclose(f);
+      }
+      if (!f) {
         landError = "heightmap '" + path + "': the file could not be opened; the land stays as it was";
       } else {
         std::vector<std::string> warnings;
-        useLand(scene::decodeHeightmapPng(bytes.data(), bytes.size(), scene::toScene(settings.heightmapFormat), settings.heightmapRange.x,
-                                          settings.heightmapRange.y),
-                std::move(bytes), path, &warnings);
+        scene::HeightmapDecode d = scene::decodeHeightmapPng(bytes.data(), bytes.size(), scene::toScene(settings.heightmapFormat),
+                                                             settings.heightmapRange.x, settings.heightmapRange.y);
+        useLand(std::move(d), std::move(bytes), path, &warnings);
       }
       if (!landError.empty()) std::fprintf(stderr, "[grass] %s\n", landError.c_str());
       for (const std::string& w : landWarnings) std::fprintf(stderr, "[grass] %s\n", w.c_str());
@@ -473,8 +481,8 @@ std::string Meadow::setHeightmap(const float* heights, int width, int height, st
 
 void Meadow::clearHeightmap() {
   Impl& m = *impl_;
-  m.landSource = "(none)";  // differs from "": ensureTerrain drops the land
   m.settings.heightmap.clear();
+  m.dropLand();
   m.ensureTerrain();
 }
 
