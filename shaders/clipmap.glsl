@@ -10,6 +10,9 @@ uniform highp sampler2DArray uVertices;  // per grid point: height, dh/dx, dh/dz
 // Per level: the window's minimum corner as a grid index relative to the render origin (xy), and
 // the texel that holds it (zw).
 uniform highp ivec4 uLevels[CLIPMAP_LEVELS];
+// The outermost level drawn (the clipmap keeps fewer than CLIPMAP_LEVELS for the hills): it does
+// not morph.
+uniform int uClipmapOuter;
 
 float levelSpacing(int level) { return CLIPMAP_SPACING * float(1 << level); }
 
@@ -35,7 +38,7 @@ float cellHeight(vec4 h, vec2 f) {
 
 // The morph factor of a level at Chebyshev distance d from the camera (0 for the outermost level).
 float levelMorph(int level, float d) {
-  if (level >= CLIPMAP_LEVELS - 1) return 0.0;
+  if (level >= uClipmapOuter) return 0.0;
   return clamp((d / levelSpacing(level) - MORPH_START) / (MORPH_END - MORPH_START), 0.0, 1.0);
 }
 
@@ -45,7 +48,7 @@ float levelMorph(int level, float d) {
 float terrainHeightAt(vec2 p, vec3 eye, int maxLevel) {
   float d = max(abs(p.x - eye.x), abs(p.y - eye.z));
   for (int l = 0; l < CLIPMAP_LEVELS; ++l) {
-    if (l > maxLevel) break;
+    if (l > maxLevel || l > uClipmapOuter) break;
     float s = levelSpacing(l);
     vec2 u = p / s;
     ivec2 c = ivec2(floor(u));
@@ -66,6 +69,7 @@ float terrainHeightAt(vec2 p, vec3 eye, int maxLevel) {
 // window holds p (the grass's look follows the lie of the land; both grass modes read it here).
 vec2 terrainSlopeAt(vec2 p, vec3 eye) {
   for (int l = 0; l < CLIPMAP_LEVELS; ++l) {
+    if (l > uClipmapOuter) break;
     ivec2 g = ivec2(floor(p / levelSpacing(l) + 0.5));
     ivec2 local = g - uLevels[l].xy;
     if (any(lessThan(local, ivec2(0))) || any(greaterThan(local, ivec2(CLIPMAP_QUADS)))) continue;

@@ -9,7 +9,7 @@ uniform vec3 uFogLight;   // the shadow-casting light's radiance at the ground, 
 uniform vec3 uFogLightDir;
 const float kFogHeight = 3.0;     // metres: the mist's density falls by a factor e every this much higher
 const float kHazeHeight = 120.0;  // ... and the haze's
-const float kSkyFogReach = 3700.0;  // metres of fog in front of the sky: as far as the terrain is drawn
+#define kSkyFogReach uAir.z  // metres of fog in front of the sky: as far as the terrain is drawn
 
 // The optical depth of a layer of density `density` at height h0 above its base falling off with
 // `scale`, along `dist` metres of a ray climbing `dirY` a metre: density e^(-h/scale) integrated,

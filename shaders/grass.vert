@@ -26,6 +26,7 @@
 #include "trample.glsl"
 #include "clipmap.glsl"
 #include "season.glsl"
+#include "land.glsl"
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
@@ -84,6 +85,7 @@ uniform highp sampler2D uClumpMap;  // scene/Clumps.h: offset to the clump centr
 uniform sampler2D uPatchMap;        // dryness, lushness (bilinear)
 uniform vec4 uMapOrigin;       // the render origin's phase in the clump map's (xy) and patch map's (zw) period
 uniform vec3 uLook;            // clumping, flowers, colour variation (0..1 each)
+uniform float uRelief;         // 1: the hills (heights within +-9.5 m say valley or top), 0: a land
 uniform float uCanopy;         // 0..1: how dense the meadow is, for the occlusion at the roots
 
 // What the fragment shaders read, packed four to a vector: a software rasterizer sets up every
@@ -162,8 +164,8 @@ Blade bladeLook(vec3 root, float rotation, float heightMul) {
   float steep = clamp(length(slope) * 1.6, 0.0, 1.0);
   float clumping = uLook.x, flowerAmount = uLook.y, variety = uLook.z;
   // Valleys are lusher, tops and slopes drier (heights are metres, within +-9.5).
-  float lush = clamp(patchTexel.g + 0.04 * (-root.y) - 0.25 * steep, 0.0, 1.0);
-  float dry = clamp(patchTexel.r + 0.015 * root.y + 0.2 * steep, 0.0, 1.0);
+  float lush = clamp(patchTexel.g + 0.04 * uRelief * (-root.y) - 0.25 * steep, 0.0, 1.0);
+  float dry = clamp(patchTexel.r + 0.015 * uRelief * root.y + 0.2 * steep, 0.0, 1.0);
   float dryness = smoothstep(0.52, 0.8, dry) * variety;
   float lushness = smoothstep(0.45, 0.75, lush) * variety;
 
@@ -185,6 +187,10 @@ Blade bladeLook(vec3 root, float rotation, float heightMul) {
   // Density follows the meadow too: dry patches and steep slopes lose some of their blades (a
   // dropped blade collapses to nothing), so lush hollows read as thicker.
   float sparse = (0.25 * dryness + 0.25 * steep) * variety;
+  // Where the land's rules (land.glsl) let fewer grow, fewer do: a blade is kept where its own
+  // share lies under the growth there, so the meadow thins out over the rules' margins.
+  float slopeTan = length(slope);
+  float growth = grassGrowth(root.y, slopeTan) * (1.0 - rockAt(slopeTan));
 
   // The blade's own lean, or with clumping its clump's lean and a lean out from the clump's centre
   // (tufts open upwards).
@@ -205,7 +211,7 @@ Blade bladeLook(vec3 root, float rotation, float heightMul) {
   b.variation2 = variation2;
   b.clumpHue = clump.z;
   b.lushness = lushness;
-  b.kept = step(sparse, variation4);
+  b.kept = step(sparse, variation4) * (fract(rotation * 16661.3) < growth ? 1.0 : 0.0);
   b.kind = float(kind);
   return b;
 }

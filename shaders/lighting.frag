@@ -57,14 +57,20 @@ uniform vec2 uNearFar;         // the camera's near and far planes
 #define GBUFFER_AT(map) texelFetch(map, ivec2(gl_FragCoord.xy), 0)
 #endif
 
-// Aerial perspective: the share of the colour at distance d (metres) that reaches the camera, per
-// channel, from the air's extinction at the ground (kHaze times the clear air's: the aerosol a
-// summer meadow's lowest air holds). The last kilometre of the terrain fades completely, so the
-// ground never shows an edge against the sky.
-const float kHaze = 8.0;
-vec3 airTransmittance(float d) {
+// Aerial perspective: the share of the colour at distance d (metres) along the unit direction dir
+// (from the camera) that reaches the camera, per channel, from the air's extinction at the ground
+// (uAir.x times the clear air's: the aerosol the lowest air holds), thinning with height over a
+// land (uAir.w: the density's mean along the ray, e^(-h/H) integrated in closed form). The last
+// stretch of the terrain fades completely, so the ground never shows an edge against the sky.
+vec3 airTransmittance(vec3 dir, float d) {
   vec3 extinction = uRayleigh + vec3(uMie.y);  // per km at the ground
-  return exp(-extinction * (kHaze * d / 1000.0)) * (1.0 - smoothstep(2900.0, 3700.0, d));
+  float path = d;
+  if (uAir.w > 0.0) {
+    float k = max(dir.y * d / uAir.w, -30.0);
+    float mean = abs(k) > 1e-3 ? (1.0 - exp(-k)) / k : 1.0 - 0.5 * k;
+    path = d * exp(-max(uCameraPos.y - uAirBase, 0.0) / uAir.w) * mean;
+  }
+  return exp(-extinction * (uAir.x * path / 1000.0)) * (1.0 - smoothstep(uAir.y, uAir.z, d));
 }
 
 // The clouds' shadow on a point: the layer's density where the ray towards the light meets it.
@@ -265,7 +271,7 @@ void main() {
 
   vec3 color = direct + indirect;
   // Aerial perspective: what the air lets through, plus its own light.
-  vec3 through = airTransmittance(length(toCamera));
+  vec3 through = airTransmittance(-V, length(toCamera));
   color = color * through + skyHorizon(-V.xz) * (1.0 - through);
 #ifdef FOG
   color = fogged(color, -V, length(toCamera));

@@ -29,6 +29,11 @@ uniform float uCloudCover;     // 0..1
 uniform vec2 uCloudOffset;     // the cloud map's place (scene::mapOffset)
 uniform vec3 uCloudLight;      // sunlight and moonlight at the cloud layer, exposed
 uniform float uCloudHeight;    // the layer's height in render space (metres)
+// The air near the ground (render/AtmospherePass.cpp): x how many times hazier than the clear air
+// it is at its base, y and z where the terrain's last stretch fades into it (metres from the
+// camera: the drawn terrain's end), w the height over which it thins by a factor e (0: it does not).
+uniform vec4 uAir;
+uniform float uAirBase;        // the haze's base height (render space)
 uniform vec4 uOvercast;        // the rain's overcast (scene::Overcast): the grey sky's zenith radiance, exposed; how far it has closed (0..1)
 uniform float uCloudBlock;     // how much of the direct light a cloud stops
 uniform vec3 uAmbientFill;     // the twilight sky's light the LUT lacks, as an ambient, exposed (scene::SkyLight::twilightFill):

@@ -16,6 +16,7 @@
 #include "gbuffer_out.glsl"
 #include "wind.glsl"
 #include "season.glsl"
+#include "land.glsl"
 
 in vec3 vWorld;
 in vec3 vNormal;
@@ -29,12 +30,17 @@ uniform vec4 uTexOrigin;   // the render origin / each repeat (3 m: xy, 21.9 m: 
 uniform sampler2D uPatchMap;   // the meadow's patches (scene/Clumps.h), as the grass reads them
 uniform vec4 uMapOrigin;       // the render origin's phase in the patch map's period (zw)
 uniform float uVariety;        // the colorVariation setting
+uniform float uRelief;         // as grass.vert
 
 const float kTileMetres = 3.0;
 
 void main() {
   float d = distance(vWorld.xz, uCameraPos.xz);
   vec3 n = normalize(vNormal);
+  // Where grass grows (land.glsl): the meadow's look only there; a land's steep ground is rock.
+  float slopeTan = length(n.xz) / max(n.y, 0.05);
+  float rock = rockAt(slopeTan);
+  float growth = grassGrowth(vWorld.y, slopeTan) * (1.0 - rock);
 #ifdef TERRAIN_MEADOW
   // What the lines below give with far = canopy = 1.
   vec3 albedo = vec3(0.1, 0.18, 0.06);
@@ -61,13 +67,13 @@ void main() {
 #else
   // Far away the thinned grass no longer hides the soil; tint the soil towards the meadow's mean
   // colour there, so the hills stay green.
-  float far = smoothstep(14.0, 45.0, d) * uGrassTint;
+  float far = smoothstep(14.0, 45.0, d) * uGrassTint * growth;
   albedo = mix(albedo, vec3(0.085, 0.16, 0.03), far);
   rough = mix(rough, 0.6, far);
   ao = mix(ao, 0.7, far);
   // Past the blades: the meadow's canopy as a surface (normals leaning up like the blades', no
   // indirect specular, the blades' translucency).
-  float canopy = smoothstep(uGrassDistance - 25.0, uGrassDistance - 5.0, d) * uGrassTint;
+  float canopy = smoothstep(uGrassDistance - 25.0, uGrassDistance - 5.0, d) * uGrassTint * growth;
   mapped = normalize(mix(mapped, normalize(n + vec3(0.0, 1.5, 0.0)), canopy));
   // ... and the blades' sheen and lighter tips, as a far field of blades shows them on average.
   albedo = mix(albedo, vec3(0.1, 0.18, 0.06), canopy);
@@ -79,8 +85,8 @@ void main() {
   // the same lie-of-the-land terms), so drier and lusher patches carry on past the blades.
   vec2 patchTexel = texture(uPatchMap, (vWorld.xz + uMapOrigin.zw) / PATCH_METRES).rg;
   float steep = clamp(length(n.xz) / max(n.y, 0.2) * 1.6, 0.0, 1.0);
-  float lush = clamp(patchTexel.g + 0.04 * (-vWorld.y) - 0.25 * steep, 0.0, 1.0);
-  float dry = clamp(patchTexel.r + 0.015 * vWorld.y + 0.2 * steep, 0.0, 1.0);
+  float lush = clamp(patchTexel.g + 0.04 * uRelief * (-vWorld.y) - 0.25 * steep, 0.0, 1.0);
+  float dry = clamp(patchTexel.r + 0.015 * uRelief * vWorld.y + 0.2 * steep, 0.0, 1.0);
   float meadow = max(far, canopy);
   albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * meadow);
   albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
@@ -97,8 +103,17 @@ void main() {
 
 #ifndef TERRAIN_MEADOW
   // Under the blades the floor sees less of the sky (denser meadow, darker floor).
-  ao *= 1.0 - 0.3 * uGrassTint * (1.0 - canopy) * (1.0 - far);
+  ao *= 1.0 - 0.3 * uGrassTint * growth * (1.0 - canopy) * (1.0 - far);
 #endif
+
+  // Rock: grey-brown, rougher, its own normal (no grass leans over it), lighter where it faces up.
+  if (rock > 0.0) {
+    vec3 stone = vec3(0.30, 0.28, 0.25) * (0.85 + 0.3 * n.y);
+    albedo = mix(albedo, stone, rock);
+    rough = mix(rough, 0.8, rock);
+    mapped = normalize(mix(mapped, n, rock * 0.7));
+    ao = mix(ao, 0.9, rock);
+  }
 
   // Wet after rain (season.glsl): the meadow's ground as its blades, bare soil darker still.
   albedo *= mix(1.0, mix(kWetDarkSoil, kWetDarkGrass, max(far, canopy)), uWet);

@@ -51,6 +51,8 @@ export const SETTINGS = Object.freeze({
   heightmapCenter: ['string', 'string', '"x,z": the world point of the heightmap\'s centre, metres'],
   heightmapEdge: ['string', "'hills' | 'flat'", 'past the heightmap\'s edge: the hills go on, or its edge\'s height'],
   terrainDetail: ['number', 'number', 'fine procedural detail on a coarse heightmap, 0 to 1'],
+  grassHeightRange: ['string', 'string', '"min,max": metres above sea level outside which no grass grows (faded over a margin)'],
+  grassMaxSlope: ['number', 'number', 'degrees: no grass on steeper slopes (thinned over the 5 degrees below; 90: no limit)'],
   heightmap: ['string', 'string', 'a heightmap PNG\'s URL (16-bit grey, Terrain-RGB, Terrarium): the land instead of the hills'],
 });
 // The element's own attributes, beside the settings.

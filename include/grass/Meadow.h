@@ -144,6 +144,9 @@ class Meadow {
   std::string setHeightmap(const float* heights, int width, int height, std::vector<std::string>* warnings = nullptr);
   // Back to the procedural hills.
   void clearHeightmap();
+  // How far from the camera the ground is drawn (metres): 3,840 over the procedural hills, 30,720
+  // on a heightmap's land. A far plane at 1.5 times this holds every corner of it.
+  double horizon() const;
   bool hasHeightmap() const;
   // Why the last land asked for could not be used ("" when it was).
   const std::string& landError() const;

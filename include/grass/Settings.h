@@ -99,6 +99,10 @@ struct Settings {
   Float2 heightmapCenter{0.0f, 0.0f};            // world (x, z) of the map's centre
   HeightmapEdge heightmapEdge = HeightmapEdge::Hills;
   float terrainDetail = 0.5f;                    // 0..1: fine procedural detail below a coarse map's spacing
+  // Where the grass grows (docs/EMBEDDING.md): none outside a height range or on slopes steeper
+  // than a limit, each faded over a margin (the defaults limit nothing).
+  Float2 grassHeightRange{-12000.0f, 12000.0f};  // metres above sea level (world y)
+  float grassMaxSlope = 90.0f;                   // degrees: blades thin out over the 5 degrees below it
   // The benchmark's yardstick: the fixed full-screen passes as they were before they were made
   // cheaper (lighting over every pixel, FXAA and the present as two passes, the panel drawn every frame).
   bool legacyPasses = false;

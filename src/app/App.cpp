@@ -111,7 +111,7 @@ bool App::frame(const FrameInput& in) {
   // responsive and shows its progress. Where programs do not compile in the background, the
   // meadow's render() waits for them instead.
   if (graphicsReady_ && stats_.frame == 0) {
-    const grass::View first = camera_.view(static_cast<float>(std::max(in.width, 1)) / static_cast<float>(std::max(in.height, 1)));
+    const grass::View first = camera_.view(static_cast<float>(std::max(in.width, 1)) / static_cast<float>(std::max(in.height, 1)), meadow_.horizon());
     if (!meadow_.ready(&first)) return false;
   }
   const double t0 = nowSeconds();
@@ -197,7 +197,7 @@ bool App::frame(const FrameInput& in) {
   meadow_.setTramplers(&feet, 1);
   if (capture_.requested && !capture_.withUi) meadow_.requestCapture(capture_.coverage);
   const float daySpeed = settings_.daySpeed;
-  meadow_.render(camera_.view(static_cast<float>(w) / static_cast<float>(h)), {0, w, h}, time_);
+  meadow_.render(camera_.view(static_cast<float>(w) / static_cast<float>(h), meadow_.horizon()), {0, w, h}, time_);
   // The clock moving the sun (daySpeed) is not a change of settings: nothing is stored for it.
   if (daySpeed > 0.0f) {
     versioned_.timeOfDay = settings_.timeOfDay;

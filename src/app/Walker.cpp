@@ -17,12 +17,13 @@ glm::vec3 Walker::right() const {
   return {std::cos(yaw), 0.0f, std::sin(yaw)};
 }
 
-grass::View Walker::view(float aspect) const {
+grass::View Walker::view(float aspect, double horizon) const {
   // A look-at in double: the rotation from the yaw and pitch, the translation from the world
   // position (kilometres out, a float would lose the centimetres).
   const glm::dvec3 eye = worldPosition();
   const glm::dmat4 v = glm::lookAt(eye, eye + glm::dvec3(forward()), glm::dvec3(0, 1, 0));
-  const glm::mat4 p = glm::perspective(glm::radians(kFovY), std::max(aspect, 1e-3f), kNear, kFar);
+  const float far = std::max(kFar, static_cast<float>(horizon * 1.5));
+  const glm::mat4 p = glm::perspective(glm::radians(kFovY), std::max(aspect, 1e-3f), kNear, far);
   grass::View out;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) {

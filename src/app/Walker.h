@@ -42,15 +42,16 @@ class Walker {
   static constexpr float kFastFactor = 3.0f;
   static constexpr float kFovY = 60.0f;      // degrees
   static constexpr float kNear = 0.05f;
-  static constexpr float kFar = 6000.0f;  // beyond the corners of the terrain's outermost level (3.8 km out), hidden by haze
+  static constexpr float kFar = 6000.0f;  // beyond the corners of the hills' outermost level (3.8 km out), hidden by haze
 
   CameraPose pose;
 
   glm::dvec3 worldPosition() const { return {pose.x, pose.y, pose.z}; }
   glm::vec3 forward() const;
   glm::vec3 right() const;
-  // The view and projection the meadow is drawn from.
-  grass::View view(float aspect) const;
+  // The view and projection the meadow is drawn from; `horizon` (grass::Meadow::horizon()) sets the
+  // far plane beyond the terrain's farthest corner (kFar for the hills).
+  grass::View view(float aspect, double horizon = 0.0) const;
 
   // Turns by a mouse delta (pixels) at `sensitivity` degrees per pixel; pitch stays within +-89.
   void look(float dxPixels, float dyPixels, float sensitivity);

@@ -203,7 +203,7 @@ EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double 
   in.mouseDx = in.mouseDy = 0.0f;
   core->walker.turn(c.yawDegrees + static_cast<float>(std::isfinite(turnRate) ? turnRate : 0.0) * step, c.pitchDegrees);
   core->walker.walk(c.move, step, heights(), walkArea());
-  const grass::View view = core->walker.view(static_cast<float>(width) / static_cast<float>(height));
+  const grass::View view = core->walker.view(static_cast<float>(width) / static_cast<float>(height), core->meadow.horizon());
   if (core->frame == 0 && !core->meadow.ready(&view)) return 0;
   const grass::Trampler feet{0, core->walker.pose.x, core->walker.pose.z, 0.6f};
   core->meadow.setTramplers(&feet, 1);

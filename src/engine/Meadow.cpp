@@ -327,6 +327,8 @@ const std::vector<scene::MeadowTile>& Meadow::Impl::follow(const glm::dvec3& eye
   origin = settings.reference ? glm::dvec3(0.0) : scene::renderOrigin(eye.x, eye.z);
   // The clipmap's heights follow the eye in both modes: the grass reads the lie of the land there.
   dirty.clear();
+  // A land reaches to the far mountains; the hills, hidden by the haze past 3.8 km, do not.
+  clipmap.setLevels(terrain->land() ? scene::kClipmapLevels : scene::kHillsLevels);
   clipmap.update(eye.x, eye.z, dirty);
   renderer.updateClipmap(*terrain, clipmap, dirty);
   const std::vector<scene::MeadowTile>& tiles =
@@ -487,6 +489,14 @@ void Meadow::clearHeightmap() {
 }
 
 bool Meadow::hasHeightmap() const { return impl_->landGrid != nullptr; }
+
+double Meadow::horizon() const {
+  Impl& m = *impl_;
+  m.ensureTerrain();
+  scene::Clipmap c;
+  c.setLevels(m.terrain->land() ? scene::kClipmapLevels : scene::kHillsLevels);
+  return c.horizon();
+}
 const std::string& Meadow::landError() const { return impl_->landError; }
 
 std::string Meadow::landJson() const {
@@ -573,6 +583,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
                            scene::makeLight(m.settings, *m.terrain, m.origin), {}, {}, {}, sw, sh, m.time, {}};
   ctx.dt = dt;
   ctx.wetness = m.wetness;
+  ctx.terrainGeneration = m.terrainGeneration;
   ctx.stamps = m.stamps(world.eye);
   ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
   // The view in render space: the caller's (double) view with the origin moved into it.

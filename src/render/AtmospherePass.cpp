@@ -216,12 +216,29 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   p.set("uAmbientFill", glm::vec3(0.80f, 1.01f, 1.45f) * (sky.twilightFill * sky.exposure / 3.14159265f));
   p.set("uCloudOffset", scene::mapOffset(ctx.origin, s, ctx.time, scene::kCloudMetres, scene::kCloudDrift));
   p.set("uCloudLight", (sky.sunClouds + sky.moonClouds) * sky.exposure);
-  p.set("uCloudHeight", scene::kCloudHeight - static_cast<float>(ctx.origin.y));
+  p.set("uCloudHeight", scene::cloudHeight(ctx.terrain) - static_cast<float>(ctx.origin.y));
+  // The air between the camera and the ground (lighting.frag's airTransmittance): how much hazier
+  // than the clear air it is at its base, where the last of the terrain fades into it, and how
+  // fast it thins with height. Over the hills: thick low summer haze, gone by 3.7 km where they
+  // end. Over a land: the haze of a clear day in the mountains (some 40 km to see across),
+  // thinning with height above the land's low ground round the camera, so summits stand clearer
+  // than the valley's floor.
+  const double horizon = ctx.clipmap.horizon();
+  const glm::vec3 eyeWorld = ctx.camera.position() + glm::vec3(ctx.origin);
+  if (!ctx.terrain.land()) {
+    p.set("uAir", glm::vec4(8.0f, 2900.0f, 3700.0f, 0.0f));
+  } else {
+    p.set("uAir", glm::vec4(2.5f, static_cast<float>(horizon * 0.8), static_cast<float>(horizon * 0.97), 1500.0f));
+  }
+  const float airBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 4000.0).x : 0.0f;
+  p.set("uAirBase", airBase - static_cast<float>(ctx.origin.y));
   // The height fog (fog.glsl): the mist's and the haze's densities at the base, and the base.
   const float fog = std::clamp(s.fog, 0.0f, 1.0f);
   // Rain thickens the haze; under its overcast the light's glow through the fog goes.
   const float haze = scene::kFogHaze * fog + scene::kRainHaze * std::clamp(s.rain, 0.0f, 1.0f);
-  p.set("uFog", glm::vec3(scene::kFogDensity * fog, haze, scene::kFogBase - static_cast<float>(ctx.origin.y)));
+  // The fog pools in the valleys: over a land, its valleys near the camera.
+  const float fogBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 1500.0).x + 1.0f : scene::kFogBase;
+  p.set("uFog", glm::vec3(scene::kFogDensity * fog, haze, fogBase - static_cast<float>(ctx.origin.y)));
   p.set("uFogLight", ctx.light.radiance * (1.0f - overcast.block * overcast.amount));
   p.set("uFogLightDir", ctx.light.direction);
 }

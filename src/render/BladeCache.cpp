@@ -9,10 +9,11 @@
 namespace render {
 
 namespace {
-// What the records depend on besides the tile: the seed and the look settings.
+// What the records depend on besides the tile: the seed, the ground, the look and the land's rules.
 std::uint64_t lookKeyOf(const FrameContext& ctx) {
-  std::uint64_t key = ctx.layout.seed;
-  for (float v : {ctx.settings.clumping, ctx.settings.flowers, ctx.settings.colorVariation}) {
+  std::uint64_t key = ctx.layout.seed ^ (ctx.terrainGeneration * 0x9E3779B97F4A7C15ull);
+  const auto& s = ctx.settings;
+  for (float v : {s.clumping, s.flowers, s.colorVariation, s.grassHeightRange.x, s.grassHeightRange.y, s.grassMaxSlope}) {
     std::uint32_t bits;
     std::memcpy(&bits, &v, 4);
     key = key * 0x100000001B3ull ^ bits;

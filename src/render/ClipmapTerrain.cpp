@@ -140,6 +140,7 @@ void ClipmapTerrain::bind(const gfx::Program& p, int unit, const scene::Clipmap&
     levels[l * 4 + 3] = scene::toroidal(o.y);
   }
   glUniform4iv(p.uniform("uLevels"), scene::kClipmapLevels, levels);
+  glUniform1i(p.uniform("uClipmapOuter"), clipmap.levels() - 1);
 }
 
 scene::Aabb ClipmapTerrain::levelBox(const scene::Clipmap& clipmap, int level, const glm::dvec3& origin, float lo, float hi,
@@ -169,7 +170,7 @@ int ClipmapTerrain::draw(const gfx::Program& p, const scene::Clipmap& clipmap, c
   if (!grid_ || !clipmap.valid()) return 0;
   const GLint level = p.uniform("uLevel");
   int drawn = 0;
-  for (int l = std::max(firstLevel, 0); l <= std::min(lastLevel, scene::kClipmapLevels - 1); ++l) {
+  for (int l = std::max(firstLevel, 0); l <= std::min(lastLevel, clipmap.levels() - 1); ++l) {
     if (!frustum.intersects(levelBox(clipmap, l, origin, minHeight_, maxHeight_))) continue;
     const int shape = l == 0 ? 0 : 1 + clipmap.holeVariant(l);
     glUniform1i(level, l);

@@ -88,7 +88,10 @@ GBufferPass::Ground GBufferPass::groundPrograms(const scene::Settings& s) const 
   if (s.reference) return {&terrain_, &terrain_};
   // legacyPasses keeps the one program for all of the ground, as it was.
   const float tint = grassTint(s);
-  if (s.legacyPasses || (tint > 0.0f && tint < 1.0f)) return {&clipmap_, &clipmap_};
+  // The meadow-only program assumes the meadow everywhere past the blades: not so where the land's
+  // rules or its rock leave bare ground.
+  const bool rules = land_ || s.grassMaxSlope < 90.0f || s.grassHeightRange != scene::Settings{}.grassHeightRange;
+  if (s.legacyPasses || (tint > 0.0f && tint < 1.0f) || (tint > 0.0f && rules)) return {&clipmap_, &clipmap_};
   if (tint == 0.0f) return {&clipmapBare_, &clipmapBare_};
   return {&clipmap_, &clipmapMeadow_};
 }
@@ -103,6 +106,7 @@ void GBufferPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) 
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
                          const ClipmapTerrain& clipmap, GrassRenderer& grass) {
+  land_ = ctx.terrain.land() != nullptr;
   gbuffer.bindForWriting();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -46,6 +46,7 @@ class GBufferPass {
   gfx::Program grassReference_{gfx::NoCreate}, grassPlaced_{gfx::NoCreate};
   gfx::Program grassMulti_{gfx::NoCreate};  // GPU placement with WEBGL_multi_draw, where available
   gfx::Program grassCached_{gfx::NoCreate}, grassCachedMulti_{gfx::NoCreate};  // from the blade cache
+  bool land_ = false;  // the last frame drew a land (groundPrograms)
 };
 
 }  // namespace render

@@ -158,7 +158,22 @@ void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scen
   const double pm = scene::kPatchMapMetres;
   p.set("uMapOrigin", glm::vec4(0.0f, 0.0f, static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
   p.set("uVariety", s.colorVariation);
+  p.set("uRelief", relief_);
+  setLandUniforms(p, s, origin);
   setSeasonUniforms(p, s);
+}
+
+void GrassRenderer::setLandUniforms(const gfx::Program& p, const scene::Settings& s, const glm::dvec3& origin) const {
+  const float lo = s.grassHeightRange.x, hi = s.grassHeightRange.y;
+  const float margin = std::clamp(0.05f * (hi - lo), 2.0f, 50.0f);
+  const auto y = [&](float h) { return static_cast<float>(h - origin.y); };
+  p.set("uGrassRules", glm::vec4(y(lo), y(hi), margin, 0.0f));
+  // Thinning over the 5 degrees below the limit; 90 degrees limits nothing.
+  const float maxSlope = std::clamp(s.grassMaxSlope, 0.0f, 90.0f);
+  const auto tanOf = [](float degrees) { return std::tan(glm::radians(degrees)); };
+  if (maxSlope >= 90.0f) p.set("uGrassSlope", glm::vec2(1e20f, 2e20f));
+  else p.set("uGrassSlope", glm::vec2(tanOf(std::max(maxSlope - 5.0f, 0.0f)), std::max(tanOf(maxSlope), tanOf(std::max(maxSlope - 5.0f, 0.0f)) + 1e-4f)));
+  p.set("uRock", 1.0f - relief_);
 }
 
 void GrassRenderer::bindMaterials(int albedoUnit, int materialUnit) const {
@@ -204,6 +219,8 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uMapOrigin", glm::vec4(static_cast<float>(std::fmod(origin.x, cm)), static_cast<float>(std::fmod(origin.z, cm)),
                                 static_cast<float>(std::fmod(origin.x, pm)), static_cast<float>(std::fmod(origin.z, pm))));
   p.set("uLook", glm::vec3(s.clumping, s.flowers, s.colorVariation));
+  p.set("uRelief", relief_);
+  setLandUniforms(p, s, origin);
   setSeasonUniforms(p, s);
 }
 

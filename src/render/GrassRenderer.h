@@ -45,6 +45,8 @@ class GrassRenderer {
   void bindMaterials(int albedoUnit, int materialUnit) const;
   // The patch map for the terrain's far tint (terrain.frag), with its origin phase and the variety.
   void setPatchUniforms(const gfx::Program& p, int unit, const scene::Settings& s, const glm::dvec3& origin) const;
+  // Where the grass grows by the land (shaders/land.glsl): the height and slope rules, the rock.
+  void setLandUniforms(const gfx::Program& p, const scene::Settings& s, const glm::dvec3& origin) const;
   // Blade, wind, trampling and look uniforms shared by both modes (the trail, clump and patch maps
   // on their units), for a render origin, the camera (render space) and the meadow's density
   // (blades per square metre). The programs also read the clipmap (ClipmapTerrain::bind).
@@ -59,6 +61,9 @@ class GrassRenderer {
     trailOrigin_ = origin;
   }
   // The meadow's wetness this frame (scene::wetnessAfter), for the blades and the far meadow.
+  // 1 over the procedural hills (whose valleys are lusher and tops drier by their height in
+  // metres), 0 over a land, whose heights in metres say nothing of what is valley near the walker.
+  void setRelief(float relief) { relief_ = relief; }
   void setWetness(float wet) { wet_ = wet; }
   // Optimized-mode uniforms that stay for the frame (seed, camera, density); the heights come from
   // ClipmapTerrain::bind.
@@ -105,6 +110,7 @@ class GrassRenderer {
   const gfx::Texture* trail_ = nullptr;
   glm::vec2 trailOrigin_{0.0f};
   float wet_ = 0.0f;
+  float relief_ = 1.0f;
   // The season (scene::seasonOf) and the wetness (shaders/season.glsl).
   void setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) const;
   std::string error_;

@@ -127,6 +127,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   trail_.render(ctx);
   grass_.setTrail(trail_.current(), trail_.origin());
   grass_.setWetness(ctx.wetness);
+  grass_.setRelief(ctx.terrain.land() ? 0.0f : 1.0f);
 
   // 1. The blade cache: tiles coming into reach get their blades' placement and look computed once.
   grass_.cache().update(ctx, [&](const gfx::Program& p) {

@@ -214,13 +214,13 @@ void ShadowPass::drawTerrain(FrameContext& ctx, const glm::mat4& viewProj, bool 
   // Levels beyond the first one that holds every caster the map needs add nothing to it.
   const scene::Aabb casters = casterBox(ctx, map_.coverDistance);
   int last = 0;
-  while (last + 1 < scene::kClipmapLevels) {
+  while (last + 1 < ctx.clipmap.levels()) {
     const scene::Aabb b = ClipmapTerrain::levelBox(ctx.clipmap, last, ctx.origin, casters.lo.y, casters.hi.y);
     if (b.lo.x <= casters.lo.x && b.lo.z <= casters.lo.z && b.hi.x >= casters.hi.x && b.hi.z >= casters.hi.z) break;
     ++last;
   }
   clipmap.draw(tp, ctx.clipmap, ctx.origin, scene::Frustum(viewProj), ctx.counters, 0,
-               point ? scene::kClipmapLevels - 1 : last);
+               point ? ctx.clipmap.levels() - 1 : last);
 }
 
 std::vector<scene::TileDraw> ShadowPass::grassTiles(const FrameContext& ctx, const glm::mat4& cull, bool point) const {

@@ -11,8 +11,17 @@ SampleRect Clipmap::held(int level) const {
           o.y + kClipmapQuads + 1 + kClipmapMargin};
 }
 
+void Clipmap::setLevels(int levels) {
+  levels = std::clamp(levels, 1, kClipmapLevels);
+  if (levels == levels_) return;
+  levels_ = levels;
+  valid_ = false;
+}
+
+double Clipmap::horizon() const { return levelSpacing(levels_ - 1) * (kClipmapQuads / 2); }
+
 void Clipmap::update(double x, double z, std::vector<SampleRect>& dirty) {
-  for (int l = 0; l < kClipmapLevels; ++l) {
+  for (int l = 0; l < levels_; ++l) {
     const glm::i64vec2 next(windowOrigin(x, l), windowOrigin(z, l));
     const SampleRect before = held(l);
     const bool moved = !valid_ || next != origin_[static_cast<std::size_t>(l)];

@@ -26,7 +26,12 @@
 
 namespace scene {
 
-inline constexpr int kClipmapLevels = 8;        // level 7: 64 m spacing, out to 3.8 km from the walker
+// Levels the textures hold: level 10 has 512 m between samples and reaches 30.7 km from the walker,
+// for a land from a heightmap (mountains seen across a valley). The procedural hills, at most 9.5 m
+// high, draw the first kHillsLevels (level 7: 64 m spacing, out to 3.8 km), where the haze has
+// taken them.
+inline constexpr int kClipmapLevels = 11;
+inline constexpr int kHillsLevels = 8;
 inline constexpr int kClipmapQuads = 120;       // N: quads per level side (even, multiple of 4)
 inline constexpr int kClipmapMargin = 2;        // samples kept beyond each window side (normals need 2)
 // Texels per side of a level's toroidal texture (>= N + 1 + 2 margins); a power of two, so the
@@ -75,6 +80,12 @@ class Clipmap {
   // new (the whole window plus margins after a jump, otherwise the strips the window moved over).
   void update(double x, double z, std::vector<SampleRect>& dirty);
   bool valid() const { return valid_; }
+  // How many levels are kept and drawn (1..kClipmapLevels; kHillsLevels unless told): a change
+  // refills every level at the next update().
+  void setLevels(int levels);
+  int levels() const { return levels_; }
+  // How far from the walker the outermost level reaches (half its side).
+  double horizon() const;
   // The window's minimum corner of a level, in its grid indices (always even).
   glm::i64vec2 origin(int level) const { return origin_[static_cast<std::size_t>(level)]; }
   // Level >= 1: where the inner level's window lies in this level's window, in quads (N/4 - 1 ..
@@ -86,6 +97,7 @@ class Clipmap {
 
  private:
   bool valid_ = false;
+  int levels_ = kHillsLevels;
   std::array<glm::i64vec2, kClipmapLevels> origin_{};
 };
 

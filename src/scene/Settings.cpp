@@ -35,7 +35,8 @@ bool Settings::operator==(const Settings& o) const {
          latitude == o.latitude && dayOfYear == o.dayOfYear && daySpeed == o.daySpeed && cloudCover == o.cloudCover &&
          gustiness == o.gustiness && fog == o.fog && rain == o.rain && heightmap == o.heightmap &&
          heightmapFormat == o.heightmapFormat && heightmapRange == o.heightmapRange && heightmapSize == o.heightmapSize &&
-         heightmapCenter == o.heightmapCenter && heightmapEdge == o.heightmapEdge && terrainDetail == o.terrainDetail;
+         heightmapCenter == o.heightmapCenter && heightmapEdge == o.heightmapEdge && terrainDetail == o.terrainDetail &&
+         grassHeightRange == o.grassHeightRange && grassMaxSlope == o.grassMaxSlope;
 }
 
 namespace {
@@ -385,6 +386,28 @@ const std::vector<Field>& fields() {
        },
        [](const Settings& s) { return quote(heightmapEdgeName(s.heightmapEdge)); }},
       floatField("terrainDetail", &Settings::terrainDetail, 0.0, 1.0),
+      {"grassHeightRange",
+       [](Settings& s, const std::string& v, std::string& why) {
+         double a, b;
+         if (!parsePair(v, a, b)) {
+           why = "expected min,max (two numbers of metres)";
+           return SetResult::Invalid;
+         }
+         if (a > b) {
+           why = "the minimum is above the maximum";
+           return SetResult::Invalid;
+         }
+         const double lim = kMaxLandHeight;
+         const double ca = std::clamp(a, -lim, lim), cb = std::clamp(b, -lim, lim);
+         s.grassHeightRange = Float2{static_cast<float>(ca), static_cast<float>(cb)};
+         if (ca != a || cb != b) {
+           why = "out of range [" + fmt(-lim) + ", " + fmt(lim) + "] metres, clamped to " + fmt(ca) + "," + fmt(cb);
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(fmt(s.grassHeightRange.x) + "," + fmt(s.grassHeightRange.y)); }},
+      floatField("grassMaxSlope", &Settings::grassMaxSlope, 0.0, 90.0),
       {"heightmap",
        [](Settings& s, const std::string& v, std::string&) {
          s.heightmap = trim(v);

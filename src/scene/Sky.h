@@ -10,6 +10,7 @@
 #pragma once
 
 #include "scene/Settings.h"
+#include "scene/Terrain.h"
 
 #include <glm/glm.hpp>
 
@@ -86,6 +87,10 @@ inline constexpr float kAirglow = 4.0e-7f;                         // the night 
 // wind, and gusts rolling through the meadow at the wind's speed, both read from one tiling noise
 // texture (red: clouds, green: gusts) that repeats every kCloudMetres and kGustMetres.
 inline constexpr float kCloudHeight = 1800.0f;
+// Over a land, the layer stays at least 600 m above its highest summit (a 2D layer seen from below).
+inline float cloudHeight(const Terrain& t) {
+  return t.land() ? glm::max(kCloudHeight, t.land()->grid().maxHeight + t.land()->detailAmplitude() + 600.0f) : kCloudHeight;
+}
 inline constexpr double kCloudMetres = 9000.0;
 inline constexpr double kGustMetres = 240.0;
 inline constexpr double kCloudDrift = 3.0;  // clouds move at this many times the wind's speed

@@ -29,9 +29,11 @@ TEST(Clipmap, WindowsAreEvenAndCentredOnTheCamera) {
   for (int k = 0; k < 200; ++k) {
     const double x = pos(rng), z = pos(rng);
     Clipmap c;
+  c.setLevels(kClipmapLevels);
+    c.setLevels(kClipmapLevels);  // every level a land draws (the hills draw the first kHillsLevels)
     std::vector<SampleRect> dirty;
     c.update(x, z, dirty);
-    for (int l = 0; l < kClipmapLevels; ++l) {
+    for (int l = 0; l < c.levels(); ++l) {
       const glm::i64vec2 o = c.origin(l);
       EXPECT_EQ(o.x % 2, 0);
       EXPECT_EQ(o.y % 2, 0);
@@ -53,10 +55,11 @@ TEST(Clipmap, WindowsAreEvenAndCentredOnTheCamera) {
 
 TEST(Clipmap, AJumpRefillsEverythingAStepOnlyTheStrips) {
   Clipmap c;
+  c.setLevels(kClipmapLevels);
   std::vector<SampleRect> dirty;
   c.update(123.4, -56.7, dirty);
   const std::int64_t side = kClipmapQuads + 1 + 2 * kClipmapMargin;
-  for (int l = 0; l < kClipmapLevels; ++l) EXPECT_EQ(covered(dirty, l), side * side);
+  for (int l = 0; l < c.levels(); ++l) EXPECT_EQ(covered(dirty, l), side * side);
   // Walk 1.2 m along x: level 0 (0.5 m cells, windows on 1 m steps) moves by 2 or 0 columns.
   dirty.clear();
   c.update(124.6, -56.7, dirty);
@@ -103,9 +106,11 @@ TEST(Clipmap, LevelsMeetWithoutCracksAnywhere) {
   for (double base : {0.0, 100000.0, -1e6 + 5000.0}) {
     const double ex = base + jitter(rng), ez = 22.0 + jitter(rng);
     Clipmap c;
+  c.setLevels(kClipmapLevels);
+    c.setLevels(kClipmapLevels);  // every level a land draws (the hills draw the first kHillsLevels)
     std::vector<SampleRect> dirty;
     c.update(ex, ez, dirty);
-    for (int l = 0; l + 1 < kClipmapLevels; ++l) {
+    for (int l = 0; l + 1 < c.levels(); ++l) {
       const glm::i64vec2 o = c.origin(l);
       for (int k = 0; k <= kClipmapQuads; k += 3)
         for (int side = 0; side < 4; ++side) {
@@ -133,6 +138,7 @@ TEST(Clipmap, HeightIsContinuousAcrossLevels) {
   // level boundary more than the slope allows over the step.
   Terrain t(1337);
   Clipmap c;
+  c.setLevels(kClipmapLevels);
   std::vector<SampleRect> dirty;
   const double ex = 100003.3, ez = -20.7;
   c.update(ex, ez, dirty);
@@ -142,19 +148,40 @@ TEST(Clipmap, HeightIsContinuousAcrossLevels) {
     const double x = ex + d, z = ez + 0.37 * d;
     // The finest level whose window holds the point.
     int l = 0;
-    while (l + 1 < kClipmapLevels) {
+    while (l + 1 < c.levels()) {
       const double s = levelSpacing(l);
       const glm::i64vec2 o = c.origin(l);
       if (x / s >= o.x && x / s < o.x + kClipmapQuads && z / s >= o.y && z / s < o.y + kClipmapQuads) break;
       ++l;
     }
     const float cheb = static_cast<float>(std::max(std::abs(x - ex), std::abs(z - ez)));
-    const float a = l + 1 < kClipmapLevels ? morphFactor(cheb, static_cast<float>(levelSpacing(l))) : 0.0f;
-    const float h = (1.0f - a) * levelHeight(t, l, x, z) + a * (l + 1 < kClipmapLevels ? levelHeight(t, l + 1, x, z) : 0.0f);
+    const float a = l + 1 < c.levels() ? morphFactor(cheb, static_cast<float>(levelSpacing(l))) : 0.0f;
+    const float h = (1.0f - a) * levelHeight(t, l, x, z) + a * (l + 1 < c.levels() ? levelHeight(t, l + 1, x, z) : 0.0f);
     if (!first) ASSERT_LT(std::abs(h - prev), 0.25f + 0.02f * static_cast<float>(levelSpacing(l))) << "at " << d << " m";
     prev = h;
     first = false;
   }
+}
+
+TEST(Clipmap, TheHillsKeepEightLevelsALandElevenToThirtyKilometres) {
+  Clipmap c;
+  EXPECT_EQ(c.levels(), kHillsLevels);
+  EXPECT_DOUBLE_EQ(c.horizon(), 64.0 * kClipmapQuads / 2);  // 3,840 m
+  std::vector<SampleRect> dirty;
+  c.update(10.0, 20.0, dirty);
+  std::set<int> levels;
+  for (const SampleRect& r : dirty) levels.insert(r.level);
+  EXPECT_EQ(static_cast<int>(levels.size()), kHillsLevels);
+  // More levels: every one filled at the next update, the outermost reaching 30.7 km.
+  c.setLevels(kClipmapLevels);
+  EXPECT_FALSE(c.valid());
+  EXPECT_DOUBLE_EQ(c.horizon(), 512.0 * kClipmapQuads / 2);
+  dirty.clear();
+  c.update(10.0, 20.0, dirty);
+  const std::int64_t side = kClipmapQuads + 1 + 2 * kClipmapMargin;
+  for (int l = 0; l < kClipmapLevels; ++l) EXPECT_EQ(covered(dirty, l), side * side) << "level " << l;
+  c.setLevels(99);
+  EXPECT_EQ(c.levels(), kClipmapLevels);
 }
 
 TEST(Meadow, TilesAroundTheWalkerWithExactHeightRanges) {
