@@ -74,13 +74,14 @@ std::string App::uiLayoutJson(float pixelsPerCss) const {
 }
 
 // The program's own figures (frames, its frame time, the panel, the camera, the window), then the
-// meadow's (grass::Meadow::statsJson: what it drew, its caches, the sky, its programs).
+// meadow's (grass::Meadow::statsJson: what it drew, its caches, the sky, its programs) and the land
+// (grass::Meadow::landJson).
 std::string App::statsJson() const {
   const std::string meadow = meadow_.statsJson();
   return "{\"frame\":" + std::to_string(stats_.frame) + ",\"frameMs\":" + num(stats_.frameMs) +
          ",\"cpuMs\":" + num(stats_.cpuMs) + ",\"uiRedraws\":" + std::to_string(ui_.redraws()) +
          ",\"camera\":" + cameraJson() + ",\"width\":" + std::to_string(stats_.width) +
-         ",\"height\":" + std::to_string(stats_.height) + "," + meadow.substr(1);
+         ",\"height\":" + std::to_string(stats_.height) + ",\"land\":" + meadow_.landJson() + "," + meadow.substr(1);
 }
 
 }  // namespace app

@@ -228,7 +228,7 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   if (!ctx.terrain.land()) {
     p.set("uAir", glm::vec4(8.0f, 2900.0f, 3700.0f, 0.0f));
   } else {
-    p.set("uAir", glm::vec4(2.5f, static_cast<float>(horizon * 0.8), static_cast<float>(horizon * 0.97), 1500.0f));
+    p.set("uAir", glm::vec4(4.0f, static_cast<float>(horizon * 0.8), static_cast<float>(horizon * 0.97), 1500.0f));
   }
   const float airBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 4000.0).x : 0.0f;
   p.set("uAirBase", airBase - static_cast<float>(ctx.origin.y));
