@@ -102,6 +102,8 @@ export class GrassMeadowElement extends HTMLElement {
     this._quickLosses = 0;      // contexts lost in a row, each within LASTED_MS of its start
     this._size = { width: 1, height: 1 };
     this._landToken = 0;        // the latest land asked for (an older fetch that ends later is dropped)
+    this._landFetching = false; // a heightmap is on its way
+    this._landParts = { pending: new Map(), flushing: false };  // heightmapFormat and heightmapRange for it
     this._pendingArray = null;  // setHeightmap() before the meadow started
     this._onKey = this._onKey.bind(this);
     this._onBlur = () => this._setKeys(0);
@@ -306,6 +308,13 @@ export class GrassMeadowElement extends HTMLElement {
 
   _applySetting(setting, attr, value) {
     if (setting === 'heightmap') { this._loadLand(value === null ? '' : String(value).trim(), attr); return; }
+    // How the next map is read: given with it (in the same task), it applies to that map when its
+    // bytes arrive, not to the map in use meanwhile.
+    if ((setting === 'heightmapFormat' || setting === 'heightmapRange') && !this._landParts.flushing) {
+      this._landParts.pending.set(setting, [attr, value]);
+      queueMicrotask(() => { if (!this._landFetching) this._flushLandParts(); });
+      return;
+    }
     const before = readSettings(this._call('gm_settings'));
     // A bare boolean attribute (<grass-meadow shadows>) means true; a removed one, the default.
     let text = value === null ? String(this._defaults[setting]) : String(value);
@@ -360,15 +369,24 @@ export class GrassMeadowElement extends HTMLElement {
       return;
     }
     let bytes;
+    this._landFetching = true;
     try {
       const response = await fetch(new URL(url, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
       if (!response.ok) throw new Error(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
       bytes = new Uint8Array(await response.arrayBuffer());
     } catch (e) {
-      if (token === this._landToken && this._core) this._landFailed(`${label}: the heightmap could not be fetched: ${e.message}; the land stays as it was`);
+      if (token === this._landToken) {
+        this._landFetching = false;
+        if (this._core) {
+          this._landFailed(`${label}: the heightmap could not be fetched: ${e.message}; the land stays as it was`);
+          this._flushLandParts();
+        }
+      }
       return;
     }
     if (token !== this._landToken || !this._core) return;  // a newer land was asked for, or the meadow stopped
+    this._landFetching = false;
+    this._flushLandParts();  // the format and range given with this map
     const core = this._core;
     const ptr = core.ccall('gm_malloc', 'number', ['number'], [Math.max(bytes.length, 1)]);
     if (!ptr) { this._landFailed(`${label}: no memory for the file's ${bytes.length} bytes; the land stays as it was`); return; }
@@ -377,6 +395,18 @@ export class GrassMeadowElement extends HTMLElement {
     core.ccall('gm_free', null, ['number'], [ptr]);
     if (r.error) { this._landFailed(`${label}: ${r.error}`); return; }
     this._landLoaded(r, label);
+  }
+
+  _flushLandParts() {
+    const parts = [...this._landParts.pending];
+    this._landParts.pending.clear();
+    if (!this._core) return;
+    this._landParts.flushing = true;
+    try {
+      for (const [setting, [attr, value]] of parts) this._applySetting(setting, attr, value);
+    } finally {
+      this._landParts.flushing = false;
+    }
   }
 
   _landLoaded(r, label) {
