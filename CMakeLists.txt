@@ -83,6 +83,7 @@ add_library(grass_library STATIC
   src/scene/Terrain.cpp
   src/scene/Heightmap.cpp
   src/scene/Land.cpp
+  src/scene/GrowthField.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
   src/scene/Materials.cpp
@@ -111,6 +112,7 @@ add_library(grass_library STATIC
   src/render/GBuffer.cpp
   src/render/TerrainMesh.cpp
   src/render/ClipmapTerrain.cpp
+  src/render/GrowthTexture.cpp
   src/render/GrassRenderer.cpp
   src/render/BladeCache.cpp
   src/render/ShadowPass.cpp
@@ -220,6 +222,8 @@ else()
       tests/unit/TerrainTest.cpp
       tests/unit/HeightmapTest.cpp
       tests/unit/LandTest.cpp
+      tests/unit/GrowthFieldTest.cpp
+      tests/unit/MeadowLandTest.cpp
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp

@@ -11,14 +11,16 @@
 #   points of src/element/MeadowCore.cpp (the library and the walker) and never main. The wasm is
 #   compiled once a page and instantiated for each user (web/grass-module.js, instantiateWasm).
 set(WEB_EXPORTS
-  _main _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
+  _main _grass_set_map_png _grass_land _grass_grass_at _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
   _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
   _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at _grass_frame_times _grass_gl_errors _grass_memory _grass_probe
   _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch
   _gm_create _gm_error _gm_destroy _gm_context_lost _gm_context_restored _gm_set _gm_settings _gm_defaults
   _gm_camera _gm_set_camera _gm_keys _gm_look _gm_frame _gm_stats _gm_height_at _gm_request_capture
   _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory
-  _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land)
+  _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land
+  _gm_set_grass_map_png _gm_set_grass_map_array _gm_clear_grass_map _gm_grass_map_png _gm_grass_map_png_ptr
+  _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
@@ -41,4 +43,14 @@ add_custom_target(web_page ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WEB_FILES} ${ASSET_FILES} "${GRASS_OUTPUT_DIR}/"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_WEB_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-web/"
   COMMENT "Copying the page (web/, assets/, examples/embed-web/) into ${GRASS_OUTPUT_DIR}")
+# The land example's valley (examples/embed-web/land.html): a 16-bit heightmap made by the
+# project's own script, never committed.
+find_program(NODE_EXE node REQUIRED)
+set(VALLEY_PNG "${GRASS_OUTPUT_DIR}/examples/embed-web/valley.png")
+add_custom_command(OUTPUT "${VALLEY_PNG}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/examples/embed-web"
+  COMMAND "${NODE_EXE}" "${GRASS_ROOT}/scripts/land-png.mjs" "${VALLEY_PNG}" 513
+  DEPENDS "${GRASS_ROOT}/scripts/land-png.mjs"
+  COMMENT "Making the example valley's heightmap")
+add_custom_target(web_land ALL DEPENDS "${VALLEY_PNG}")
 

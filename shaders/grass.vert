@@ -27,6 +27,7 @@
 #include "clipmap.glsl"
 #include "season.glsl"
 #include "land.glsl"
+#include "growth.glsl"
 #ifndef WIDEN_CAP
 #define WIDEN_CAP 1.0
 #endif
@@ -173,6 +174,10 @@ Blade bladeLook(vec3 root, float rotation, float heightMul) {
   float pick = variation3;
   float pFlower = flowerAmount * 0.07 * (0.3 + 1.4 * lush);
   float pTall = 0.04 + 0.12 * lush;
+  // A grass map's shares of tall grass and flowers (growth.glsl) replace the meadow's own.
+  vec4 mapped = growthAt(root.xz);
+  if (mapped.g >= 0.0) pTall = mapped.g;
+  if (mapped.b >= 0.0) pFlower = mapped.b * flowerAmount;
   float pFine = 0.12 + 0.45 * dry;
   int kind = pick < pFlower ? 3 : pick < pFlower + pTall ? 2 : pick < pFlower + pTall + pFine ? 1 : 0;
   float kindHeight = kind == 1 ? 0.6 : kind == 2 ? 1.7 : kind == 3 ? 1.25 : 1.0;
@@ -285,6 +290,9 @@ void main() {
 #endif
   // The last instance's slots past the tile's blades draw nothing.
   if (float(k) >= uTileBlades) b.kept = 0.0;
+  // Where the grass grows (growth.glsl: the map, painting, clearings), read as it is drawn so a
+  // clearing shows the next frame: a blade stays where its own share lies under the density.
+  if (uGrowthOn > 0.5 && fract(b.rotation * 7919.7) >= growthAt(b.p + b.pull).r) b.kept = 0.0;
 
   // Thinning with distance: blades ranked past the density at their distance shrink away over the
   // fade band; the survivors widen so the meadow keeps its coverage.

@@ -17,6 +17,7 @@
 #include "wind.glsl"
 #include "season.glsl"
 #include "land.glsl"
+#include "growth.glsl"
 
 in vec3 vWorld;
 in vec3 vNormal;
@@ -41,6 +42,12 @@ void main() {
   float slopeTan = length(n.xz) / max(n.y, 0.05);
   float rock = rockAt(slopeTan);
   float growth = grassGrowth(vWorld.y, slopeTan) * (1.0 - rock);
+  // The map, painting and clearings (growth.glsl): in the window round the camera, past it the map.
+  vec4 grown = vec4(1.0, -1.0, -1.0, 0.0);
+  if (uGrowthOn > 0.5) {
+    grown = d < 110.0 ? growthAt(vWorld.xz) : vec4(grassMapAt(vWorld.xz), -1.0, -1.0, 0.0);
+    growth *= grown.r;
+  }
 #ifdef TERRAIN_MEADOW
   // What the lines below give with far = canopy = 1.
   vec3 albedo = vec3(0.1, 0.18, 0.06);
@@ -106,6 +113,12 @@ void main() {
   ao *= 1.0 - 0.3 * uGrassTint * growth * (1.0 - canopy) * (1.0 - far);
 #endif
 
+  // A path's trodden earth: packed, darker and smoother than the meadow's soil.
+  if (grown.a > 0.0) {
+    albedo = mix(albedo, vec3(0.20, 0.15, 0.10), grown.a);
+    rough = mix(rough, 0.9, grown.a);
+    mapped = normalize(mix(mapped, n, 0.6 * grown.a));
+  }
   // Rock: grey-brown, rougher, its own normal (no grass leans over it), lighter where it faces up.
   if (rock > 0.0) {
     vec3 stone = vec3(0.30, 0.28, 0.25) * (0.85 + 0.3 * n.y);

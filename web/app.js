@@ -32,7 +32,7 @@
 //   uiLayout()       {windows: [{name, x, y, w, h}], folded, items: [{label, x, y, w, h}]}: the
 //                    panel's windows and some of its controls as drawn last frame, CSS pixels
 //   input()          {touch, gamepad}: whether the interface is sized for fingers, a gamepad is seen
-import { loadStored, moduleArguments, createStore, isPlainObject } from './storage.js';
+import { loadStored, moduleArguments, mapSources, createStore, isPlainObject } from './storage.js';
 import { runProbe, PROBE_SETTINGS } from './probe.js';
 import * as overlays from './overlays.js';
 import { initInput, isTouchDevice } from './input.js';
@@ -97,7 +97,10 @@ const grass = {
       console.warn('grass.set: expected an object of settings, got ' + (partial === null ? 'null' : typeof partial));
       return grass.settings();
     }
-    const lines = Object.entries(partial).map(([k, v]) =>
+    // The maps are fetched by the page (loadMap), not read by the module ('' goes back to none).
+    const fetched = (k, v) => (k === 'heightmap' || k === 'grassMap') && String(v).trim() !== '';
+    for (const [k, v] of Object.entries(partial)) if (fetched(k, v)) loadMap(k === 'heightmap' ? 0 : 1, String(v).trim()).catch(() => {});
+    const lines = Object.entries(partial).filter(([k, v]) => !fetched(k, v)).map(([k, v]) =>
       String(k).replace(/[\r\n=]/g, ' ') + '=' + String(v).replace(/[\r\n]/g, ' '));
     return JSON.parse(call('grass_set', ['string'], [lines.join('\n')]));
   },
@@ -149,6 +152,16 @@ const grass = {
     return new Promise((resolve, reject) =>
       c.toBlob((b) => (b ? resolve(b) : reject(new Error('grass.screenshot: PNG encoding failed'))), 'image/png'));
   },
+  // The land: what is in use, and a heightmap or grass map PNG from a URL (as heightmap= and
+  // grassMap= in the page's URL) or a File (a PNG dropped onto the page). Resolves with land();
+  // rejects with why the map could not be used (the land stays as it was).
+  land() { return JSON.parse(call('grass_land')); },
+  loadHeightmap(source) { return loadMap(0, source); },
+  loadGrassMap(source) { return loadMap(1, source); },
+  grassAt(x, z) {
+    const g = (w) => mod.ccall('grass_grass_at', 'number', ['number', 'number', 'number'], [Number(x), Number(z), w]);
+    return { density: g(0), height: g(1), trampled: g(2) };
+  },
   qualityLevels() { return JSON.parse(call('grass_quality_levels')); },
   glErrors() { return JSON.parse(call('grass_gl_errors')); },
   memory() { return JSON.parse(call('grass_memory')); },
@@ -157,6 +170,43 @@ const grass = {
   input() { return { ...inputState }; },
 };
 window.grass = grass;
+
+// A heightmap (kind 0) or grass map (1) from a URL or a File, handed to the module as bytes.
+async function loadMap(kind, source) {
+  const what = kind === 0 ? 'heightmap' : 'grassMap';
+  const name = typeof source === 'string' ? source : '';
+  const label = `grass: ${what} '${typeof source === 'string' ? source : source && source.name}'`;
+  let bytes;
+  try {
+    if (typeof source === 'string') {
+      const r = await fetch(new URL(source, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
+      if (!r.ok) throw new Error(`the server answered ${r.status}${r.statusText ? ' ' + r.statusText : ''}`);
+      bytes = new Uint8Array(await r.arrayBuffer());
+    } else if (source && typeof source.arrayBuffer === 'function') {
+      bytes = new Uint8Array(await source.arrayBuffer());
+    } else {
+      throw new Error('expected a URL or a File');
+    }
+  } catch (e) {
+    const message = `${label}: could not be read: ${e.message}; the land stays as it was`;
+    console.warn(message);
+    throw new Error(message);
+  }
+  await ready;
+  const ptr = callNumber('grass_malloc', ['number'], [Math.max(bytes.length, 1)]);
+  mod.HEAPU8.set(bytes, ptr);
+  // A dropped file has no name the page could fetch again: it is not kept as the setting.
+  const text = call('grass_set_map_png', ['number', 'number', 'number', 'string'], [kind, ptr, bytes.length, name]);
+  callNumber('grass_free', ['number'], [ptr]);
+  const lines = text ? text.split('\n') : [];
+  for (const line of lines) if (line.startsWith('warning: ')) console.warn(`${label}: ${line.slice(9)}`);
+  if (lines.length && lines[0].startsWith('error: ')) {
+    const message = `${label}: ${lines[0].slice(7)}`;
+    console.warn(message);
+    throw new Error(message);
+  }
+  return grass.land();
+}
 
 function fail(message) {
   failed = true;
@@ -302,6 +352,23 @@ function start() {
     else if (err.stage === 'wasm')
       fail('The renderer (grass.wasm) could not be loaded: ' + err.message + '. If you host this page, check that grass.wasm is next to index.html.');
     else fail('The renderer failed to start: ' + (err && err.message ? err.message : err));
+  });
+
+  // The maps the URL or the stored record name: fetched once the meadow is up (its hills stay
+  // drawn meanwhile).
+  const maps = mapSources(params, stored);
+  ready.then(() => {
+    if (maps.heightmap) loadMap(0, maps.heightmap).catch(() => {});
+    if (maps.grassMap) loadMap(1, maps.grassMap).catch(() => {});
+  }, () => {});
+  // A PNG dropped onto the page is the heightmap (a local file: nothing leaves the machine).
+  document.addEventListener('dragover', (e) => { if (e.dataTransfer && [...e.dataTransfer.types].includes('Files')) e.preventDefault(); });
+  document.addEventListener('drop', (e) => {
+    const file = e.dataTransfer && e.dataTransfer.files && e.dataTransfer.files[0];
+    if (!file) return;
+    e.preventDefault();
+    loadMap(0, file).then((land) => showNotice(`Heightmap ${file.name}: ${land.width} x ${land.height} samples, ` +
+      `${Math.round(land.mapMinHeight)} to ${Math.round(land.mapMaxHeight)} m.`), (err) => showNotice(err.message));
   });
 
   canvas.addEventListener('webglcontextlost', (e) => e.preventDefault());

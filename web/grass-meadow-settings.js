@@ -53,7 +53,10 @@ export const SETTINGS = Object.freeze({
   terrainDetail: ['number', 'number', 'fine procedural detail on a coarse heightmap, 0 to 1'],
   grassHeightRange: ['string', 'string', '"min,max": metres above sea level outside which no grass grows (faded over a margin)'],
   grassMaxSlope: ['number', 'number', 'degrees: no grass on steeper slopes (thinned over the 5 degrees below; 90: no limit)'],
+  grassMapSize: ['number', 'number', 'metres the grass map\'s width spans (0: the heightmap\'s)'],
+  grassMapCenter: ['string', 'string', '"x,z": the world point of the grass map\'s centre (when grass-map-size is above 0)'],
   heightmap: ['string', 'string', 'a heightmap PNG\'s URL (16-bit grey, Terrain-RGB, Terrarium): the land instead of the hills'],
+  grassMap: ['string', 'string', 'a grass map PNG\'s URL: density in grey or red, tall grass in green, flowers in blue'],
 });
 // The element's own attributes, beside the settings.
 export const VIEW_ATTRIBUTES = Object.freeze(['controls', 'camera', 'auto-turn', 'loading', 'alt', 'benchmark']);

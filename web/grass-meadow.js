@@ -20,6 +20,8 @@
 //   methods                settings() set(obj) camera(pose?) stats() frames(n) frameTimes()
 //                          freeze(t|null) heightAt(x, z) capture({coverage}) screenshot()
 //                          setHeightmap(Float32Array, width, height) land()
+//                          setGrassMap(Float32Array, width, height) addClearing(shape) removeClearing(id)
+//                          paintGrass(x, z, radius, density) grassAt(x, z) grassMapPng()
 //   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message);
 //                          `landload` (a new land is in use), `landerror` (detail.message)
 // The land (heightmap="URL"): fetched (from another origin with CORS), decoded in the module, and
@@ -102,6 +104,9 @@ export class GrassMeadowElement extends HTMLElement {
     this._quickLosses = 0;      // contexts lost in a row, each within LASTED_MS of its start
     this._size = { width: 1, height: 1 };
     this._landToken = 0;        // the latest land asked for (an older fetch that ends later is dropped)
+    this._grassMapToken = 0;    // ... and grass map
+    this._clearings = new Map();  // addClearing()'s: id -> {shape, core: the module's id}, added again after a new start
+    this._clearingSerial = 0;
     this._landFetching = false; // a heightmap is on its way
     this._landParts = { pending: new Map(), flushing: false };  // heightmapFormat and heightmapRange for it
     this._pendingArray = null;  // setHeightmap() before the meadow started
@@ -308,6 +313,7 @@ export class GrassMeadowElement extends HTMLElement {
 
   _applySetting(setting, attr, value) {
     if (setting === 'heightmap') { this._loadLand(value === null ? '' : String(value).trim(), attr); return; }
+    if (setting === 'grassMap') { this._loadGrassMap(value === null ? '' : String(value).trim(), attr); return; }
     // How the next map is read: given with it (in the same task), it applies to that map when its
     // bytes arrive, not to the map in use meanwhile.
     if ((setting === 'heightmapFormat' || setting === 'heightmapRange') && !this._landParts.flushing) {
@@ -356,6 +362,126 @@ export class GrassMeadowElement extends HTMLElement {
     });
   }
   land() { return this._core ? JSON.parse(this._call('gm_land')) : null; }
+
+  // --- where the grass grows ----------------------------------------------------------------
+
+  // Densities 0..1 from code (row 0 the north): the grass map. Resolves once in use, rejects
+  // (and fires landerror) with why it could not be.
+  setGrassMap(density, width, height) {
+    return new Promise((resolve, reject) => {
+      const fail = (message) => { this._landFailed(`setGrassMap(): ${message}`); reject(new Error(`${this._describe()}: setGrassMap(): ${message}`)); };
+      if (!this._core) { fail('the meadow has not started yet (wait for load)'); return; }
+      if (!(density instanceof Float32Array)) { fail('the densities must be a Float32Array'); return; }
+      const w = Number(width), h = Number(height);
+      if (!Number.isInteger(w) || !Number.isInteger(h) || w < 2 || h < 2 || density.length !== w * h) {
+        fail(`${density.length} densities do not fill ${width} x ${height} (two whole numbers of at least 2)`); return;
+      }
+      const core = this._core;
+      const ptr = core.ccall('gm_malloc', 'number', ['number'], [density.byteLength]);
+      core.HEAPF32.set(density, ptr >> 2);
+      const r = JSON.parse(this._call('gm_set_grass_map_array', ['number', 'number', 'number', 'number', 'number'], [ptr, w, h, 0, 0]));
+      core.ccall('gm_free', null, ['number'], [ptr]);
+      if (r.error) { fail(r.error); return; }
+      this.dispatchEvent(new CustomEvent('landload', { detail: this.land() }));
+      resolve(true);
+    });
+  }
+  // A shape inside which no grass grows, in world metres: {shape: 'circle', x, z, radius},
+  // {shape: 'rect', x, z, width, depth, angle} (degrees) or {shape: 'path', points: [[x, z], ...],
+  // width}, each with an optional margin (metres, 0.15). Returns its id, or 0 with a warning.
+  addClearing(shape) {
+    const core = this._addClearing(shape);
+    if (!core) return 0;
+    const id = ++this._clearingSerial;
+    this._clearings.set(id, { shape, core });
+    return id;
+  }
+  _addClearing(shape) {
+    const where = `${this._describe()}: addClearing(${(() => { try { return JSON.stringify(shape); } catch (e) { return String(shape); } })()})`;
+    if (!this._core) { console.warn(`${where}: the meadow has not started yet (wait for load)`); return 0; }
+    const kinds = { circle: 0, rect: 1, path: 2 };
+    if (!shape || typeof shape !== 'object' || !(shape.shape in kinds)) {
+      console.warn(`${where}: expected an object whose shape is 'circle', 'rect' or 'path'`);
+      return 0;
+    }
+    const n = (v, d) => (v === undefined ? d : Number(v));
+    let ptr = 0, count = 0;
+    if (shape.shape === 'path') {
+      const pts = Array.isArray(shape.points) ? shape.points : [];
+      count = pts.length;
+      const flat = new Float64Array(Math.max(count, 1) * 2);
+      pts.forEach((p, i) => { flat[i * 2] = Array.isArray(p) ? Number(p[0]) : NaN; flat[i * 2 + 1] = Array.isArray(p) ? Number(p[1]) : NaN; });
+      ptr = this._core.ccall('gm_malloc', 'number', ['number'], [flat.byteLength]);
+      this._core.HEAPF64.set(flat, ptr >> 3);
+    }
+    const id = this._core.ccall('gm_add_clearing', 'number', Array(11).fill('number'),
+      [kinds[shape.shape], n(shape.x, 0), n(shape.z, 0), n(shape.radius, NaN), n(shape.width, shape.shape === 'path' ? 1 : NaN),
+        n(shape.depth, NaN), n(shape.angle, 0), n(shape.width, 1), n(shape.margin, 0.15), ptr, count]);
+    if (ptr) this._core.ccall('gm_free', null, ['number'], [ptr]);
+    if (!id) console.warn(`${where}: ${this._call('gm_error')}; nothing was cleared`);
+    return id;
+  }
+  removeClearing(id) {
+    const c = this._clearings.get(Number(id));
+    if (!c) { console.warn(`${this._describe()}: removeClearing(${id}): there is no clearing ${id}`); return false; }
+    this._clearings.delete(Number(id));
+    if (this._core) this._core.ccall('gm_remove_clearing', 'number', ['number'], [c.core]);
+    return true;
+  }
+  // A soft brush into the grass map towards density (0 bare .. 1 full): mowing, burning, growing back.
+  paintGrass(x, z, radius, density) {
+    const args = [x, z, radius, density].map(Number);
+    if (!this._core) return;
+    if (args.some((v) => !Number.isFinite(v)) || args[2] <= 0) {
+      console.warn(`${this._describe()}: paintGrass(${[x, z, radius, density].join(', ')}): expected four numbers, a radius above 0`);
+      return;
+    }
+    this._core.ccall('gm_paint_grass', null, ['number', 'number', 'number', 'number'], args);
+  }
+  // {density, height, trampled} of the grass at (x, z): after every map, rule and clearing.
+  grassAt(x, z) {
+    if (!this._core) return null;
+    return JSON.parse(this._call('gm_grass_at', ['number', 'number'], [Number(x), Number(z)]));
+  }
+  // The grass map (as painted) as a PNG Blob, or null when there is none.
+  grassMapPng() {
+    if (!this._core) return null;
+    const size = this._core.ccall('gm_grass_map_png', 'number', [], []);
+    if (!size) return null;
+    const ptr = this._core.ccall('gm_grass_map_png_ptr', 'number', [], []);
+    return new Blob([this._core.HEAPU8.slice(ptr, ptr + size)], { type: 'image/png' });
+  }
+
+  async _fetchBytes(url) {
+    const response = await fetch(new URL(url, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
+    if (!response.ok) throw new Error(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
+    return new Uint8Array(await response.arrayBuffer());
+  }
+
+  // grass-map="URL": fetched and handed to the module; '' takes the map away.
+  async _loadGrassMap(url, attr) {
+    const token = ++this._grassMapToken;
+    const label = `attribute ${attr}="${url}"`;
+    if (!url) {
+      if (this._core) this._core.ccall('gm_clear_grass_map', null, [], []);
+      return;
+    }
+    let bytes;
+    try {
+      bytes = await this._fetchBytes(url);
+    } catch (e) {
+      if (token === this._grassMapToken && this._core) this._landFailed(`${label}: the grass map could not be fetched: ${e.message}; the grass map stays as it was`);
+      return;
+    }
+    if (token !== this._grassMapToken || !this._core) return;
+    const core = this._core;
+    const ptr = core.ccall('gm_malloc', 'number', ['number'], [Math.max(bytes.length, 1)]);
+    core.HEAPU8.set(bytes, ptr);
+    const r = JSON.parse(this._call('gm_set_grass_map_png', ['number', 'number', 'string'], [ptr, bytes.length, url]));
+    core.ccall('gm_free', null, ['number'], [ptr]);
+    if (r.error) { this._landFailed(`${label}: ${r.error}`); return; }
+    this.dispatchEvent(new CustomEvent('landload', { detail: this.land() }));
+  }
 
   // heightmap="URL": fetches it and hands the bytes to the module; '' goes back to the hills.
   async _loadLand(url, attr) {
@@ -530,6 +656,7 @@ export class GrassMeadowElement extends HTMLElement {
       this._landArray = null;
       this.setHeightmap(heights, w, h).catch(() => {});
     }
+    for (const c of this._clearings.values()) c.core = this._addClearing(c.shape);
     this._applyCameraAttribute();
     if (this._resumeCamera) this.camera(this._resumeCamera);
     this._resumeCamera = null;

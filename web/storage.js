@@ -53,12 +53,25 @@ function parseCamera(text) {
   return parts.map(Number);
 }
 
+// The maps the page fetches itself (web/app.js) rather than the module: a URL the module cannot
+// read. The URL's win over the stored ones.
+export const MAP_SETTINGS = ['heightmap', 'grassMap'];
+export function mapSources(params, stored) {
+  const out = {};
+  for (const name of MAP_SETTINGS) {
+    const v = params.has(name) ? params.get(name) : stored[name];
+    if (typeof v === 'string' && v.trim() !== '') out[name] = v.trim();
+  }
+  return out;
+}
+
 // Module arguments: stored settings first, then the URL's, so the URL wins.
 export function moduleArguments(params, stored) {
   const args = [];
   const pairs = [];
-  for (const [name, value] of Object.entries(stored)) pairs.push([name, value]);
+  for (const [name, value] of Object.entries(stored)) if (!MAP_SETTINGS.includes(name)) pairs.push([name, value]);
   for (const [name, value] of params) {
+    if (MAP_SETTINGS.includes(name)) continue;
     if (name === 'camera') {
       const c = parseCamera(value);
       if (c) args.push('--camera', c.join(','));

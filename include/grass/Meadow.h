@@ -65,6 +65,32 @@ struct MeshDesc {
   int indexCount = 0;
   Float3 albedo{0.6f, 0.6f, 0.6f};  // sRGB 0..1
   float roughness = 0.6f;           // 0 (mirror) .. 1 (chalk)
+  // The grass under its footprint (the outline of its lowest half metre on the ground, turned and
+  // moved with it, plus a margin of 0.15 m) is cleared; false leaves it growing.
+  bool clearsGrass = true;
+};
+
+// A shape on the ground inside which no grass grows (docs/EMBEDDING.md, "Where the grass grows"),
+// in world metres: a circle round (x, z); a rectangle of width (along x) by depth (along z) round
+// (x, z), turned by angle degrees (x towards -z); or a path through points with a width, drawn as
+// trodden earth. The grass comes back over `margin` metres beyond the outline.
+struct Clearing {
+  enum class Shape { Circle, Rect, Path };
+  Shape shape = Shape::Circle;
+  double x = 0.0, z = 0.0;
+  float radius = 1.0f;
+  float width = 1.0f, depth = 1.0f, angle = 0.0f;
+  std::vector<double> points;  // path: x0, z0, x1, z1, ...
+  float pathWidth = 1.0f;
+  float margin = 0.15f;
+};
+using ClearingId = std::uint32_t;  // 0 is never a clearing
+
+// What the grass is at a point (Meadow::grassAt).
+struct GrassSample {
+  float density = 0.0f;   // 0 (bare, a clearing, water) .. 1 the meadow's full density, after every map, rule and clearing
+  float height = 0.0f;    // metres: the blades' mean height there
+  float trampled = 0.0f;  // 0..1: how far the blades there are pushed over now
 };
 using MeshId = std::uint32_t;  // 0 is never a mesh
 
@@ -156,6 +182,34 @@ class Meadow {
   // In reference mode (settings().reference) the field is finite: [*lo, *hi] in x and in z. false
   // when the meadow is endless.
   bool fieldBounds(double* lo, double* hi) const;
+
+  // Where the grass grows (docs/EMBEDDING.md). A grass map over the world rectangle of
+  // settings().grassMapSize metres (0: the heightmap's size) centred on grassMapCenter (or the
+  // heightmap's centre): a greyscale PNG is the density (black bare, white the meadow's full
+  // density), an RGBA one the density in red, the share of tall seed grass in green and of flowers
+  // in blue. Outside it the meadow grows as everywhere. "" on success, else why not (the map stays
+  // as it was); *warnings as for heightmaps.
+  std::string setGrassMapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name = "",
+                             std::vector<std::string>* warnings = nullptr);
+  //   From code: width x height densities 0..1 (row 0 the north), with optional shares (nullptr: the meadow's own).
+  std::string setGrassMap(const float* density, int width, int height, const float* tall = nullptr, const float* flowers = nullptr,
+                          std::vector<std::string>* warnings = nullptr);
+  void clearGrassMap();
+  // The grass map as a PNG (8-bit greyscale, or RGBA where it has shares): what painting made of it.
+  // Empty when there is none.
+  std::vector<std::uint8_t> grassMapPng() const;
+  // A soft brush into the grass map: full strength within half of `radius` metres of (x, z),
+  // fading to none at it, towards `density` (0 bare .. 1 full). Without a grass map one is made
+  // over the heightmap's extent (or 512 m round the first stroke, set as grassMapSize and grassMapCenter) at 0.25 m a sample (at most 4097
+  // a side). Shows the next frame.
+  void paintGrass(double x, double z, float radius, float density);
+  // Clearings: shown from the next frame; addClearing returns 0, with *error set, for a shape it
+  // cannot use (a radius or width not above 0, a path of no points, a value that is not finite).
+  ClearingId addClearing(const Clearing& clearing, std::string* error = nullptr);
+  bool removeClearing(ClearingId id);
+  // The grass at a world point: after the map, painting, the height and slope rules, a land's rock
+  // and every clearing (0 inside one); the blades' mean height there; how trampled it is now.
+  GrassSample grassAt(double x, double z) const;
 
   // What bends the grass from the next frame on (replaces the last list; an empty list tramples
   // nothing). Trampling is on with settings().trampling.

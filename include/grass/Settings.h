@@ -103,6 +103,9 @@ struct Settings {
   // than a limit, each faded over a margin (the defaults limit nothing).
   Float2 grassHeightRange{-12000.0f, 12000.0f};  // metres above sea level (world y)
   float grassMaxSlope = 90.0f;                   // degrees: blades thin out over the 5 degrees below it
+  std::string grassMap;                          // a grass map PNG's URL or file path (Meadow::setGrassMapPng); empty: none
+  float grassMapSize = 0.0f;                     // metres its width spans; 0: the heightmap's (256 m without one)
+  Float2 grassMapCenter{0.0f, 0.0f};             // world (x, z) of its centre, when grassMapSize is above 0
   // The benchmark's yardstick: the fixed full-screen passes as they were before they were made
   // cheaper (lighting over every pixel, FXAA and the present as two passes, the panel drawn every frame).
   bool legacyPasses = false;

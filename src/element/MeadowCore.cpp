@@ -41,6 +41,7 @@ struct Core {
   app::DeviceInput input;    // keys held; look motion gathered since the last frame
   std::string error;
   grass::Capture capture;
+  std::vector<std::uint8_t> png;  // gm_grass_map_png's
 };
 
 Core* core = nullptr;
@@ -265,6 +266,62 @@ EMSCRIPTEN_KEEPALIVE const char* gm_clear_heightmap() {
   return landResult({}, {});
 }
 EMSCRIPTEN_KEEPALIVE const char* gm_land() { return out(core ? core->meadow.landJson() : "null"); }
+
+// A grass map PNG's bytes (the element fetched them): {"error": null or why}.
+EMSCRIPTEN_KEEPALIVE const char* gm_set_grass_map_png(const std::uint8_t* bytes, int size, const char* name) {
+  if (!core) return out("{\"error\":\"the meadow has not started\"}");
+  const std::string error = core->meadow.setGrassMapPng(bytes, static_cast<std::size_t>(std::max(size, 0)), name ? name : "");
+  return out("{\"error\":" + (error.empty() ? std::string("null") : quoted(error)) + "}");
+}
+// Densities 0..1, width x height, row 0 the north (tall and flowers: 0 for none).
+EMSCRIPTEN_KEEPALIVE const char* gm_set_grass_map_array(const float* density, int width, int height, const float* tall,
+                                                        const float* flowers) {
+  if (!core) return out("{\"error\":\"the meadow has not started\"}");
+  const std::string error = core->meadow.setGrassMap(density, width, height, tall, flowers);
+  return out("{\"error\":" + (error.empty() ? std::string("null") : quoted(error)) + "}");
+}
+EMSCRIPTEN_KEEPALIVE void gm_clear_grass_map() {
+  if (core) core->meadow.clearGrassMap();
+}
+// The grass map as a PNG: its bytes at gm_grass_map_png_ptr() (0 bytes: no map).
+EMSCRIPTEN_KEEPALIVE int gm_grass_map_png() {
+  if (!core) return 0;
+  core->png = core->meadow.grassMapPng();
+  return static_cast<int>(core->png.size());
+}
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* gm_grass_map_png_ptr() { return core ? core->png.data() : nullptr; }
+// A clearing (shape 0 circle, 1 rect, 2 path with `count` x, z pairs at `points`): its id, or 0
+// with gm_error() saying why.
+EMSCRIPTEN_KEEPALIVE double gm_add_clearing(int shape, double x, double z, double radius, double width, double depth,
+                                            double angle, double pathWidth, double margin, const double* points, int count) {
+  if (!core) return 0;
+  grass::Clearing c;
+  c.shape = shape == 1 ? grass::Clearing::Shape::Rect : shape == 2 ? grass::Clearing::Shape::Path : grass::Clearing::Shape::Circle;
+  c.x = x;
+  c.z = z;
+  c.radius = static_cast<float>(radius);
+  c.width = static_cast<float>(width);
+  c.depth = static_cast<float>(depth);
+  c.angle = static_cast<float>(angle);
+  c.pathWidth = static_cast<float>(pathWidth);
+  c.margin = static_cast<float>(margin);
+  if (points && count > 0) c.points.assign(points, points + 2 * count);
+  std::string error;
+  const grass::ClearingId id = core->meadow.addClearing(c, &error);
+  core->error = error;
+  return id;
+}
+EMSCRIPTEN_KEEPALIVE int gm_remove_clearing(double id) {
+  return core && id >= 1 && id < 4294967296.0 && core->meadow.removeClearing(static_cast<grass::ClearingId>(id)) ? 1 : 0;
+}
+EMSCRIPTEN_KEEPALIVE void gm_paint_grass(double x, double z, double radius, double density) {
+  if (core) core->meadow.paintGrass(x, z, static_cast<float>(radius), static_cast<float>(density));
+}
+EMSCRIPTEN_KEEPALIVE const char* gm_grass_at(double x, double z) {
+  if (!core) return out("null");
+  const grass::GrassSample g = core->meadow.grassAt(x, z);
+  return out("{\"density\":" + num(g.density) + ",\"height\":" + num(g.height) + ",\"trampled\":" + num(g.trampled) + "}");
+}
 
 // The next frame's picture is read back (coverage: the G-buffer's coverage instead).
 EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {

@@ -14,6 +14,7 @@
 #include "scene/Camera.h"
 #include "scene/Clipmap.h"
 #include "scene/GrassField.h"
+#include "scene/GrowthField.h"
 #include "scene/Heightmap.h"
 #include "scene/Jitter.h"
 #include "scene/Light.h"
@@ -129,6 +130,27 @@ class Meadow::Impl {
     }
   } terrainKey;
   std::uint64_t terrainGeneration = 0, builtTerrainGeneration = 0;
+  // Where the grass grows (scene/GrowthField.h): the grass map, where it lies, its source; the
+  // clearings of meshes' footprints; what tramples, remembered for grassAt().
+  scene::GrowthField growth;
+  std::string grassMapSource, grassMapError;
+  struct MapPlace {
+    double size = 0.0;
+    glm::dvec2 centre{0.0};
+    bool operator==(const MapPlace& o) const { return size == o.size && centre == o.centre; }
+  } mapPlace;
+  struct Footprint {
+    glm::dvec2 lo{0.0}, hi{0.0};  // object space x, z
+    ClearingId clearing = 0;
+    bool visible = true;
+    double model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  };
+  std::map<MeshId, Footprint> footprints;
+  struct PastStamp {
+    render::TrailStamp stamp;
+    double clock = 0.0;
+  };
+  std::vector<PastStamp> pastStamps;
   scene::GrassLayout layout{0, 100.0f, 0};
   std::unique_ptr<scene::HeightGrid> field;
   std::vector<scene::MeadowTile> fieldTiles;
@@ -169,6 +191,10 @@ class Meadow::Impl {
   void syncScene();
   void ensureTerrain();
   void dropLand();
+  MapPlace placeOf() const;
+  void ensureGrowth();
+  std::string useGrassMap(std::shared_ptr<scene::GrassMapData> map, const std::string& source);
+  void footprintClearing(MeshId id);
   TerrainKey keyOf(const Settings& s) const;
   std::string useLand(scene::HeightmapDecode decoded, std::vector<std::uint8_t> png, const std::string& source,
                       std::vector<std::string>* warnings);
@@ -283,8 +309,111 @@ void Meadow::Impl::ensureTerrain() {
   ++terrainGeneration;
 }
 
+// Where the grass map lies: its own size and centre, or the heightmap's (256 m round the origin
+// without one).
+Meadow::Impl::MapPlace Meadow::Impl::placeOf() const {
+  MapPlace p;
+  if (settings.grassMapSize > 0.0f) {
+    p.size = settings.grassMapSize;
+    p.centre = glm::dvec2(settings.grassMapCenter.x, settings.grassMapCenter.y);
+  } else if (landGrid) {
+    p.size = settings.heightmapSize;
+    p.centre = glm::dvec2(settings.heightmapCenter.x, settings.heightmapCenter.y);
+  } else {
+    p.size = 256.0;
+  }
+  return p;
+}
+
+std::string Meadow::Impl::useGrassMap(std::shared_ptr<scene::GrassMapData> map, const std::string& source) {
+  grassMapError.clear();
+  grassMapSource = source;
+  settings.grassMap = source;
+  mapPlace = placeOf();
+  growth.setMap(std::move(map), mapPlace.size, mapPlace.centre);
+  return {};
+}
+
+void Meadow::Impl::ensureGrowth() {
+  if (settings.grassMap != grassMapSource) {
+    const std::string path = settings.grassMap;
+    settings.grassMap = grassMapSource;
+    if (path.empty()) {
+      growth.setMap(nullptr, 0.0, glm::dvec2(0.0));
+      grassMapSource.clear();
+      grassMapError.clear();
+    } else {
+      std::vector<std::uint8_t> bytes;
+      std::FILE* f = std::fopen(path.c_str(), "rb");
+      if (f) {
+        std::uint8_t buf[65536];
+        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
+        std::fclose(f);
+      }
+      std::string error;
+      if (!f) error = "grassMap '" + path + "': the file could not be opened; the grass map stays as it was";
+      else {
+        Meadow* none = nullptr;
+        (void)none;
+        const scene::PngChannels png = scene::decodePngChannels(bytes.data(), bytes.size(), 4097);
+        if (!png.ok) error = "grassMap '" + path + "': " + png.error + "; the grass map stays as it was";
+        else {
+          auto map = std::make_shared<scene::GrassMapData>();
+          map->width = png.width;
+          map->height = png.height;
+          const std::size_t n = static_cast<std::size_t>(png.width) * png.height;
+          map->density.resize(n);
+          if (png.channels == 3) { map->tall.resize(n); map->flowers.resize(n); }
+          for (std::size_t i = 0; i < n; ++i) {
+            map->density[i] = png.values[i * png.channels];
+            if (png.channels == 3) { map->tall[i] = png.values[i * 3 + 1]; map->flowers[i] = png.values[i * 3 + 2]; }
+          }
+          useGrassMap(std::move(map), path);
+        }
+      }
+      if (!error.empty()) {
+        grassMapError = error;
+        std::fprintf(stderr, "[grass] %s\n", error.c_str());
+      }
+    }
+  }
+  // A map follows the settings (or the heightmap) that place it.
+  const MapPlace p = placeOf();
+  if (growth.hasMap() && !(p == mapPlace)) {
+    mapPlace = p;
+    auto map = std::make_shared<scene::GrassMapData>(*growth.map());
+    growth.setMap(std::move(map), p.size, p.centre);
+  }
+}
+
+// A mesh's footprint as a turned rectangle where its transform puts it (or none, hidden).
+void Meadow::Impl::footprintClearing(MeshId id) {
+  auto it = footprints.find(id);
+  if (it == footprints.end()) return;
+  Footprint& f = it->second;
+  if (!f.visible) {
+    if (f.clearing) growth.remove(f.clearing);
+    f.clearing = 0;
+    return;
+  }
+  const double* m = f.model;
+  const glm::dvec2 c = (f.lo + f.hi) * 0.5, half = (f.hi - f.lo) * 0.5;
+  // Object x and z axes on the ground (column-major: column 0 is x's image, column 2 z's).
+  const glm::dvec2 ax(m[0], m[2]), az(m[8], m[10]);
+  scene::ClearingShape s;
+  s.kind = scene::ClearingShape::Kind::Rect;
+  s.centre = glm::dvec2(m[12], m[14]) + ax * c.x + az * c.y;
+  s.width = 2.0 * half.x * glm::length(ax);
+  s.depth = 2.0 * half.y * glm::length(az);
+  s.angle = glm::degrees(std::atan2(-ax.y, ax.x));  // x towards -z
+  s.margin = 0.15;
+  if (f.clearing) growth.move(f.clearing, s);
+  else f.clearing = growth.add(s);
+}
+
 void Meadow::Impl::syncScene() {
   ensureTerrain();
+  ensureGrowth();
   const bool terrainChanged = terrainGeneration != builtTerrainGeneration;
   const bool fieldChanged = terrainChanged || settings.terrainSize != built.terrainSize || settings.reference != built.reference;
   if (terrainChanged) {
@@ -532,10 +661,223 @@ void Meadow::setTramplers(const Trampler* tramplers, std::size_t count) {
   impl_->tramplers.assign(tramplers, tramplers + (tramplers ? count : 0));
 }
 
-MeshId Meadow::addMesh(const MeshDesc& mesh, std::string* error) { return impl_->meshes.add(mesh, error); }
-void Meadow::setMeshTransform(MeshId id, const double objectToWorld[16]) { impl_->meshes.setTransform(id, objectToWorld); }
-void Meadow::setMeshVisible(MeshId id, bool visible) { impl_->meshes.setVisible(id, visible); }
-void Meadow::removeMesh(MeshId id) { impl_->meshes.remove(id); }
+MeshId Meadow::addMesh(const MeshDesc& mesh, std::string* error) {
+  Impl& m = *impl_;
+  const MeshId id = m.meshes.add(mesh, error);
+  if (id == 0 || !mesh.clearsGrass || !mesh.positions) return id;
+  // The footprint: the x, z bounds of what lies within half a metre of the mesh's lowest point.
+  float lowest = 1e30f;
+  for (int i = 0; i < mesh.vertexCount; ++i) lowest = std::min(lowest, mesh.positions[i * 3 + 1]);
+  Impl::Footprint f;
+  f.lo = glm::dvec2(1e300);
+  f.hi = glm::dvec2(-1e300);
+  for (int i = 0; i < mesh.vertexCount; ++i) {
+    if (mesh.positions[i * 3 + 1] > lowest + 0.5f) continue;
+    const glm::dvec2 p(mesh.positions[i * 3], mesh.positions[i * 3 + 2]);
+    f.lo = glm::min(f.lo, p);
+    f.hi = glm::max(f.hi, p);
+  }
+  m.footprints[id] = f;
+  m.footprintClearing(id);
+  return id;
+}
+void Meadow::setMeshTransform(MeshId id, const double objectToWorld[16]) {
+  Impl& m = *impl_;
+  m.meshes.setTransform(id, objectToWorld);
+  auto it = m.footprints.find(id);
+  if (it == m.footprints.end() || !objectToWorld) return;
+  for (double v : std::vector<double>(objectToWorld, objectToWorld + 16))
+    if (!std::isfinite(v)) return;
+  std::copy(objectToWorld, objectToWorld + 16, it->second.model);
+  m.footprintClearing(id);
+}
+void Meadow::setMeshVisible(MeshId id, bool visible) {
+  Impl& m = *impl_;
+  m.meshes.setVisible(id, visible);
+  auto it = m.footprints.find(id);
+  if (it == m.footprints.end()) return;
+  it->second.visible = visible;
+  m.footprintClearing(id);
+}
+void Meadow::removeMesh(MeshId id) {
+  Impl& m = *impl_;
+  m.meshes.remove(id);
+  auto it = m.footprints.find(id);
+  if (it == m.footprints.end()) return;
+  if (it->second.clearing) m.growth.remove(it->second.clearing);
+  m.footprints.erase(it);
+}
+
+// --- where the grass grows ------------------------------------------------------------------------
+
+std::string Meadow::setGrassMapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                                   std::vector<std::string>* warnings) {
+  Impl& m = *impl_;
+  if (warnings) warnings->clear();
+  const std::string label = name.empty() ? std::string("the grass map") : "grassMap '" + name + "'";
+  const scene::PngChannels png = scene::decodePngChannels(bytes, bytes ? size : 0, 4097);
+  if (!png.ok) return m.grassMapError = label + ": " + png.error + "; the grass map stays as it was";
+  const std::size_t n = static_cast<std::size_t>(png.width) * png.height;
+  std::vector<float> d(n), t, f;
+  if (png.channels == 3) { t.resize(n); f.resize(n); }
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = png.values[i * png.channels];
+    if (png.channels == 3) { t[i] = png.values[i * 3 + 1]; f[i] = png.values[i * 3 + 2]; }
+  }
+  std::string error = setGrassMap(d.data(), png.width, png.height, t.empty() ? nullptr : t.data(), f.empty() ? nullptr : f.data());
+  if (!error.empty()) return error;
+  m.grassMapSource = name;
+  m.settings.grassMap = name;
+  return {};
+}
+
+std::string Meadow::setGrassMap(const float* density, int width, int height, const float* tall, const float* flowers,
+                                std::vector<std::string>* warnings) {
+  Impl& m = *impl_;
+  if (warnings) warnings->clear();
+  const auto fail = [&](const std::string& why) { return m.grassMapError = "the grass map: " + why + "; the grass map stays as it was"; };
+  if (!density) return fail("no densities were given");
+  if (width < 2 || height < 2 || width > 4097 || height > 4097)
+    return fail("its size " + std::to_string(width) + " x " + std::to_string(height) + " is not 2 to 4097 samples a side");
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  auto map = std::make_shared<scene::GrassMapData>();
+  map->width = width;
+  map->height = height;
+  for (const auto& [src, dst, what] : {std::make_tuple(density, &map->density, "density"), std::make_tuple(tall, &map->tall, "tall"),
+                                       std::make_tuple(flowers, &map->flowers, "flowers")}) {
+    if (!src) continue;
+    dst->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(src[i]))
+        return fail(std::string(what) + "[row " + std::to_string(i / width) + ", column " + std::to_string(i % width) + "] is not a number");
+      (*dst)[i] = std::clamp(src[i], 0.0f, 1.0f);
+    }
+  }
+  return m.useGrassMap(std::move(map), "");
+}
+
+void Meadow::clearGrassMap() {
+  Impl& m = *impl_;
+  m.settings.grassMap.clear();
+  m.grassMapSource.clear();
+  m.grassMapError.clear();
+  m.growth.setMap(nullptr, 0.0, glm::dvec2(0.0));
+}
+
+std::vector<std::uint8_t> Meadow::grassMapPng() const {
+  const Impl& m = *impl_;
+  const scene::GrassMapData* map = m.growth.map();
+  if (!map) return {};
+  const bool shares = !map->tall.empty();
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(map->width) * map->height * (shares ? 4 : 1));
+  const auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  for (std::size_t i = 0; i < map->density.size(); ++i) {
+    if (!shares) { px[i] = byte(map->density[i]); continue; }
+    px[i * 4] = byte(map->density[i]);
+    px[i * 4 + 1] = byte(map->tall[i]);
+    px[i * 4 + 2] = byte(map->flowers[i]);
+    px[i * 4 + 3] = 255;
+  }
+  return scene::encodePng(map->width, map->height, shares ? 4 : 1, px);
+}
+
+void Meadow::paintGrass(double x, double z, float radius, float density) {
+  Impl& m = *impl_;
+  if (!std::isfinite(x) || !std::isfinite(z) || !std::isfinite(radius) || !std::isfinite(density) || radius <= 0.0f) return;
+  m.ensureGrowth();
+  if (!m.growth.hasMap() && !m.landGrid && m.settings.grassMapSize <= 0.0f) {
+    // No land to paint over: a field of 512 m round the first stroke, kept in the settings so
+    // that the map (grassMapPng) and they give the same meadow again.
+    m.settings.grassMapSize = 512.0f;
+    m.settings.grassMapCenter = Float2{static_cast<float>(std::round(x)), static_cast<float>(std::round(z))};
+  }
+  const Impl::MapPlace p = m.growth.hasMap() ? m.mapPlace : m.placeOf();
+  const bool made = !m.growth.hasMap();
+  m.growth.paint(x, z, radius, density, p.size, p.centre, std::max(0.25, p.size / 4096.0));
+  if (made) m.mapPlace = p;
+}
+
+ClearingId Meadow::addClearing(const Clearing& c, std::string* error) {
+  Impl& m = *impl_;
+  const auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return ClearingId{0};
+  };
+  scene::ClearingShape s;
+  s.centre = glm::dvec2(c.x, c.z);
+  s.margin = c.margin;
+  if (!std::isfinite(c.x) || !std::isfinite(c.z) || !std::isfinite(c.margin) || c.margin < 0.0f)
+    return fail("a clearing's x, z and margin must be finite numbers (margin 0 or more)");
+  if (c.shape == Clearing::Shape::Circle) {
+    if (!(c.radius > 0.0f) || !std::isfinite(c.radius)) return fail("a circle's radius must be more than 0 metres");
+    s.kind = scene::ClearingShape::Kind::Circle;
+    s.radius = c.radius;
+  } else if (c.shape == Clearing::Shape::Rect) {
+    if (!(c.width > 0.0f) || !(c.depth > 0.0f) || !std::isfinite(c.width) || !std::isfinite(c.depth) || !std::isfinite(c.angle))
+      return fail("a rectangle's width and depth must be more than 0 metres and its angle a number");
+    s.kind = scene::ClearingShape::Kind::Rect;
+    s.width = c.width;
+    s.depth = c.depth;
+    s.angle = c.angle;
+  } else {
+    if (c.points.size() < 2 || c.points.size() % 2) return fail("a path needs points as x, z pairs, at least one");
+    if (!(c.pathWidth > 0.0f) || !std::isfinite(c.pathWidth)) return fail("a path's width must be more than 0 metres");
+    s.kind = scene::ClearingShape::Kind::Path;
+    s.pathWidth = c.pathWidth;
+    for (std::size_t i = 0; i + 1 < c.points.size(); i += 2) {
+      if (!std::isfinite(c.points[i]) || !std::isfinite(c.points[i + 1])) return fail("a path's points must be finite numbers");
+      s.points.emplace_back(c.points[i], c.points[i + 1]);
+    }
+  }
+  if (error) error->clear();
+  return m.growth.add(s);
+}
+
+bool Meadow::removeClearing(ClearingId id) { return impl_->growth.remove(id); }
+
+GrassSample Meadow::grassAt(double x, double z) const {
+  Impl& m = *impl_;
+  GrassSample out;
+  if (!std::isfinite(x) || !std::isfinite(z)) return out;
+  m.ensureTerrain();
+  m.ensureGrowth();
+  const scene::Terrain& t = *m.terrain;
+  const float h = t.heightAt(x, z);
+  const glm::vec3 n = t.normalAt(x, z);
+  const float slopeTan = std::sqrt(n.x * n.x + n.z * n.z) / std::max(n.y, 0.05f);
+  const auto smooth = [](float a, float b, float v) {
+    const float k = std::clamp((v - a) / (b - a), 0.0f, 1.0f);
+    return k * k * (3.0f - 2.0f * k);
+  };
+  // The land's rules and rock, as shaders/land.glsl has them.
+  const float lo = m.settings.grassHeightRange.x, hi = m.settings.grassHeightRange.y;
+  const float margin = std::clamp(0.05f * (hi - lo), 2.0f, 50.0f);
+  float rule = smooth(lo, lo + margin, h) * (1.0f - smooth(hi - margin, hi, h));
+  const float maxSlope = std::clamp(m.settings.grassMaxSlope, 0.0f, 90.0f);
+  if (maxSlope < 90.0f) {
+    const float t0 = std::tan(glm::radians(std::max(maxSlope - 5.0f, 0.0f)));
+    rule *= 1.0f - smooth(t0, std::max(std::tan(glm::radians(maxSlope)), t0 + 1e-4f), slopeTan);
+  }
+  if (t.land()) rule *= 1.0f - smooth(0.84f, 1.19f, slopeTan);
+  const scene::Growth g = m.growth.at(x, z);
+  out.density = m.settings.bladeCount > 0 ? std::clamp(rule * g.density, 0.0f, 1.0f) : 0.0f;
+  // The blades' mean height: the base height, taller where the map asks for tall grass.
+  const float tall = g.tall >= 0.0f ? g.tall : 0.1f;
+  out.height = out.density > 0.0f ? scene::kBladeBaseHeight * (1.0f + 0.7f * tall) : 0.0f;
+  // Trampled: the strongest push left of what walked here lately, sprung back since.
+  const double now = m.lastClock ? *m.lastClock : 0.0;
+  const glm::dvec2 p(x, z);
+  for (const Impl::PastStamp& ps : m.pastStamps) {
+    const glm::dvec2 seg = ps.stamp.to - ps.stamp.from;
+    const double len2 = glm::dot(seg, seg);
+    const double k = len2 > 1e-12 ? std::clamp(glm::dot(p - ps.stamp.from, seg) / len2, 0.0, 1.0) : 0.0;
+    const float d = static_cast<float>(glm::distance(p, ps.stamp.from + seg * k));
+    const float strength = 1.0f - smooth(0.45f * ps.stamp.radius, ps.stamp.radius, d);
+    out.trampled = std::max(out.trampled, strength * std::exp(-static_cast<float>(now - ps.clock) / scene::kTrailSpringTime));
+  }
+  if (out.density <= 0.0f) out.trampled = 0.0f;
+  return out;
+}
 
 void Meadow::render(const View& view, const Target& target, double seconds) {
   Impl& m = *impl_;
@@ -584,6 +926,13 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   ctx.dt = dt;
   ctx.wetness = m.wetness;
   ctx.terrainGeneration = m.terrainGeneration;
+  ctx.growthShares = m.growth.sharesGeneration();
+  m.renderer.updateGrowth(m.growth, world.eye.x, world.eye.z);
+  // What trampled lately, for grassAt() (a push springs back to under 1 % in five spring times).
+  for (const render::TrailStamp& st : ctx.stamps) m.pastStamps.push_back({st, clock});
+  m.pastStamps.erase(std::remove_if(m.pastStamps.begin(), m.pastStamps.end(),
+                                    [&](const Impl::PastStamp& p) { return clock - p.clock > 5.0 * scene::kTrailSpringTime || p.clock > clock; }),
+                     m.pastStamps.end());
   ctx.stamps = m.stamps(world.eye);
   ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
   // The view in render space: the caller's (double) view with the origin moved into it.

@@ -388,6 +388,23 @@ EMSCRIPTEN_KEEPALIVE const char* grass_frame_times() { return out(theApp().takeF
 EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
   return theApp().heightAt(x, z);
 }
+// The land from the page (web/app.js fetched the PNG, or the visitor dropped one): "" when in use,
+// else why not. `kind` 0: the heightmap, 1: the grass map.
+EMSCRIPTEN_KEEPALIVE const char* grass_set_map_png(int kind, const std::uint8_t* bytes, int size, const char* name) {
+  std::vector<std::string> warnings;
+  grass::Meadow& m = theApp().meadow();
+  const std::size_t n = static_cast<std::size_t>(std::max(size, 0));
+  std::string error = kind == 1 ? m.setGrassMapPng(bytes, n, name ? name : "", &warnings)
+                                : m.setHeightmapPng(bytes, n, name ? name : "", &warnings);
+  std::string text = error;
+  for (const std::string& w : warnings) text += (text.empty() ? "" : "\n") + std::string("warning: ") + w;
+  return out(error.empty() && warnings.empty() ? std::string() : (error.empty() ? text : "error: " + text));
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_land() { return out(theApp().meadow().landJson()); }
+EMSCRIPTEN_KEEPALIVE double grass_grass_at(double x, double z, int what) {
+  const grass::GrassSample g = theApp().meadow().grassAt(x, z);
+  return what == 0 ? g.density : what == 1 ? g.height : g.trampled;
+}
 // mode: 0 the scene, 1 with the panel, 2 the G-buffer coverage (Capture::coverage).
 EMSCRIPTEN_KEEPALIVE void grass_request_capture(int mode) { theApp().requestCapture(mode == 1, mode == 2); }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {

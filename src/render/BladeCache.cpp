@@ -11,7 +11,7 @@ namespace render {
 namespace {
 // What the records depend on besides the tile: the seed, the ground, the look and the land's rules.
 std::uint64_t lookKeyOf(const FrameContext& ctx) {
-  std::uint64_t key = ctx.layout.seed ^ (ctx.terrainGeneration * 0x9E3779B97F4A7C15ull);
+  std::uint64_t key = ctx.layout.seed ^ (ctx.terrainGeneration * 0x9E3779B97F4A7C15ull) ^ (ctx.growthShares * 0xC2B2AE3D27D4EB4Full);
   const auto& s = ctx.settings;
   for (float v : {s.clumping, s.flowers, s.colorVariation, s.grassHeightRange.x, s.grassHeightRange.y, s.grassMaxSlope}) {
     std::uint32_t bits;

@@ -106,7 +106,7 @@ void GBufferPass::listPrograms(const scene::Settings& s, gfx::ProgramList& out) 
 
 void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field,
                          const ClipmapTerrain& clipmap, GrassRenderer& grass) {
-  land_ = ctx.terrain.land() != nullptr;
+  land_ = ctx.terrain.land() != nullptr || grass.growthActive();
   gbuffer.bindForWriting();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -46,7 +46,7 @@ class GBufferPass {
   gfx::Program grassReference_{gfx::NoCreate}, grassPlaced_{gfx::NoCreate};
   gfx::Program grassMulti_{gfx::NoCreate};  // GPU placement with WEBGL_multi_draw, where available
   gfx::Program grassCached_{gfx::NoCreate}, grassCachedMulti_{gfx::NoCreate};  // from the blade cache
-  bool land_ = false;  // the last frame drew a land (groundPrograms)
+  bool land_ = false;  // the last frame drew a land, or grass that does not grow everywhere (groundPrograms)
 };
 
 }  // namespace render

@@ -160,6 +160,7 @@ void GrassRenderer::setPatchUniforms(const gfx::Program& p, int unit, const scen
   p.set("uVariety", s.colorVariation);
   p.set("uRelief", relief_);
   setLandUniforms(p, s, origin);
+  if (growth_) growth_->bind(p, kGrowthUnit, origin);
   setSeasonUniforms(p, s);
 }
 
@@ -221,6 +222,7 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
   p.set("uLook", glm::vec3(s.clumping, s.flowers, s.colorVariation));
   p.set("uRelief", relief_);
   setLandUniforms(p, s, origin);
+  if (growth_) growth_->bind(p, kGrowthUnit, origin);
   setSeasonUniforms(p, s);
 }
 

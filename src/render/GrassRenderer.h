@@ -13,6 +13,7 @@
 #include "gfx/Mesh.h"
 #include "render/BladeCache.h"
 #include "gfx/Program.h"
+#include "render/GrowthTexture.h"
 #include "gfx/Texture.h"
 #include "render/FrameContext.h"
 #include "scene/GrassField.h"
@@ -56,6 +57,10 @@ class GrassRenderer {
   // (render space).
   static constexpr int kTrailUnit = 5;
   static constexpr int kClumpUnit = 6, kPatchUnit = 7;
+  // Where the grass grows (render/GrowthTexture.h), bound with the look's uniforms.
+  void setGrowth(const GrowthTexture* growth) { growth_ = growth; }
+  bool growthActive() const { return growth_ && growth_->active(); }
+  static constexpr int kGrowthUnit = 16;  // and 17 (units past the fragment stage's 16 are the combined range's)
   void setTrail(const gfx::Texture* trail, const glm::vec2& origin) {
     trail_ = trail;
     trailOrigin_ = origin;
@@ -108,6 +113,7 @@ class GrassRenderer {
   std::uint32_t mapSeed_ = 0;
   std::size_t referenceBlades_ = 0;
   const gfx::Texture* trail_ = nullptr;
+  const GrowthTexture* growth_ = nullptr;
   glm::vec2 trailOrigin_{0.0f};
   float wet_ = 0.0f;
   float relief_ = 1.0f;

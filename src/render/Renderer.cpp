@@ -29,6 +29,7 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
   prepare(first);
   terrain_.createMaterials();
   clipmap_.create();
+  growth_.create();
   grass_.create();
   timer_.init({"shadow", "gbuffer", "lighting", "post"});
   return true;
@@ -46,6 +47,7 @@ void Renderer::release() {
   gbuffer_.release();
   terrain_.release();
   clipmap_.release();
+  growth_.release();
   grass_.release();
 }
 
@@ -128,6 +130,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   grass_.setTrail(trail_.current(), trail_.origin());
   grass_.setWetness(ctx.wetness);
   grass_.setRelief(ctx.terrain.land() ? 0.0f : 1.0f);
+  grass_.setGrowth(&growth_);
 
   // 1. The blade cache: tiles coming into reach get their blades' placement and look computed once.
   grass_.cache().update(ctx, [&](const gfx::Program& p) {

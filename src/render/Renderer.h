@@ -28,6 +28,7 @@
 #include "gfx/GpuTimer.h"
 #include "render/AtmospherePass.h"
 #include "render/ClipmapTerrain.h"
+#include "render/GrowthTexture.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
 #include "render/GBufferPass.h"
@@ -67,6 +68,9 @@ class Renderer {
 
   // Reference mode: the field's mesh (nullptr: none, optimized mode).
   void setField(const scene::HeightGrid* grid);
+  // Where the grass grows: the window round the camera at world (x, z) rasterised where needed.
+  void updateGrowth(scene::GrowthField& field, double x, double z) { growth_.update(field, x, z); }
+  const GrowthTexture& growth() const { return growth_; }
   // The endless terrain: refills the clipmap samples a move made new (all after invalidate()).
   void updateClipmap(const scene::Terrain& terrain, const scene::Clipmap& clipmap, const std::vector<scene::SampleRect>& dirty) {
     clipmap_.update(terrain, clipmap, dirty);
@@ -113,6 +117,7 @@ class Renderer {
   GBuffer gbuffer_;
   TerrainMesh terrain_;
   ClipmapTerrain clipmap_;
+  GrowthTexture growth_;
   GrassRenderer grass_;
   AtmospherePass atmosphere_;
   TrailPass trail_;

@@ -1,6 +1,6 @@
 #include "scene/Heightmap.h"
 
-// stb_image is implemented here and only here (platform/ImageWriter.cpp implements stb_image_write). Static, PNG
+// stb_image is implemented here and only here (platform/ImageWriter.cpp implements its own stb_image_write). Static, PNG
 // only, and from memory only: the caller reads the file, so this stays leaf code that tests can feed bytes.
 #define STB_IMAGE_STATIC
 #define STBI_ONLY_PNG
@@ -15,6 +15,11 @@
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
 #include <stb/stb_image.h>
+// ... and a static copy of stb_image_write, for the grass map's PNG (the program's ImageWriter has its own).
+#define STB_IMAGE_WRITE_STATIC
+#define STBI_WRITE_NO_STDIO
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
 #pragma GCC diagnostic pop
 
 #include <algorithm>
@@ -331,6 +336,54 @@ HeightmapDecode decodeHeightmapPng(const std::uint8_t* bytes, std::size_t size, 
   return out;
 }
 
+PngChannels decodePngChannels(const std::uint8_t* bytes, std::size_t size, int maxSide) {
+  PngChannels out;
+  const auto failed = [&](std::string why) {
+    out.ok = false;
+    out.error = std::move(why);
+    out.values.clear();
+    return out;
+  };
+  if (!bytes || size == 0) return failed("the file is empty");
+  const std::size_t head = std::min<std::size_t>(size, sizeof kPngSignature);
+  if (std::memcmp(bytes, kPngSignature, head) != 0 || size < sizeof kPngSignature)
+    return failed("not a PNG file (it starts with " + describeStart(bytes, size) + ")");
+  if (size > static_cast<std::size_t>(INT_MAX)) return failed("the file is more than the 2 GiB stb_image reads");
+  const int len = static_cast<int>(size);
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, len, &w, &h, &channels)) {
+    StbPixels retry(stbi_load_from_memory(bytes, len, &w, &h, &channels, 0));
+    return failed(std::string("the PNG's header could not be read: ") + stbi_failure_reason());
+  }
+  if (w < kMinHeightmapSide || h < kMinHeightmapSide)
+    return failed("the image is " + sizeText(w, h) + ": a map needs at least " + std::to_string(kMinHeightmapSide) + " samples a side");
+  if (w > maxSide || h > maxSide)
+    return failed("the image is " + sizeText(w, h) + ", over the " + std::to_string(maxSide) + " samples a side a map may have");
+  const bool is16 = stbi_is_16_bit_from_memory(bytes, len) != 0;
+  const int keep = channels <= 2 ? 1 : 3;
+  out.width = w;
+  out.height = h;
+  out.channels = keep;
+  out.values.resize(static_cast<std::size_t>(w) * h * keep);
+  if (is16) {
+    int cw = 0, ch = 0, cc = 0;
+    StbPixels px(stbi_load_16_from_memory(bytes, len, &cw, &ch, &cc, 0));
+    const auto* p = static_cast<const std::uint16_t*>(px.get());
+    if (!p || cw != w || ch != h) return failed(std::string("the PNG could not be decoded: ") + stbi_failure_reason());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
+      for (int c = 0; c < keep; ++c) out.values[i * keep + c] = p[i * cc + c] / 65535.0f;
+  } else {
+    int cw = 0, ch = 0, cc = 0;
+    StbPixels px(stbi_load_from_memory(bytes, len, &cw, &ch, &cc, 0));
+    const auto* p = static_cast<const std::uint8_t*>(px.get());
+    if (!p || cw != w || ch != h) return failed(std::string("the PNG could not be decoded: ") + stbi_failure_reason());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
+      for (int c = 0; c < keep; ++c) out.values[i * keep + c] = p[i * cc + c] / 255.0f;
+  }
+  out.ok = true;
+  return out;
+}
+
 HeightmapDecode heightmapFromArray(const float* heights, int width, int height, int maxSide) {
   HeightmapDecode out;
   if (!heights) return fail(out, "the heights pointer is null");
@@ -351,6 +404,20 @@ HeightmapDecode heightmapFromArray(const float* heights, int width, int height, 
   }, out);
   if (!filled) return fail(out, out.error);
   out.ok = true;
+  return out;
+}
+
+std::vector<std::uint8_t> encodePng(int width, int height, int channels, const std::vector<std::uint8_t>& pixels) {
+  std::vector<std::uint8_t> out;
+  if (width < 1 || height < 1 || channels < 1 || channels > 4 ||
+      pixels.size() != static_cast<std::size_t>(width) * height * channels)
+    return out;
+  stbi_write_png_to_func(
+      [](void* context, void* data, int size) {
+        auto* o = static_cast<std::vector<std::uint8_t>*>(context);
+        o->insert(o->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+      },
+      &out, width, height, channels, pixels.data(), width * channels);
   return out;
 }
 

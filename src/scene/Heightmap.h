@@ -49,6 +49,22 @@ struct HeightmapDecode {
 HeightmapDecode decodeHeightmapPng(const std::uint8_t* bytes, std::size_t size, HeightmapFormat format, float rangeMin,
                                    float rangeMax, int maxSide = kMaxHeightmapSide);
 
+// A PNG's samples as they are, each channel 0..1 (16-bit channels kept at 16 bits), for maps that
+// are not heights (a grass map): grey (and grey with alpha) give one channel, RGB and RGBA three
+// (alpha dropped). Fails as decodeHeightmapPng does for bytes that are no usable PNG, and for a
+// side over maxSide.
+struct PngChannels {
+  bool ok = false;
+  std::string error;
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> values;  // width * height * channels, row 0 at the top
+};
+PngChannels decodePngChannels(const std::uint8_t* bytes, std::size_t size, int maxSide = kMaxHeightmapSide);
+
+// 8-bit pixels (1 grey, 2 grey and alpha, 3 RGB or 4 RGBA channels, row 0 at the top) as a PNG
+// file's bytes; empty for a size the pixels do not fill.
+std::vector<std::uint8_t> encodePng(int width, int height, int channels, const std::vector<std::uint8_t>& pixels);
+
 // Heights in metres from code (row 0 the north). Fails for a null pointer, a side under
 // kMinHeightmapSide, or a value that is not finite (the error names its row and column).
 HeightmapDecode heightmapFromArray(const float* heights, int width, int height, int maxSide = kMaxHeightmapSide);

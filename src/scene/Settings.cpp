@@ -36,7 +36,8 @@ bool Settings::operator==(const Settings& o) const {
          gustiness == o.gustiness && fog == o.fog && rain == o.rain && heightmap == o.heightmap &&
          heightmapFormat == o.heightmapFormat && heightmapRange == o.heightmapRange && heightmapSize == o.heightmapSize &&
          heightmapCenter == o.heightmapCenter && heightmapEdge == o.heightmapEdge && terrainDetail == o.terrainDetail &&
-         grassHeightRange == o.grassHeightRange && grassMaxSlope == o.grassMaxSlope;
+         grassHeightRange == o.grassHeightRange && grassMaxSlope == o.grassMaxSlope && grassMap == o.grassMap &&
+         grassMapSize == o.grassMapSize && grassMapCenter == o.grassMapCenter;
 }
 
 namespace {
@@ -408,12 +409,36 @@ const std::vector<Field>& fields() {
        },
        [](const Settings& s) { return quote(fmt(s.grassHeightRange.x) + "," + fmt(s.grassHeightRange.y)); }},
       floatField("grassMaxSlope", &Settings::grassMaxSlope, 0.0, 90.0),
+      floatField("grassMapSize", &Settings::grassMapSize, 0.0, kMaxHeightmapSize),
+      {"grassMapCenter",
+       [](Settings& s, const std::string& v, std::string& why) {
+         double x, z;
+         if (!parsePair(v, x, z)) {
+           why = "expected x,z (two numbers of metres)";
+           return SetResult::Invalid;
+         }
+         const double lim = 1000000.0;
+         const double cx = std::clamp(x, -lim, lim), cz = std::clamp(z, -lim, lim);
+         s.grassMapCenter = Float2{static_cast<float>(cx), static_cast<float>(cz)};
+         if (cx != x || cz != z) {
+           why = "out of range [-1000000, 1000000] metres, clamped to " + fmt(cx) + "," + fmt(cz);
+           return SetResult::Clamped;
+         }
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return quote(fmt(s.grassMapCenter.x) + "," + fmt(s.grassMapCenter.y)); }},
       {"heightmap",
        [](Settings& s, const std::string& v, std::string&) {
          s.heightmap = trim(v);
          return SetResult::Applied;
        },
        [](const Settings& s) { return jsonString(s.heightmap); }},
+      {"grassMap",
+       [](Settings& s, const std::string& v, std::string&) {
+         s.grassMap = trim(v);
+         return SetResult::Applied;
+       },
+       [](const Settings& s) { return jsonString(s.grassMap); }},
   };
   return table;
 }
@@ -474,7 +499,7 @@ std::string formatColor(const Float3& c) {
 
 SetResult setSetting(Settings& s, const std::string& name, const std::string& value, std::string* warning) {
   // A heightmap's URL may be long (a signed link, a data: URL of a small map).
-  const std::size_t kMaxValue = name == "heightmap" ? 65536 : 256;
+  const std::size_t kMaxValue = name == "heightmap" || name == "grassMap" ? 65536 : 256;
   std::string shownValue = value.size() > 40 ? value.substr(0, 40) + "..." : value;
   for (const auto& f : fields()) {
     if (name != f.name) continue;
