@@ -11,7 +11,8 @@
 #   points of src/element/MeadowCore.cpp (the library and the walker) and never main. The wasm is
 #   compiled once a page and instantiated for each user (web/grass-module.js, instantiateWasm).
 set(WEB_EXPORTS
-  _main _grass_set_map_png _grass_land _grass_grass_at _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
+  _main _grass_set_map_png _grass_land _grass_grass_at _grass_add_clearing _grass_clearing_error
+  _grass_remove_clearing _grass_paint_grass _grass_grass_map_png _grass_grass_map_png_ptr _grass_set _grass_settings _grass_defaults _grass_camera_get _grass_camera_set
   _grass_freeze _grass_stats _grass_request_capture _grass_capture_ptr _grass_capture_width
   _grass_capture_height _grass_reset _grass_free _grass_malloc _grass_height_at _grass_frame_times _grass_gl_errors _grass_memory _grass_probe
   _grass_input_look _grass_input_drag _grass_input_stick _grass_input_ui _grass_ui_hit _grass_ui_layout _grass_set_touch

@@ -107,11 +107,48 @@ export interface GrassMeadowStats {
   [field: string]: unknown;
 }
 
+/** The land in use (land()). */
+export interface GrassMeadowLand {
+  heightmap: boolean;
+  source: string;
+  minHeight: number;
+  maxHeight: number;
+  width?: number;
+  height?: number;
+  spacing?: number;
+  mapMinHeight?: number;
+  mapMaxHeight?: number;
+  west?: number;
+  east?: number;
+  north?: number;
+  south?: number;
+  bytes?: number;
+  warnings: string[];
+  error: string | null;
+}
+
+/** A shape inside which no grass grows (world metres; angle in degrees; margin 0.15 m unless given). */
+export type GrassMeadowClearing =
+  | { shape: 'circle'; x: number; z: number; radius: number; margin?: number }
+  | { shape: 'rect'; x: number; z: number; width: number; depth: number; angle?: number; margin?: number }
+  | { shape: 'path'; points: Array<[number, number]>; width: number; margin?: number };
+
+/** The grass at a point (grassAt()). */
+export interface GrassMeadowGrass {
+  density: number;
+  height: number;
+  trampled: number;
+}
+
 export interface GrassMeadowEventMap extends Omit<HTMLElementEventMap, 'load' | 'error'> {
   /** The first frame was drawn. */
   load: Event;
   /** The meadow cannot be shown (no WebGL2, the module failed to load, a shader failed). */
   error: CustomEvent<{ message: string }>;
+  /** A new land or grass map is in use. */
+  landload: CustomEvent<GrassMeadowLand>;
+  /** A heightmap or grass map could not be used (the land stays as it was). */
+  landerror: CustomEvent<{ message: string }>;
 }
 
 export declare const SETTINGS: Readonly<Record<keyof GrassMeadowSettings, readonly [string, string, string]>>;
@@ -153,6 +190,21 @@ ${settingProps}
   screenshot(): Promise<Blob>;
   /** The WebAssembly heap: its size and the bytes in use (null before the meadow has started). */
   memory(): { heapBytes: number; usedBytes: number } | null;
+  /** The land in use (null before the meadow has started). */
+  land(): GrassMeadowLand | null;
+  /** Heights in metres (row 0 the north): resolves with land() once in use. */
+  setHeightmap(heights: Float32Array, width: number, height: number): Promise<GrassMeadowLand>;
+  /** Densities 0..1 (row 0 the north): the grass map. */
+  setGrassMap(density: Float32Array, width: number, height: number): Promise<boolean>;
+  /** No grass inside the shape from the next frame: its id, or 0 (with a warning). */
+  addClearing(shape: GrassMeadowClearing): number;
+  removeClearing(id: number): boolean;
+  /** A soft brush into the grass map towards density (0 bare .. 1 full). */
+  paintGrass(x: number, z: number, radius: number, density: number): void;
+  /** The grass at a world point (null before the meadow has started). */
+  grassAt(x: number, z: number): GrassMeadowGrass | null;
+  /** The grass map as a PNG (null without one). */
+  grassMapPng(): Blob | null;
 
   addEventListener<K extends keyof GrassMeadowEventMap>(type: K,
     listener: (this: GrassMeadowElement, ev: GrassMeadowEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;

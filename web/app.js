@@ -162,6 +162,36 @@ const grass = {
     const g = (w) => mod.ccall('grass_grass_at', 'number', ['number', 'number', 'number'], [Number(x), Number(z), w]);
     return { density: g(0), height: g(1), trampled: g(2) };
   },
+  // Clearings and painting, as <grass-meadow>'s (docs/EMBEDDING.md "Where the grass grows").
+  addClearing(shape) {
+    const kinds = { circle: 0, rect: 1, path: 2 };
+    if (!isPlainObject(shape) || !(shape.shape in kinds)) {
+      console.warn("grass.addClearing: expected an object whose shape is 'circle', 'rect' or 'path'");
+      return 0;
+    }
+    const n = (v, d) => (v === undefined ? d : Number(v));
+    const pts = shape.shape === 'path' && Array.isArray(shape.points) ? shape.points : [];
+    const flat = new Float64Array(Math.max(pts.length, 1) * 2);
+    pts.forEach((p, i) => { flat[i * 2] = Array.isArray(p) ? Number(p[0]) : NaN; flat[i * 2 + 1] = Array.isArray(p) ? Number(p[1]) : NaN; });
+    const ptr = callNumber('grass_malloc', ['number'], [flat.byteLength]);
+    mod.HEAPF64.set(flat, ptr >> 3);
+    const id = callNumber('grass_add_clearing', Array(11).fill('number'), [kinds[shape.shape], n(shape.x, 0), n(shape.z, 0),
+      n(shape.radius, NaN), n(shape.width, shape.shape === 'path' ? 1 : NaN), n(shape.depth, NaN), n(shape.angle, 0),
+      n(shape.width, 1), n(shape.margin, 0.15), ptr, pts.length]);
+    callNumber('grass_free', ['number'], [ptr]);
+    if (!id) console.warn(`grass.addClearing: ${call('grass_clearing_error')}; nothing was cleared`);
+    return id;
+  },
+  removeClearing(id) { return callNumber('grass_remove_clearing', ['number'], [Number(id)]) === 1; },
+  paintGrass(x, z, radius, density) {
+    mod.ccall('grass_paint_grass', null, ['number', 'number', 'number', 'number'], [x, z, radius, density].map(Number));
+  },
+  grassMapPng() {
+    const size = callNumber('grass_grass_map_png');
+    if (!size) return null;
+    const ptr = callNumber('grass_grass_map_png_ptr');
+    return new Blob([mod.HEAPU8.slice(ptr, ptr + size)], { type: 'image/png' });
+  },
   qualityLevels() { return JSON.parse(call('grass_quality_levels')); },
   glErrors() { return JSON.parse(call('grass_gl_errors')); },
   memory() { return JSON.parse(call('grass_memory')); },

@@ -278,17 +278,17 @@ void Meadow::Impl::ensureTerrain() {
   }
   TerrainKey key = keyOf(settings);
   if (terrain && key == terrainKey) return;
-  // A new format or range is a new decode of the same PNG; one that fails keeps the old ones.
+  // A new format or range is a new decode of the same PNG. One that does not fit it (a format
+  // given for the next map, before its bytes arrive) leaves the land as it is and stays set for
+  // the next map; landJson's error says so.
   if (landGrid && !landPng.empty() && (key.format != terrainKey.format || key.range != terrainKey.range) &&
       terrainKey.land == key.land) {
     scene::HeightmapDecode d = scene::decodeHeightmapPng(landPng.data(), landPng.size(), scene::toScene(key.format), key.range.x, key.range.y);
     if (!d.ok) {
       landError = "heightmap '" + landSource + "' with heightmapFormat " + heightmapFormatName(key.format) + ": " + d.error +
-                  "; the land stays as it was";
-      std::fprintf(stderr, "[grass] %s\n", landError.c_str());
-      settings.heightmapFormat = terrainKey.format;
-      settings.heightmapRange = terrainKey.range;
-      key = keyOf(settings);
+                  "; the land stays as it was (the format applies to the next heightmap)";
+      terrainKey.format = key.format;
+      terrainKey.range = key.range;
       if (terrain && key == terrainKey) return;
     } else {
       landGrid = std::make_shared<const scene::HeightGridData>(std::move(d.grid));

@@ -401,6 +401,38 @@ EMSCRIPTEN_KEEPALIVE const char* grass_set_map_png(int kind, const std::uint8_t*
   return out(error.empty() && warnings.empty() ? std::string() : (error.empty() ? text : "error: " + text));
 }
 EMSCRIPTEN_KEEPALIVE const char* grass_land() { return out(theApp().meadow().landJson()); }
+// A clearing (shape 0 circle, 1 rect, 2 path of `count` x, z pairs): its id, or 0 and why in
+// grass_clearing_error().
+std::string g_clearingError;
+EMSCRIPTEN_KEEPALIVE double grass_add_clearing(int shape, double x, double z, double radius, double width, double depth,
+                                               double angle, double pathWidth, double margin, const double* points, int count) {
+  grass::Clearing c;
+  c.shape = shape == 1 ? grass::Clearing::Shape::Rect : shape == 2 ? grass::Clearing::Shape::Path : grass::Clearing::Shape::Circle;
+  c.x = x;
+  c.z = z;
+  c.radius = static_cast<float>(radius);
+  c.width = static_cast<float>(width);
+  c.depth = static_cast<float>(depth);
+  c.angle = static_cast<float>(angle);
+  c.pathWidth = static_cast<float>(pathWidth);
+  c.margin = static_cast<float>(margin);
+  if (points && count > 0) c.points.assign(points, points + 2 * count);
+  return theApp().meadow().addClearing(c, &g_clearingError);
+}
+EMSCRIPTEN_KEEPALIVE const char* grass_clearing_error() { return out(g_clearingError); }
+EMSCRIPTEN_KEEPALIVE int grass_remove_clearing(double id) {
+  return id >= 1 && id < 4294967296.0 && theApp().meadow().removeClearing(static_cast<grass::ClearingId>(id)) ? 1 : 0;
+}
+EMSCRIPTEN_KEEPALIVE void grass_paint_grass(double x, double z, double radius, double density) {
+  theApp().meadow().paintGrass(x, z, static_cast<float>(radius), static_cast<float>(density));
+}
+// The grass map as a PNG: its size; its bytes at grass_grass_map_png_ptr().
+std::vector<std::uint8_t> g_grassMapPng;
+EMSCRIPTEN_KEEPALIVE int grass_grass_map_png() {
+  g_grassMapPng = theApp().meadow().grassMapPng();
+  return static_cast<int>(g_grassMapPng.size());
+}
+EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_grass_map_png_ptr() { return g_grassMapPng.data(); }
 EMSCRIPTEN_KEEPALIVE double grass_grass_at(double x, double z, int what) {
   const grass::GrassSample g = theApp().meadow().grassAt(x, z);
   return what == 0 ? g.density : what == 1 ? g.height : g.trampled;

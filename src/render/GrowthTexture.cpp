@@ -104,9 +104,11 @@ void GrowthTexture::rasterise(const scene::GrowthField& field, std::int64_t x0, 
   }
 }
 
-void GrowthTexture::uploadMap(const scene::GrowthField& field) {
+void GrowthTexture::uploadMap(scene::GrowthField& field) {
   const scene::GrassMapData& m = *field.map();
+  scene::GrowthField::SampleSpan span = field.takeMapChanges();
   if (!map_ || mapWidth_ != m.width || mapHeight_ != m.height) {
+    span.full = true;
     gfx::TextureDesc d;
     d.width = m.width;
     d.height = m.height;
@@ -117,12 +119,19 @@ void GrowthTexture::uploadMap(const scene::GrowthField& field) {
     mapWidth_ = m.width;
     mapHeight_ = m.height;
   }
-  staging_.resize(m.density.size());
-  for (std::size_t i = 0; i < m.density.size(); ++i)
-    staging_[i] = static_cast<std::uint8_t>(std::lround(std::clamp(m.density[i], 0.0f, 1.0f) * 255.0f));
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  map_.upload(0, 0, 0, m.width, m.height, staging_.data());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  // A new map whole; a painted one only where the brush went.
+  if (span.full) span = {0, 0, m.width, m.height, true};
+  const int w = span.x1 - span.x0, h = span.y1 - span.y0;
+  if (w > 0 && h > 0) {
+    staging_.resize(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        staging_[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint8_t>(
+            std::lround(std::clamp(m.density[static_cast<std::size_t>(span.y0 + y) * m.width + span.x0 + x], 0.0f, 1.0f) * 255.0f));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    map_.upload(span.x0, span.y0, 0, w, h, staging_.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  }
   mapLo_ = field.mapMin();
   mapHi_ = field.mapMax();
   mapGeneration_ = field.mapGeneration();

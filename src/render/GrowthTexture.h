@@ -38,7 +38,7 @@ class GrowthTexture {
 
  private:
   void rasterise(const scene::GrowthField& field, std::int64_t x0, std::int64_t z0, std::int64_t x1, std::int64_t z1);
-  void uploadMap(const scene::GrowthField& field);
+  void uploadMap(scene::GrowthField& field);
 
   gfx::Texture window_{gfx::NoCreate};
   gfx::Texture map_{gfx::NoCreate};

@@ -25,6 +25,7 @@ void GrowthField::setMap(std::shared_ptr<GrassMapData> map, double size, glm::dv
   map_ = std::move(map);
   ++mapGeneration_;
   ++sharesGeneration_;
+  mapChanges_ = SampleSpan{0, 0, 0, 0, true};
   if (map_) {
     const int w = std::max(map_->width, 2), h = std::max(map_->height, 2);
     spacing_ = size / static_cast<double>(w - 1);
@@ -86,6 +87,13 @@ void GrowthField::paint(double x, double z, double radius, float density, double
       v = static_cast<float>(v + (target - v) * strength);
     }
   ++mapGeneration_;
+  if (!mapChanges_.full) {
+    const bool none = mapChanges_.x1 <= mapChanges_.x0;
+    mapChanges_.x0 = none ? c0 : std::min(mapChanges_.x0, c0);
+    mapChanges_.y0 = none ? r0 : std::min(mapChanges_.y0, r0);
+    mapChanges_.x1 = none ? c1 + 1 : std::max(mapChanges_.x1, c1 + 1);
+    mapChanges_.y1 = none ? r1 + 1 : std::max(mapChanges_.y1, r1 + 1);
+  }
   changed({glm::dvec2(x - radius - spacing_, z - radius - spacing_), glm::dvec2(x + radius + spacing_, z + radius + spacing_)});
 }
 
@@ -173,6 +181,12 @@ float GrowthField::clearingCover(const ClearingShape& s, double x, double z, flo
 void GrowthField::changed(const WorldRect& r) {
   changes_.push_back(r);
   ++generation_;
+}
+
+GrowthField::SampleSpan GrowthField::takeMapChanges() {
+  const SampleSpan s = mapChanges_;
+  mapChanges_ = SampleSpan{};
+  return s;
 }
 
 std::vector<WorldRect> GrowthField::takeChanges(bool* all) {

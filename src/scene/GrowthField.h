@@ -80,6 +80,13 @@ class GrowthField {
   std::uint64_t generation() const { return generation_; }
   // Changes with the map's contents only (set, painted): not with clearings.
   std::uint64_t mapGeneration() const { return mapGeneration_; }
+  // The map's samples painted since the last call: columns [x0, x1) and rows [y0, y1), or the
+  // whole map (full) after a new one.
+  struct SampleSpan {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool full = false;
+  };
+  SampleSpan takeMapChanges();
   // Changes when the map's tall and flower shares do (a new map): the blades' kinds follow them.
   std::uint64_t sharesGeneration() const { return sharesGeneration_; }
 
@@ -100,6 +107,7 @@ class GrowthField {
   std::vector<WorldRect> changes_;
   bool all_ = true;
   std::uint64_t generation_ = 1, mapGeneration_ = 1, sharesGeneration_ = 1;
+  SampleSpan mapChanges_{0, 0, 0, 0, true};
 };
 
 }  // namespace scene

@@ -2,12 +2,14 @@
 // 16-bit ramp's heights read back exactly, Terrain-RGB and Terrarium decoded, an array from code,
 // and every bad input (a 404, a file that is not a PNG, an 8-bit map given as gray16, a zero size, a
 // NaN in an array) warned about by name with the meadow drawing on the land it had, and no frame
-// without ground while the land changes. In every engine.
+// without ground while the land changes. Where the grass grows: a cleared circle with no blade
+// inside and the meadow round it untouched, a path drawn as trodden earth, a painted stroke, a grass
+// map from a URL, and grassAt over all of them. In every engine.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import http from 'node:http';
 import { useBrowser, openPage } from '../lib/harness.mjs';
-import { meanColor } from '../lib/pixels.mjs';
+import { meanColor, greenFraction, differsFraction, writePng } from '../lib/pixels.mjs';
 import { bound } from '../lib/bounds.mjs';
 import { encodePng, terrainRgb, terrarium } from '../../scripts/land-png.mjs';
 
@@ -27,6 +29,8 @@ const FILES = {
     samples: Array(16).fill([...terrarium(321.25), 255]).flat() }),
   '/gray8.png': encodePng({ width: 8, height: 8, depth: 8, channels: 1, samples: Array(64).fill(128) }),
   '/notpng.png': Buffer.from('<!doctype html><title>Not found</title>'),
+  // A grass map: its two western columns (the image's left, +x) bare.
+  '/half.png': encodePng({ width: 4, height: 2, depth: 8, channels: 1, samples: [0, 0, 255, 255, 0, 0, 255, 255] }),
 };
 let maps;
 before(async () => {
@@ -43,7 +47,7 @@ before(async () => {
 after(() => new Promise((r) => (maps ? maps.server.close(r) : r())));
 
 // The element's next captured picture as {width, height, data}.
-async function shot(page) {
+async function shot(page) {  // the element #land's
   const r = await page.evaluate(async () => {
     const c = await document.getElementById('land').capture();
     let s = '';
@@ -113,7 +117,9 @@ test('heightmaps from another origin: a 16-bit ramp exact, Terrain-RGB and Terra
     for (let i = 0; i < 4; i++) {
       const img = await shot(page);
       const low = meanColor(img, { y0: 0.7 });
-      bound(`switching, frame ${i}: the lower third's green against its blue (ground, not sky or black)`, low.g - low.b, '>', 5);
+      // The ramp rises 10 m a metre: rock, grey-brown; the sky is blue, a blank frame black.
+      bound(`switching, frame ${i}: the lower third's blue over its red (ground, not sky)`, low.b - low.r, '<', 25);
+      bound(`switching, frame ${i}: the lower third's luma (not black)`, low.luma, '>', 15);
     }
     const rgb = await page.evaluate(async () => {
       const m = document.getElementById('land');
@@ -204,6 +210,179 @@ test('heightmaps from another origin: a 16-bit ramp exact, Terrain-RGB and Terra
     bound('frames drawn after it all', end.frames, '>=', 2);
     // Nothing else went wrong (the browser's own line for the 404 aside).
     assert.deepEqual(messages.filter((m) => !m.startsWith('warning:') && !/favicon|404|missing\.png/.test(m)), []);
+  } finally {
+    await p.close();
+  }
+});
+
+test('clearings, a path and painting: no blade inside a cleared circle, earth along the path, grassAt over each', async () => {
+  const p = await openPage(env.browser, env.server.url + DYNAMIC, { width: 480, height: 270, wait: false });
+  try {
+    const { page, messages } = p;
+    await page.waitForFunction(() => customElements.get('grass-meadow') && document.getElementById('grid'), null, { timeout: 60000 });
+    await page.evaluate(() => {
+      document.getElementById('grid').replaceChildren();
+      const m = document.createElement('grass-meadow');
+      m.id = 'land';
+      m.style.cssText = 'width: 320px; height: 180px';
+      // Looking down at 45 degrees, a dense meadow on level ground; nothing tramples it.
+      for (const [k, v] of Object.entries({ 'blade-count': '600000', trampling: 'false', 'heightmap-size': '400',
+        'heightmap-edge': 'flat', 'terrain-detail': '0', camera: '0,0,0,-45', 'cloud-cover': '0', loading: 'eager' })) m.setAttribute(k, v);
+      document.getElementById('grid').append(m);
+    });
+    await page.waitForFunction(() => document.getElementById('land').loaded === true, null, { timeout: 120000 });
+    const before = await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      m.freeze(5);
+      await m.setHeightmap(new Float32Array(9).fill(0), 3, 3);
+      m.camera({ x: 0, z: 0, yaw: 0, pitch: -45 });
+      await m.frames(12);  // the blade cache fills the tiles in reach over a few frames
+      return m.grassAt(0, -1.65);
+    });
+    assert.equal(before.density, 1);
+    const a = await shot(page);
+    // A circle of 1.3 m round where the view's centre meets the ground (1.65 m ahead, towards -z):
+    // wide enough that no blade in front of it (1 m tall at most) reaches into the view of its centre.
+    const after = await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      const id = m.addClearing({ shape: 'circle', x: 0, z: -1.65, radius: 1.3 });
+      await m.frames(1);
+      return { id, inside: m.grassAt(0, -1.65), edge: m.grassAt(1.25, -1.65), outside: m.grassAt(0, -1.65 - 1.5) };
+    });
+    const b = await shot(page);
+    if (process.env.GRASS_DUMP) { writePng('/tmp/clr-a.png', a); writePng('/tmp/clr-b.png', b); }
+    assert.ok(after.id > 0);
+    assert.equal(after.inside.density, 0);
+    assert.equal(after.inside.height, 0);
+    assert.equal(after.edge.density, 0);
+    assert.equal(after.outside.density, 1);
+    const centre = { x0: 0.46, x1: 0.54, y0: 0.44, y1: 0.56 };
+    const far = { x0: 0, x1: 1, y0: 0, y1: 0.1 };  // the meadow 5 m and more away
+    bound('cleared circle: green pixels inside', greenFraction(b, centre), '<', 0.02);
+    bound('before it: green pixels there', greenFraction(a, centre), '>', 0.1);
+    bound('cleared circle: the picture changed inside', differsFraction(a, b, centre), '>', 0.3);
+    bound('cleared circle: green pixels far off', greenFraction(b, far), '>', 0.1);
+    // A clearing out of view changes nothing in it (a clearing is local: only its own texels).
+    await page.evaluate(async () => {
+      document.getElementById('land').addClearing({ shape: 'rect', x: 60, z: 40, width: 10, depth: 6, angle: 30 });
+      await document.getElementById('land').frames(1);
+    });
+    bound('a clearing out of view: pixels changed', differsFraction(b, await shot(page)), '<', 0.001);
+
+    // A path seen from above (50 m off, looking nearly straight down): trodden earth, no blades.
+    await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      m.camera({ x: 50, z: 0, yaw: 0, pitch: -85 });
+      await m.frames(12);
+    });
+    const d = await shot(page);
+    if (process.env.GRASS_DUMP) writePng('/tmp/clr-d.png', d);
+    const path = await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      m.addClearing({ shape: 'path', points: [[40, -0.14], [60, -0.14]], width: 1.2 });
+      await m.frames(1);
+      return m.grassAt(50.5, -0.3);
+    });
+    const c = await shot(page);
+    if (process.env.GRASS_DUMP) writePng('/tmp/clr-c.png', c);
+    const band = { x0: 0.1, x1: 0.9, y0: 0.42, y1: 0.58 };  // the ground within 0.25 m of the path's middle
+    assert.equal(path.density, 0);
+    // From above the blades are seen end-on, dim: the path shows as the picture changing along it
+    // to the earth's flat brown, and not beyond its edges.
+    bound('path: pixels changed along it', differsFraction(d, c, band), '>', 0.4);
+    bound('path: pixels changed a metre off it', differsFraction(d, c, { x0: 0, x1: 1, y0: 0, y1: 0.08 }), '<', 0.1);
+    const earth = meanColor(c, band), soil = meanColor(d, band);
+    bound('path: the earth\'s red over its blue', earth.r - earth.b, '>', 10);
+    bound('path: the earth\'s red over its green (brown)', earth.r - earth.g, '>', 3);
+    void soil;
+
+    // Painting: a mown patch beside the circle, and grown back.
+    const painted = await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      m.paintGrass(2.5, -2, 0.8, 0);
+      const mown = m.grassAt(2.5, -2).density, beside = m.grassAt(2.5, -3.5).density;
+      m.paintGrass(2.5, -2, 0.8, 1);
+      const png = m.grassMapPng();
+      return { mown, beside, grown: m.grassAt(2.5, -2).density, png: png ? png.size : 0, type: png ? png.type : '' };
+    });
+    near('painted: the mown patch', painted.mown, 0, 0.02);
+    near('painted: beside it', painted.beside, 1, 0.02);
+    near('painted: grown back', painted.grown, 1, 0.02);
+    bound('the painted map\'s PNG: bytes', painted.png, '>', 100);
+    assert.equal(painted.type, 'image/png');
+
+    // A grass map from a URL: bare in its west half (columns 0 and 1 of 4 are west, +x).
+    const mapped = await page.evaluate(async (base) => {
+      const m = document.getElementById('land');
+      const next = new Promise((resolve, reject) => {
+        m.addEventListener('landload', resolve, { once: true });
+        m.addEventListener('landerror', (e) => reject(new Error(e.detail.message)), { once: true });
+      });
+      m.setAttribute('grass-map-size', '100');
+      m.setAttribute('grass-map-center', '0,0');
+      m.setAttribute('grass-map', base + '/half.png');
+      await next;
+      return [m.grassAt(30, 0).density, m.grassAt(-30, 0).density, m.grassAt(300, 0).density];
+    }, maps.url);
+    near('grass map: its bare west', mapped[0], 0, 0.02);
+    near('grass map: its grassy east', mapped[1], 1, 0.02);
+    near('grass map: past its edge', mapped[2], 1, 0.02);
+
+    // Bad shapes: a warning each, nothing cleared.
+    const bad = await page.evaluate(() => {
+      const m = document.getElementById('land');
+      return [m.addClearing({ shape: 'circle', x: 0, z: 0, radius: -1 }), m.addClearing({ shape: 'hexagon' }), m.removeClearing(999)];
+    });
+    assert.deepEqual(bad, [0, 0, false]);
+    const warnings = messages.filter((m) => m.startsWith('warning:'));
+    assert.ok(warnings.some((w) => /<grass-meadow id="land">: addClearing\(.*radius.*\): .*radius must be more than 0/.test(w)), JSON.stringify(warnings));
+    assert.ok(warnings.some((w) => /addClearing\(.*hexagon.*\): expected an object whose shape is/.test(w)), JSON.stringify(warnings));
+    assert.ok(warnings.some((w) => /removeClearing\(999\): there is no clearing 999/.test(w)), JSON.stringify(warnings));
+    assert.equal(warnings.length, 3, JSON.stringify(warnings));
+  } finally {
+    await p.close();
+  }
+});
+
+test('the page: heightmap= in its URL loads the land from another origin; a PNG dropped onto it becomes the heightmap', async () => {
+  const q = `?probe=false&ui=false&bladeCount=20000&heightmapRange=0,6553.5&heightmapSize=630&heightmapEdge=flat&terrainDetail=0` +
+    `&heightmap=${encodeURIComponent(maps.url + '/ramp16.png')}`;
+  const p = await openPage(env.browser, env.server.url + q, { width: 320, height: 180 });
+  try {
+    const { page, messages } = p;
+    await page.waitForFunction(() => window.grass.land().heightmap === true, null, { timeout: 60000 });
+    const ramp = await page.evaluate(() => ({ h: window.grass.heightAt(100, 0), land: window.grass.land(), setting: window.grass.settings().heightmap }));
+    near('page: the ramp at x 100', ramp.h, 2150, 0.01);
+    assert.equal(ramp.land.width, RAMP_W);
+    assert.equal(ramp.setting, maps.url + '/ramp16.png');
+    // A Terrarium PNG dropped onto the page (a local file).
+    const dropped = await page.evaluate(async (base) => {
+      const bytes = await (await fetch(base + '/terrarium.png')).arrayBuffer();
+      const dt = new DataTransfer();
+      dt.items.add(new File([bytes], 'dropped.png', { type: 'image/png' }));
+      document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      const t0 = performance.now();
+      while (Math.abs(window.grass.heightAt(5, 5) - 321.25) > 0.01 && performance.now() - t0 < 20000) await new Promise((r) => setTimeout(r, 50));
+      await window.grass.frames(2);
+      return { h: window.grass.heightAt(5, 5), source: window.grass.land().source, setting: window.grass.settings().heightmap };
+    }, maps.url);
+    near('page: the dropped Terrarium map', dropped.h, 321.25, 0.01);
+    assert.equal(dropped.source, '', 'a dropped file is not kept as a URL to fetch again');
+    assert.equal(dropped.setting, '');
+    // A clearing through the page's API, and a bad one.
+    const cleared = await page.evaluate(() => {
+      const id = window.grass.addClearing({ shape: 'circle', x: 2, z: 2, radius: 1 });
+      return { id, inside: window.grass.grassAt(2, 2).density, bad: window.grass.addClearing({ shape: 'rect', x: 0, z: 0, width: 0, depth: 1 }) };
+    });
+    assert.ok(cleared.id > 0);
+    assert.equal(cleared.inside, 0);
+    assert.equal(cleared.bad, 0);
+    const warnings = messages.filter((m) => m.startsWith('warning:'));
+    assert.ok(warnings.some((w) => /grass.addClearing: .*width and depth must be more than 0/.test(w)), JSON.stringify(warnings));
+    // The dropped colour PNG's encoding was guessed (heightmapFormat is auto): said once.
+    assert.ok(warnings.some((w) => /heightmap 'dropped.png': an 8-bit colour PNG, read as Terrarium/.test(w)), JSON.stringify(warnings));
+    assert.equal(warnings.length, 2, JSON.stringify(warnings));
+    assert.deepEqual(messages.filter((m) => !m.startsWith('warning:') && !/favicon/.test(m)), []);
   } finally {
     await p.close();
   }

@@ -117,6 +117,15 @@ const s: Partial<GrassMeadowSettings> = m.set({ bladeCount: 300000, cloudCover: 
 m.frames(3).then((n: number) => { const times: number[] = m.frameTimes(); console.log(n, times.length); return m.capture(); }).then((c) => console.log(c.width, c.data.length, s.bladeCount));
 const found = document.querySelector('grass-meadow');
 if (found) found.freeze(null);
+m.heightmapSize = 8000;
+m.addEventListener('landload', (e) => console.log(e.detail.heightmap, e.detail.width));
+m.addEventListener('landerror', (e) => console.log(e.detail.message));
+const cleared: number = m.addClearing({ shape: 'path', points: [[0, 0], [10, 5]], width: 1.5 });
+m.removeClearing(cleared);
+m.paintGrass(1, 2, 0.5, 0);
+const g = m.grassAt(1, 2);
+if (g) console.log(g.density + g.height + g.trampled);
+m.setHeightmap(new Float32Array(4), 2, 2).then((land) => console.log(land.spacing));
 `);
   ok(await run(tsc, [...flags, 'good.ts'], site), 'tsc on a program that uses the element');
   fs.writeFileSync(path.join(site, 'bad.ts'), `import 'grass-meadow';
