@@ -35,7 +35,7 @@
 // fog off and on, rain off and on;
 // with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
-//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements]
+//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements|land]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -43,6 +43,7 @@ import path from 'node:path';
 import { execFile } from 'node:child_process';
 import { launchBrowser, startServer, ROOT } from '../tests/lib/harness.mjs';
 import { measureStartup } from './bench-startup.mjs';
+import { encodePng } from './land-png.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : def; };
@@ -106,7 +107,33 @@ const MODES = {
   // the rain's haze, a wet meadow).
   'rain=off': { rain: 0 },
   'rain=on': { rain: 0.6 },
+  // A land (scripts/land-png.mjs's encoder): a 1024 x 1024 16-bit heightmap of 1 m a sample and
+  // 60 m of relief, a 1024 x 1024 grass map with bare patches, and 20 clearings along the camera's
+  // path, against the procedural hills.
+  'land=off': {},
+  'land=on': { heightmapRange: '0,60', heightmapSize: 1024, heightmapCenter: '0,0', grassMapSize: 1024 },
 };
+// Files and arguments a mode needs beyond its settings (made once, under build/bench/).
+const LAND_DIR = path.join(ROOT, 'build/bench');
+const landFile = (name) => path.join(LAND_DIR, name);
+const MODE_ARGS = { 'land=on': ['--clearings', '20'] };
+function makeLandFiles() {
+  fs.mkdirSync(LAND_DIR, { recursive: true });
+  const wave = (x, y, f) => Math.sin(x * f) * Math.cos(y * f * 1.3);
+  const make = (n, file, fn, depth = 16) => {
+    if (fs.existsSync(file)) return;
+    const s = new Array(n * n);
+    for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) s[y * n + x] = fn(x / n, y / n);
+    fs.writeFileSync(file, encodePng({ width: n, height: n, depth, channels: 1, samples: s }));
+  };
+  const height = (u, v) => (0.5 + 0.25 * wave(u, v, 19) + 0.15 * wave(u + 0.3, v, 47) + 0.08 * wave(u, v + 0.1, 113)) * 65535;
+  make(1024, landFile('land-1024.png'), height);
+  make(4096, landFile('land-4096.png'), height);
+  // Density: full but for patches where the waves dip (about a tenth of the ground bare).
+  make(1024, landFile('grass-1024.png'), (u, v) => (wave(u, v, 31) < -0.8 ? 0 : 255), 8);
+  MODES['land=on'].heightmap = landFile('land-1024.png');
+  MODES['land=on'].grassMap = landFile('grass-1024.png');
+}
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
 const FEATURES = [
@@ -134,6 +161,8 @@ const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250
 // frames counted.
 // The high level's settings with 100,000 blades (a custom mix: scale 0.25..1), so that pixels weigh
 // in the frame and a software GPU draws the run in minutes.
+// A land against the hills at the default count (and, with --baseline, the earlier build's hills).
+const LAND = { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['land=off', 'land=on'] };
 const AUTO = { quality: 'high', bladeCount: 100000, ends: quick ? 10 : 20, settle: quick ? 60 : 120,
   frames: quick ? 120 : 600, width: 640, height: 360 };
 if (only) scenarios.length = 0;
@@ -144,8 +173,10 @@ if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES)
 if (!only || only === 'fixed') scenarios.push(FIXED);
 if (!only || only === 'cache') scenarios.push(...CACHE);
 if (!only || only === 'sky') scenarios.push(...SKY);
+if (!only || only === 'land') { makeLandFiles(); scenarios.push(LAND); }
 // What --baseline compares: each scenario's modes with the earlier build's frame beside them.
-const BASELINE = [...(!only || only === 'cache' ? CACHE : []), ...(!only || only === 'sky' ? SKY : [])];
+const BASELINE = [...(!only || only === 'cache' ? CACHE : []), ...(!only || only === 'sky' ? SKY : []),
+  ...(!only || only === 'land' ? [LAND] : [])];
 // The count change: optimized, 1M -> 4M on the 100 m field in the middle of a run.
 const CHANGE = { bladeCount: 1000000, terrainSize: 100, shadows: true, changeTo: 4000000 };
 const settingsOf = (sc, mode) => ({ ui: false, bladeCount: sc.bladeCount, shadows: sc.shadows, terrainSize: sc.terrainSize,
@@ -194,6 +225,7 @@ async function benchWeb() {
   const results = [];
   try {
     for (const sc of scenarios) {
+      if (sc === LAND) continue;  // natively only: the page would fetch its maps from the bench's files
       const page = await openBenchPage(browser, server, settingsOf(sc, sc.modes[0]));
       const times = {}, stats = {};
       for (const m of sc.modes) {
@@ -437,13 +469,13 @@ async function benchNative() {
   for (const sc of scenarios) {
     const times = {}, stats = {}, n = {};
     for (const m of sc.modes) {
-      const probe = await runNative(settingsOf(sc, m), WARMUP + 2);
+      const probe = await runNative(settingsOf(sc, m), WARMUP + 2, MODE_ARGS[m] || []);
       n[m] = blockFrames(median(probe.frameTimes.slice(-2)));
       times[m] = [];
     }
     for (let r = 0; r < ROUNDS; ++r)
       for (const m of sc.modes) {
-        const s = await runNative(settingsOf(sc, m), WARMUP + n[m]);
+        const s = await runNative(settingsOf(sc, m), WARMUP + n[m], MODE_ARGS[m] || []);
         times[m].push(...s.frameTimes.slice(WARMUP - 1));  // interval i: frame i start to frame i+1 start
         stats[m] = s;
       }
@@ -455,12 +487,30 @@ async function benchNative() {
   if (baselineDir && BASELINE.length) results.push(...await benchNativeBaseline());
   if (!only || only === 'walking') results.push(...await benchNativeWalking());
   if (!only || only === 'auto') results.push(await benchNativeAuto());
+  if (!only || only === 'land') results.push(await benchNativeLandLoad());
   if (only) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
   // frameTimes[i] spans frame i to i+1; frame `at` applies the change.
   results.push(changeResult('native', s.frameTimes.slice(WARMUP, at), s.frameTimes.slice(at)));
   return results;
+}
+
+// How long a 4096 x 4096 16-bit heightmap takes from its bytes to a land in use (decode, shrink
+// check, placement: Meadow::landJson's loadMs), three runs, and the memory it takes.
+async function benchNativeLandLoad() {
+  const loads = [];
+  let land = null;
+  for (let i = 0; i < 3; ++i) {
+    const s = await runNative({ ui: false, bladeCount: 0, heightmap: landFile('land-4096.png'), heightmapRange: '0,60', heightmapSize: 4096 }, 2);
+    loads.push(s.land.loadMs);
+    land = s.land;
+  }
+  const r = { target: 'native', kind: 'landLoad', size: `${land.width}x${land.height}`, loadMs: loads.map((v) => +v.toFixed(1)),
+    loadMsMedian: +median(loads).toFixed(1), cpuBytes: land.bytes };
+  console.log(`native  4096 x 4096 heightmap: in use after ${r.loadMs.join(', ')} ms (median ${r.loadMsMedian}); ` +
+    `${(r.cpuBytes / 1048576).toFixed(1)} MiB kept on the CPU`);
+  return r;
 }
 
 function changeResult(targetName, before, after) {
@@ -489,6 +539,7 @@ const baselineSettings = (sc) => {
 async function benchWebBaseline(browser, server, baseServer) {
   const results = [];
   for (const sc of BASELINE) {
+    if (sc === LAND) continue;
     const times = {}, stats = {};
     const modes = modesWithBaseline(sc);
     for (const m of modes) times[m] = [];
@@ -521,7 +572,7 @@ async function benchNativeBaseline() {
     for (let r = 0; r < ROUNDS + 1; ++r)
       for (const m of modes) {
         const settings = m === 'baseline' ? baselineSettings(sc) : settingsOf(sc, m);
-        const s = await runNative(settings, WARMUP + n, [], { root: m === 'baseline' ? baselineDir : ROOT });
+        const s = await runNative(settings, WARMUP + n, m === 'baseline' ? [] : MODE_ARGS[m] || [], { root: m === 'baseline' ? baselineDir : ROOT });
         times[m].push(...s.frameTimes.slice(WARMUP - 1));
         stats[m] = s;
       }

@@ -1,8 +1,10 @@
 // The smallest program that embeds the meadow: its own GLFW window and OpenGL ES 3.0 context, its
 // own orbiting camera, and its own object (a post on a wheel) that stands on the terrain, rolls
-// round a circle and tramples the grass, lit and shadowed with the rest. It links grass::grass
-// (find_package(grass CONFIG)) and uses only <grass/Meadow.h>.
-//   embed-native [--frames N --screenshot FILE] [--width W --height H] [--hide-post] [name=value ...]
+// round a circle and tramples the grass, lit and shadowed with the rest, and clears the grass under
+// its base. It links grass::grass (find_package(grass CONFIG)) and uses only <grass/Meadow.h>.
+// --heightmap FILE stands it on a land of one's own (a 16-bit greyscale PNG, Terrain-RGB or
+// Terrarium; heightmapSize=... and heightmapRange=... say where and how high).
+//   embed-native [--frames N --screenshot FILE] [--width W --height H] [--hide-post] [--heightmap FILE] [name=value ...]
 #include <grass/Meadow.h>
 
 #include <GLES3/gl3.h>
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
   int frames = 0, width = 960, height = 540;
   std::string screenshot, settings = "timeOfDay=9&cloudCover=0.2";
   bool hidePost = false;  // the post still rolls and tramples, unseen (the test tells it from its trail)
+  std::string heightmap;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
@@ -63,10 +66,11 @@ int main(int argc, char** argv) {
     else if (a == "--width" && more) width = std::atoi(argv[++i]);
     else if (a == "--height" && more) height = std::atoi(argv[++i]);
     else if (a == "--hide-post") hidePost = true;
+    else if (a == "--heightmap" && more) heightmap = argv[++i];
     else if (a.find('=') != std::string::npos) settings += "&" + a;
     else {
       std::fprintf(stderr, "embed-native: unknown argument '%s'\nusage: embed-native [--frames N --screenshot FILE] "
-                           "[--width W --height H] [--hide-post] [name=value ...]\n", a.c_str());
+                           "[--width W --height H] [--hide-post] [--heightmap FILE] [name=value ...]\n", a.c_str());
       return 2;
     }
   }
@@ -90,6 +94,21 @@ int main(int argc, char** argv) {
   meadow.settings().ui = false;
   std::string error;
   if (!meadow.create(&error)) return std::fprintf(stderr, "embed-native: %s\n", error.c_str()), 1;
+  if (!heightmap.empty()) {
+    // The program reads its file; the library decodes the bytes and says what it made of them.
+    std::vector<std::uint8_t> bytes;
+    if (std::FILE* f = std::fopen(heightmap.c_str(), "rb")) {
+      std::uint8_t buf[65536];
+      for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
+      std::fclose(f);
+    } else {
+      return std::fprintf(stderr, "embed-native: cannot read %s\n", heightmap.c_str()), 1;
+    }
+    std::vector<std::string> warnings;
+    error = meadow.setHeightmapPng(bytes.data(), bytes.size(), heightmap, &warnings);
+    for (const std::string& w : warnings) std::fprintf(stderr, "embed-native: %s\n", w.c_str());
+    if (!error.empty()) return std::fprintf(stderr, "embed-native: %s\n", error.c_str()), 1;
+  }
 
   // The object: a post on a wide base, weathered red.
   std::vector<float> pos, nrm;

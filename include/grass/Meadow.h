@@ -170,8 +170,9 @@ class Meadow {
   std::string setHeightmap(const float* heights, int width, int height, std::vector<std::string>* warnings = nullptr);
   // Back to the procedural hills.
   void clearHeightmap();
-  // How far from the camera the ground is drawn (metres): 3,840 over the procedural hills, 30,720
-  // on a heightmap's land. A far plane at 1.5 times this holds every corner of it.
+  // How far from the camera the ground is drawn (metres): 3,840 over the procedural hills; on a
+  // heightmap's land, far enough to see across it from its edge (7,680, 15,360 or, for a land
+  // over some 20 km across, 30,720). A far plane at 1.5 times this holds every corner of it.
   double horizon() const;
   bool hasHeightmap() const;
   // Why the last land asked for could not be used ("" when it was).

@@ -80,6 +80,7 @@ const char* usageText() {
          "  --camera-path         walk the benchmark's fixed camera path (a circle)\n"
          "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
+         "  --clearings n         clear n circles of 1.5 m along the benchmark's camera path (benchmarks)\n"
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
          "  --touch               size the interface for fingers; the panel starts folded (the page\n"
          "                        passes it on touch screens)\n"
@@ -140,6 +141,11 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
         return false;
       }
       out.changes.push_back({frame, v});
+    } else if (a == "--clearings") {
+      if (!value(v) || !parseInt(v, 0, 10000, out.clearings)) {
+        error = "--clearings expects a whole number 0..10000, got '" + v + "'";
+        return false;
+      }
     } else if (a == "--query") {
       if (!value(v)) return false;
       out.query = v;

@@ -33,6 +33,7 @@ struct CommandLine {
     std::string pair;  // name=value
   };
   std::vector<TimedSet> changes;     // --change-at n name=value: apply a setting before frame n
+  int clearings = 0;                 // --clearings n: n circles of 1.5 m cleared along the benchmark's path
   bool help = false;
 };
 

@@ -115,6 +115,7 @@ class Meadow::Impl {
   std::string landError;
   std::vector<std::string> landWarnings;
   std::uint64_t landGeneration = 0;
+  double landLoadMs = 0.0;  // the last heightmap's decode and placement, wall clock
   // What `terrain` was made from; a change (in ensureTerrain) makes a new one, counted by
   // terrainGeneration, and syncScene then refills the clipmap and the meadow's tiles.
   struct TerrainKey {
@@ -268,9 +269,11 @@ void Meadow::Impl::ensureTerrain() {
         landError = "heightmap '" + path + "': the file could not be opened; the land stays as it was";
       } else {
         std::vector<std::string> warnings;
+        const double t0 = nowSeconds();
         scene::HeightmapDecode d = scene::decodeHeightmapPng(bytes.data(), bytes.size(), scene::toScene(settings.heightmapFormat),
                                                              settings.heightmapRange.x, settings.heightmapRange.y);
         useLand(std::move(d), std::move(bytes), path, &warnings);
+        landLoadMs = (nowSeconds() - t0) * 1000.0;
       }
       if (!landError.empty()) std::fprintf(stderr, "[grass] %s\n", landError.c_str());
       for (const std::string& w : landWarnings) std::fprintf(stderr, "[grass] %s\n", w.c_str());
@@ -457,7 +460,7 @@ const std::vector<scene::MeadowTile>& Meadow::Impl::follow(const glm::dvec3& eye
   // The clipmap's heights follow the eye in both modes: the grass reads the lie of the land there.
   dirty.clear();
   // A land reaches to the far mountains; the hills, hidden by the haze past 3.8 km, do not.
-  clipmap.setLevels(terrain->land() ? scene::kClipmapLevels : scene::kHillsLevels);
+  clipmap.setLevels(scene::levelsFor(*terrain));
   clipmap.update(eye.x, eye.z, dirty);
   renderer.updateClipmap(*terrain, clipmap, dirty);
   const std::vector<scene::MeadowTile>& tiles =
@@ -599,11 +602,14 @@ float Meadow::heightAt(double x, double z) const {
 std::string Meadow::setHeightmapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name,
                                     std::vector<std::string>* warnings) {
   Impl& m = *impl_;
+  const double t0 = nowSeconds();
   std::vector<std::uint8_t> png(bytes, bytes + (bytes ? size : 0));
   scene::HeightmapDecode d =
       scene::decodeHeightmapPng(png.data(), png.size(), scene::toScene(m.settings.heightmapFormat), m.settings.heightmapRange.x,
                                 m.settings.heightmapRange.y);
-  return m.useLand(std::move(d), std::move(png), name, warnings);
+  const std::string error = m.useLand(std::move(d), std::move(png), name, warnings);
+  m.landLoadMs = (nowSeconds() - t0) * 1000.0;
+  return error;
 }
 
 std::string Meadow::setHeightmap(const float* heights, int width, int height, std::vector<std::string>* warnings) {
@@ -623,7 +629,7 @@ double Meadow::horizon() const {
   Impl& m = *impl_;
   m.ensureTerrain();
   scene::Clipmap c;
-  c.setLevels(m.terrain->land() ? scene::kClipmapLevels : scene::kHillsLevels);
+  c.setLevels(scene::levelsFor(*m.terrain));
   return c.horizon();
 }
 const std::string& Meadow::landError() const { return impl_->landError; }
@@ -643,7 +649,7 @@ std::string Meadow::landJson() const {
            ",\"mapMaxHeight\":" + num(land->grid().maxHeight) + ",\"west\":" + num(land->maxCorner().x) +
            ",\"east\":" + num(land->minCorner().x) + ",\"north\":" + num(land->maxCorner().y) +
            ",\"south\":" + num(land->minCorner().y) + ",\"bytes\":" +
-           std::to_string(land->grid().metres.size() * sizeof(float) + m.landPng.size());
+           std::to_string(land->grid().metres.size() * sizeof(float) + m.landPng.size()) + ",\"loadMs\":" + num(m.landLoadMs);
   }
   return out + ",\"warnings\":" + warnings + ",\"error\":" + (m.landError.empty() ? "null" : quoted(m.landError)) + "}";
 }

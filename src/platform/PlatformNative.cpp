@@ -13,6 +13,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -131,6 +132,15 @@ int run(app::App& app, const app::CommandLine& cmd) {
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(cmd.frames > 0 || cmd.benchmark ? 0 : 1);
+  // The benchmark's clearings: circles spread along its camera path (a circle of 18 m round the centre).
+  for (int i = 0; i < cmd.clearings; ++i) {
+    grass::Clearing c;
+    const double a = 6.28318530718 * (i + 0.5) / cmd.clearings;
+    c.x = 18.0 * std::sin(a) + 3.0 * std::cos(a);
+    c.z = 18.0 * std::cos(a) - 3.0 * std::sin(a);
+    c.radius = 1.5f;
+    app.meadow().addClearing(c);
+  }
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();

@@ -294,7 +294,7 @@ bool ShadowPass::renderKept(FrameContext& ctx, const glm::mat4& grassCull, const
       return false;
     }
   }
-  const TerrainKey key{map_.viewProj[0], ctx.origin, ctx.terrain.seed()};
+  const TerrainKey key{map_.viewProj[0], ctx.origin, ctx.terrain.seed(), ctx.terrainGeneration};
   if (!terrainKept_ || !(key == terrainKey_)) {
     map_.terrainFace.bind();
     glClear(GL_DEPTH_BUFFER_BIT);

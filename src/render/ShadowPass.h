@@ -123,8 +123,9 @@ class ShadowPass {
     glm::mat4 viewProj{0.0f};
     glm::dvec3 origin{0.0};
     std::uint32_t seed = 0;
+    std::uint64_t ground = 0;  // FrameContext::terrainGeneration: a new land, the same seed
     bool operator==(const TerrainKey& o) const {
-      return viewProj == o.viewProj && origin == o.origin && seed == o.seed;
+      return viewProj == o.viewProj && origin == o.origin && seed == o.seed && ground == o.ground;
     }
   };
   TerrainKey terrainKey_;

@@ -50,6 +50,19 @@ static_assert(kMorphStart > (kClipmapQuads / 2 + 1) * 0.5f, "morph must start be
 
 inline double levelSpacing(int level) { return kGridSpacing * static_cast<double>(1 << level); }
 
+// The levels a terrain is drawn with: the hills' kHillsLevels, or for a land as many as reach
+// from its centre past its far corner, the hills' blend beyond it and 2 km more (so a walker on its
+// edge still sees across it), at most kClipmapLevels (30.7 km).
+inline int levelsFor(const Terrain& terrain) {
+  const Land* land = terrain.land();
+  if (!land) return kHillsLevels;
+  const glm::dvec2 half = (land->maxCorner() - land->minCorner()) * 0.5;
+  const double need = glm::length(half) + land->edgeMargin() + 2000.0;
+  int levels = kHillsLevels;
+  while (levels < kClipmapLevels && levelSpacing(levels - 1) * (kClipmapQuads / 2) < need) ++levels;
+  return levels;
+}
+
 // The window's minimum corner (in the level's grid indices) for a camera at `eye` metres: the even
 // index nearest to the camera, minus half the window.
 inline std::int64_t windowOrigin(double eye, int level) {

@@ -48,9 +48,16 @@ double Terrain::surfaceHeight(double x, double z) const {
 
 glm::vec2 Terrain::rangeAround(double x, double z, double radius) const {
   if (!land_) return glm::vec2(minHeight_, maxHeight_);
-  // Asked again from within an eighth of the square: the last answer, which was padded for that.
-  const double slack = radius * 0.125;
-  if (std::abs(x - rangeKey_.x) < slack && std::abs(z - rangeKey_.y) < slack && radius == rangeKey_.z) return range_;
+  // The answer belongs to the cell of an eighth of the square that holds (x, z), padded for the
+  // whole cell, so it stays the same while the asker moves within it (the sun's kept terrain map
+  // is fitted with it and is drawn again only when it changes). A few cells are remembered: the
+  // sun's map and the air ask with different radii every frame.
+  const double slack = std::max(radius * 0.125, 1.0);
+  const double cx = (std::floor(x / slack) + 0.5) * slack, cz = (std::floor(z / slack) + 0.5) * slack;
+  for (const RangeEntry& e : ranges_)
+    if (e.key == glm::dvec3(cx, cz, radius)) return e.range;
+  x = cx;
+  z = cz;
   constexpr int kSamples = 24;
   const double r = radius + slack, step = 2.0 * r / kSamples;
   float lo = 1e30f, hi = -1e30f, steepest = 0.0f;
@@ -69,9 +76,10 @@ glm::vec2 Terrain::rangeAround(double x, double z, double radius) const {
   // Between samples the ground may rise above them by about half the steepest step seen, and the
   // detail and the grid's triangles add a little.
   const float pad = 0.5f * steepest + 2.0f + land_->detailAmplitude();
-  rangeKey_ = glm::dvec3(x, z, radius);
-  range_ = glm::vec2(std::max(lo - pad, minHeight_), std::min(hi + pad, maxHeight_));
-  return range_;
+  const glm::vec2 out(std::max(lo - pad, minHeight_), std::min(hi + pad, maxHeight_));
+  ranges_[nextRange_] = RangeEntry{glm::dvec3(x, z, radius), out};
+  nextRange_ = (nextRange_ + 1) % ranges_.size();
+  return out;
 }
 
 float Terrain::heightAt(double x, double z) const {

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -58,9 +59,13 @@ class Terrain {
   glm::dvec2 offsets_[5];
   std::shared_ptr<const Land> land_;
   float minHeight_ = -kMaxTerrainHeight, maxHeight_ = kMaxTerrainHeight;
-  // rangeAround's last answer (the sun's map asks it every frame from nearly the same place).
-  mutable glm::dvec3 rangeKey_{1e300, 0.0, 0.0};
-  mutable glm::vec2 range_{0.0f};
+  // rangeAround's last answers (the sun's map and the air ask every frame from nearly the same place).
+  struct RangeEntry {
+    glm::dvec3 key{1e300, 0.0, 0.0};
+    glm::vec2 range{0.0f};
+  };
+  mutable std::array<RangeEntry, 6> ranges_{};
+  mutable std::size_t nextRange_ = 0;
 };
 
 // The report's finite field (reference mode): the terrain's grid over a square [lo, lo + size]^2

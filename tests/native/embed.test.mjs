@@ -13,6 +13,7 @@ import path from 'node:path';
 import { ROOT } from '../lib/harness.mjs';
 import { readPng, compare, greenFraction } from '../lib/pixels.mjs';
 import { bound } from '../lib/bounds.mjs';
+import { encodePng } from '../../scripts/land-png.mjs';
 
 const BUILD = path.join(ROOT, 'build/cmake-native');
 let dir, moved, exe;
@@ -79,4 +80,22 @@ test('a program of its own draws the meadow with its object in it, and the objec
   bound('embed: share of pixels the trail changes', trail.fractionOver, '>', 0.002);
   bound('embed: mean difference the trail makes', trail.meanAbs, '>', 0.1);
   assert.equal(on.stats.error, null);
+});
+
+test('--heightmap FILE stands the program's meadow and its object on a land of its own; a file that is no PNG stops it with why', async () => {
+  // A plain at 250 m with a hill 40 m high 30 m to the north-west (9 x 9 samples over 160 m).
+  const file = path.join(dir, 'land.png'), bad = path.join(dir, 'bad.png');
+  const samples = [];
+  for (let y = 0; y < 9; y++) for (let x = 0; x < 9; x++) samples.push((250 + 40 * Math.exp(-((x - 2) ** 2 + (y - 2) ** 2) / 2)) / 500 * 65535);
+  fs.writeFileSync(file, encodePng({ width: 9, height: 9, depth: 16, channels: 1, samples }));
+  fs.writeFileSync(bad, 'not a png');
+  const land = await shot(['--heightmap', file, 'heightmapRange=0,500', 'heightmapSize=160', 'heightmapEdge=flat']);
+  const hills = await shot();
+  // The same frames over another ground: most of the picture changes, the post and the grass stay.
+  bound('embed on a land: share of pixels unlike the hills\' picture', compare(land.image, hills.image).fractionOver, '>', 0.2);
+  bound('embed on a land: grass-green share of the lower half', greenFraction(band(land.image, 0.5, 1)), '>', 0.1);
+  bound('embed on a land: blades drawn', land.stats.bladesDrawn, '>', 10000);
+  const r = await run('xvfb-run', ['-a', '-s', '-screen 0 1280x720x24', exe, '--frames', '1', '--heightmap', bad]);
+  assert.equal(r.code, 1);
+  assert.match(r.stderr, /embed-native: heightmap '.*bad\.png': not a PNG file/);
 });

@@ -25,7 +25,10 @@ TEST(MeadowLand, AHeightmapFromAnArrayIsInUseAtOnceAndABadOneKeepsTheLand) {
   EXPECT_TRUE(m.hasHeightmap());
   EXPECT_NEAR(m.heightAt(10.0, -20.0), 420.0f, 1e-3f);
   EXPECT_NEAR(m.heightAt(5000.0, 0.0), 420.0f, 1e-3f);  // the flat edge carries on
+  EXPECT_DOUBLE_EQ(m.horizon(), 64.0 * 60.0);  // a small land: the hills' eight levels see across it
+  m.settings().heightmapSize = 40000.0f;           // 40 km: eleven levels, 30.7 km
   EXPECT_DOUBLE_EQ(m.horizon(), 512.0 * 60.0);
+  m.settings().heightmapSize = 100.0f;
   auto bad = ground;
   bad[7] = std::nanf("");
   const std::string error = m.setHeightmap(bad.data(), 5, 5);
