@@ -292,7 +292,7 @@ void main() {
   if (float(k) >= uTileBlades) b.kept = 0.0;
   // Where the grass grows (growth.glsl: the map, painting, clearings), read as it is drawn so a
   // clearing shows the next frame: a blade stays where its own share lies under the density.
-  if (uGrowthOn > 0.5 && fract(b.rotation * 7919.7) >= growthAt(b.p + b.pull).r) b.kept = 0.0;
+  if (fract(b.rotation * 7919.7) >= growthAt(b.p + b.pull).r) b.kept = 0.0;
 
   // Thinning with distance: blades ranked past the density at their distance shrink away over the
   // fade band; the survivors widen so the meadow keeps its coverage.

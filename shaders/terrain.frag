@@ -43,11 +43,8 @@ void main() {
   float rock = rockAt(slopeTan);
   float growth = grassGrowth(vWorld.y, slopeTan) * (1.0 - rock);
   // The map, painting and clearings (growth.glsl): in the window round the camera, past it the map.
-  vec4 grown = vec4(1.0, -1.0, -1.0, 0.0);
-  if (uGrowthOn > 0.5) {
-    grown = d < 110.0 ? growthAt(vWorld.xz) : vec4(grassMapAt(vWorld.xz), -1.0, -1.0, 0.0);
-    growth *= grown.r;
-  }
+  vec4 grown = d < 110.0 ? growthAt(vWorld.xz) : vec4(grassMapAt(vWorld.xz), -1.0, -1.0, 0.0);
+  growth *= grown.r;
 #ifdef TERRAIN_MEADOW
   // What the lines below give with far = canopy = 1.
   vec3 albedo = vec3(0.1, 0.18, 0.06);

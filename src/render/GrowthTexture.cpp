@@ -138,7 +138,7 @@ void GrowthTexture::uploadMap(scene::GrowthField& field) {
 }
 
 void GrowthTexture::bind(const gfx::Program& p, int unit, const glm::dvec3& origin) const {
-  p.set("uGrowthOn", active_ ? 1.0f : 0.0f);
+  p.set("uGrowthOn", active_ ? 1 : 0);
   if (!active_) return;
   window_.bind(unit);
   p.set("uGrowth", unit);
