@@ -92,6 +92,16 @@ scene::Camera cameraOf(const View& v) {
   return c;
 }
 
+// A file's bytes (a heightmap or grass map named by path, natively); false when it cannot be opened.
+bool readFile(const std::string& path, std::vector<std::uint8_t>& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  std::uint8_t buf[65536];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
+  std::fclose(f);
+  return true;
+}
+
 bool finiteView(const View& v) {
   for (double x : v.view)
     if (!std::isfinite(x)) return false;
@@ -259,12 +269,7 @@ void Meadow::Impl::ensureTerrain() {
       dropLand();
     } else {
       std::vector<std::uint8_t> bytes;
-      std::FILE* f = std::fopen(path.c_str(), "rb");
-      if (f) {
-        std::uint8_t buf[65536];
-        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
-        std::fclose(f);
-      }
+      const bool f = readFile(path, bytes);
       if (!f) {
         landError = "heightmap '" + path + "': the file could not be opened; the land stays as it was";
       } else {
@@ -347,17 +352,10 @@ void Meadow::Impl::ensureGrowth() {
       grassMapError.clear();
     } else {
       std::vector<std::uint8_t> bytes;
-      std::FILE* f = std::fopen(path.c_str(), "rb");
-      if (f) {
-        std::uint8_t buf[65536];
-        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.insert(bytes.end(), buf, buf + n);
-        std::fclose(f);
-      }
+      const bool f = readFile(path, bytes);
       std::string error;
       if (!f) error = "grassMap '" + path + "': the file could not be opened; the grass map stays as it was";
       else {
-        Meadow* none = nullptr;
-        (void)none;
         const scene::PngChannels png = scene::decodePngChannels(bytes.data(), bytes.size(), 4097);
         if (!png.ok) error = "grassMap '" + path + "': " + png.error + "; the grass map stays as it was";
         else {

@@ -173,6 +173,31 @@ bool parsePair(const std::string& v, double& a, double& b) {
   return parseDouble(v.substr(0, comma), a) && parseDouble(v.substr(comma + 1), b);
 }
 
+// "a,b" metres within [-limit, limit] (clamped, with a warning); with `ordered`, a range whose
+// minimum may not be above its maximum.
+Field pairField(const char* name, Float2 Settings::*member, double limit, bool ordered, const char* shape) {
+  return {name,
+          [=](Settings& s, const std::string& v, std::string& why) {
+            double a, b;
+            if (!parsePair(v, a, b)) {
+              why = std::string("expected ") + shape + " (two numbers of metres)";
+              return SetResult::Invalid;
+            }
+            if (ordered && a > b) {
+              why = "the minimum is above the maximum";
+              return SetResult::Invalid;
+            }
+            const double ca = std::clamp(a, -limit, limit), cb = std::clamp(b, -limit, limit);
+            s.*member = Float2{static_cast<float>(ca), static_cast<float>(cb)};
+            if (ca != a || cb != b) {
+              why = "out of range [" + fmt(-limit) + ", " + fmt(limit) + "] metres, clamped to " + fmt(ca) + "," + fmt(cb);
+              return SetResult::Clamped;
+            }
+            return SetResult::Applied;
+          },
+          [=](const Settings& s) { return quote(fmt((s.*member).x) + "," + fmt((s.*member).y)); }};
+}
+
 // A setting of the sun's path: once applied (clamped or not), the sun moves to the path's point.
 Field onPath(Field f) {
   auto set = f.set;
@@ -316,27 +341,7 @@ const std::vector<Field>& fields() {
          return SetResult::Invalid;
        },
        [](const Settings& s) { return quote(heightmapFormatName(s.heightmapFormat)); }},
-      {"heightmapRange",
-       [](Settings& s, const std::string& v, std::string& why) {
-         double a, b;
-         if (!parsePair(v, a, b)) {
-           why = "expected min,max (two numbers of metres)";
-           return SetResult::Invalid;
-         }
-         if (a > b) {
-           why = "the minimum is above the maximum";
-           return SetResult::Invalid;
-         }
-         const double lim = kMaxLandHeight;
-         const double ca = std::clamp(a, -lim, lim), cb = std::clamp(b, -lim, lim);
-         s.heightmapRange = Float2{static_cast<float>(ca), static_cast<float>(cb)};
-         if (ca != a || cb != b) {
-           why = "out of range [" + fmt(-lim) + ", " + fmt(lim) + "] metres, clamped to " + fmt(ca) + "," + fmt(cb);
-           return SetResult::Clamped;
-         }
-         return SetResult::Applied;
-       },
-       [](const Settings& s) { return quote(fmt(s.heightmapRange.x) + "," + fmt(s.heightmapRange.y)); }},
+      pairField("heightmapRange", &Settings::heightmapRange, kMaxLandHeight, true, "min,max"),
       {"heightmapSize",
        [](Settings& s, const std::string& v, std::string& why) {
          double d;
@@ -357,23 +362,7 @@ const std::vector<Field>& fields() {
          return SetResult::Applied;
        },
        [](const Settings& s) { return fmt(s.heightmapSize); }},
-      {"heightmapCenter",
-       [](Settings& s, const std::string& v, std::string& why) {
-         double x, z;
-         if (!parsePair(v, x, z)) {
-           why = "expected x,z (two numbers of metres)";
-           return SetResult::Invalid;
-         }
-         const double lim = 1000000.0;
-         const double cx = std::clamp(x, -lim, lim), cz = std::clamp(z, -lim, lim);
-         s.heightmapCenter = Float2{static_cast<float>(cx), static_cast<float>(cz)};
-         if (cx != x || cz != z) {
-           why = "out of range [-1000000, 1000000] metres, clamped to " + fmt(cx) + "," + fmt(cz);
-           return SetResult::Clamped;
-         }
-         return SetResult::Applied;
-       },
-       [](const Settings& s) { return quote(fmt(s.heightmapCenter.x) + "," + fmt(s.heightmapCenter.y)); }},
+      pairField("heightmapCenter", &Settings::heightmapCenter, 1000000.0, false, "x,z"),
       {"heightmapEdge",
        [](Settings& s, const std::string& v, std::string& why) {
          const std::string t = trim(v);
@@ -387,46 +376,10 @@ const std::vector<Field>& fields() {
        },
        [](const Settings& s) { return quote(heightmapEdgeName(s.heightmapEdge)); }},
       floatField("terrainDetail", &Settings::terrainDetail, 0.0, 1.0),
-      {"grassHeightRange",
-       [](Settings& s, const std::string& v, std::string& why) {
-         double a, b;
-         if (!parsePair(v, a, b)) {
-           why = "expected min,max (two numbers of metres)";
-           return SetResult::Invalid;
-         }
-         if (a > b) {
-           why = "the minimum is above the maximum";
-           return SetResult::Invalid;
-         }
-         const double lim = kMaxLandHeight;
-         const double ca = std::clamp(a, -lim, lim), cb = std::clamp(b, -lim, lim);
-         s.grassHeightRange = Float2{static_cast<float>(ca), static_cast<float>(cb)};
-         if (ca != a || cb != b) {
-           why = "out of range [" + fmt(-lim) + ", " + fmt(lim) + "] metres, clamped to " + fmt(ca) + "," + fmt(cb);
-           return SetResult::Clamped;
-         }
-         return SetResult::Applied;
-       },
-       [](const Settings& s) { return quote(fmt(s.grassHeightRange.x) + "," + fmt(s.grassHeightRange.y)); }},
+      pairField("grassHeightRange", &Settings::grassHeightRange, kMaxLandHeight, true, "min,max"),
       floatField("grassMaxSlope", &Settings::grassMaxSlope, 0.0, 90.0),
       floatField("grassMapSize", &Settings::grassMapSize, 0.0, kMaxHeightmapSize),
-      {"grassMapCenter",
-       [](Settings& s, const std::string& v, std::string& why) {
-         double x, z;
-         if (!parsePair(v, x, z)) {
-           why = "expected x,z (two numbers of metres)";
-           return SetResult::Invalid;
-         }
-         const double lim = 1000000.0;
-         const double cx = std::clamp(x, -lim, lim), cz = std::clamp(z, -lim, lim);
-         s.grassMapCenter = Float2{static_cast<float>(cx), static_cast<float>(cz)};
-         if (cx != x || cz != z) {
-           why = "out of range [-1000000, 1000000] metres, clamped to " + fmt(cx) + "," + fmt(cz);
-           return SetResult::Clamped;
-         }
-         return SetResult::Applied;
-       },
-       [](const Settings& s) { return quote(fmt(s.grassMapCenter.x) + "," + fmt(s.grassMapCenter.y)); }},
+      pairField("grassMapCenter", &Settings::grassMapCenter, 1000000.0, false, "x,z"),
       {"heightmap",
        [](Settings& s, const std::string& v, std::string&) {
          s.heightmap = trim(v);

@@ -161,3 +161,45 @@ TEST(MeadowLand, TheHeightAndSlopeRulesAndALandsRockLeaveNoGrass) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MeadowLand, TheLandsSettingsParseCheckAndRoundTrip) {
+  grass::Settings s;
+  std::string w;
+  EXPECT_EQ(grass::setSetting(s, "heightmapRange", "-50,2150", &w), grass::SetResult::Applied);
+  EXPECT_EQ(s.heightmapRange, (grass::Float2{-50.0f, 2150.0f}));
+  EXPECT_EQ(grass::setSetting(s, "heightmapRange", "900,100", &w), grass::SetResult::Invalid);
+  EXPECT_NE(w.find("minimum is above the maximum"), std::string::npos) << w;
+  EXPECT_EQ(s.heightmapRange, (grass::Float2{-50.0f, 2150.0f}));
+  EXPECT_EQ(grass::setSetting(s, "heightmapRange", "0,20000", &w), grass::SetResult::Clamped);
+  EXPECT_EQ(s.heightmapRange.y, grass::kMaxLandHeight);
+  EXPECT_EQ(grass::setSetting(s, "heightmapSize", "0", &w), grass::SetResult::Invalid);
+  EXPECT_NE(w.find("more than 0 metres"), std::string::npos) << w;
+  EXPECT_EQ(grass::setSetting(s, "heightmapSize", "-5", &w), grass::SetResult::Invalid);
+  EXPECT_FLOAT_EQ(s.heightmapSize, 2000.0f);
+  EXPECT_EQ(grass::setSetting(s, "heightmapCenter", "120,-3e7", &w), grass::SetResult::Clamped);
+  EXPECT_EQ(s.heightmapCenter, (grass::Float2{120.0f, -1000000.0f}));
+  EXPECT_EQ(grass::setSetting(s, "heightmapCenter", "1,2,3", &w), grass::SetResult::Invalid);
+  EXPECT_EQ(grass::setSetting(s, "heightmapFormat", "terrarium", &w), grass::SetResult::Applied);
+  EXPECT_EQ(s.heightmapFormat, grass::HeightmapFormat::Terrarium);
+  EXPECT_EQ(grass::setSetting(s, "heightmapFormat", "png", &w), grass::SetResult::Invalid);
+  EXPECT_EQ(grass::setSetting(s, "heightmapEdge", "flat", &w), grass::SetResult::Applied);
+  EXPECT_EQ(grass::setSetting(s, "grassMaxSlope", "120", &w), grass::SetResult::Clamped);
+  EXPECT_FLOAT_EQ(s.grassMaxSlope, 90.0f);
+  EXPECT_EQ(grass::setSetting(s, "heightmap", "https://maps.example/tile \"7\".png", &w), grass::SetResult::Applied);
+  // Every setting comes back through the JSON as it went in (a URL with quotes included).
+  const std::string json = grass::toJson(s);
+  EXPECT_NE(json.find("\"heightmap\":\"https://maps.example/tile \\\"7\\\".png\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"heightmapRange\":\"0,12000\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"heightmapFormat\":\"terrarium\""), std::string::npos) << json;
+  grass::Settings back;
+  for (const std::string& name : grass::settingNames()) EXPECT_FALSE(name.empty());
+  EXPECT_EQ(grass::applySettings(back, "heightmapRange=0,12000&heightmapCenter=120,-1000000&heightmapFormat=terrarium"
+                                       "&heightmapEdge=flat&grassMaxSlope=90&heightmapSize=2000", true).size(), 0u);
+  EXPECT_EQ(back.heightmapRange, s.heightmapRange);
+  EXPECT_EQ(back.heightmapCenter, s.heightmapCenter);
+  EXPECT_EQ(back.heightmapEdge, grass::HeightmapEdge::Flat);
+}
+
+}  // namespace
