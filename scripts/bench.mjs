@@ -256,6 +256,7 @@ async function benchWeb() {
       }
     }
     if (!only || only === 'walking') results.push(...await benchWebWalking(browser, server));
+    if (!only || only === 'land') results.push(await benchWebLandLoad(browser, server));
     if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
     if (!only || only === 'elements') results.push(await benchWebElements(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
@@ -285,6 +286,36 @@ async function benchWeb() {
 // and blocks of frames alternate between them (the other layout hidden: it draws nothing). An
 // element's frames are requestAnimationFrame ticks, each waited for until the GPU has drawn it
 // (the element's benchmark attribute): a block's time over its frames is what a frame costs.
+// A 4096 x 4096 16-bit heightmap handed to our page (grass.loadHeightmap): from the call to the land
+// in use (fetched from the page's own server, decoded in the module), three fresh pages.
+async function benchWebLandLoad(browser, server) {
+  const served = path.join(ROOT, 'build/web/bench');
+  fs.mkdirSync(served, { recursive: true });
+  fs.copyFileSync(landFile('land-4096.png'), path.join(served, 'land-4096.png'));
+  const loads = [];
+  let land = null;
+  try {
+    for (let i = 0; i < 3; ++i) {
+      const page = await openBenchPage(browser, server, { ui: false, bladeCount: 0, heightmapRange: '0,60', heightmapSize: 4096 });
+      const r = await page.evaluate(async () => {
+        const t0 = performance.now();
+        const l = await window.grass.loadHeightmap('bench/land-4096.png');
+        return { ms: performance.now() - t0, land: l };
+      });
+      await page.close();
+      loads.push(r.ms);
+      land = r.land;
+    }
+  } finally {
+    fs.rmSync(served, { recursive: true, force: true });
+  }
+  const r = { target: 'web', kind: 'landLoad', size: `${land.width}x${land.height}`, loadMs: loads.map((v) => +v.toFixed(1)),
+    loadMsMedian: +median(loads).toFixed(1), decodeMs: +land.loadMs.toFixed(1), cpuBytes: land.bytes };
+  console.log(`web     4096 x 4096 heightmap: in use ${r.loadMs.join(', ')} ms after grass.loadHeightmap (median ${r.loadMsMedian}; ` +
+    `the last one's decode and placement ${r.decodeMs} ms); ${(r.cpuBytes / 1048576).toFixed(1)} MiB in the heap`);
+  return r;
+}
+
 async function benchWebElements(browser, server) {
   const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
   try {
