@@ -9,6 +9,7 @@
 //
 // Every entry point is plain C (ccall from the element). Strings returned stay valid until the
 // next call that returns one.
+#include "app/ClearingArgs.h"
 #include "app/Controls.h"
 #include "app/Json.h"
 #include "app/Walker.h"
@@ -295,17 +296,7 @@ EMSCRIPTEN_KEEPALIVE const std::uint8_t* gm_grass_map_png_ptr() { return core ? 
 EMSCRIPTEN_KEEPALIVE double gm_add_clearing(int shape, double x, double z, double radius, double width, double depth,
                                             double angle, double pathWidth, double margin, const double* points, int count) {
   if (!core) return 0;
-  grass::Clearing c;
-  c.shape = shape == 1 ? grass::Clearing::Shape::Rect : shape == 2 ? grass::Clearing::Shape::Path : grass::Clearing::Shape::Circle;
-  c.x = x;
-  c.z = z;
-  c.radius = static_cast<float>(radius);
-  c.width = static_cast<float>(width);
-  c.depth = static_cast<float>(depth);
-  c.angle = static_cast<float>(angle);
-  c.pathWidth = static_cast<float>(pathWidth);
-  c.margin = static_cast<float>(margin);
-  if (points && count > 0) c.points.assign(points, points + 2 * count);
+  const grass::Clearing c = app::clearingOf(shape, x, z, radius, width, depth, angle, pathWidth, margin, points, count);
   std::string error;
   const grass::ClearingId id = core->meadow.addClearing(c, &error);
   core->error = error;

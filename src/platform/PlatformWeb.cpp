@@ -6,6 +6,7 @@
 // translates Pointer Events: the touch stick's push, look drags, and the pointer the interface
 // follows. Everything lands in app::DeviceInput; app/Controls.h decides what it means. The C
 // functions at the end are what web/app.js and web/input.js call.
+#include "app/ClearingArgs.h"
 #include "platform/Platform.h"
 
 #include "gfx/Gl.h"
@@ -406,17 +407,7 @@ EMSCRIPTEN_KEEPALIVE const char* grass_land() { return out(theApp().meadow().lan
 std::string g_clearingError;
 EMSCRIPTEN_KEEPALIVE double grass_add_clearing(int shape, double x, double z, double radius, double width, double depth,
                                                double angle, double pathWidth, double margin, const double* points, int count) {
-  grass::Clearing c;
-  c.shape = shape == 1 ? grass::Clearing::Shape::Rect : shape == 2 ? grass::Clearing::Shape::Path : grass::Clearing::Shape::Circle;
-  c.x = x;
-  c.z = z;
-  c.radius = static_cast<float>(radius);
-  c.width = static_cast<float>(width);
-  c.depth = static_cast<float>(depth);
-  c.angle = static_cast<float>(angle);
-  c.pathWidth = static_cast<float>(pathWidth);
-  c.margin = static_cast<float>(margin);
-  if (points && count > 0) c.points.assign(points, points + 2 * count);
+  const grass::Clearing c = app::clearingOf(shape, x, z, radius, width, depth, angle, pathWidth, margin, points, count);
   return theApp().meadow().addClearing(c, &g_clearingError);
 }
 EMSCRIPTEN_KEEPALIVE const char* grass_clearing_error() { return out(g_clearingError); }
