@@ -84,6 +84,7 @@ add_library(grass_library STATIC
   src/scene/Heightmap.cpp
   src/scene/Land.cpp
   src/scene/GrowthField.cpp
+  src/scene/Water.cpp
   src/scene/GrassField.cpp
   src/scene/Camera.cpp
   src/scene/Materials.cpp
@@ -119,6 +120,7 @@ add_library(grass_library STATIC
   src/render/TrailPass.cpp
   src/render/RainPass.cpp
   src/render/GBufferPass.cpp
+  src/render/WaterPass.cpp
   src/render/AtmospherePass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp
@@ -224,6 +226,7 @@ else()
       tests/unit/LandTest.cpp
       tests/unit/GrowthFieldTest.cpp
       tests/unit/MeadowLandTest.cpp
+      tests/unit/WaterTest.cpp
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp

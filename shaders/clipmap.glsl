@@ -42,6 +42,28 @@ float levelMorph(int level, float d) {
   return clamp((d / levelSpacing(level) - MORPH_START) / (MORPH_END - MORPH_START), 0.0, 1.0);
 }
 
+// The drawn height at p from level l, if its window holds p (d: p's Chebyshev distance from the
+// camera), blended towards the next level by the level's morph.
+bool levelHeightAt(int l, vec2 p, float d, out float height) {
+  float s = levelSpacing(l);
+  vec2 u = p / s;
+  ivec2 c = ivec2(floor(u));
+  ivec2 local = c - uLevels[l].xy;
+  height = 0.0;
+  if (any(lessThan(local, ivec2(0))) || any(greaterThanEqual(local, ivec2(CLIPMAP_QUADS)))) return false;
+  float h = cellHeight(levelCell(l, c), u - vec2(c));
+  float a = levelMorph(l, d);
+  if (a <= 0.0) {
+    height = h;
+    return true;
+  }
+  vec2 u1 = u * 0.5;
+  ivec2 c1 = ivec2(floor(u1));
+  float h1 = cellHeight(levelCell(l + 1, c1), u1 - vec2(c1));
+  height = a >= 1.0 ? h1 : h + (h1 - h) * a;
+  return true;
+}
+
 // The drawn terrain's height at render-space point p (x, z) for a camera at `eye` (render space):
 // the finest level whose window holds p, blended towards the next by that level's morph. Levels
 // beyond `maxLevel` are not searched (grass never stands that far).
@@ -49,18 +71,24 @@ float terrainHeightAt(vec2 p, vec3 eye, int maxLevel) {
   float d = max(abs(p.x - eye.x), abs(p.y - eye.z));
   for (int l = 0; l < CLIPMAP_LEVELS; ++l) {
     if (l > maxLevel || l > uClipmapOuter) break;
-    float s = levelSpacing(l);
-    vec2 u = p / s;
-    ivec2 c = ivec2(floor(u));
-    ivec2 local = c - uLevels[l].xy;
-    if (any(lessThan(local, ivec2(0))) || any(greaterThanEqual(local, ivec2(CLIPMAP_QUADS)))) continue;
-    float h = cellHeight(levelCell(l, c), u - vec2(c));
-    float a = levelMorph(l, d);
-    if (a <= 0.0) return h;
-    vec2 u1 = u * 0.5;
-    ivec2 c1 = ivec2(floor(u1));
-    float h1 = cellHeight(levelCell(l + 1, c1), u1 - vec2(c1));
-    return a >= 1.0 ? h1 : h + (h1 - h) * a;
+    float h;
+    if (levelHeightAt(l, p, d, h)) return h;
+  }
+  return 0.0;
+}
+
+// The same for a point at any distance, searching only the levels round the one its distance
+// calls for: a level's window reaches at least 58 of its cells from the camera on every side
+// (half its quads less the snapping) and at most 60, so the finest level holding p is the one
+// whose 58 cells fall short of p's distance, or the next.
+float terrainHeightAnywhere(vec2 p, vec3 eye) {
+  float d = max(abs(p.x - eye.x), abs(p.y - eye.z));
+  int first = clamp(int(floor(log2(max(d, 1.0) / (58.0 * CLIPMAP_SPACING)))), 0, uClipmapOuter);
+  for (int k = 0; k < 2; ++k) {
+    int l = first + k;
+    if (l > uClipmapOuter) break;
+    float h;
+    if (levelHeightAt(l, p, d, h)) return h;
   }
   return 0.0;
 }

@@ -125,6 +125,13 @@ void main() {
     ao = mix(ao, 0.9, rock);
   }
 
+  // The shore: the ground the water laps at is dark and glossy (the water hides what lies below).
+  float shore = shoreWet(vWorld.y);
+  if (shore > 0.0) {
+    albedo = mix(albedo, albedo * 0.5, shore);
+    rough = mix(rough, 0.3, shore);
+    mapped = normalize(mix(mapped, n, 0.5 * shore));
+  }
   // Wet after rain (season.glsl): the meadow's ground as its blades, bare soil darker still.
   albedo *= mix(1.0, mix(kWetDarkSoil, kWetDarkGrass, max(far, canopy)), uWet);
   rough *= mix(1.0, kWetRough, uWet);

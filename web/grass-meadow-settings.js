@@ -51,6 +51,7 @@ export const SETTINGS = Object.freeze({
   heightmapCenter: ['string', 'string', '"x,z": the world point of the heightmap\'s centre, metres'],
   heightmapEdge: ['string', "'hills' | 'flat'", 'past the heightmap\'s edge: the hills go on, or its edge\'s height'],
   terrainDetail: ['number', 'number', 'fine procedural detail on a coarse heightmap, 0 to 1'],
+  waterLevel: ['number|string', "number | 'off'", 'metres: water where the ground dips below it (a lake, the sea), or off'],
   grassHeightRange: ['string', 'string', '"min,max": metres above sea level outside which no grass grows (faded over a margin)'],
   grassMaxSlope: ['number', 'number', 'degrees: no grass on steeper slopes (thinned over the 5 degrees below; 90: no limit)'],
   grassMapSize: ['number', 'number', 'metres the grass map\'s width spans (0: the heightmap\'s)'],

@@ -152,6 +152,9 @@ class Meadow {
 
   // The ground's height (metres) at a world point, as the terrain is drawn: stand things on it.
   float heightAt(double x, double z) const;
+  // Where one stands at a world point: the ground, or the water's surface where settings().waterLevel
+  // covers it (the walker wades on it rather than under it).
+  float surfaceAt(double x, double z) const;
 
   // The land (docs/EMBEDDING.md, "Your own land"): a heightmap instead of the procedural hills,
   // laid where settings().heightmapSize, heightmapCenter and heightmapEdge say, with

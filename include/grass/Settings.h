@@ -99,6 +99,10 @@ struct Settings {
   Float2 heightmapCenter{0.0f, 0.0f};            // world (x, z) of the map's centre
   HeightmapEdge heightmapEdge = HeightmapEdge::Hills;
   float terrainDetail = 0.5f;                    // 0..1: fine procedural detail below a coarse map's spacing
+  // Water where the ground dips below waterLevel (metres, world y): a lake in a valley, the sea past a
+  // coast. waterLevel=off (water false) has none.
+  bool water = false;
+  float waterLevel = 0.0f;
   // Where the grass grows (docs/EMBEDDING.md): none outside a height range or on slopes steeper
   // than a limit, each faded over a margin (the defaults limit nothing).
   Float2 grassHeightRange{-12000.0f, 12000.0f};  // metres above sea level (world y)

@@ -125,7 +125,7 @@ class App {
 
  private:
   HeightAt heights() const {
-    return [this](double x, double z) { return meadow_.heightAt(x, z); };
+    return [this](double x, double z) { return meadow_.surfaceAt(x, z); };
   }
   // Keeps the walker on the ground of a new field (seed, size or mode changed).
   void settleOnNewField();

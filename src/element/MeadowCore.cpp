@@ -57,7 +57,7 @@ using app::json::quoted;
 const auto num = app::json::coord;  // positions and angles, as the camera gives them
 
 app::HeightAt heights() {
-  return [](double x, double z) { return core->meadow.heightAt(x, z); };
+  return [](double x, double z) { return core->meadow.surfaceAt(x, z); };
 }
 
 app::WalkArea walkArea() {

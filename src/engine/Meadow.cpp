@@ -20,6 +20,7 @@
 #include "scene/Light.h"
 #include "scene/Meadow.h"
 #include "scene/Quality.h"
+#include "scene/Water.h"
 #include "scene/ScreenDensity.h"
 #include "scene/Settings.h"
 #include "scene/Sky.h"
@@ -597,6 +598,12 @@ float Meadow::heightAt(double x, double z) const {
   return m.terrain->heightAt(x, z);
 }
 
+float Meadow::surfaceAt(double x, double z) const {
+  const float ground = heightAt(x, z);
+  const Settings& s = impl_->settings;
+  return s.water && !s.reference ? std::max(ground, s.waterLevel) : ground;
+}
+
 std::string Meadow::setHeightmapPng(const std::uint8_t* bytes, std::size_t size, const std::string& name,
                                     std::vector<std::string>* warnings) {
   Impl& m = *impl_;
@@ -863,6 +870,7 @@ GrassSample Meadow::grassAt(double x, double z) const {
     rule *= 1.0f - smooth(t0, std::max(std::tan(glm::radians(maxSlope)), t0 + 1e-4f), slopeTan);
   }
   if (t.land()) rule *= 1.0f - smooth(0.84f, 1.19f, slopeTan);
+  rule *= scene::shoreGrowth(m.settings.water, m.settings.waterLevel, h);
   const scene::Growth g = m.growth.at(x, z);
   out.density = m.settings.bladeCount > 0 ? std::clamp(rule * g.density, 0.0f, 1.0f) : 0.0f;
   // The blades' mean height: the base height, taller where the map asks for tall grass.

@@ -13,7 +13,8 @@ namespace {
 std::uint64_t lookKeyOf(const FrameContext& ctx) {
   std::uint64_t key = ctx.layout.seed ^ (ctx.terrainGeneration * 0x9E3779B97F4A7C15ull) ^ (ctx.growthShares * 0xC2B2AE3D27D4EB4Full);
   const auto& s = ctx.settings;
-  for (float v : {s.clumping, s.flowers, s.colorVariation, s.grassHeightRange.x, s.grassHeightRange.y, s.grassMaxSlope}) {
+  for (float v : {s.clumping, s.flowers, s.colorVariation, s.grassHeightRange.x, s.grassHeightRange.y, s.grassMaxSlope,
+                  s.water ? s.waterLevel : -1.0e30f}) {
     std::uint32_t bits;
     std::memcpy(&bits, &v, 4);
     key = key * 0x100000001B3ull ^ bits;

@@ -65,8 +65,8 @@ struct FrameContext {
   const Meshes* meshes = nullptr;  // the embedding program's meshes (render/Meshes.h), drawn by the shadow and G-buffer passes
   scene::ScreenDensity screenDensity{};  // what the screen can show: caps on the drawn blade density
   float wetness = 0.0f;           // the meadow's wetness after rain (scene::wetnessAfter), 0..1
-  std::uint64_t terrainGeneration = 0;
-  std::uint64_t growthShares = 0;       // a new number for each grass map (the cached blades' kinds follow it)  // a new number for each new ground (the blade cache's roots follow it)
+  std::uint64_t terrainGeneration = 0;  // a new number for each new ground (the blade cache's roots follow it)
+  std::uint64_t growthShares = 0;       // a new number for each grass map (the cached blades' kinds follow it)
 
   bool reference() const { return settings.reference; }
 };

@@ -90,7 +90,7 @@ GBufferPass::Ground GBufferPass::groundPrograms(const scene::Settings& s) const 
   const float tint = grassTint(s);
   // The meadow-only program assumes the meadow everywhere past the blades: not so where the land's
   // rules or its rock leave bare ground.
-  const bool rules = land_ || s.grassMaxSlope < 90.0f || s.grassHeightRange != scene::Settings{}.grassHeightRange;
+  const bool rules = land_ || s.water || s.grassMaxSlope < 90.0f || s.grassHeightRange != scene::Settings{}.grassHeightRange;
   if (s.legacyPasses || (tint > 0.0f && tint < 1.0f) || (tint > 0.0f && rules)) return {&clipmap_, &clipmap_};
   if (tint == 0.0f) return {&clipmapBare_, &clipmapBare_};
   return {&clipmap_, &clipmapMeadow_};

@@ -7,6 +7,7 @@
 #include "scene/Materials.h"
 #include "scene/Sky.h"
 #include "scene/Trail.h"
+#include "scene/Water.h"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,9 @@ void GrassRenderer::setLandUniforms(const gfx::Program& p, const scene::Settings
   const float lo = s.grassHeightRange.x, hi = s.grassHeightRange.y;
   const float margin = std::clamp(0.05f * (hi - lo), 2.0f, 50.0f);
   const auto y = [&](float h) { return static_cast<float>(h - origin.y); };
-  p.set("uGrassRules", glm::vec4(y(lo), y(hi), margin, 0.0f));
+  // Without water a level far below any ground (and well inside float precision, so the shore's
+  // smoothstep edges stay apart).
+  p.set("uGrassRules", glm::vec4(y(lo), y(hi), margin, s.water ? y(s.waterLevel) : -1.0e5f));
   // Thinning over the 5 degrees below the limit; 90 degrees limits nothing.
   const float maxSlope = std::clamp(s.grassMaxSlope, 0.0f, 90.0f);
   const auto tanOf = [](float degrees) { return std::tan(glm::radians(degrees)); };
@@ -240,6 +243,9 @@ std::vector<std::string> GrassRenderer::lookDefines() {
   d.push_back("CLUMP_METRES " + f(scene::kClumpMapMetres));
   d.push_back("CLUMP_OFFSET_RANGE " + f(scene::kClumpOffsetRange));
   d.push_back("PATCH_METRES " + f(scene::kPatchMapMetres));
+  d.push_back("SHORE_BARE " + f(scene::kShoreBare));
+  d.push_back("SHORE_GRASS " + f(scene::kShoreGrass));
+  d.push_back("SHORE_WET " + f(scene::kShoreWet));
   return d;
 }
 

@@ -24,6 +24,7 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals and the atmosphere's LUTs fall back to RGBA8\n");
 
   if (!atmosphere_.create(floatNormals_, error) || !trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
+      !water_.create(floatNormals_, error) ||
       !lighting_.create(floatNormals_, error) || !rain_.create(error) || !post_.create(error))
     return false;
   prepare(first);
@@ -41,6 +42,7 @@ void Renderer::release() {
   trail_.release();
   shadow_.release();
   gbufferPass_.release();
+  water_.release();
   lighting_.release();
   rain_.release();
   post_.release();
@@ -94,6 +96,7 @@ gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
   grass_.cache().listPrograms(s, programs);
   shadow_.listPrograms(s, programs);
   gbufferPass_.listPrograms(s, programs);
+  water_.listPrograms(s, programs);
   lighting_.listPrograms(s, programs);
   rain_.listPrograms(s, programs);
   post_.listPrograms(s, programs);
@@ -149,6 +152,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   // 3. Geometry into the G-buffer.
   timer_.begin(kPassGBuffer);
   gbufferPass_.render(ctx, gbuffer_, terrain_, clipmap_, grass_);
+  water_.render(ctx, clipmap_);
   timer_.end(kPassGBuffer);
   if (capture && capture->requested && capture->coverage) {
     gbuffer_.bindAlbedoForReading();

@@ -8,7 +8,8 @@
 //   2. shadow     depth from the light (the sun, or the moon at night), into its shadow map(s)
 //   3. gbuffer    terrain and grass into albedo / normal / material / depth, at the scene
 //                 resolution (output size x renderScale); the endless terrain is a clipmap whose
-//                 heights are refreshed (only where the walker moved) before the passes
+//                 heights are refreshed (only where the walker moved) before the passes; then
+//                 the water's surface, where it covers the ground (WaterPass.h)
 //   4. lighting   deferred shading, cloud shadows and aerial perspective where there is geometry
 //                 (depth-tested against a copy of the G-buffer's depth), then the sky, its discs,
 //                 stars and clouds where there is none, into the offscreen scene target
@@ -38,6 +39,7 @@
 #include "render/ShadowPass.h"
 #include "render/RainPass.h"
 #include "render/TrailPass.h"
+#include "render/WaterPass.h"
 #include "render/TerrainMesh.h"
 
 #include <cstdint>
@@ -123,6 +125,7 @@ class Renderer {
   TrailPass trail_;
   ShadowPass shadow_;
   GBufferPass gbufferPass_;
+  WaterPass water_;
   LightingPass lighting_;
   RainPass rain_;
   PostPass post_;

@@ -37,7 +37,8 @@ bool Settings::operator==(const Settings& o) const {
          heightmapFormat == o.heightmapFormat && heightmapRange == o.heightmapRange && heightmapSize == o.heightmapSize &&
          heightmapCenter == o.heightmapCenter && heightmapEdge == o.heightmapEdge && terrainDetail == o.terrainDetail &&
          grassHeightRange == o.grassHeightRange && grassMaxSlope == o.grassMaxSlope && grassMap == o.grassMap &&
-         grassMapSize == o.grassMapSize && grassMapCenter == o.grassMapCenter;
+         grassMapSize == o.grassMapSize && grassMapCenter == o.grassMapCenter && water == o.water &&
+         waterLevel == o.waterLevel;
 }
 
 namespace {
@@ -376,6 +377,19 @@ const std::vector<Field>& fields() {
        },
        [](const Settings& s) { return quote(heightmapEdgeName(s.heightmapEdge)); }},
       floatField("terrainDetail", &Settings::terrainDetail, 0.0, 1.0),
+      {"waterLevel",
+       [](Settings& s, const std::string& v, std::string& why) {
+         if (trim(v) == "off") {
+           s.water = false;
+           return SetResult::Applied;
+         }
+         const auto level = floatField("waterLevel", &Settings::waterLevel, -kMaxLandHeight, kMaxLandHeight);
+         const SetResult r = level.set(s, v, why);
+         if (r != SetResult::Invalid) s.water = true;
+         else why = "expected metres (a number) or off";
+         return r;
+       },
+       [](const Settings& s) { return s.water ? fmt(s.waterLevel) : quote("off"); }},
       pairField("grassHeightRange", &Settings::grassHeightRange, kMaxLandHeight, true, "min,max"),
       floatField("grassMaxSlope", &Settings::grassMaxSlope, 0.0, 90.0),
       floatField("grassMapSize", &Settings::grassMapSize, 0.0, kMaxHeightmapSize),
