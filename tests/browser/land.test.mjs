@@ -328,6 +328,47 @@ test('clearings, a path and painting: no blade inside a cleared circle, earth al
     near('grass map: its grassy east', mapped[1], 1, 0.02);
     near('grass map: past its edge', mapped[2], 1, 0.02);
 
+    // Water: a bowl 10 m deep at its centre (400 m across) with water 2 m over its bottom, seen from
+    // just above its shore: the lake where the meadow was, no grass under it, the walker on it.
+    const N = 33;
+    const bowl = (t) => page.evaluate(async ([n, water]) => {
+      const m = document.getElementById('land');
+      m.removeAttribute('grass-map');
+      const h = new Float32Array(n * n);
+      for (let r = 0; r < n; ++r)
+        for (let c = 0; c < n; ++c) {
+          const x = (c - (n - 1) / 2) / ((n - 1) / 2), z = (r - (n - 1) / 2) / ((n - 1) / 2);
+          h[r * n + c] = 10 * (x * x + z * z);
+        }
+      await m.setHeightmap(h, n, n);
+      m.setAttribute('water-level', water);
+      m.camera({ x: 0, z: 95, yaw: 0, pitch: -15 });
+      await m.frames(12);
+      return m.camera();
+    }, [N, t]);
+    const dryPose = await bowl('off');
+    const dry = await shot(page);
+    const wetPose = await bowl('2');
+    const wet = await shot(page);
+    if (process.env.GRASS_DUMP) { writePng('/tmp/water-dry.png', dry); writePng('/tmp/water-wet.png', wet); }
+    const lake = { x0: 0.1, x1: 0.9, y0: 0.38, y1: 0.58 };  // 6 to 60 m ahead: inside the shore (89 m from the middle)
+    bound('water: green pixels where the lake is', greenFraction(wet, lake), '<', 0.02);
+    bound('no water: green pixels there (the meadow on the bowl)', greenFraction(dry, lake), '>', 0.1);
+    const water = meanColor(wet, lake);
+    bound('water: its blue over its red (the sky in it)', water.b - water.r, '>', 10);
+    near('water: the walker\'s eye on the shore, dry or wet', wetPose.y, dryPose.y, 0.01);
+    const wading = await page.evaluate(async () => {
+      const m = document.getElementById('land');
+      const pose = m.camera({ x: 0, z: 0 });
+      return { pose, under: m.grassAt(0, 0), shore: m.grassAt(0, 120), bed: m.heightAt(0, 0), wrong: (m.setAttribute('water-level', 'deep'), m.settings().waterLevel) };
+    });
+    assert.equal(wading.under.density, 0);
+    near('water: grass on the dry slope', wading.shore.density, 1, 0.02);
+    near('water: heightAt is the bed', wading.bed, 0, 0.05);
+    // The walker wades: its eye over the surface as it stands over ground (eye height dryPose.y - ground).
+    near('water: the eye over the surface', wading.pose.y - 2, dryPose.y - 10 * (95 / 200) ** 2, 0.05);
+    assert.equal(wading.wrong, 2);
+
     // Bad shapes: a warning each, nothing cleared.
     const bad = await page.evaluate(() => {
       const m = document.getElementById('land');
@@ -338,7 +379,8 @@ test('clearings, a path and painting: no blade inside a cleared circle, earth al
     assert.ok(warnings.some((w) => /<grass-meadow id="land">: addClearing\(.*radius.*\): .*radius must be more than 0/.test(w)), JSON.stringify(warnings));
     assert.ok(warnings.some((w) => /addClearing\(.*hexagon.*\): expected an object whose shape is/.test(w)), JSON.stringify(warnings));
     assert.ok(warnings.some((w) => /removeClearing\(999\): there is no clearing 999/.test(w)), JSON.stringify(warnings));
-    assert.equal(warnings.length, 3, JSON.stringify(warnings));
+    assert.ok(warnings.some((w) => /<grass-meadow id="land">: .*water-level="deep".*expected metres \(a number\) or off/.test(w)), JSON.stringify(warnings));
+    assert.equal(warnings.length, 4, JSON.stringify(warnings));
   } finally {
     await p.close();
   }
