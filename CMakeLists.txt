@@ -121,6 +121,7 @@ add_library(grass_library STATIC
   src/render/RainPass.cpp
   src/render/GBufferPass.cpp
   src/render/WaterPass.cpp
+  src/render/DepthProbe.cpp
   src/render/AtmospherePass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp

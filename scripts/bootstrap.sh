@@ -6,6 +6,7 @@
 #                    three browser engines the tests run in: Chromium, Firefox ESR, WebKitGTK with
 #                    its WebDriver; WebKitGTK's MiniBrowser ships in libwebkit2gtk-4.1-0)
 #   Dear ImGui 1.86  Debian's *source* package `imgui`, unpacked into build/deps/imgui (never committed)
+#   sample DEM       Debian's python-matplotlib-data: a real elevation model (tests/native/land.test.mjs)
 #   npm clients      playwright-core (Chromium), puppeteer-core (Firefox over WebDriver BiDi),
 #                    selenium-webdriver (WebKit over WebDriver); none downloads a browser
 set -euo pipefail
@@ -36,6 +37,9 @@ declare -A probe=(
   [g++]=/usr/bin/g++
   [xz-utils]=/usr/bin/xz
   [libgl1-mesa-dri]=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+  # Real ground for the land's tests: matplotlib's sample data holds a USGS elevation model of the
+  # Jacksboro fault, Tennessee (public domain), read by scripts/real-land.mjs.
+  [python-matplotlib-data]=/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz
 )
 missing=()
 for pkg in "${!probe[@]}"; do

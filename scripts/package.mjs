@@ -140,6 +140,14 @@ export interface GrassMeadowGrass {
   trampled: number;
 }
 
+export interface GrassMeadowPick {
+  x: number;
+  y: number;
+  z: number;
+  /** metres from the eye */
+  distance: number;
+}
+
 export interface GrassMeadowEventMap extends Omit<HTMLElementEventMap, 'load' | 'error'> {
   /** The first frame was drawn. */
   load: Event;
@@ -205,6 +213,8 @@ ${settingProps}
   grassAt(x: number, z: number): GrassMeadowGrass | null;
   /** The grass map as a PNG (null without one). */
   grassMapPng(): Blob | null;
+  /** The world point the last frame drew at a point of the element (CSS pixels), null on the sky. */
+  pick(x: number, y: number): GrassMeadowPick | null;
 
   addEventListener<K extends keyof GrassMeadowEventMap>(type: K,
     listener: (this: GrassMeadowElement, ev: GrassMeadowEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;

@@ -21,7 +21,7 @@
 //                          freeze(t|null) heightAt(x, z) capture({coverage}) screenshot()
 //                          setHeightmap(Float32Array, width, height) land()
 //                          setGrassMap(Float32Array, width, height) addClearing(shape) removeClearing(id)
-//                          paintGrass(x, z, radius, density) grassAt(x, z) grassMapPng()
+//                          paintGrass(x, z, radius, density) grassAt(x, z) grassMapPng() pick(x, y)
 //   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message);
 //                          `landload` (a new land is in use), `landerror` (detail.message)
 // The land (heightmap="URL"): fetched (from another origin with CORS), decoded in the module, and
@@ -442,6 +442,18 @@ export class GrassMeadowElement extends HTMLElement {
   grassAt(x, z) {
     if (!this._core) return null;
     return JSON.parse(this._call('gm_grass_at', ['number', 'number'], [Number(x), Number(z)]));
+  }
+  // What the last frame drew at a point of the element (CSS pixels from its top left, as a pointer
+  // event's offsetX / offsetY give it): {x, y, z, distance} in world metres, or null on the sky.
+  // It reads a pixel back from the GPU: for clicks, not for every frame.
+  pick(x, y) {
+    if (!this._core || !this._cssSize) return null;
+    const px = Number(x) * this._size.width / this._cssSize.w, py = Number(y) * this._size.height / this._cssSize.h;
+    if (!Number.isFinite(px) || !Number.isFinite(py)) {
+      console.warn(`${this._describe()}: pick(${x}, ${y}): expected two numbers (CSS pixels from the element's top left)`);
+      return null;
+    }
+    return JSON.parse(this._call('gm_pick', ['number', 'number'], [px, py]));
   }
   // The grass map (as painted) as a PNG Blob, or null when there is none.
   grassMapPng() {

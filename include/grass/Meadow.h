@@ -94,6 +94,13 @@ struct GrassSample {
 };
 using MeshId = std::uint32_t;  // 0 is never a mesh
 
+// The world point drawn at a pixel of the last frame (Meadow::pick).
+struct Pick {
+  bool hit = false;            // false on the sky, outside the target, or before the first frame
+  double x = 0.0, y = 0.0, z = 0.0;  // world metres
+  double distance = 0.0;       // metres from the eye
+};
+
 // What the last frame drew, for a readout.
 struct Stats {
   std::uint64_t instances = 0, vertices = 0, drawCalls = 0;  // every pass
@@ -214,6 +221,10 @@ class Meadow {
   // The grass at a world point: after the map, painting, the height and slope rules, a land's rock
   // and every clearing (0 inside one); the blades' mean height there; how trampled it is now.
   GrassSample grassAt(double x, double z) const;
+  // What the last frame drew at pixel (x, y) of its target (pixels from the top left, fractions
+  // allowed): the ground, a blade, the water or a mesh, as the depth buffer holds it. For clicks and
+  // tools, not for every frame: it reads one pixel back from the GPU, which waits for the frame.
+  Pick pick(double x, double y);
 
   // What bends the grass from the next frame on (replaces the last list; an empty list tramples
   // nothing). Trampling is on with settings().trampling.

@@ -81,6 +81,8 @@ const char* usageText() {
          "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
          "  --clearings n         clear n circles of 1.5 m along the benchmark's camera path (benchmarks)\n"
+         "  --pick x,y            the world point the last frame drew at window pixel (x, y) and the\n"
+         "                        ground's height there, into --stats as \"picks\" (repeatable)\n"
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
          "  --touch               size the interface for fingers; the panel starts folded (the page\n"
          "                        passes it on touch screens)\n"
@@ -149,6 +151,13 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     } else if (a == "--query") {
       if (!value(v)) return false;
       out.query = v;
+    } else if (a == "--pick") {
+      double xy[2];
+      if (!value(v) || parseNumbers(v, 2, xy) != 2 || xy[0] < 0.0 || xy[1] < 0.0) {
+        error = "--pick expects x,y (window pixels from the top left), got '" + v + "'";
+        return false;
+      }
+      out.picks.push_back({xy[0], xy[1]});
     } else if (a == "--camera") {
       if (!value(v)) return false;
       CameraPose p;

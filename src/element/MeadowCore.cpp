@@ -314,6 +314,14 @@ EMSCRIPTEN_KEEPALIVE const char* gm_grass_at(double x, double z) {
   return out("{\"density\":" + num(g.density) + ",\"height\":" + num(g.height) + ",\"trampled\":" + num(g.trampled) + "}");
 }
 
+// What the last frame drew at canvas pixel (x, y) from the top left: {x, y, z, distance}, or null.
+EMSCRIPTEN_KEEPALIVE const char* gm_pick(double x, double y) {
+  if (!core) return out("null");
+  const grass::Pick p = core->meadow.pick(x, y);
+  if (!p.hit) return out("null");
+  return out("{\"x\":" + num(p.x) + ",\"y\":" + num(p.y) + ",\"z\":" + num(p.z) + ",\"distance\":" + num(p.distance) + "}");
+}
+
 // The next frame's picture is read back (coverage: the G-buffer's coverage instead).
 EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {
   if (core) core->meadow.requestCapture(coverage != 0);

@@ -184,6 +184,14 @@ class Meadow::Impl {
   // renderScale=auto).
   std::optional<double> lastClock;
   double lastWall = -1.0;
+  // The last frame's view, for pick(): render space's inverse view-projection (as drawn, jittered),
+  // its origin, the output's and the scene's sizes.
+  struct Drawn {
+    bool valid = false;
+    glm::dmat4 inverseViewProj{1.0};
+    glm::dvec3 origin{0.0}, eye{0.0};
+    int width = 1, height = 1, sceneWidth = 1, sceneHeight = 1;
+  } drawn;
   float time = 0.0f;
   // The meadow's wetness (scene::wetnessAfter), following the rain on the caller's clock; below 0
   // until the first frame, which starts it where the rain it opens with has taken it.
@@ -891,6 +899,31 @@ GrassSample Meadow::grassAt(double x, double z) const {
   return out;
 }
 
+Pick Meadow::pick(double x, double y) {
+  Impl& m = *impl_;
+  Pick out;
+  const Impl::Drawn& d = m.drawn;
+  if (!m.graphicsReady || !d.valid || !std::isfinite(x) || !std::isfinite(y) || x < 0.0 || y < 0.0 || x >= d.width ||
+      y >= d.height)
+    return out;
+  // The scene's texel under the output's pixel (the scene may be drawn at another resolution).
+  const int sx = std::min(static_cast<int>(x * d.sceneWidth / d.width), d.sceneWidth - 1);
+  const int sy = std::min(static_cast<int>(y * d.sceneHeight / d.height), d.sceneHeight - 1);
+  const int row = d.sceneHeight - 1 - sy;  // GL counts rows from the bottom
+  const double depth = m.renderer.depthAt(sx, row);
+  if (depth < 0.0 || depth >= 1.0) return out;
+  const glm::dvec4 ndc((sx + 0.5) / d.sceneWidth * 2.0 - 1.0, (row + 0.5) / d.sceneHeight * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  const glm::dvec4 p = d.inverseViewProj * ndc;
+  if (std::abs(p.w) < 1e-300) return out;
+  const glm::dvec3 world = glm::dvec3(p) / p.w + d.origin;
+  out.hit = true;
+  out.x = world.x;
+  out.y = world.y;
+  out.z = world.z;
+  out.distance = glm::distance(world, d.eye);
+  return out;
+}
+
 void Meadow::render(const View& view, const Target& target, double seconds) {
   Impl& m = *impl_;
   if (!m.graphicsReady) return;
@@ -975,6 +1008,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   gfx::Framebuffer::setOutput(target.framebuffer);
   m.renderer.render(ctx, w, h, &m.capture);
+  m.drawn = {true, glm::inverse(glm::dmat4(ctx.viewProj)), m.origin, world.eye, w, h, sw, sh};
   // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling
   // or scissor, depth writes on, no program or vertex array bound.
   gfx::Framebuffer::bindDefault();

@@ -86,8 +86,13 @@ std::string Program::preprocess(const std::string& file, const std::vector<std::
   std::string out = "#version 300 es\n";
   for (const auto& d : defines)
     if (d.rfind("#extension", 0) == 0) out += d + "\n";
-  out += "precision highp float;\nprecision highp int;\nprecision highp sampler2DShadow;\n"
-         "precision highp samplerCubeShadow;\n";
+  // Every sampler type at highp: OpenGL ES gives a fragment shader's sampler2D and samplerCube lowp
+  // by default, and drivers that honour it (Mesa's, phones') return their texels at 16 bits or
+  // fewer, which reads a 24-bit depth of 0.9999 as 1 and a float texture's heights coarsely.
+  out += "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp samplerCube;\n"
+         "precision highp sampler2DArray;\nprecision highp sampler3D;\nprecision highp isampler2D;\n"
+         "precision highp usampler2D;\nprecision highp sampler2DShadow;\nprecision highp samplerCubeShadow;\n"
+         "precision highp sampler2DArrayShadow;\n";
   for (const auto& d : defines)
     if (d.rfind("#extension", 0) != 0) out += "#define " + d + "\n";
   out += "#line 1\n";

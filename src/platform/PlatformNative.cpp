@@ -232,6 +232,21 @@ int run(app::App& app, const app::CommandLine& cmd) {
       if (!cmd.statsPath.empty()) {
         std::ofstream out(cmd.statsPath);
         std::string stats = app.statsJson();
+        if (!cmd.picks.empty()) {
+          std::string picks = ",\"picks\":[";
+          for (const auto& [px, py] : cmd.picks) {
+            const grass::Pick p = app.meadow().pick(px, py);
+            if (picks.back() != '[') picks += ",";
+            char buf[256];
+            if (p.hit)
+              std::snprintf(buf, sizeof buf, "{\"x\":%.6f,\"y\":%.6f,\"z\":%.6f,\"distance\":%.6f,\"heightAt\":%.6f}", p.x, p.y, p.z,
+                            p.distance, static_cast<double>(app.meadow().heightAt(p.x, p.z)));
+            else
+              std::snprintf(buf, sizeof buf, "null");
+            picks += buf;
+          }
+          stats.insert(stats.size() - 1, picks + "]");
+        }
         if (cmd.benchmark) stats.insert(stats.size() - 1, ",\"frameTimes\":" + app.takeFrameTimesJson());
         out << stats << "\n";
         if (!out) {

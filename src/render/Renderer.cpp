@@ -47,6 +47,8 @@ void Renderer::release() {
   rain_.release();
   post_.release();
   gbuffer_.release();
+  probe_.release();
+  probeTried_ = false;
   terrain_.release();
   clipmap_.release();
   growth_.release();
@@ -87,6 +89,15 @@ void Renderer::readBack(Capture& c, int w, int h) const {
   }
   c.ready = true;
   c.requested = false;
+}
+
+double Renderer::depthAt(int x, int y) {
+  if (!probeTried_) {
+    probeTried_ = true;
+    std::string error;
+    if (!probe_.create(error)) std::fprintf(stderr, "[renderer] the depth probe could not be made: %s\n", error.c_str());
+  }
+  return probe_.depthAt(gbuffer_, x, y);
 }
 
 gfx::ProgramList Renderer::programs(const scene::Settings& s) const {

@@ -29,6 +29,7 @@
 #include "gfx/GpuTimer.h"
 #include "render/AtmospherePass.h"
 #include "render/ClipmapTerrain.h"
+#include "render/DepthProbe.h"
 #include "render/GrowthTexture.h"
 #include "render/FrameContext.h"
 #include "render/GBuffer.h"
@@ -94,6 +95,9 @@ class Renderer {
   // The programs a frame with these settings draws with, as the passes list them.
   gfx::ProgramList programs(const scene::Settings& s) const;
   void render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture);
+  // The last frame's window depth at G-buffer texel (x, y) from its bottom left (1 on the sky, -1
+  // outside it or when it cannot be read); a GPU round trip (DepthProbe.h), built when first asked.
+  double depthAt(int x, int y);
 
   const gfx::GpuTimer& timer() const { return timer_; }
   const GrassRenderer& grass() const { return grass_; }
@@ -117,6 +121,8 @@ class Renderer {
   std::string rendererName_;
   std::string error_;
   GBuffer gbuffer_;
+  DepthProbe probe_;
+  bool probeTried_ = false;
   TerrainMesh terrain_;
   ClipmapTerrain clipmap_;
   GrowthTexture growth_;
