@@ -220,7 +220,7 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   // The air between the camera and the ground (lighting.frag's airTransmittance): how much hazier
   // than the clear air it is at its base, where the last of the terrain fades into it, and how
   // fast it thins with height. Over the hills: thick low summer haze, gone by 3.7 km where they
-  // end. Over a land: the haze of a clear day in the mountains (some 40 km to see across),
+  // end. Over a land: the haze of a clear day in the mountains (some 80 km to see across),
   // thinning with height above the land's low ground round the camera, so summits stand clearer
   // than the valley's floor.
   const double horizon = ctx.clipmap.horizon();
@@ -228,7 +228,7 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   if (!ctx.terrain.land()) {
     p.set("uAir", glm::vec4(8.0f, 2900.0f, 3700.0f, 0.0f));
   } else {
-    p.set("uAir", glm::vec4(4.0f, static_cast<float>(horizon * 0.8), static_cast<float>(horizon * 0.97), 1500.0f));
+    p.set("uAir", glm::vec4(2.0f, static_cast<float>(horizon * 0.8), static_cast<float>(horizon * 0.97), 1500.0f));
   }
   const float airBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 4000.0).x : 0.0f;
   p.set("uAirBase", airBase - static_cast<float>(ctx.origin.y));
