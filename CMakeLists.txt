@@ -166,10 +166,12 @@ if(NOT GRASS_APP)
 endif()
 
 # --- the program: the walker, the panel, the platforms; a user of grass::grass ---------------------
-# The pure part of the program (its camera, its input mapping, its command line), unit-tested.
+# The pure part of the program (its camera, its input mapping, the paint tool's ground picking, its
+# command line), unit-tested.
 add_library(grass_app_core STATIC
   src/app/CommandLine.cpp
   src/app/Controls.cpp
+  src/app/GroundPick.cpp
   src/app/Walker.cpp)
 target_include_directories(grass_app_core PUBLIC "${GRASS_ROOT}/src")
 target_include_directories(grass_app_core SYSTEM PUBLIC "${THIRD_PARTY_INC}")
@@ -227,6 +229,7 @@ else()
       tests/unit/GrassFieldTest.cpp
       tests/unit/VertexFormatTest.cpp
       tests/unit/CameraTest.cpp
+      tests/unit/GroundPickTest.cpp
       tests/unit/ControlsTest.cpp
       tests/unit/MaterialsTest.cpp
       tests/unit/MipChainTest.cpp
