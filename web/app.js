@@ -333,6 +333,11 @@ function start() {
       overlays.updateCard({ walking: !!locked });
       canvas.classList.toggle('locked', !!locked);
     },
+    // The panel's "Download grass map": the module's PNG bytes saved as a file, in the page.
+    onDownload(name, ptr, size) {
+      const type = /\.png$/i.test(name) ? 'image/png' : 'application/octet-stream';
+      overlays.downloadBlob(new Blob([config.HEAPU8.slice(ptr, ptr + size)], { type }), name);
+    },
     // The panel opened or folded: on a phone held upright the toolbar gives way to it.
     onPanel(folded) { document.body.classList.toggle('panel-open', !folded); },
     onGamepad(connected) {

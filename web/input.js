@@ -4,7 +4,9 @@
 // finger or pen landing in the left part of the screen holds a floating stick (drawn here, in the
 // page, crisp at any render scale), anywhere else drags the view; a mouse button asks for pointer
 // lock and drags the view until the lock holds. Under pointer lock the module reads the mouse's
-// own motion. Also keeps the page an app while walking: no scrolling, zooming, pull-to-refresh,
+// own motion. While the panel's paint tool is on, the mouse button or the first finger on the
+// scene paints where it goes instead (no pointer lock is asked for), and the hovering mouse shows
+// the brush. Also keeps the page an app while walking: no scrolling, zooming, pull-to-refresh,
 // selection or long-press menu, and the canvas sized to the visual viewport (rotation, a mobile
 // address bar showing and hiding).
 const STICK_RADIUS = 60;      // CSS pixels from the stick's centre to its rim
@@ -22,7 +24,7 @@ export function isTouchDevice() {
 export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }) {
   const stick = document.getElementById('stick');
   const knob = stick.querySelector('.knob');
-  const pointers = new Map();  // pointerId -> {role: 'ui' | 'drag' | 'stick' | 'look', x, y, ox, oy, touch}
+  const pointers = new Map();  // pointerId -> {role: 'ui' | 'drag' | 'stick' | 'look' | 'paint', x, y, ox, oy, touch}
   let touchSeen = false;
 
   const num = ['number'];
@@ -30,6 +32,9 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
   const ui = (x, y, down, present, touch) =>
     call('grass_input_ui', ['number', 'number', 'number', 'number', 'number'], [x, y, down, present, touch]);
   const setStick = (x, y) => call('grass_input_stick', ['number', 'number'], [x, y]);
+  const paint = (x, y, down, present) =>
+    call('grass_input_paint', ['number', 'number', 'number', 'number'], [x, y, down, present]);
+  const painting = () => call('grass_paint_active', [], []) === 1;
 
   function at(e) {
     const r = canvas.getBoundingClientRect();
@@ -58,6 +63,7 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
     if (!ready()) return;
     if (p.role === 'ui') ui(p.x, p.y, 0, 1, p.touch ? 1 : 0);
     else if (p.role === 'drag') call('grass_input_drag', num, [0]);
+    else if (p.role === 'paint') paint(p.x, p.y, 0, p.touch ? 0 : 1);  // a mouse still hovers
     else if (p.role === 'stick') {
       stick.hidden = true;
       stick.classList.remove('rim');
@@ -88,6 +94,12 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
     if (call('grass_ui_hit', ['number', 'number'], [x, y]) === 1) {
       p.role = 'ui';
       ui(x, y, 1, 1, touch ? 1 : 0);
+    } else if (!locked() && painting() && ![...pointers.values()].some((q) => q.role === 'paint')) {
+      // The paint tool: this drag paints; the keyboard keeps walking, a second finger walks or looks.
+      p.role = 'paint';
+      if (!touch) canvas.focus();
+      else onSceneTouch();
+      paint(x, y, 1, 1);
     } else if (!touch) {
       if (locked()) return;  // the module reads the locked mouse itself
       p.role = 'drag';
@@ -117,7 +129,10 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
     const [x, y] = at(e);
     if (!p) {
       // The mouse hovering: the panel highlights what is under it.
-      if (e.pointerType === 'mouse' && !locked()) ui(x, y, 0, 1, 0);
+      if (e.pointerType === 'mouse' && !locked()) {
+        ui(x, y, 0, 1, 0);
+        paint(x, y, 0, 1);  // the brush follows it (shown only while the paint tool is on)
+      }
       return;
     }
     const dx = x - p.x, dy = y - p.y;
@@ -127,12 +142,16 @@ export function initInput({ canvas, call, ready, locked, onTouch, onSceneTouch }
     else if (p.role === 'drag') { if (!locked()) look(0, dx, dy); }
     else if (p.role === 'look') look(1, dx, dy);
     else if (p.role === 'stick') moveStick(p);
+    else if (p.role === 'paint') paint(x, y, 1, 1);
   });
 
   for (const type of ['pointerup', 'pointercancel', 'lostpointercapture'])
     canvas.addEventListener(type, (e) => release(e.pointerId));
   canvas.addEventListener('pointerleave', (e) => {
-    if (e.pointerType === 'mouse' && !pointers.has(e.pointerId) && ready()) ui(0, 0, 0, 0, 0);
+    if (e.pointerType === 'mouse' && !pointers.has(e.pointerId) && ready()) {
+      ui(0, 0, 0, 0, 0);
+      paint(0, 0, 0, 0);
+    }
   });
   // A window that loses focus keeps no finger or button down.
   window.addEventListener('blur', () => { for (const id of [...pointers.keys()]) release(id); });

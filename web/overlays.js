@@ -93,6 +93,18 @@ export function showToolbar(on) { toolbar.hidden = !on; }
 
 // `link()`: the URL of this view; `screenshot()`: a PNG Blob of the scene; `onWalk()`: the card's
 // button with the mouse (pointer lock).
+// Saves a Blob as a file named `name` (the browser's download: a Blob URL and an <a download>
+// click; nothing is uploaded).
+export function downloadBlob(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
 export function initOverlays({ link, screenshot, onWalk, ready }) {
   controls.addEventListener('click', () => {
     if (card.touch) {
@@ -124,14 +136,8 @@ export function initOverlays({ link, screenshot, onWalk, ready }) {
     if (!ready()) return;
     try {
       const blob = await screenshot();
-      const a = document.createElement('a');
       const stamp = new Date().toISOString().replace(/[:T]/g, '-').slice(0, 19);
-      a.href = URL.createObjectURL(blob);
-      a.download = 'meadow-' + stamp + '.png';
-      document.body.appendChild(a);
-      a.click();
-      a.remove();
-      setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+      downloadBlob(blob, 'meadow-' + stamp + '.png');
     } catch (e) {
       showNotice('The screenshot failed: ' + e.message, { error: true });
     }

@@ -105,6 +105,82 @@ void App::readBackWithUi(int w, int h) {
   c.requested = false;
 }
 
+void App::paintFrame(const ScenePointer& pointer, int width, int height) {
+  brushAt_.reset();
+  if (!paintActive() || !pointer.present) {
+    stroke_.end();
+    return;
+  }
+  // Hovering over the panel shows no brush (a drag that started on the scene goes on under it).
+  const float toUi = ImGui::GetIO().DisplaySize.x / static_cast<float>(width);
+  if (!pointer.down && uiCovers(pointer.x * toUi, pointer.y * toUi)) {
+    stroke_.end();
+    return;
+  }
+  paintView_ = camera_.view(static_cast<float>(width) / static_cast<float>(height), meadow_.horizon());
+  // The pointer is a point; pixelRay takes a pixel's index and aims at its centre.
+  brushAt_ = groundHit(pixelRay(paintView_, pointer.x - 0.5, pointer.y - 0.5, width, height), heights());
+  if (!pointer.down || !brushAt_) {
+    stroke_.end();
+    return;
+  }
+  // Stamps a quarter of the radius apart: the full-strength core (half the radius) overlaps
+  // from one to the next, so the stroke paints evenly however fast it moves.
+  const float radius = std::clamp(paint_.radius, ui::kMinBrushRadius, ui::kMaxBrushRadius);
+  const float density = paint_.mode == ui::PaintMode::GrassIn ? std::clamp(paint_.density, 0.0f, 1.0f) : 0.0f;
+  for (const glm::dvec2& p : stroke_.moveTo({brushAt_->x, brushAt_->z}, 0.25 * radius)) {
+    meadow_.paintGrass(p.x, p.y, radius, density);
+    painted_ = true;
+  }
+}
+
+void App::drawBrush(int width, int height, float toUi) const {
+  if (!brushAt_) return;
+  ui::BrushOutline b;
+  b.mode = paint_.mode;
+  const float radius = std::clamp(paint_.radius, ui::kMinBrushRadius, ui::kMaxBrushRadius);
+  // A ring on the ground (a few centimetres above it, following the hills), projected: runs of
+  // the points in front of the eye.
+  auto ring = [&](double r, std::vector<std::vector<ui::PanelPoint>>& runs, bool& closed) {
+    constexpr int kSteps = 64;
+    runs.emplace_back();
+    bool broken = false;
+    for (int i = 0; i < kSteps; ++i) {
+      const double a = 6.283185307179586 * i / kSteps;
+      const double x = brushAt_->x + r * std::cos(a), z = brushAt_->z + r * std::sin(a);
+      const auto s = projectToScreen(paintView_, {x, meadow_.heightAt(x, z) + 0.03, z}, width, height);
+      if (!s) {
+        broken = true;
+        if (!runs.back().empty()) runs.emplace_back();
+        continue;
+      }
+      runs.back().push_back({static_cast<float>(s->x + 0.5) * toUi, static_cast<float>(s->y + 0.5) * toUi});
+    }
+    closed = !broken;
+  };
+  ring(radius, b.rim, b.rimClosed);
+  ring(0.5 * radius, b.core, b.coreClosed);
+  if (const auto c = projectToScreen(paintView_, *brushAt_, width, height)) {
+    b.centre = {static_cast<float>(c->x + 0.5) * toUi, static_cast<float>(c->y + 0.5) * toUi};
+    b.centreShown = true;
+  }
+  ui::SettingsPanel::drawBrush(b);
+}
+
+bool App::saveGrassMap() {
+  const std::vector<std::uint8_t> png = meadow_.grassMapPng();
+  paintMessageError_ = true;
+  if (png.empty()) {
+    paintMessage_ = "There is no grass map to download yet: paint some grass in or out first";
+  } else if (!fileSaver_) {
+    paintMessage_ = "This program cannot save files here";
+  } else {
+    paintMessageError_ = !fileSaver_("grass-map.png", png, &paintMessage_);
+  }
+  if (paintMessageError_) std::fprintf(stderr, "grass: %s\n", paintMessage_.c_str());
+  return !paintMessageError_;
+}
+
 bool App::frame(const FrameInput& in) {
   // Before the first frame: while the programs it draws with still compile in the background, the
   // terrain and the meadow round the walker are made ready and nothing is drawn, so the page stays
@@ -140,6 +216,7 @@ bool App::frame(const FrameInput& in) {
   camera_.walk(control.move, dt, heights(), walkArea());
   if (cameraPath_ == CameraPath::Circle) camera_.setPose(benchmarkPose(pathFrame_++, heights()));
   if (cameraPath_ == CameraPath::Walk) camera_.setPose(walkingPose(pathFrame_++, heights()));
+  paintFrame(in.pointer, std::max(in.width, 1), std::max(in.height, 1));
 
   // The settings panel edits the meadow's settings directly; the meadow rebuilds what changed.
   ui_.newFrame();
@@ -174,8 +251,16 @@ bool App::frame(const FrameInput& in) {
     view.endless = !settings_.reference;
     view.sceneScale = meadow_.stats().renderScale;
     view.wetness = meadow_.wetness();
-    const ui::PanelAction action = panel_.draw(settings_, view);
+    // A map painted here, loaded (grassMap=), or made by a script's paintGrass (which places it:
+    // grassMapSize); the download says so if there is none after all.
+    view.grassMap = painted_ || !settings_.grassMap.empty() || settings_.grassMapSize > 0.0f;
+    view.paintMessage = paintMessage_;
+    view.paintMessageError = paintMessageError_;
+    drawBrush(std::max(in.width, 1), std::max(in.height, 1),
+              ImGui::GetIO().DisplaySize.x / static_cast<float>(std::max(in.width, 1)));
+    const ui::PanelAction action = panel_.draw(settings_, paint_, view);
     if (action == ui::PanelAction::Reset) resetSettings();
+    if (action == ui::PanelAction::DownloadGrassMap) saveGrassMap();
     if (action == ui::PanelAction::ReturnToStart) {
       camera_.pose = kStartPose;
       camera_.settle(heights(), walkArea());

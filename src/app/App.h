@@ -7,16 +7,26 @@
 #include <grass/Meadow.h>
 
 #include "app/Controls.h"
+#include "app/GroundPick.h"
 #include "app/Walker.h"
 #include "ui/SettingsPanel.h"
 #include "ui/UiPass.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace app {
+
+// The pointer over the scene, for the paint tool: framebuffer pixels, row 0 at the top. `present`
+// while there is one to show the brush at (a mouse over the window, a finger down); `down` while a
+// button or finger that went down on the scene (not on the panel) is held.
+struct ScenePointer {
+  bool present = false, down = false;
+  float x = 0.0f, y = 0.0f;
+};
 
 struct FrameInput {
   int width = 1, height = 1;  // framebuffer pixels
@@ -25,7 +35,13 @@ struct FrameInput {
   // what it means. Mouse motion counts only while the cursor is locked (or dragging).
   DeviceInput devices;
   bool cursorLocked = false;
+  ScenePointer pointer;
 };
+
+// Hands a file the program made (the painted grass map) to the host: the page downloads it, the
+// desktop writes it into the current directory. Returns false where it could not; *message says
+// what happened, for the panel.
+using FileSaver = std::function<bool(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string* message)>;
 
 struct FrameStats {
   int width = 0, height = 0;  // the output (window) size of the last frame
@@ -79,6 +95,20 @@ class App {
   std::uint64_t settingsVersion() const { return settingsVersion_; }
   int maxFramebufferSize() const { return meadow_.maxFramebufferSize(); }
 
+  // The paint tool (the panel's "Paint grass"): while a mode is on and the interface is shown, a
+  // drag over the scene (FrameInput::pointer) paints instead of turning the view; platforms ask
+  // this before they treat a press on the scene as a look (no pointer lock while painting).
+  bool paintActive() const { return paint_.mode != ui::PaintMode::Off && settings().ui; }
+  const ui::PaintTool& paintTool() const { return paint_; }
+  // Where the brush is on the ground this frame (none: the pointer is over the sky, too far, or
+  // the tool is off).
+  const std::optional<glm::dvec3>& brushPoint() const { return brushAt_; }
+  // Where the panel's "Download grass map" goes (the platform's; without one the panel says so).
+  void setFileSaver(FileSaver saver) { fileSaver_ = std::move(saver); }
+  // The grass map as grass-map.png through the file saver; false, with the reason in the panel,
+  // when there is no map or it could not be saved.
+  bool saveGrassMap();
+
   // Draws a frame; false when nothing was drawn (the context is lost, or the first frame's shader
   // programs are still compiling in the background): the platform then neither presents nor counts it.
   bool frame(const FrameInput& in);
@@ -130,6 +160,10 @@ class App {
   // Keeps the walker on the ground of a new field (seed, size or mode changed).
   void settleOnNewField();
   void readBackWithUi(int width, int height);
+  // The paint tool's frame: the ground under the pointer, and the stamps of a drag along it.
+  void paintFrame(const ScenePointer& pointer, int width, int height);
+  // The brush ring over the scene, in the interface's pixels (`toUi` framebuffer pixels to them).
+  void drawBrush(int width, int height, float toUi) const;
 
   grass::Meadow meadow_;
   Walker camera_;
@@ -166,6 +200,14 @@ class App {
   float uiScale_ = 0.0f;
   bool touchUi_ = false;
   std::uint64_t settingsVersion_ = 0;
+  ui::PaintTool paint_;
+  BrushStroke stroke_;
+  std::optional<glm::dvec3> brushAt_;
+  grass::View paintView_;  // the view the brush point was found from
+  bool painted_ = false;   // the panel's brush has painted since the start
+  std::string paintMessage_;
+  bool paintMessageError_ = false;
+  FileSaver fileSaver_;
   grass::Settings versioned_;  // the settings when settingsVersion_ last moved
 };
 

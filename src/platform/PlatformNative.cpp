@@ -1,8 +1,9 @@
 // The desktop platform: a GLFW window with an OpenGL ES 3.0 context (Mesa or the driver provides
 // it), the same GL calls and shaders as WebGL2. Owns the `while` loop, keyboard (GLFW keys are
 // physical positions, so AZERTY walks too), mouse look with a disabled cursor, gamepads (GLFW's
-// gamepad state, plugged in and out at any time), and the --frames/--screenshot/--stats
-// automation. ImGui's GLFW backend lives here. Every device is translated into
+// gamepad state, plugged in and out at any time), the paint tool's pointer (the left button on
+// the scene while the cursor is free), files the panel saves (the grass map, into the current
+// directory), and the --frames/--screenshot/--stats automation. ImGui's GLFW backend lives here. Every device is translated into
 // app::DeviceInput; app/Controls.h decides what it means.
 #include "platform/Platform.h"
 
@@ -13,8 +14,12 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -106,6 +111,27 @@ class GamepadPoll {
   int current_ = -1;
 };
 
+// The panel's downloads: written into the current directory, and where they went printed.
+bool saveFile(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string* message) {
+  std::error_code ec;
+  std::filesystem::path where = std::filesystem::absolute(name, ec);
+  if (ec) where = name;
+  std::ofstream out(name, std::ios::binary | std::ios::trunc);
+  if (out) out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (out) out.close();
+  if (!out) {
+    const int e = errno;
+    *message = "Could not write " + where.string() + (e ? std::string(": ") + std::strerror(e) : std::string());
+    return false;
+  }
+  char size[32];
+  std::snprintf(size, sizeof size, "%.1f KB", bytes.size() / 1024.0);
+  *message = "Saved " + where.string() + " (" + size + ")";
+  std::printf("grass: saved %s (%zu bytes)\n", where.string().c_str(), bytes.size());
+  std::fflush(stdout);
+  return true;
+}
+
 struct KeyEdge {
   bool down = false;
   bool pressed(GLFWwindow* w, int key) {
@@ -150,6 +176,8 @@ int run(app::App& app, const app::CommandLine& cmd) {
   app.setUiScale(std::max(scaleX, 1.0f));
   ImGui_ImplGlfw_InitForOpenGL(window, true);
 
+  app.setFileSaver(saveFile);
+
   std::string error;
   if (!app.initGraphics(error)) {
     std::fprintf(stderr, "grass: %s\n", error.c_str());
@@ -167,6 +195,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   glfwGetCursorPos(window, &lastX, &lastY);
   KeyEdge fKey;
   GamepadPoll gamepad;
+  bool buttonWasDown = false, painting = false;  // the left button, and whether its press paints
 
   int exitCode = 0;
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
@@ -204,6 +233,21 @@ int run(app::App& app, const app::CommandLine& cmd) {
     lastX = x;
     lastY = y;
     in.cursorLocked = locked;
+    // The paint tool: with the cursor free, a left-button press on the scene (not on the panel,
+    // which ImGui's window coordinates say) paints until the button is let go.
+    const bool buttonDown = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (locked || !app.paintActive()) painting = false;
+    else if (buttonDown && !buttonWasDown) painting = !app.uiCovers(static_cast<float>(x), static_cast<float>(y));
+    else if (!buttonDown) painting = false;
+    buttonWasDown = buttonDown;
+    if (!locked && app.paintActive()) {
+      int winW = 1, winH = 1;
+      glfwGetWindowSize(window, &winW, &winH);
+      in.pointer.present = painting || glfwGetWindowAttrib(window, GLFW_HOVERED) == GLFW_TRUE;
+      in.pointer.down = painting;
+      in.pointer.x = static_cast<float>(x * in.width / std::max(winW, 1));
+      in.pointer.y = static_cast<float>(y * in.height / std::max(winH, 1));
+    }
 
     for (const auto& c : cmd.changes)
       if (c.frame == frame) app.applySettings(c.pair, false);

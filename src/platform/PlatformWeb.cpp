@@ -3,8 +3,8 @@
 // KeyboardEvent.code (physical keys: AZERTY walks too), the mouse looks under pointer lock, gamepads
 // are polled through the Gamepad API, and the canvas follows its CSS size times the device pixel
 // ratio. Pointers that are not locked (mouse, pen and touch alike) arrive from web/input.js, which
-// translates Pointer Events: the touch stick's push, look drags, and the pointer the interface
-// follows. Everything lands in app::DeviceInput; app/Controls.h decides what it means. The C
+// translates Pointer Events: the touch stick's push, look drags, the pointer the interface
+// follows, and the paint tool's pointer (a drag that paints, without pointer lock). Everything lands in app::DeviceInput; app/Controls.h decides what it means. The C
 // functions at the end are what web/app.js and web/input.js call.
 #include "app/ClearingArgs.h"
 #include "platform/Platform.h"
@@ -56,6 +56,13 @@ struct WebState {
     bool present = false, down = false, pressed = false;
     int leave = 0;
   } ui;
+  // The pointer the paint tool follows (CSS pixels), from web/input.js while painting is on: a
+  // mouse hovering or a finger down, and whether it paints. `pressed` holds a click until a frame
+  // has seen it (it may go down and up between two frames).
+  struct {
+    float x = 0, y = 0;
+    bool present = false, down = false, pressed = false;
+  } paint;
   float cssToPixels = 1.0f;  // canvas pixels per CSS pixel, last frame
   bool gamepadConnected = false;
   int panelFolded = -1;  // as last told to the page
@@ -216,6 +223,11 @@ void frame(void*) {
   in.devices.stick = {g.stickX, g.stickY};
   in.devices.gamepad = pollGamepad();
   in.cursorLocked = g.locked || g.dragging;
+  in.pointer.present = (g.paint.present || g.paint.pressed) && !g.locked;
+  in.pointer.down = in.pointer.present && (g.paint.down || g.paint.pressed);
+  in.pointer.x = g.paint.x * g.cssToPixels;
+  in.pointer.y = g.paint.y * g.cssToPixels;
+  g.paint.pressed = false;
   g.lookDx = g.lookDy = g.dragDx = g.dragDy = g.touchDx = g.touchDy = 0;
   if (in.devices.gamepad.connected != g.gamepadConnected) {
     g.gamepadConnected = in.devices.gamepad.connected;
@@ -281,6 +293,21 @@ int run(app::App& app, const app::CommandLine& cmd) {
   ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
   app.setUiScale(std::max(pixelRatio(), 1.0f));
   ImGui_ImplGlfw_InitForOpenGL(g.window, true);
+
+  // The panel's downloads (the grass map): the page makes a Blob of the bytes and saves it under
+  // the name (web/app.js); nothing leaves the machine.
+  app.setFileSaver([](const std::string& name, const std::vector<std::uint8_t>& bytes, std::string* message) {
+    const int ok = EM_ASM_INT({
+      if (!Module.onDownload) return 0;
+      Module.onDownload(UTF8ToString($0), $1, $2);
+      return 1;
+    }, name.c_str(), bytes.data(), static_cast<int>(bytes.size()));
+    char text[160];
+    if (ok) std::snprintf(text, sizeof text, "Downloading %s (%.1f KB)", name.c_str(), bytes.size() / 1024.0);
+    else std::snprintf(text, sizeof text, "This page cannot download %s (it has no download handler)", name.c_str());
+    *message = text;
+    return ok != 0;
+  });
 
   std::string error;
   if (!app.initGraphics(error)) {
@@ -352,6 +379,20 @@ EMSCRIPTEN_KEEPALIVE void grass_input_ui(double x, double y, int down, int prese
   ui.present = present != 0;
   ui.leave = touch != 0 && !down ? 2 : 0;
 }
+// The paint tool's pointer: where it is (CSS pixels), whether it paints (`down`: a press that
+// began on the scene), whether there is one (0: the mouse left the canvas, a finger lifted).
+EMSCRIPTEN_KEEPALIVE void grass_input_paint(double x, double y, int down, int present) {
+  auto& p = platform::g.paint;
+  if (std::isfinite(x) && std::isfinite(y)) {
+    p.x = static_cast<float>(x);
+    p.y = static_cast<float>(y);
+  }
+  if (down && !p.down) p.pressed = true;
+  p.down = down != 0;
+  p.present = present != 0;
+}
+// Whether a press on the scene paints (the paint tool is on) rather than looks.
+EMSCRIPTEN_KEEPALIVE int grass_paint_active() { return theApp().paintActive() ? 1 : 0; }
 // Whether a point (CSS pixels) is on the interface drawn last frame.
 EMSCRIPTEN_KEEPALIVE int grass_ui_hit(double x, double y) {
   const float k = platform::g.cssToPixels;

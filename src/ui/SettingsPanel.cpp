@@ -74,7 +74,7 @@ bool SettingsPanel::covers(float x, float y) {
   return false;
 }
 
-PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
+PanelAction SettingsPanel::draw(grass::Settings& s, PaintTool& paint, const PanelView& view) {
   PanelAction action = PanelAction::None;
   items_.clear();
   // The last item's rectangle, under a label of its own (what automation looks for).
@@ -173,7 +173,10 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
     ImGui::SameLine();
     if (ImGui::SmallButton("Back to the start")) action = PanelAction::ReturnToStart;
   }
-  if (view.touch)
+  if (paint.mode != PaintMode::Off)
+    hint(view.touch ? "Painting: one finger paints where it goes; a second walks (left) or looks"
+                    : "Painting: drag over the ground to paint, WASD to walk, F to look with the mouse");
+  else if (view.touch)
     hint("Left thumb: walk (push to the rim to run); drag elsewhere: look");
   else
     hint(view.cursorLocked ? "WASD to walk, mouse to look, F frees the cursor"
@@ -196,6 +199,45 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
       ImGui::TextDisabled("Render scale %.2f (auto, holding %.1f ms a frame)", view.sceneScale, s.targetFrameMs);
   }
 
+  // The paint tool: a drag over the scene paints the grass map instead of turning the view.
+  const bool paintOpen = ImGui::CollapsingHeader("Paint grass");
+  note("Paint grass");
+  if (paintOpen) {
+    int mode = static_cast<int>(paint.mode);
+    ImGui::RadioButton("Off", &mode, 0);
+    note("Off");
+    ImGui::SameLine();
+    ImGui::RadioButton("Grass in", &mode, 1);
+    note("Grass in");
+    ImGui::SameLine();
+    ImGui::RadioButton("Grass out", &mode, 2);
+    note("Grass out");
+    paint.mode = static_cast<PaintMode>(std::clamp(mode, 0, 2));
+    if (ImGui::SliderFloat("Brush radius", &paint.radius, kMinBrushRadius, kMaxBrushRadius, "%.1f m",
+                           ImGuiSliderFlags_Logarithmic))
+      paint.radius = std::clamp(paint.radius, kMinBrushRadius, kMaxBrushRadius);
+    note("Brush radius");
+    if (ImGui::SliderFloat("Grass in density", &paint.density, 0.05f, 1.0f, "%.2f"))
+      paint.density = std::clamp(paint.density, 0.05f, 1.0f);
+    note("Grass in density");
+    if (paint.mode == PaintMode::Off)
+      hint(view.touch ? "Choose Grass in or Grass out, then drag a finger over the ground"
+                      : "Choose Grass in or Grass out, then drag over the ground with the left button");
+    ImGui::BeginDisabled(!view.grassMap);
+    if (ImGui::Button("Download grass map")) action = PanelAction::DownloadGrassMap;
+    ImGui::EndDisabled();
+    note("Download grass map");
+    if (!view.grassMap) hint("Paint some grass in or out (or load a grass map) to download it as a PNG");
+    if (!view.paintMessage.empty()) {
+      if (view.paintMessageError) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.3f, 1));
+        ImGui::TextWrapped("%s", view.paintMessage.c_str());
+        ImGui::PopStyleColor();
+      } else {
+        hint(view.paintMessage.c_str());
+      }
+    }
+  }
   if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) {
     int type = static_cast<int>(s.lightType);
     ImGui::RadioButton("Sun", &type, 0);
@@ -314,6 +356,34 @@ PanelAction SettingsPanel::draw(grass::Settings& s, const PanelView& view) {
   ImGui::PopItemWidth();
   ImGui::End();
   return action;
+}
+
+void SettingsPanel::drawBrush(const BrushOutline& brush) {
+  if (!ImGui::GetCurrentContext()) return;
+  ImDrawList* list = ImGui::GetBackgroundDrawList();
+  const float k = scale();
+  // Green where it grows grass, amber where it takes grass away; a dark edge under each line keeps
+  // it visible over sunlit grass and over sky.
+  const ImU32 colour = brush.mode == PaintMode::GrassIn ? IM_COL32(140, 255, 140, 235) : IM_COL32(255, 180, 70, 235);
+  const ImU32 shade = IM_COL32(0, 0, 0, 150);
+  auto stroke = [&](const std::vector<std::vector<PanelPoint>>& runs, bool closed, float width) {
+    for (const auto& run : runs) {
+      if (run.size() < 2) continue;
+      std::vector<ImVec2> pts;
+      pts.reserve(run.size());
+      for (const PanelPoint& p : run) pts.push_back(ImVec2(p.x, p.y));
+      const ImDrawFlags flags = closed ? ImDrawFlags_Closed : ImDrawFlags_None;
+      list->AddPolyline(pts.data(), static_cast<int>(pts.size()), shade, flags, (width + 2.0f) * k);
+      list->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, flags, width * k);
+    }
+  };
+  stroke(brush.rim, brush.rimClosed, 2.0f);
+  stroke(brush.core, brush.coreClosed, 1.0f);
+  if (brush.centreShown) {
+    const ImVec2 c(brush.centre.x, brush.centre.y);
+    list->AddCircleFilled(c, 3.5f * k, shade);
+    list->AddCircleFilled(c, 2.0f * k, colour);
+  }
 }
 
 }  // namespace ui

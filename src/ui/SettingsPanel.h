@@ -1,6 +1,8 @@
 // The ImGui settings panel: every setting of the report (light pitch/yaw/intensity/colour, ambient
 // occlusion, blade count, sky colour, mouse sensitivity, shadows) plus wind and the light type, a
-// reset button and the frame statistics. It reads and writes Settings; it makes no GL calls.
+// reset button and the frame statistics, and the paint tool's controls (the mode, the brush, the
+// grass map's download) with the brush drawn over the scene. It reads and writes Settings and the
+// PaintTool; it makes no GL calls.
 #pragma once
 
 #include <grass/Settings.h>
@@ -11,6 +13,16 @@
 #include <vector>
 
 namespace ui {
+
+// The paint tool (app::App paints with it): while a mode is on, a drag over the scene paints the
+// grass map (grass::Meadow::paintGrass) at the ground under the pointer instead of turning the view.
+enum class PaintMode { Off, GrassIn, GrassOut };
+inline constexpr float kMinBrushRadius = 0.5f, kMaxBrushRadius = 20.0f;  // metres
+struct PaintTool {
+  PaintMode mode = PaintMode::Off;
+  float radius = 3.0f;   // metres: the brush fades out here, full strength within half of it
+  float density = 1.0f;  // what Grass in paints (1 the meadow's full density); Grass out paints 0
+};
 
 struct PanelView {
   float frameMs = 0.0f;
@@ -30,6 +42,25 @@ struct PanelView {
   bool touch = false;       // the controls to name: a touch screen's
   bool gamepad = false;     // and a connected gamepad's
   float wetness = 0.0f;     // how wet the meadow is (grass::Meadow::wetness)
+  bool grassMap = false;    // a grass map is in use (painted or loaded): it can be downloaded
+  std::string paintMessage; // what the last download did, or why it failed
+  bool paintMessageError = false;
+};
+
+// A point in the panel's pixels.
+struct PanelPoint {
+  float x = 0, y = 0;
+};
+
+// The brush under the pointer projected onto the screen (the panel's pixels): the ring where it
+// fades out and the one within which it paints at full strength, each as runs of points (closed
+// when whole: a ring partly behind the eye breaks into open runs).
+struct BrushOutline {
+  std::vector<std::vector<PanelPoint>> rim, core;
+  bool rimClosed = false, coreClosed = false;
+  PanelPoint centre;
+  bool centreShown = false;
+  PaintMode mode = PaintMode::GrassOut;
 };
 
 // Where a control of the panel was drawn last frame, in the panel's pixels (for automation: a test
@@ -39,7 +70,7 @@ struct PanelItem {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
-enum class PanelAction { None, Reset, ReturnToStart };
+enum class PanelAction { None, Reset, ReturnToStart, DownloadGrassMap };
 
 class SettingsPanel {
  public:
@@ -49,7 +80,10 @@ class SettingsPanel {
   // `touch`: hit targets, spacing and text sized for fingers (a coarse pointer).
   static void applyStyle(float scale, bool touch = false);
   static float scale();  // the scale applyStyle was last given
-  PanelAction draw(grass::Settings& s, const PanelView& view);
+  PanelAction draw(grass::Settings& s, PaintTool& paint, const PanelView& view);
+  // Draws the brush over the scene and under the panel's windows (ImGui's background list), for
+  // the frame being built.
+  static void drawBrush(const BrushOutline& brush);
 
   // Folded, the panel is one "Settings" button; a tap (or click) opens it, its close button folds
   // it again. Until setFolded is called it starts folded on touch screens and in windows under
