@@ -174,8 +174,8 @@ PanelAction SettingsPanel::draw(grass::Settings& s, PaintTool& paint, const Pane
     if (ImGui::SmallButton("Back to the start")) action = PanelAction::ReturnToStart;
   }
   if (paint.mode != PaintMode::Off)
-    hint(view.touch ? "Painting: one finger paints where it goes; a second walks (left) or looks"
-                    : "Painting: drag over the ground to paint, WASD to walk, F to look with the mouse");
+    // As short as the other hints: switching the tool on moves nothing in the panel.
+    hint(view.touch ? "One finger paints; another walks or looks" : "Drag over the ground to paint, WASD to walk");
   else if (view.touch)
     hint("Left thumb: walk (push to the rim to run); drag elsewhere: look");
   else
@@ -220,9 +220,9 @@ PanelAction SettingsPanel::draw(grass::Settings& s, PaintTool& paint, const Pane
     if (ImGui::SliderFloat("Grass in density", &paint.density, 0.05f, 1.0f, "%.2f"))
       paint.density = std::clamp(paint.density, 0.05f, 1.0f);
     note("Grass in density");
-    if (paint.mode == PaintMode::Off)
-      hint(view.touch ? "Choose Grass in or Grass out, then drag a finger over the ground"
-                      : "Choose Grass in or Grass out, then drag over the ground with the left button");
+    // One line either way, so that the button below stays where it was.
+    if (paint.mode == PaintMode::Off) hint("Choose Grass in or out, then drag over the ground");
+    else hint("The ring on the ground shows the brush");
     ImGui::BeginDisabled(!view.grassMap);
     if (ImGui::Button("Download grass map")) action = PanelAction::DownloadGrassMap;
     ImGui::EndDisabled();
