@@ -112,6 +112,10 @@ const MODES = {
   // path, against the procedural hills.
   'land=off': {},
   'land=on': { heightmapRange: '0,60', heightmapSize: 1024, heightmapCenter: '0,0', grassMapSize: 1024 },
+  // Water on that land (scene/Water.h): none, against a level of 25 m that fills its lower ground
+  // (about two fifths of it) with lakes the camera's path crosses.
+  'water=off': { heightmapRange: '0,60', heightmapSize: 1024, heightmapCenter: '0,0' },
+  'water=on': { heightmapRange: '0,60', heightmapSize: 1024, heightmapCenter: '0,0', waterLevel: 25 },
 };
 // Files and arguments a mode needs beyond its settings (made once, under build/bench/).
 const LAND_DIR = path.join(ROOT, 'build/bench');
@@ -133,6 +137,7 @@ function makeLandFiles() {
   make(1024, landFile('grass-1024.png'), (u, v) => (wave(u, v, 31) < -0.8 ? 0 : 255), 8);
   MODES['land=on'].heightmap = landFile('land-1024.png');
   MODES['land=on'].grassMap = landFile('grass-1024.png');
+  MODES['water=off'].heightmap = MODES['water=on'].heightmap = landFile('land-1024.png');
 }
 const IMAGE = { bladeCount: quick ? 350000 : 1000000, terrainSize: 100, shadows: true,
   modes: ['aa=off', 'aa=fxaa', 'aa=taa', 'dither=off', 'scale=0.5'] };
@@ -163,6 +168,7 @@ const WALK = { frames: quick ? 200 : 1000, width: 640, height: 360, counts: [250
 // in the frame and a software GPU draws the run in minutes.
 // A land against the hills at the default count (and, with --baseline, the earlier build's hills).
 const LAND = { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['land=off', 'land=on'] };
+const WATER = { bladeCount: 250000, terrainSize: 100, shadows: true, modes: ['water=off', 'water=on'] };
 const AUTO = { quality: 'high', bladeCount: 100000, ends: quick ? 10 : 20, settle: quick ? 60 : 120,
   frames: quick ? 120 : 600, width: 640, height: 360 };
 if (only) scenarios.length = 0;
@@ -173,7 +179,7 @@ if (!only || only === 'features' || only === 'passes') scenarios.push(...PASSES)
 if (!only || only === 'fixed') scenarios.push(FIXED);
 if (!only || only === 'cache') scenarios.push(...CACHE);
 if (!only || only === 'sky') scenarios.push(...SKY);
-if (!only || only === 'land') { makeLandFiles(); scenarios.push(LAND); }
+if (!only || only === 'land') { makeLandFiles(); scenarios.push(LAND, WATER); }
 // What --baseline compares: each scenario's modes with the earlier build's frame beside them.
 const BASELINE = [...(!only || only === 'cache' ? CACHE : []), ...(!only || only === 'sky' ? SKY : []),
   ...(!only || only === 'land' ? [LAND] : [])];
@@ -225,7 +231,7 @@ async function benchWeb() {
   const results = [];
   try {
     for (const sc of scenarios) {
-      if (sc === LAND) continue;  // natively only: the page would fetch its maps from the bench's files
+      if (sc === LAND || sc === WATER) continue;  // natively only: the page would fetch its maps from the bench's files
       const page = await openBenchPage(browser, server, settingsOf(sc, sc.modes[0]));
       const times = {}, stats = {};
       for (const m of sc.modes) {
@@ -518,7 +524,7 @@ async function benchNative() {
   if (baselineDir && BASELINE.length) results.push(...await benchNativeBaseline());
   if (!only || only === 'walking') results.push(...await benchNativeWalking());
   if (!only || only === 'auto') results.push(await benchNativeAuto());
-  if (!only || only === 'land') results.push(await benchNativeLandLoad());
+  if (!only || only === 'land') results.push(await benchNativeLandLoad(), await benchNativeClearingCost());
   if (only) return results;
   const at = WARMUP + 8;
   const s = await runNative(settingsOf(CHANGE, 'optimized'), at + 12, ['--change-at', String(at), `bladeCount=${CHANGE.changeTo}`]);
@@ -541,6 +547,20 @@ async function benchNativeLandLoad() {
     loadMsMedian: +median(loads).toFixed(1), cpuBytes: land.bytes };
   console.log(`native  4096 x 4096 heightmap: in use after ${r.loadMs.join(', ')} ms (median ${r.loadMsMedian}); ` +
     `${(r.cpuBytes / 1048576).toFixed(1)} MiB kept on the CPU`);
+  return r;
+}
+
+// What a clearing costs in the frame it is added (its rectangle of the growth window rasterised):
+// on the land of 'land=on' (a grass map, 20 clearings), a circle of 2 m added 6 m ahead of the
+// camera at six frames; each such frame's time against the median of the 8 frames before it.
+async function benchNativeClearingCost() {
+  const at = [WARMUP + 10, WARMUP + 20, WARMUP + 30, WARMUP + 40, WARMUP + 50, WARMUP + 60];
+  const s = await runNative(settingsOf(LAND, 'land=on'), WARMUP + 70, [...MODE_ARGS['land=on'], ...at.flatMap((n) => ['--clear-at', String(n)])]);
+  // frameTimes[i] spans frame i to i+1 (the clearing is added before frame n is drawn).
+  const ratios = at.map((n) => s.frameTimes[n] / median(s.frameTimes.slice(n - 8, n)));
+  const r = { target: 'native', kind: 'clearingCost', frames: at, ratios: ratios.map((v) => +v.toFixed(3)),
+    ratioMedian: +median(ratios).toFixed(3), ratioMax: +Math.max(...ratios).toFixed(3) };
+  console.log(`native  a clearing added: its frame ${r.ratios.join(', ')} x the 8 before (median ${r.ratioMedian}, most ${r.ratioMax})`);
   return r;
 }
 

@@ -81,6 +81,8 @@ const char* usageText() {
          "  --walk-path           run the benchmark's straight line east at running speed\n"
          "  --change-at n name=value  change a setting before frame n (benchmarks)\n"
          "  --clearings n         clear n circles of 1.5 m along the benchmark's camera path (benchmarks)\n"
+         "  --clear-at n          clear a circle of 2 m, 6 m ahead of the camera, before frame n (the\n"
+         "                        frame a clearing costs, benchmarks; repeatable)\n"
          "  --pick x,y            the world point the last frame drew at window pixel (x, y) and the\n"
          "                        ground's height there, into --stats as \"picks\" (repeatable)\n"
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
@@ -151,6 +153,13 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     } else if (a == "--query") {
       if (!value(v)) return false;
       out.query = v;
+    } else if (a == "--clear-at") {
+      int n = 0;
+      if (!value(v) || !parseInt(v, 0, 100000000, n)) {
+        error = "--clear-at expects a frame number, got '" + v + "'";
+        return false;
+      }
+      out.clearAt.push_back(n);
     } else if (a == "--pick") {
       double xy[2];
       if (!value(v) || parseNumbers(v, 2, xy) != 2 || xy[0] < 0.0 || xy[1] < 0.0) {

@@ -34,6 +34,7 @@ struct CommandLine {
   };
   std::vector<TimedSet> changes;     // --change-at n name=value: apply a setting before frame n
   int clearings = 0;                 // --clearings n: n circles of 1.5 m cleared along the benchmark's path
+  std::vector<int> clearAt;          // --clear-at n: a circle of 2 m cleared 6 m ahead of the camera before frame n
   std::vector<std::pair<double, double>> picks;  // --pick x,y: what the last frame drew at window pixel (x, y), into --stats
   bool help = false;
 };

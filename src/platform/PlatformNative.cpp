@@ -251,6 +251,16 @@ int run(app::App& app, const app::CommandLine& cmd) {
 
     for (const auto& c : cmd.changes)
       if (c.frame == frame) app.applySettings(c.pair, false);
+    for (const int n : cmd.clearAt)
+      if (n == frame) {
+        const app::CameraPose& pose = app.camera().pose;
+        const double yaw = pose.yaw * 3.14159265358979 / 180.0;
+        grass::Clearing c;
+        c.x = pose.x + 6.0 * std::sin(yaw);  // yaw 0 looks towards -z, 90 towards +x
+        c.z = pose.z - 6.0 * std::cos(yaw);
+        c.radius = 2.0f;
+        app.meadow().addClearing(c);
+      }
     const bool last = cmd.frames > 0 && frame + 1 >= cmd.frames;
     if (last && !cmd.screenshot.empty()) app.requestCapture(app.settings().ui);
     if (!app.frame(in)) {  // the first frame's programs are still compiling: not a frame yet

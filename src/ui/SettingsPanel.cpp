@@ -298,6 +298,16 @@ PanelAction SettingsPanel::draw(grass::Settings& s, PaintTool& paint, const Pane
     ImGui::SliderFloat("Rain", &s.rain, 0.0f, 1.0f, "%.2f");
     // The meadow wets in the rain and dries after it, on the clock: shown while it is wet.
     if (s.rain > 0.0f || view.wetness >= 0.005f) ImGui::TextDisabled("The meadow is %.0f %% wet", view.wetness * 100.0f);
+    // Water over the ground below a level (metres above sea level; the hills lie within +-9.5 m).
+    ImGui::Checkbox("Water", &s.water);
+    note("Water");
+    if (s.water) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+      if (ImGui::DragFloat("Level", &s.waterLevel, 0.1f, -grass::kMaxLandHeight, grass::kMaxLandHeight, "%.1f m"))
+        s.waterLevel = std::clamp(s.waterLevel, -grass::kMaxLandHeight, grass::kMaxLandHeight);
+      note("Water level");
+    }
   }
   if (ImGui::CollapsingHeader("Grass", ImGuiTreeNodeFlags_DefaultOpen)) {
     int blades = static_cast<int>(s.bladeCount);

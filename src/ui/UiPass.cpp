@@ -23,16 +23,27 @@ void UiPass::release() {
   cache_.release();
   if (created_) ImGui_ImplOpenGL3_Shutdown();
   created_ = false;
+  framed_ = false;
+  fontsPending_ = false;
 }
 
 void UiPass::fontsChanged() {
-  // The backend rebuilds its device objects, the font texture among them, at the next frame.
-  if (created_) ImGui_ImplOpenGL3_DestroyDeviceObjects();
+  // Only the font texture is made again, before the next frame. (Destroying all of the backend's
+  // device objects would also make new vertex and index buffers, which ImGui 1.86's backend then
+  // takes for as large as the old ones: uploads past their end, and draws WebGL refuses.)
+  fontsPending_ = framed_;
   cache_.fontsChanged();
 }
 
 void UiPass::newFrame() {
-  if (created_) ImGui_ImplOpenGL3_NewFrame();
+  if (!created_) return;
+  if (fontsPending_) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    fontsPending_ = false;
+  }
+  ImGui_ImplOpenGL3_NewFrame();  // the first makes the device objects, the font texture among them
+  framed_ = true;
 }
 
 void UiPass::render(bool cached, int outWidth, int outHeight) {

@@ -24,6 +24,8 @@ class UiPass {
 
  private:
   bool created_ = false;
+  bool framed_ = false;        // the backend's device objects exist (made by its first NewFrame)
+  bool fontsPending_ = false;  // the font atlas changed: its texture is made again before the next frame
   UiCache cache_;
 };
 

@@ -262,6 +262,18 @@ test('clearings, a path and painting: no blade inside a cleared circle, earth al
     bound('before it: green pixels there', greenFraction(a, centre), '>', 0.1);
     bound('cleared circle: the picture changed inside', differsFraction(a, b, centre), '>', 0.3);
     bound('cleared circle: green pixels far off', greenFraction(b, far), '>', 0.1);
+    // The drawn ground under the view's centre, read back from the depth buffer (no blade there now):
+    // the point 1.65 m ahead at the height heightAt gives.
+    const picked = await page.evaluate(() => {
+      const m = document.getElementById('land');
+      return { centre: m.pick(160, 90), outside: m.pick(-5, 10) };
+    });
+    assert.ok(picked.centre, 'the ground under the centre');
+    near('pick: the drawn ground against heightAt', picked.centre.y, 0, 0.05);
+    near('pick: metres ahead', -picked.centre.z, 1.65, 0.1);
+    near('pick: metres aside', picked.centre.x, 0, 0.1);
+    near('pick: metres from the eye', picked.centre.distance, 1.65 * Math.SQRT2, 0.1);
+    assert.equal(picked.outside, null);
     // A clearing out of view changes nothing in it (a clearing is local: only its own texels).
     await page.evaluate(async () => {
       document.getElementById('land').addClearing({ shape: 'rect', x: 60, z: 40, width: 10, depth: 6, angle: 30 });
