@@ -118,10 +118,17 @@ void main() {
   }
   // Rock: grey-brown, rougher, its own normal (no grass leans over it), lighter where it faces up.
   if (rock > 0.0) {
-    vec3 stone = vec3(0.30, 0.28, 0.25) * (0.85 + 0.3 * n.y);
+    vec3 stone = vec3(0.17, 0.16, 0.145) * (0.8 + 0.35 * n.y);
+#ifndef TERRAIN_MEADOW
+    // The soil map's light and dark, stronger, as the rock's grain, and its normals as its relief.
+    stone *= 0.45 + 2.2 * dot(albedoAo.rgb, vec3(0.3, 0.6, 0.1));
+    vec3 grain = normalize(t * tn.x + b * tn.y + n * tn.z);
+#else
+    vec3 grain = n;
+#endif
     albedo = mix(albedo, stone, rock);
     rough = mix(rough, 0.8, rock);
-    mapped = normalize(mix(mapped, n, rock * 0.7));
+    mapped = normalize(mix(mapped, grain, rock));
     ao = mix(ao, 0.9, rock);
   }
 
