@@ -298,26 +298,32 @@ async function benchWebLandLoad(browser, server) {
   const served = path.join(ROOT, 'build/web/bench');
   fs.mkdirSync(served, { recursive: true });
   fs.copyFileSync(landFile('land-4096.png'), path.join(served, 'land-4096.png'));
-  const loads = [];
+  const loads = [], fetches = [];
   let land = null;
   try {
     for (let i = 0; i < 3; ++i) {
       const page = await openBenchPage(browser, server, { ui: false, bladeCount: 0, heightmapRange: '0,60', heightmapSize: 4096 });
       const r = await page.evaluate(async () => {
+        // The fetch alone first (not cached), to tell the network's share from the module's.
+        const f0 = performance.now();
+        await (await fetch('bench/land-4096.png', { cache: 'no-store' })).arrayBuffer();
+        const fetchMs = performance.now() - f0;
         const t0 = performance.now();
         const l = await window.grass.loadHeightmap('bench/land-4096.png');
-        return { ms: performance.now() - t0, land: l };
+        return { ms: performance.now() - t0, fetchMs, land: l };
       });
       await page.close();
       loads.push(r.ms);
+      fetches.push(r.fetchMs);
       land = r.land;
     }
   } finally {
     fs.rmSync(served, { recursive: true, force: true });
   }
   const r = { target: 'web', kind: 'landLoad', size: `${land.width}x${land.height}`, loadMs: loads.map((v) => +v.toFixed(1)),
-    loadMsMedian: +median(loads).toFixed(1), decodeMs: +land.loadMs.toFixed(1), cpuBytes: land.bytes };
+    loadMsMedian: +median(loads).toFixed(1), fetchMs: fetches.map((v) => +v.toFixed(1)), decodeMs: +land.loadMs.toFixed(1), cpuBytes: land.bytes };
   console.log(`web     4096 x 4096 heightmap: in use ${r.loadMs.join(', ')} ms after grass.loadHeightmap (median ${r.loadMsMedian}; ` +
+    `its fetch alone ${r.fetchMs.join(', ')} ms; ` +
     `the last one's decode and placement ${r.decodeMs} ms); ${(r.cpuBytes / 1048576).toFixed(1)} MiB in the heap`);
   return r;
 }
