@@ -4,7 +4,12 @@
 // its base. It links grass::grass (find_package(grass CONFIG)) and uses only <grass/Meadow.h>.
 // --heightmap FILE stands it on a land of one's own (a 16-bit greyscale PNG, Terrain-RGB or
 // Terrarium; heightmapSize=... and heightmapRange=... say where and how high).
-//   embed-native [--frames N --screenshot FILE] [--width W --height H] [--hide-post] [--heightmap FILE] [name=value ...]
+// After the meadow it draws a thing with GL of its own: a yellow marker at the circle's centre,
+// its foot sunk in the ground, depth-tested against the meadow's depth (grass::Target::depth), so
+// the grass in front of it hides its foot. --no-depth draws it without the meadow's depth (over
+// everything), --no-marker not at all.
+//   embed-native [--frames N --screenshot FILE] [--width W --height H] [--hide-post] [--heightmap FILE]
+//                [--no-depth] [--no-marker] [name=value ...]
 #include <grass/Meadow.h>
 
 #include <GLES3/gl3.h>
@@ -51,12 +56,93 @@ grass::View viewFrom(const glm::dvec3& eye, const glm::dvec3& target, float aspe
   return out;
 }
 
+// The program's own GL: one flat-coloured box drawn with its own shader, as any renderer of the
+// caller's would draw after the meadow.
+struct Marker {
+  GLuint program = 0, vao = 0, vbo = 0, ibo = 0;
+  GLsizei count = 0;
+  GLint mvp = -1;
+
+  static GLuint compile(GLenum type, const char* src) {
+    const GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[1024] = {0};
+      glGetShaderInfoLog(s, sizeof log, nullptr, log);
+      std::fprintf(stderr, "embed-native: the marker's shader: %s\n", log);
+    }
+    return s;
+  }
+  bool create() {
+    const char* vs = "#version 300 es\nlayout(location = 0) in vec3 aPos;\nuniform mat4 uMvp;\n"
+                     "void main() { gl_Position = uMvp * vec4(aPos, 1.0); }\n";
+    const char* fs = "#version 300 es\nprecision mediump float;\nout vec4 outColor;\n"
+                     "void main() { outColor = vec4(1.0, 0.85, 0.0, 1.0); }\n";
+    program = glCreateProgram();
+    const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+    glAttachShader(program, v);
+    glAttachShader(program, f);
+    glLinkProgram(program);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) return false;
+    mvp = glGetUniformLocation(program, "uMvp");
+    std::vector<float> pos, nrm;
+    std::vector<std::uint32_t> idx;
+    addBox(pos, nrm, idx, 0.2f, 0.7f, 0.2f);  // 0.4 x 1.4 x 0.4 m, its base at y = 0
+    count = static_cast<GLsizei>(idx.size());
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pos.size() * sizeof(float)), pos.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glGenBuffers(1, &ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * 4), idx.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    return true;
+  }
+  // Drawn with the meadow's view and projection (world space is fine this near the origin).
+  void draw(const grass::View& view, const glm::dvec3& at, bool depthTest) const {
+    glm::dmat4 v, p;
+    for (int i = 0; i < 16; ++i) {
+      (&v[0][0])[i] = view.view[i];
+      (&p[0][0])[i] = view.projection[i];
+    }
+    const glm::mat4 m = glm::mat4(p * v * glm::translate(glm::dmat4(1.0), at));
+    if (depthTest) glEnable(GL_DEPTH_TEST);
+    else glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glUseProgram(program);
+    glUniformMatrix4fv(mvp, 1, GL_FALSE, &m[0][0]);
+    glBindVertexArray(vao);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glDisable(GL_DEPTH_TEST);
+  }
+  void destroy() {
+    glDeleteBuffers(1, &vbo);
+    glDeleteBuffers(1, &ibo);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteProgram(program);
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 0, width = 960, height = 540;
   std::string screenshot, settings = "timeOfDay=9&cloudCover=0.2";
   bool hidePost = false;  // the post still rolls and tramples, unseen (the test tells it from its trail)
+  bool depth = true, marker = true;
   std::string heightmap;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -67,10 +153,13 @@ int main(int argc, char** argv) {
     else if (a == "--height" && more) height = std::atoi(argv[++i]);
     else if (a == "--hide-post") hidePost = true;
     else if (a == "--heightmap" && more) heightmap = argv[++i];
+    else if (a == "--no-depth") depth = false;
+    else if (a == "--no-marker") marker = false;
     else if (a.find('=') != std::string::npos) settings += "&" + a;
     else {
       std::fprintf(stderr, "embed-native: unknown argument '%s'\nusage: embed-native [--frames N --screenshot FILE] "
-                           "[--width W --height H] [--hide-post] [--heightmap FILE] [name=value ...]\n", a.c_str());
+                           "[--width W --height H] [--hide-post] [--heightmap FILE] [--no-depth] [--no-marker] [name=value ...]\n",
+                   a.c_str());
       return 2;
     }
   }
@@ -128,6 +217,8 @@ int main(int argc, char** argv) {
   const grass::MeshId post = meadow.addMesh(desc, &error);
   if (!post) return std::fprintf(stderr, "embed-native: %s\n", error.c_str()), 1;
   meadow.setMeshVisible(post, !hidePost);
+  Marker own;
+  if (marker && !own.create()) return std::fprintf(stderr, "embed-native: the marker's program did not link\n"), 1;
 
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
     glfwPollEvents();
@@ -147,7 +238,17 @@ int main(int argc, char** argv) {
     const double c = 0.8 + t * 0.05;
     const double cx = 9.0 * std::cos(c), cz = 9.0 * std::sin(c);
     const glm::dvec3 eye(cx, meadow.heightAt(cx, cz) + 3.0, cz), target(ox, meadow.heightAt(ox, oz) + 0.6, oz);
-    meadow.render(viewFrom(eye, target, static_cast<float>(w) / static_cast<float>(h)), {0, w, h}, t);
+    const grass::View view = viewFrom(eye, target, static_cast<float>(w) / static_cast<float>(h));
+    meadow.render(view, {0, w, h, depth}, t);
+    // The program's own thing after the meadow, in the meadow's depth: its foot sunk 0.3 m into the
+    // ground at the circle's centre. (Without the meadow's depth the framebuffer's depth is cleared.)
+    if (marker) {
+      if (!depth) {
+        glDepthMask(GL_TRUE);
+        glClear(GL_DEPTH_BUFFER_BIT);
+      }
+      own.draw(view, glm::dvec3(0.0, meadow.heightAt(0.0, 0.0) - 0.3, 0.0), true);
+    }
 
     if (frames > 0 && frame + 1 >= frames) {
       int code = 0;
@@ -163,6 +264,7 @@ int main(int argc, char** argv) {
       }
       if (!meadow.error().empty()) std::fprintf(stderr, "embed-native: %s\n", meadow.error().c_str()), code = 1;
       std::printf("%s\n", meadow.statsJson().c_str());
+      if (marker) own.destroy();
       meadow.destroy();
       glfwDestroyWindow(window);
       glfwTerminate();
@@ -170,6 +272,7 @@ int main(int argc, char** argv) {
     }
     glfwSwapBuffers(window);
   }
+  if (marker) own.destroy();
   meadow.destroy();
   glfwDestroyWindow(window);
   glfwTerminate();

@@ -38,10 +38,15 @@ struct View {
 };
 
 // Where the picture goes: a framebuffer of the caller's (0: the default one) and its size in
-// pixels. The meadow writes every pixel of it (colour only: the framebuffer needs no depth).
+// pixels. The meadow writes every pixel of its colour. With `depth`, it also writes its depth into
+// the framebuffer's depth attachment (the window depth of the view's projection, 1 on the sky), so
+// that what the caller draws after render() with the same view is depth-tested against the hills,
+// the blades and the water: hidden behind a hill, its foot hidden in the grass. Without, the
+// framebuffer needs no depth and its depth is left as it was.
 struct Target {
   unsigned framebuffer = 0;
   int width = 1, height = 1;
+  bool depth = false;
 };
 
 // Something that bends the grass where it goes: a walker's feet, a character, a wheel. Give the

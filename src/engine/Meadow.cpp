@@ -972,6 +972,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   ctx.wetness = m.wetness;
   ctx.terrainGeneration = m.terrainGeneration;
   ctx.growthShares = m.growth.sharesGeneration();
+  ctx.writeDepth = target.depth;
   m.renderer.updateGrowth(m.growth, world.eye.x, world.eye.z);
   // What trampled lately, for grassAt() (a push springs back to under 1 % in five spring times).
   for (const render::TrailStamp& st : ctx.stamps) m.pastStamps.push_back({st, clock});

@@ -50,4 +50,36 @@ double DepthProbe::depthAt(const GBuffer& gbuffer, int x, int y) const {
   return (px[0] * 65536.0 + px[1] * 256.0 + px[2]) / 16777215.0;
 }
 
+bool DepthOut::create(std::string& error) {
+  program_ = gfx::Program("fullscreen.vert", "depth_out.frag", {});
+  if (!program_) {
+    error = program_.error();
+    return false;
+  }
+  return true;
+}
+
+void DepthOut::release() { program_ = gfx::Program(gfx::NoCreate); }
+
+void DepthOut::render(const GBuffer& gbuffer, int outWidth, int outHeight, const glm::vec2& jitterUV) const {
+  if (!program_) return;
+  gfx::Framebuffer::bindDefault();
+  glViewport(0, 0, outWidth, outHeight);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  program_.use();
+  gbuffer.bindTextures(0);
+  program_.set("uDepth", 3);
+  program_.set("uJitterUV", jitterUV);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_DEPTH_TEST);
+}
+
 }  // namespace render

@@ -1,11 +1,15 @@
-// Reads back the G-buffer's depth at one pixel of the last frame (grass::Meadow::pick): a draw of one
-// pixel that copies the texel into an RGBA8 target, then glReadPixels, a round trip to the GPU.
+// The G-buffer's depth outside the frame: read back at one pixel of the last frame
+// (grass::Meadow::pick: a draw of one pixel that copies the texel into an RGBA8 target, then
+// glReadPixels, a round trip to the GPU), and written into the caller's framebuffer's depth at the
+// end of a frame (grass::Target::depth: DepthOut).
 #pragma once
 
 #include "gfx/Framebuffer.h"
 #include "gfx/Program.h"
 #include "gfx/Texture.h"
 #include "render/GBuffer.h"
+
+#include <glm/glm.hpp>
 
 #include <string>
 
@@ -23,6 +27,18 @@ class DepthProbe {
   gfx::Program program_{gfx::NoCreate};
   gfx::Texture target_{gfx::NoCreate};
   gfx::Framebuffer fbo_{gfx::NoCreate};
+};
+
+// Writes the G-buffer's depth into the bound output framebuffer's depth (colour untouched), at the
+// output's size; `jitterUV` undoes this frame's TAA jitter (0 without it).
+class DepthOut {
+ public:
+  bool create(std::string& error);
+  void release();
+  void render(const GBuffer& gbuffer, int outWidth, int outHeight, const glm::vec2& jitterUV) const;
+
+ private:
+  gfx::Program program_{gfx::NoCreate};
 };
 
 }  // namespace render

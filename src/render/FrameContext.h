@@ -67,6 +67,7 @@ struct FrameContext {
   float wetness = 0.0f;           // the meadow's wetness after rain (scene::wetnessAfter), 0..1
   std::uint64_t terrainGeneration = 0;  // a new number for each new ground (the blade cache's roots follow it)
   std::uint64_t growthShares = 0;       // a new number for each grass map (the cached blades' kinds follow it)
+  bool writeDepth = false;              // the depth into the output framebuffer too (grass::Target::depth)
 
   bool reference() const { return settings.reference; }
 };

@@ -1,6 +1,7 @@
 #include "render/Renderer.h"
 
 #include "render/Meshes.h"
+#include "scene/Jitter.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -24,7 +25,7 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals and the atmosphere's LUTs fall back to RGBA8\n");
 
   if (!atmosphere_.create(floatNormals_, error) || !trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
-      !water_.create(floatNormals_, error) ||
+      !water_.create(floatNormals_, error) || !depthOut_.create(error) ||
       !lighting_.create(floatNormals_, error) || !rain_.create(error) || !post_.create(error))
     return false;
   prepare(first);
@@ -48,6 +49,7 @@ void Renderer::release() {
   post_.release();
   gbuffer_.release();
   probe_.release();
+  depthOut_.release();
   probeTried_ = false;
   terrain_.release();
   clipmap_.release();
@@ -181,6 +183,14 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   // 5. Anti-aliasing, then the present into the default framebuffer at the output size.
   timer_.begin(kPassPost);
   post_.render(ctx, gbuffer_, outWidth, outHeight);
+  if (ctx.writeDepth) {
+    // The G-buffer holds this frame's picture shifted by its TAA jitter (scene/Jitter.h): each
+    // output pixel reads the texel its unjittered point fell on.
+    glm::vec2 jitter(0.0f);
+    if (ctx.settings.antiAliasing == scene::AntiAliasing::Taa)
+      jitter = scene::jitterPixels(ctx.frameIndex) / glm::vec2(static_cast<float>(ctx.width), static_cast<float>(ctx.height));
+    depthOut_.render(gbuffer_, outWidth, outHeight, jitter);
+  }
   timer_.end(kPassPost);
   if (capture && capture->requested && !capture->coverage) readBack(*capture, outWidth, outHeight);
 }

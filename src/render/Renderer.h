@@ -16,7 +16,8 @@
 //                 (LightingPass.h)
 //   5. post       anti-aliasing (FXAA or the TAA resolve) at the scene resolution, then the
 //                 present into the default framebuffer at the output size; at scale 1, FXAA writes
-//                 the default framebuffer itself (PostPass.h)
+//                 the default framebuffer itself (PostPass.h); and where the caller asks, the
+//                 G-buffer's depth into the output's depth (DepthProbe.h: DepthOut)
 // The output is the framebuffer gfx::Framebuffer::bindDefault() binds: the window's, or the
 // embedding program's (grass::Target). Whatever the program draws over it (our settings panel,
 // src/ui/UiPass.h) comes after.
@@ -122,6 +123,7 @@ class Renderer {
   std::string error_;
   GBuffer gbuffer_;
   DepthProbe probe_;
+  DepthOut depthOut_;
   bool probeTried_ = false;
   TerrainMesh terrain_;
   ClipmapTerrain clipmap_;

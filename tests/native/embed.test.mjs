@@ -3,7 +3,8 @@
 // Xvfb. Its picture holds its own object (a red post) standing in the meadow (hidden, the picture
 // loses it and its shadow) and the grass; the post tramples the grass on its way (trampling=false
 // leaves it standing); the installed headers are include/grass/ alone, with no GL, ImGui, GLFW or
-// GLM in them.
+// GLM in them. The program's own GL drawn after the meadow (a yellow marker, its foot in the
+// ground) is depth-tested against the meadow's depth (grass::Target::depth): the grass hides its foot.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFile } from 'node:child_process';
@@ -100,4 +101,26 @@ test('--heightmap FILE stands the meadow and its object on a land of its own; a 
   const r = await run('xvfb-run', ['-a', '-s', '-screen 0 1280x720x24', exe, '--frames', '1', '--heightmap', bad]);
   assert.equal(r.code, 1);
   assert.match(r.stderr, /embed-native: heightmap '.*bad\.png': not a PNG file/);
+});
+
+// The marker: drawn by the program's own shader after the meadow, one flat colour (255, 217, 0).
+const markerPixels = (img) => {
+  let n = 0;
+  for (let i = 0; i < img.data.length; i += 4)
+    if (img.data[i] === 255 && Math.abs(img.data[i + 1] - 217) <= 1 && img.data[i + 2] === 0) n++;
+  return n;
+};
+
+test('the program\'s own GL after the meadow, depth-tested against the meadow\'s depth: the grass hides the marker\'s foot', async () => {
+  const depth = await shot(['--hide-post']);
+  const over = await shot(['--hide-post', '--no-depth']);
+  const none = await shot(['--hide-post', '--no-marker']);
+  const seen = markerPixels(depth.image), whole = markerPixels(over.image);
+  bound('the marker drawn without the meadow\'s depth: pixels', whole, '>', 100);
+  bound('the marker in the meadow\'s depth: pixels', seen, '>', 30);
+  // Its foot, 0.3 m under the ground and in the grass, is hidden.
+  bound('the marker in the meadow\'s depth: share of its whole', seen / whole, '<', 0.9);
+  assert.equal(markerPixels(none.image), 0);
+  // The meadow's own picture is the same either way (its depth is written after its colour).
+  bound('the meadow with and without writing its depth: share of pixels apart', compare(depth.image, over.image).fractionOver, '<', 0.05);
 });
