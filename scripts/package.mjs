@@ -29,7 +29,7 @@ const version = `${m[1]}.${m[2]}.${m[3]}`;
 
 if (build) execFileSync('bash', [path.join(ROOT, 'scripts/build.sh'), 'web'], { stdio: 'inherit' });
 const WEB = path.join(ROOT, 'build/web');
-const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass.js', 'grass.wasm'];
+const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass-webgl.js', 'grass.js', 'grass.wasm'];
 for (const f of FILES) if (!fs.existsSync(path.join(WEB, f))) fail(`build/web/${f} is missing: build the web target (bash scripts/build.sh web)`);
 
 const stage = path.join(outDir, 'grass-meadow');
@@ -48,12 +48,13 @@ const pkg = {
   types: './grass-meadow.d.ts',
   exports: {
     '.': { types: './grass-meadow.d.ts', default: './grass-meadow.js' },
+    './webgl': { types: './grass-webgl.d.ts', default: './grass-webgl.js' },
     './grass-meadow-settings.js': './grass-meadow-settings.js',
     './grass-module.js': './grass-module.js',
     './grass.wasm': './grass.wasm',
     './package.json': './package.json',
   },
-  files: [...FILES, 'grass-meadow.d.ts', 'README.md'],
+  files: [...FILES, 'grass-meadow.d.ts', 'grass-webgl.d.ts', 'README.md'],
   sideEffects: ['./grass-meadow.js'],
   keywords: ['web-component', 'custom-element', 'webgl2', 'webassembly', 'grass', 'terrain'],
 };
@@ -232,6 +233,41 @@ declare global {
 `;
 fs.writeFileSync(path.join(stage, 'grass-meadow.d.ts'), dts);
 
+// grass-meadow/webgl: the meadow on a WebGL2 context of the caller's (web/grass-webgl.js).
+fs.writeFileSync(path.join(stage, 'grass-webgl.d.ts'), `// grass-meadow/webgl ${version}: the meadow on a WebGL2 context of yours.
+import type { GrassMeadowSettings } from './grass-meadow.js';
+
+/** One frame's view: world to eye (rigid) and a perspective projection, column-major. */
+export interface MeadowView {
+  view: Float64Array | Float32Array | number[];
+  projection: Float32Array | Float64Array | number[];
+  /** Where it draws: a framebuffer of yours, or null (the default) for the canvas's. */
+  framebuffer?: WebGLFramebuffer | null;
+  width: number;
+  height: number;
+  /** Your clock in seconds: the wind, the clouds, the day. */
+  time?: number;
+  /** Also write the meadow's depth (the default), so your draws after it are depth-tested against it. */
+  depth?: boolean;
+}
+
+export interface WebGLMeadow {
+  readonly gl: WebGL2RenderingContext;
+  /** Draws one frame; false (with a warning for a bad argument) when it drew nothing. */
+  render(frame: MeadowView): boolean;
+  set(settings: Partial<GrassMeadowSettings>): GrassMeadowSettings;
+  settings(): GrassMeadowSettings;
+  heightAt(x: number, z: number): number;
+  contextLost(): void;
+  contextRestored(): boolean;
+  /** Frees every GL object the meadow made, and nothing of yours. */
+  dispose(): void;
+}
+
+/** Creates a meadow drawing through gl with the element's settings (camelCase names). */
+export function createMeadow(gl: WebGL2RenderingContext, settings?: Partial<GrassMeadowSettings>): Promise<WebGLMeadow>;
+`);
+
 fs.writeFileSync(path.join(stage, 'README.md'), `# grass-meadow ${version}
 
 A real-time meadow of wind-blown grass on endless hills, as a web component: WebAssembly and WebGL2,
@@ -246,6 +282,11 @@ Import it by name through a bundler or an import map; it loads \`grass.js\` and 
 to itself (\`new URL(..., import.meta.url)\`), so serve the package's folder as it is. Every setting is
 an attribute in kebab-case and a property in camelCase; \`grass-meadow.d.ts\` declares them all, with
 the element's methods and its \`load\` and \`error\` events.
+
+On a WebGL2 context of your own, \`import { createMeadow } from 'grass-meadow/webgl'\`:
+\`const m = await createMeadow(gl, settings)\`, then each frame
+\`m.render({ view, projection, framebuffer, width, height, time })\` before your own draws, which are
+depth-tested against the meadow.
 `);
 
 fs.mkdirSync(outDir, { recursive: true });

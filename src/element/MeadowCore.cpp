@@ -322,6 +322,40 @@ EMSCRIPTEN_KEEPALIVE const char* gm_pick(double x, double y) {
   return out("{\"x\":" + num(p.x) + ",\"y\":" + num(p.y) + ",\"z\":" + num(p.z) + ",\"distance\":" + num(p.distance) + "}");
 }
 
+// The plain WebGL2 entry (web/grass-webgl.js) draws with the caller's view into the caller's
+// framebuffer. A WebGLFramebuffer of the caller's (Module.adoptFramebuffer) is entered in the GL
+// layer's table of names once, so that the library can bind it by name: its name, or 0 for none
+// (the canvas's own framebuffer).
+EM_JS(int, gm_js_adopt_framebuffer, (), {
+  var fb = Module["adoptFramebuffer"];
+  if (!fb) return 0;
+  if (!fb.__grassName || GL.framebuffers[fb.__grassName] !== fb) {
+    var id = GL.getNewId(GL.framebuffers);
+    GL.framebuffers[id] = fb;
+    fb.__grassName = id;
+  }
+  return fb.__grassName;
+});
+EMSCRIPTEN_KEEPALIVE int gm_adopt_framebuffer() { return gm_js_adopt_framebuffer(); }
+
+// One frame from the caller's view (16 doubles, world to eye, column-major) and projection (16
+// floats) into framebuffer `framebuffer` (a name from gm_adopt_framebuffer, 0: the canvas's) of
+// width x height, at the caller's clock; with `depth` its depth too (grass::Target::depth).
+// 0 when there is no meadow to draw (not created, or its context lost).
+EMSCRIPTEN_KEEPALIVE int gm_render_view(const double* view, const float* projection, int framebuffer, int width, int height,
+                                        double seconds, int depth) {
+  if (!core || !core->created || core->contextLost || !view || !projection) return 0;
+  emscripten_webgl_make_context_current(core->context);
+  grass::View v;
+  for (int i = 0; i < 16; ++i) {
+    v.view[i] = view[i];
+    v.projection[i] = projection[i];
+  }
+  core->meadow.render(v, {static_cast<unsigned>(std::max(framebuffer, 0)), std::max(width, 1), std::max(height, 1), depth != 0},
+                      seconds);
+  return 1;
+}
+
 // The next frame's picture is read back (coverage: the G-buffer's coverage instead).
 EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {
   if (core) core->meadow.requestCapture(coverage != 0);

@@ -1,0 +1,133 @@
+// The meadow on a WebGL2 context of someone else's (docs/EMBEDDING.md, "Any WebGL2 context"): no
+// canvas of its own, no loop, no camera. The caller's renderer (Babylon.js, PlayCanvas, regl, a
+// map's custom layer, hand-written WebGL2) owns the context and the frame, and asks the meadow to
+// draw with its view and projection into the framebuffer it has bound, depth included, before it
+// draws its own things depth-tested against the hills and the grass.
+//
+//   import { createMeadow } from './grass-webgl.js';
+//   const meadow = await createMeadow(gl, { timeOfDay: 10, bladeCount: 200000 });
+//   meadow.render({ view, projection, framebuffer: null, width, height, time });  // then your draws
+//
+// The module is the page's (grass.js / grass.wasm next to this file); each meadow is its own
+// instance of it, drawing through the context it was given. The GL state render() leaves is
+// written down in docs/EMBEDDING.md; a renderer that caches GL state (three.js, Babylon.js) resets
+// its cache after it.
+import { createGrassInstance } from './grass-module.js';
+import { SETTINGS } from './grass-meadow-settings.js';
+
+const NAME = 'grass-meadow/webgl';
+const readSettings = (json) => JSON.parse(json, (k, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(7)) : v));
+const isMatrix = (m) => (m instanceof Float32Array || m instanceof Float64Array || Array.isArray(m)) && m.length === 16 &&
+  Array.prototype.every.call(m, Number.isFinite);
+
+// Creates a meadow that draws through `gl` (a WebGL2RenderingContext) with `settings` (the
+// element's names, camelCase). Rejects with why when it cannot (not a WebGL2 context, a lost one,
+// a module that did not load, a shader that did not build).
+export async function createMeadow(gl, settings = {}) {
+  if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext))
+    throw new TypeError(`${NAME}: createMeadow(gl): expected a WebGL2RenderingContext, got ${Object.prototype.toString.call(gl)}`);
+  if (gl.isContextLost()) throw new Error(`${NAME}: createMeadow(gl): the context is lost`);
+  const core = await createGrassInstance({
+    canvas: gl.canvas,
+    noInitialRun: true,
+    print: () => {},
+    printErr: (text) => console.warn(`${NAME}: ${text}`),
+  });
+  const call = (name, types = [], args = []) => core.ccall(name, 'string', types, args);
+  // The module's context is the caller's: asked for on the same canvas, the browser hands back the
+  // context it already has.
+  if (!core.ccall('gm_create', 'number', ['string'], [''])) throw new Error(`${NAME}: the meadow could not start: ${call('gm_error')}`);
+  const meadow = new Meadow(gl, core, call);
+  meadow.set(settings);
+  return meadow;
+}
+
+class Meadow {
+  constructor(gl, core, call) {
+    this.gl = gl;
+    this._core = core;
+    this._call = call;
+    this._lost = false;
+    // The two matrices' room in the module's heap, made once.
+    this._matrices = core._gm_malloc(16 * 8 + 16 * 4);
+  }
+
+  // Sets settings by name ({cloudCover: 0.6}); a name it does not know or a value it cannot use
+  // warns and changes nothing. Returns settings().
+  set(values = {}) {
+    if (!this._core) return null;
+    if (values === null || typeof values !== 'object') {
+      console.warn(`${NAME}: set(${values}): expected an object of settings`);
+      return this.settings();
+    }
+    for (const [name, value] of Object.entries(values)) {
+      if (!(name in SETTINGS) || name === 'heightmap' || name === 'grassMap' || name === 'ui') {
+        console.warn(`${NAME}: set(): ${name in SETTINGS ? `'${name}' is not taken on this door yet` : `there is no setting '${name}'`}`);
+        continue;
+      }
+      const r = JSON.parse(this._call('gm_set', ['string'], [`${name}=${value}`]));
+      for (const w of r.warnings) console.warn(`${NAME}: set(): ${name}=${JSON.stringify(value)}: ${w}; ${name} is ${JSON.stringify(r.settings[name])}`);
+    }
+    return this.settings();
+  }
+
+  settings() { return this._core ? readSettings(this._call('gm_settings')) : null; }
+
+  // The ground's height in metres at a world point.
+  heightAt(x, z) { return this._core ? this._core.ccall('gm_height_at', 'number', ['number', 'number'], [Number(x), Number(z)]) : 0; }
+
+  // One frame: the sky, the ground, the grass (and the water) from `view` (world to eye, rigid,
+  // column-major) and `projection` (a perspective one, GL's clip depth) into `framebuffer` (a
+  // WebGLFramebuffer, or null for the canvas's) of width x height pixels, with its depth when
+  // `depth` (the default) so that the caller's draws after it are depth-tested against the meadow.
+  // `time` is the caller's clock in seconds (the wind, the clouds, the day). Returns false when it
+  // drew nothing (disposed, the context lost, or a bad argument, which warns).
+  render({ view, projection, framebuffer = null, width, height, time = 0, depth = true } = {}) {
+    if (!this._core || this._lost) return false;
+    if (!isMatrix(view) || !isMatrix(projection)) {
+      console.warn(`${NAME}: render(): view and projection must be 16 finite numbers each (column-major)`);
+      return false;
+    }
+    const w = Math.round(Number(width)), h = Math.round(Number(height));
+    if (!(w > 0 && h > 0)) {
+      console.warn(`${NAME}: render(): width and height must be above 0, got ${width} x ${height}`);
+      return false;
+    }
+    if (framebuffer !== null && !(framebuffer instanceof WebGLFramebuffer)) {
+      console.warn(`${NAME}: render(): framebuffer must be a WebGLFramebuffer or null`);
+      return false;
+    }
+    const core = this._core, p = this._matrices;
+    core.HEAPF64.set(view, p >> 3);
+    core.HEAPF32.set(projection, (p + 128) >> 2);
+    core.adoptFramebuffer = framebuffer;
+    const name = framebuffer ? core.ccall('gm_adopt_framebuffer', 'number', [], []) : 0;
+    core.adoptFramebuffer = null;
+    return core.ccall('gm_render_view', 'number', ['number', 'number', 'number', 'number', 'number', 'number', 'number'],
+      [p, p + 128, name, w, h, Number(time) || 0, depth ? 1 : 0]) === 1;
+  }
+
+  // The context's loss and return, as the caller's renderer hears of them: the meadow forgets its
+  // GL objects, then makes them again on the restored context.
+  contextLost() {
+    if (!this._core || this._lost) return;
+    this._lost = true;
+    this._core.ccall('gm_context_lost', null, [], []);
+  }
+  contextRestored() {
+    if (!this._core || !this._lost) return true;
+    this._lost = false;
+    const ok = this._core.ccall('gm_context_restored', 'number', [], []) === 1;
+    if (!ok) console.warn(`${NAME}: the meadow could not be made again on the restored context: ${this._call('gm_error')}`);
+    return ok;
+  }
+
+  // Frees every GL object the meadow made (and nothing of the caller's) and its heap.
+  dispose() {
+    if (!this._core) return;
+    const core = this._core;
+    core.ccall('gm_free', null, ['number'], [this._matrices]);
+    core.ccall('gm_destroy', null, [], []);  // the meadow's GL objects; the context stays the caller's
+    this._core = null;
+  }
+}
