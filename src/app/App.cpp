@@ -213,6 +213,7 @@ bool App::frame(const FrameInput& in) {
   if (!in.cursorLocked) devices.mouseDx = devices.mouseDy = 0.0f;
   const ControlOutput control = mapControls(devices, dt, settings_.mouseSensitivity);
   camera_.turn(control.yawDegrees, control.pitchDegrees);
+  camera_.setReach(meadow_.horizon());
   camera_.walk(control.move, dt, heights(), walkArea());
   if (cameraPath_ == CameraPath::Circle) camera_.setPose(benchmarkPose(pathFrame_++, heights()));
   if (cameraPath_ == CameraPath::Walk) camera_.setPose(walkingPose(pathFrame_++, heights()));

@@ -47,7 +47,7 @@ void Walker::walk(const MoveInput& in, float dt, const HeightAt& height, const W
   glm::vec2 side(right().x, right().z);
   glm::vec2 dir = ahead * in.forward + side * in.right;
   if (glm::length(dir) > 1.0f) dir = glm::normalize(dir);
-  float speed = kWalkSpeed * (in.fast ? kFastFactor : 1.0f);
+  float speed = in.fast ? runSpeed() : kWalkSpeed;
   pose.x += static_cast<double>(dir.x * speed * dt);
   pose.z += static_cast<double>(dir.y * speed * dt);
   settle(height, area);

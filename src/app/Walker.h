@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 
@@ -46,6 +47,12 @@ class Walker {
 
   CameraPose pose;
 
+  // Running covers a land's distances: over the hills (drawn out to 3,840 m) it is kFastFactor
+  // times walking; on a land drawn out to `horizon` metres (grass::Meadow::horizon()), that times
+  // horizon / 3,840, at most 8 (96 m/s on the largest, 30 km across). Walking stays 4 m/s.
+  void setReach(double horizon) { reach_ = std::clamp(static_cast<float>(horizon / 3840.0), 1.0f, 8.0f); }
+  float runSpeed() const { return kWalkSpeed * kFastFactor * reach_; }
+
   glm::dvec3 worldPosition() const { return {pose.x, pose.y, pose.z}; }
   glm::vec3 forward() const;
   glm::vec3 right() const;
@@ -63,6 +70,9 @@ class Walker {
   // Keeps the camera within the area and on the ground (after a pose is set from outside).
   void settle(const HeightAt& height, const WalkArea& area = {});
   void setPose(const CameraPose& p) { pose = p; }
+
+ private:
+  float reach_ = 1.0f;
 };
 
 // The benchmark's fixed camera path: a slow walk around a circle of 18 m radius about the field's

@@ -204,6 +204,7 @@ EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double 
   const app::ControlOutput c = app::mapControls(in, step, core->meadow.settings().mouseSensitivity);
   in.mouseDx = in.mouseDy = 0.0f;
   core->walker.turn(c.yawDegrees + static_cast<float>(std::isfinite(turnRate) ? turnRate : 0.0) * step, c.pitchDegrees);
+  core->walker.setReach(core->meadow.horizon());
   core->walker.walk(c.move, step, heights(), walkArea());
   const grass::View view = core->walker.view(static_cast<float>(width) / static_cast<float>(height), core->meadow.horizon());
   if (core->frame == 0 && !core->meadow.ready(&view)) return 0;

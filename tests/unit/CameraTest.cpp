@@ -31,6 +31,29 @@ TEST(Camera, WalksForwardAndFollowsTheGround) {
   EXPECT_DOUBLE_EQ(c.pose.y, t.heightAt(c.pose.x, c.pose.z) + Walker::kEyeHeight);
 }
 
+TEST(Camera, RunsFasterOnALandItCanSeeFarAcross) {
+  const HeightAt flat = [](double, double) { return 0.0; };
+  const auto run = [&](double horizon) {
+    Walker c;
+    c.pose = {0, 0, 0, 90.0f, 0};
+    c.setReach(horizon);
+    MoveInput in;
+    in.forward = 1;
+    in.fast = true;
+    c.walk(in, 1.0f, flat);
+    const double ran = c.pose.x;
+    in.fast = false;
+    c.walk(in, 1.0f, flat);
+    return std::pair<double, double>{ran, c.pose.x - ran};
+  };
+  EXPECT_NEAR(run(3840.0).first, 12.0, 1e-4);   // the hills: 3x walking
+  EXPECT_NEAR(run(0.0).first, 12.0, 1e-4);      // never slower
+  EXPECT_NEAR(run(15360.0).first, 48.0, 1e-4);  // a land drawn out to 15 km
+  EXPECT_NEAR(run(30720.0).first, 96.0, 1e-4);  // the largest
+  EXPECT_NEAR(run(1e9).first, 96.0, 1e-4);      // at most 8x
+  EXPECT_NEAR(run(30720.0).second, 4.0, 1e-4);  // walking stays 4 m/s
+}
+
 TEST(Camera, StaysInsideItsArea) {
   Terrain t(1);
   Walker c;
