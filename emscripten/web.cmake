@@ -21,7 +21,7 @@ set(WEB_EXPORTS
   _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory
   _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land
   _gm_set_grass_map_png _gm_set_grass_map_array _gm_clear_grass_map _gm_grass_map_png _gm_grass_map_png_ptr
-  _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at _gm_pick _gm_adopt_framebuffer _gm_render_view)
+  _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at _gm_pick _gm_adopt_framebuffer _gm_render_view _gm_lighting)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
@@ -39,11 +39,23 @@ file(GLOB WEB_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/web/*")
 file(GLOB ASSET_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/assets/*")
 # examples/embed-web: pages of the element, hosted with the site (examples/embed-web/ under it).
 file(GLOB EMBED_WEB_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/examples/embed-web/*.html")
+file(GLOB EMBED_THREE_FILES CONFIGURE_DEPENDS "${GRASS_ROOT}/examples/embed-three/*.html")
 add_custom_target(web_page ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/examples/embed-web"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WEB_FILES} ${ASSET_FILES} "${GRASS_OUTPUT_DIR}/"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_WEB_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-web/"
   COMMENT "Copying the page (web/, assets/, examples/embed-web/) into ${GRASS_OUTPUT_DIR}")
+# three.js for examples/embed-three (npm's `three`, a devDependency: not committed, copied from
+# node_modules when it is there), served under vendor/three/ with its licence.
+set(THREE_DIR "${GRASS_ROOT}/node_modules/three")
+if(EXISTS "${THREE_DIR}/build/three.module.js")
+  add_custom_target(web_three ALL
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/vendor/three" "${GRASS_OUTPUT_DIR}/examples/embed-three"
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different "${THREE_DIR}/build/three.module.js" "${THREE_DIR}/build/three.core.js"
+            "${THREE_DIR}/LICENSE" "${GRASS_OUTPUT_DIR}/vendor/three/"
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_THREE_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-three/"
+    COMMENT "Copying three.js (node_modules) and examples/embed-three into ${GRASS_OUTPUT_DIR}")
+endif()
 # The land example's valley (examples/embed-web/land.html): a 16-bit heightmap made by the
 # project's own script, never committed.
 find_program(NODE_EXE node REQUIRED)

@@ -29,7 +29,7 @@ const version = `${m[1]}.${m[2]}.${m[3]}`;
 
 if (build) execFileSync('bash', [path.join(ROOT, 'scripts/build.sh'), 'web'], { stdio: 'inherit' });
 const WEB = path.join(ROOT, 'build/web');
-const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass-webgl.js', 'grass.js', 'grass.wasm'];
+const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass-webgl.js', 'grass-three.js', 'grass.js', 'grass.wasm'];
 for (const f of FILES) if (!fs.existsSync(path.join(WEB, f))) fail(`build/web/${f} is missing: build the web target (bash scripts/build.sh web)`);
 
 const stage = path.join(outDir, 'grass-meadow');
@@ -49,12 +49,16 @@ const pkg = {
   exports: {
     '.': { types: './grass-meadow.d.ts', default: './grass-meadow.js' },
     './webgl': { types: './grass-webgl.d.ts', default: './grass-webgl.js' },
+    './three': { types: './grass-three.d.ts', default: './grass-three.js' },
     './grass-meadow-settings.js': './grass-meadow-settings.js',
     './grass-module.js': './grass-module.js',
     './grass.wasm': './grass.wasm',
     './package.json': './package.json',
   },
-  files: [...FILES, 'grass-meadow.d.ts', 'grass-webgl.d.ts', 'README.md'],
+  files: [...FILES, 'grass-meadow.d.ts', 'grass-webgl.d.ts', 'grass-three.d.ts', 'README.md'],
+  // grass-meadow/three imports three.js; the element and grass-meadow/webgl need nothing.
+  peerDependencies: { three: '>=0.160.0' },
+  peerDependenciesMeta: { three: { optional: true } },
   sideEffects: ['./grass-meadow.js'],
   keywords: ['web-component', 'custom-element', 'webgl2', 'webassembly', 'grass', 'terrain'],
 };
@@ -266,6 +270,45 @@ export interface WebGLMeadow {
 
 /** Creates a meadow drawing through gl with the element's settings (camelCase names). */
 export function createMeadow(gl: WebGL2RenderingContext, settings?: Partial<GrassMeadowSettings>): Promise<WebGLMeadow>;
+
+/** The meadow's light now: linear, exposed colours; sky and ground over pi. */
+export interface MeadowLighting {
+  direction: [number, number, number];
+  color: [number, number, number];
+  sky: [number, number, number];
+  ground: [number, number, number];
+  exposure: number;
+  ambientOcclusion: number;
+  moon: boolean;
+}
+export interface WebGLMeadow {
+  lighting(): MeadowLighting;
+}
+`);
+
+// grass-meadow/three: the meadow as a layer of a three.js scene (web/grass-three.js).
+fs.writeFileSync(path.join(stage, 'grass-three.d.ts'), `// grass-meadow/three ${version}: the meadow as a layer of a three.js scene.
+import type { WebGLRenderer, PerspectiveCamera, Object3D, DirectionalLight, HemisphereLight } from 'three';
+import type { GrassMeadowSettings } from './grass-meadow.js';
+import type { WebGLMeadow, MeadowLighting } from './grass-webgl.js';
+
+export declare class MeadowLayer {
+  /** On the renderer's own WebGL2 context; rejects a logarithmic or reversed depth buffer. */
+  static create(renderer: WebGLRenderer, settings?: Partial<GrassMeadowSettings>): Promise<MeadowLayer>;
+  readonly renderer: WebGLRenderer;
+  readonly meadow: WebGLMeadow | null;
+  /** The sky, the hills and the grass into the renderer's current target, with depth. */
+  render(camera: PerspectiveCamera, time?: number): boolean;
+  /** The meadow's sun and sky as lights of the scene, and its tone curve on the renderer. */
+  applyLighting(scene: Object3D): { sun: DirectionalLight; sky: HemisphereLight } | null;
+  lighting(): MeadowLighting | null;
+  heightAt(x: number, z: number): number;
+  set(settings: Partial<GrassMeadowSettings>): GrassMeadowSettings | null;
+  settings(): GrassMeadowSettings | null;
+  contextLost(): void;
+  contextRestored(): boolean;
+  dispose(): void;
+}
 `);
 
 fs.writeFileSync(path.join(stage, 'README.md'), `# grass-meadow ${version}

@@ -73,6 +73,12 @@ class Meadow {
 
   settings() { return this._core ? readSettings(this._call('gm_settings')) : null; }
 
+  // The meadow's light now, to light the caller's own things alike: {direction (towards the sun,
+  // or the moon at night), color (its radiance at the ground), sky and ground (the light from above
+  // and below, over pi), exposure, ambientOcclusion, moon}, linear and already exposed; tone map
+  // them as the meadow does (ACES, then a 2.2 gamma) (grass::Meadow::lighting).
+  lighting() { return this._core ? JSON.parse(this._call('gm_lighting')) : null; }
+
   // The ground's height in metres at a world point.
   heightAt(x, z) { return this._core ? this._core.ccall('gm_height_at', 'number', ['number', 'number'], [Number(x), Number(z)]) : 0; }
 

@@ -106,6 +106,19 @@ struct Pick {
   double distance = 0.0;       // metres from the eye
 };
 
+// The meadow's light as it is now, for a renderer of the caller's to light its own things alike
+// (the three.js layer does): linear colours, exposed as the meadow exposes its own (multiplied by
+// its exposure), to be tone mapped as it is (ACES, then a 2.2 gamma).
+struct Lighting {
+  float direction[3] = {0, 1, 0};  // world, towards the light: the sun, or the moon at night
+  float color[3] = {1, 1, 1};      // the light's radiance at the ground (a surface facing it gets color x albedo / pi)
+  float sky[3] = {0, 0, 0};        // the sky's light from above on a level surface, over pi (approximate: the atmosphere's is on the GPU)
+  float ground[3] = {0, 0, 0};     // the lit meadow's from below, over pi
+  float exposure = 1.0f;
+  float ambientOcclusion = 1.0f;   // settings().ambientOcclusion: the indirect light's strength
+  bool moon = false;               // the moon lights the meadow (night)
+};
+
 // What the last frame drew, for a readout.
 struct Stats {
   std::uint64_t instances = 0, vertices = 0, drawCalls = 0;  // every pass
@@ -274,6 +287,9 @@ class Meadow {
   // the page's stats() and the desktop program's --stats print these fields.
   std::string statsJson() const;
   std::string skyJson() const;
+  // The light now (Lighting above), and as JSON with the same names.
+  Lighting lighting() const;
+  std::string lightingJson() const;
   std::string bladeCacheJson() const;
   // Shader programs built when first drawn with (the default) or all at create().
   static void setEagerShaders(bool eager);

@@ -357,6 +357,9 @@ EMSCRIPTEN_KEEPALIVE int gm_render_view(const double* view, const float* project
   return 1;
 }
 
+// The meadow's light now (grass::Meadow::lightingJson), for the caller's renderer.
+EMSCRIPTEN_KEEPALIVE const char* gm_lighting() { return out(core ? core->meadow.lightingJson() : "null"); }
+
 // The next frame's picture is read back (coverage: the G-buffer's coverage instead).
 EMSCRIPTEN_KEEPALIVE void gm_request_capture(int coverage) {
   if (core) core->meadow.requestCapture(coverage != 0);

@@ -1111,6 +1111,39 @@ std::string Meadow::skyJson() const {
          ",\"rainDrops\":" + std::to_string(m.renderer.rain().dropsDrawn()) + "}";
 }
 
+Lighting Meadow::lighting() const {
+  const Impl& m = *impl_;
+  const scene::SkyLight sky = scene::skyLight(m.settings);
+  Lighting l;
+  const glm::vec3 dir = sky.moonLights ? sky.moonDirection : sky.sunDirection;
+  const glm::vec3 color = (sky.moonLights ? sky.moonGround : sky.sunGround) * sky.exposure;
+  // The sky's light: its illuminance on a level surface (relative to the sun above the air, as the
+  // sun's colours are) over pi, in the clear sky's blue, greyer as the rain's overcast closes it.
+  const float overcast = scene::overcastOf(m.settings.rain);
+  const glm::vec3 tint = glm::mix(glm::vec3(0.78f, 0.92f, 1.3f), glm::vec3(1.0f), overcast);
+  const glm::vec3 skyLight = tint * ((sky.skyIlluminance + sky.twilightFill) * sky.exposure * m.settings.lightIntensity / 3.14159265f);
+  // From below: the lit meadow, as lighting.frag has it (its green, a sixth of what falls on it).
+  const glm::vec3 groundLight = (skyLight + color * std::max(dir.y, 0.0f) / 3.14159265f) * glm::vec3(0.16f, 0.18f, 0.08f);
+  for (int i = 0; i < 3; ++i) {
+    l.direction[i] = dir[i];
+    l.color[i] = color[i];
+    l.sky[i] = skyLight[i];
+    l.ground[i] = groundLight[i];
+  }
+  l.exposure = sky.exposure;
+  l.ambientOcclusion = m.settings.ambientOcclusion;
+  l.moon = sky.moonLights;
+  return l;
+}
+
+std::string Meadow::lightingJson() const {
+  const Lighting l = lighting();
+  const auto v3 = [](const float* v) { return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]"; };
+  return "{\"direction\":" + v3(l.direction) + ",\"color\":" + v3(l.color) + ",\"sky\":" + v3(l.sky) + ",\"ground\":" +
+         v3(l.ground) + ",\"exposure\":" + num(l.exposure) + ",\"ambientOcclusion\":" + num(l.ambientOcclusion) +
+         ",\"moon\":" + (l.moon ? "true" : "false") + "}";
+}
+
 std::string Meadow::statsJson() const {
   const Impl& m = *impl_;
   const Stats& s = m.stats;

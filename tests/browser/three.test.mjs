@@ -1,0 +1,140 @@
+// The meadow as a layer of a three.js scene (web/grass-three.js) against the real `three` package
+// (node_modules, copied to build/web/vendor/three by the web build), through an import map
+// (examples/embed-three/index.html): three's objects depth-tested against the meadow both ways
+// (a box's foot hidden in the grass, a buried box hidden), three's own render target pass after the
+// meadow, the meadow drawn into a WebGLRenderTarget, the scene lit by the meadow's sun
+// (applyLighting: its sunlit side brighter than its shaded one), no GL error, a renderer the
+// layer cannot work with refused with why, and ten layers made and disposed with no warning.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useBrowser, openPage } from '../lib/harness.mjs';
+import { bound } from '../lib/bounds.mjs';
+
+const env = useBrowser();
+
+test('three.js: its objects in the meadow\'s depth, its render target pass after it, its light from it', async () => {
+  const p = await openPage(env.browser, env.server.url + 'examples/embed-three/index.html?still', { width: 600, height: 500, wait: false });
+  try {
+    const { page, messages } = p;
+    await page.waitForFunction(() => window.example, null, { timeout: 120000 });
+    const r = await page.evaluate(() => {
+      const { THREE, renderer, camera, meadow, place } = window.example;
+      const gl = renderer.getContext();
+      const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+      const scene = new THREE.Scene();
+      // Unlit magenta, not tone mapped: exactly (255, 0, 255) wherever it shows.
+      const flat = new THREE.MeshBasicMaterial({ color: 0xff00ff, toneMapped: false });
+      const ground = (x, z) => meadow.heightAt(x, z);
+      const post = new THREE.Mesh(new THREE.BoxGeometry(0.5, 1.4, 0.5), flat);
+      post.position.set(0, ground(0, -4) + 0.7 - 0.3, -4);  // its foot 0.3 m in the ground
+      scene.add(post);
+      const count = () => {
+        const px = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        let n = 0;
+        for (let i = 0; i < px.length; i += 4) if (px[i] === 255 && px[i + 1] === 0 && px[i + 2] === 255) n++;
+        return n;
+      };
+      place(5);
+      const out = {};
+      meadow.render(camera, 5);
+      renderer.render(scene, camera);
+      out.postSeen = count();
+      meadow.render(camera, 5);
+      renderer.clearDepth();
+      renderer.render(scene, camera);
+      out.postWhole = count();
+      post.position.y = ground(0, -4) - 2;  // wholly under the ground
+      meadow.render(camera, 5);
+      renderer.render(scene, camera);
+      out.buriedSeen = count();
+      out.error = gl.getError();
+      // three's own render target pass after the meadow: a red box on blue, read back.
+      const rt = new THREE.WebGLRenderTarget(64, 64);
+      const other = new THREE.Scene();
+      other.background = new THREE.Color(0x0000ff);
+      const red = new THREE.Mesh(new THREE.BoxGeometry(1, 1, 1), new THREE.MeshBasicMaterial({ color: 0xff0000, toneMapped: false }));
+      red.position.z = -3;
+      other.add(red);
+      const cam = new THREE.PerspectiveCamera(45, 1, 0.1, 10);
+      renderer.setRenderTarget(rt);
+      renderer.clear();
+      renderer.render(other, cam);
+      const px = new Uint8Array(64 * 64 * 4);
+      renderer.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
+      out.rtCentre = Array.from(px.subarray((32 * 64 + 32) * 4, (32 * 64 + 32) * 4 + 4));
+      out.rtCorner = Array.from(px.subarray(0, 4));
+      // The meadow into a render target of three's: the sky over the ground.
+      const big = new THREE.WebGLRenderTarget(w, h, { depthBuffer: true });
+      renderer.setRenderTarget(big);
+      meadow.render(camera, 5);
+      const all = new Uint8Array(w * h * 4);
+      renderer.readRenderTargetPixels(big, 0, 0, w, h, all);
+      const rowMean = (y) => { const s = [0, 0, 0]; for (let x = 0; x < w; x++) for (let c = 0; c < 3; c++) s[c] += all[(y * w + x) * 4 + c] / w; return s; };
+      out.rtSky = rowMean(h - 3);      // readRenderTargetPixels' rows start at the bottom
+      out.rtGround = rowMean(5);
+      renderer.setRenderTarget(null);
+      rt.dispose();
+      big.dispose();
+      // The meadow's sun on a white sphere (MeshStandardMaterial): its sunlit side against the other.
+      const lit = new THREE.Scene();
+      meadow.applyLighting(lit);
+      const ball = new THREE.Mesh(new THREE.SphereGeometry(0.6, 48, 24), new THREE.MeshStandardMaterial({ color: 0xcccccc, roughness: 1 }));
+      ball.position.set(0, ground(0, -4) + 1.0, -4);
+      lit.add(ball);
+      meadow.render(camera, 5);
+      renderer.render(lit, camera);
+      const l = meadow.lighting();
+      // The sphere's points facing towards and away from the sun, on the screen.
+      const at = (sign) => {
+        const v = new THREE.Vector3(l.direction[0], l.direction[1], l.direction[2]).multiplyScalar(0.45 * sign).add(ball.position).project(camera);
+        const x = Math.round((v.x * 0.5 + 0.5) * (w - 1)), y = Math.round((v.y * 0.5 + 0.5) * (h - 1));
+        const q = new Uint8Array(4);
+        gl.readPixels(x, y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, q);
+        return (q[0] + q[1] + q[2]) / 3;
+      };
+      out.sunSide = at(1);
+      out.shadeSide = at(-1);
+      out.sunDir = l.direction;
+      out.finalError = gl.getError();
+      return out;
+    });
+    assert.equal(r.error, 0);
+    assert.equal(r.finalError, 0);
+    bound('three: the post without the meadow\'s depth: pixels', r.postWhole, '>', 2000);
+    bound('three: the post in the meadow\'s depth: pixels', r.postSeen, '>', 500);
+    bound('three: the post in the meadow\'s depth: share the grass leaves', r.postSeen / r.postWhole, '<', 0.95);
+    assert.equal(r.buriedSeen, 0, 'a box under the ground is hidden');
+    assert.deepEqual(r.rtCentre, [255, 0, 0, 255], 'three\'s render target pass after the meadow: the red box');
+    assert.deepEqual(r.rtCorner, [0, 0, 255, 255], 'three\'s render target pass after the meadow: the blue background');
+    bound('the meadow in three\'s render target: the sky\'s blue over its red', r.rtSky[2] - r.rtSky[0], '>', 30, JSON.stringify(r.rtSky));
+    bound('the meadow in three\'s render target: the ground\'s green over its blue', r.rtGround[1] - r.rtGround[2], '>', 5, JSON.stringify(r.rtGround));
+    bound('applyLighting: the sphere\'s sunlit side over its shaded side', r.sunSide - r.shadeSide, '>', 40, `${r.sunSide} against ${r.shadeSide}`);
+
+    // Ten layers made and disposed on the renderer; a renderer it cannot work with refused.
+    const again = await page.evaluate(async () => {
+      const { THREE, renderer, meadow, MeadowLayer, camera } = window.example;
+      meadow.dispose();
+      let drawn = 0;
+      for (let i = 0; i < 10; ++i) {
+        const m = await MeadowLayer.create(renderer, { bladeCount: 20000 });
+        if (m.render(camera, i)) drawn++;
+        m.dispose();
+      }
+      const canvas = document.createElement('canvas');
+      const log = new THREE.WebGLRenderer({ canvas, logarithmicDepthBuffer: true });
+      let refused = null;
+      try { await MeadowLayer.create(log); } catch (e) { refused = e.message; }
+      log.dispose();
+      return { drawn, error: renderer.getContext().getError(), lost: renderer.getContext().isContextLost(), refused };
+    });
+    assert.equal(again.drawn, 10);
+    assert.equal(again.error, 0);
+    assert.equal(again.lost, false);
+    assert.match(again.refused, /grass-meadow\/three: MeadowLayer\.create\(renderer\): the renderer writes a logarithmic depth buffer/);
+    const rest = messages.filter((m) => !/favicon|Failed to load resource/.test(m));
+    assert.deepEqual(rest, []);
+  } finally {
+    await p.close();
+  }
+});
