@@ -21,7 +21,8 @@ set(WEB_EXPORTS
   _gm_take_capture _gm_capture_ptr _gm_capture_width _gm_capture_height _gm_capture_free _gm_memory
   _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land
   _gm_set_grass_map_png _gm_set_grass_map_array _gm_clear_grass_map _gm_grass_map_png _gm_grass_map_png_ptr
-  _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at _gm_pick _gm_adopt_framebuffer _gm_render_view _gm_lighting)
+  _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at _gm_pick _gm_adopt_framebuffer _gm_render_view _gm_lighting _gm_add_mesh _gm_set_mesh_transform
+  _gm_set_mesh_visible _gm_remove_mesh)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2

@@ -78,6 +78,7 @@ export class MeadowLayer {
       width = gl.drawingBufferWidth;
       height = gl.drawingBufferHeight;
     }
+    this._updateObjects();
     const ok = this.meadow.render({ view: camera.matrixWorldInverse.elements, projection: camera.projectionMatrix.elements,
       framebuffer, width, height, time });
     // three.js caches the GL state; the meadow changed it.
@@ -130,6 +131,60 @@ export class MeadowLayer {
     sky.intensity = 1;
   }
 
+  // The meadow takes `object` (a Mesh, or an Object3D whose meshes it takes) as a shadow caster:
+  // three draws it, the meadow lays its shadow on the ground and the grass and clears the grass
+  // under its footprint, following its world matrix at every render(). Returns the meshes' ids.
+  addObject(object) {
+    if (!this.meadow || !object || !object.isObject3D) {
+      if (this.meadow) console.warn(`${NAME}: addObject(object): expected a THREE.Object3D`);
+      return [];
+    }
+    if (!this._objects) this._objects = new Map();
+    const ids = [];
+    object.traverse((m) => {
+      if (!m.isMesh || this._objects.has(m) || !m.geometry || !m.geometry.attributes.position) return;
+      const g = m.geometry;
+      const pos = g.attributes.position;
+      if (!g.attributes.normal) g.computeVertexNormals();
+      const positions = new Float32Array(pos.count * 3), normals = new Float32Array(pos.count * 3);
+      for (let i = 0; i < pos.count; i++) {
+        positions.set([pos.getX(i), pos.getY(i), pos.getZ(i)], i * 3);
+        normals.set([g.attributes.normal.getX(i), g.attributes.normal.getY(i), g.attributes.normal.getZ(i)], i * 3);
+      }
+      const id = this.meadow.addMesh({ positions, normals, indices: g.index ? g.index.array : null, drawn: false });
+      if (!id) return;
+      this._objects.set(m, id);
+      ids.push(id);
+    });
+    this._updateObjects();
+    return ids;
+  }
+
+  // The meadow lets go of `object`'s meshes (their shadows and footprints).
+  removeObject(object) {
+    if (!this._objects || !object || !object.isObject3D) return;
+    object.traverse((m) => {
+      const id = this._objects.get(m);
+      if (id === undefined) return;
+      if (this.meadow) this.meadow.removeMesh(id);
+      this._objects.delete(m);
+    });
+  }
+
+  _updateObjects() {
+    if (!this._objects || !this.meadow) return;
+    for (const [m, id] of this._objects) {
+      m.updateWorldMatrix(true, false);
+      this.meadow.setMeshTransform(id, m.matrixWorld.elements);
+      let shown = m.visible;
+      for (let o = m.parent; shown && o; o = o.parent) shown = o.visible;
+      this.meadow.setMeshVisible(id, shown);
+    }
+  }
+
+  // What the grass is at a world point: {density, height, trampled}.
+  grassAt(x, z) { return this.meadow ? this.meadow.grassAt(x, z) : null; }
+
   // The meadow's light now (createMeadow's lighting()).
   lighting() { return this.meadow ? this.meadow.lighting() : null; }
 
@@ -142,6 +197,7 @@ export class MeadowLayer {
   // Frees every GL object the meadow made, and nothing of three.js's.
   dispose() {
     if (!this.meadow) return;
+    this._objects = null;
     this.meadow.dispose();
     this.meadow = null;
     if (this._lights) {

@@ -73,6 +73,42 @@ class Meadow {
 
   settings() { return this._core ? readSettings(this._call('gm_settings')) : null; }
 
+  // A mesh of the caller's in the meadow (grass::Meadow::addMesh): {positions, normals (Float32Array,
+  // 3 a vertex), indices (Uint32Array or Uint16Array; none: every three vertices), albedo ([r, g, b]
+  // sRGB 0..1), roughness, clearsGrass (true), drawn (true: the meadow draws it, lit and shadowed;
+  // false: only its shadow and footprint, the caller draws it)}. Its id, or 0 with a warning.
+  addMesh({ positions, normals, indices = null, albedo = [0.6, 0.6, 0.6], roughness = 0.6, clearsGrass = true, drawn = true } = {}) {
+    if (!this._core) return 0;
+    if (!(positions instanceof Float32Array) || !(normals instanceof Float32Array) || normals.length !== positions.length) {
+      console.warn(`${NAME}: addMesh(): positions and normals must be Float32Arrays of the same length`);
+      return 0;
+    }
+    const core = this._core;
+    const idx = indices ? Uint32Array.from(indices) : new Uint32Array(0);
+    const bytes = positions.byteLength * 2 + idx.byteLength;
+    const p = core._gm_malloc(Math.max(bytes, 4));
+    core.HEAPF32.set(positions, p >> 2);
+    core.HEAPF32.set(normals, (p + positions.byteLength) >> 2);
+    core.HEAPU32.set(idx, (p + positions.byteLength * 2) >> 2);
+    const id = core.ccall('gm_add_mesh', 'number', Array(11).fill('number'), [p, p + positions.byteLength, positions.length / 3,
+      p + positions.byteLength * 2, idx.length, Number(albedo[0]), Number(albedo[1]), Number(albedo[2]), Number(roughness),
+      clearsGrass ? 1 : 0, drawn ? 1 : 0]);
+    core._gm_free(p);
+    if (!id) console.warn(`${NAME}: ${this._call('gm_error')}`);
+    return id;
+  }
+  // Its world matrix: 16 numbers, column-major (object to world).
+  setMeshTransform(id, matrix) {
+    if (!this._core || !isMatrix(matrix)) return;
+    this._core.HEAPF64.set(matrix, this._matrices >> 3);
+    this._core.ccall('gm_set_mesh_transform', null, ['number', 'number'], [id, this._matrices]);
+  }
+  setMeshVisible(id, visible) { if (this._core) this._core.ccall('gm_set_mesh_visible', null, ['number', 'number'], [id, visible ? 1 : 0]); }
+  removeMesh(id) { if (this._core) this._core.ccall('gm_remove_mesh', null, ['number'], [id]); }
+
+  // What the grass is at a world point: {density, height, trampled} (grass::Meadow::grassAt).
+  grassAt(x, z) { return this._core ? JSON.parse(this._call('gm_grass_at', ['number', 'number'], [Number(x), Number(z)])) : null; }
+
   // The meadow's light now, to light the caller's own things alike: {direction (towards the sun,
   // or the moon at night), color (its radiance at the ground), sky and ground (the light from above
   // and below, over pi), exposure, ambientOcclusion, moon}, linear and already exposed; tone map

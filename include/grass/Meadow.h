@@ -73,6 +73,10 @@ struct MeshDesc {
   // The grass under its footprint (the outline of its lowest half metre on the ground, turned and
   // moved with it, plus a margin of 0.15 m) is cleared; false leaves it growing.
   bool clearsGrass = true;
+  // false: the meadow does not draw it, but it still casts its shadow on the ground and the grass
+  // and clears its footprint: for an object the caller's own renderer draws (the three.js layer's
+  // objects, drawn by three after the meadow).
+  bool drawn = true;
 };
 
 // A shape on the ground inside which no grass grows (docs/EMBEDDING.md, "Where the grass grows"),

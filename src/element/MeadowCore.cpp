@@ -357,6 +357,37 @@ EMSCRIPTEN_KEEPALIVE int gm_render_view(const double* view, const float* project
   return 1;
 }
 
+// A mesh of the caller's (grass::Meadow::addMesh): positions and normals (3 floats a vertex),
+// triangles (indices; 0 of them: every three vertices), its albedo (sRGB) and roughness, whether it
+// clears the grass under it and whether the meadow draws it (0: the caller's renderer does, the
+// meadow takes its shadow and footprint). Its id, or 0 with gm_error() saying why.
+EMSCRIPTEN_KEEPALIVE double gm_add_mesh(const float* positions, const float* normals, int vertexCount, const std::uint32_t* indices,
+                                        int indexCount, double r, double g, double b, double roughness, int clearsGrass, int drawn) {
+  if (!core) return 0;
+  grass::MeshDesc d;
+  d.positions = positions;
+  d.normals = normals;
+  d.vertexCount = vertexCount;
+  d.indices = indexCount > 0 ? indices : nullptr;
+  d.indexCount = indexCount;
+  d.albedo = {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
+  d.roughness = static_cast<float>(roughness);
+  d.clearsGrass = clearsGrass != 0;
+  d.drawn = drawn != 0;
+  core->error.clear();
+  return core->meadow.addMesh(d, &core->error);
+}
+// Its world matrix (16 doubles, column-major), shown or hidden, removed.
+EMSCRIPTEN_KEEPALIVE void gm_set_mesh_transform(double id, const double* m) {
+  if (core && m) core->meadow.setMeshTransform(static_cast<grass::MeshId>(id), m);
+}
+EMSCRIPTEN_KEEPALIVE void gm_set_mesh_visible(double id, int visible) {
+  if (core) core->meadow.setMeshVisible(static_cast<grass::MeshId>(id), visible != 0);
+}
+EMSCRIPTEN_KEEPALIVE void gm_remove_mesh(double id) {
+  if (core) core->meadow.removeMesh(static_cast<grass::MeshId>(id));
+}
+
 // The meadow's light now (grass::Meadow::lightingJson), for the caller's renderer.
 EMSCRIPTEN_KEEPALIVE const char* gm_lighting() { return out(core ? core->meadow.lightingJson() : "null"); }
 

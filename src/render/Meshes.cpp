@@ -67,6 +67,7 @@ grass::MeshId Meshes::add(const grass::MeshDesc& d, std::string* error) {
   const auto channel = [](float c) { return std::pow(std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f), 2.2f); };
   item.albedo = glm::vec3(channel(d.albedo.x), channel(d.albedo.y), channel(d.albedo.z));
   item.roughness = std::clamp(std::isfinite(d.roughness) ? d.roughness : 0.6f, 0.0f, 1.0f);
+  item.drawn = d.drawn;
   item.id = next_++;
   if (created_) upload(item);
   items_.push_back(std::move(item));
@@ -130,7 +131,7 @@ void Meshes::drawGBuffer(FrameContext& ctx) const {
   gbuffer_.use();
   gbuffer_.set("uViewProj", ctx.viewProj);
   for (const Item& item : items_) {
-    if (!item.visible || !item.mesh) continue;
+    if (!item.visible || !item.drawn || !item.mesh) continue;
     const glm::mat4 model = modelInRenderSpace(item, ctx.origin);
     gbuffer_.set("uModel", model);
     gbuffer_.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(model)));

@@ -61,6 +61,7 @@ class Meshes {
     glm::dmat4 model{1.0};
     glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounds
     bool visible = true;
+    bool drawn = true;  // in the G-buffer (false: a shadow caster only, grass::MeshDesc::drawn)
     std::unique_ptr<gfx::Mesh> mesh;  // while created
   };
   void upload(Item& item) const;

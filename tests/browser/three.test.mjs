@@ -3,7 +3,8 @@
 // (examples/embed-three/index.html): three's objects depth-tested against the meadow both ways
 // (a box's foot hidden in the grass, a buried box hidden), three's own render target pass after the
 // meadow, the meadow drawn into a WebGLRenderTarget, the scene lit by the meadow's sun
-// (applyLighting: its sunlit side brighter than its shaded one), no GL error, a renderer the
+// (applyLighting: its sunlit side brighter than its shaded one), a box's shadow on the grass and
+// its footprint cleared (addObject), no GL error, a renderer the
 // layer cannot work with refused with why, and ten layers made and disposed with no warning.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -96,6 +97,33 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       out.sunSide = at(1);
       out.shadeSide = at(-1);
       out.sunDir = l.direction;
+      // The box as a shadow caster (addObject): the meadow's own picture gains its shadow and loses
+      // the grass under its footprint; three has not drawn it here at all.
+      const caster = new THREE.Mesh(new THREE.BoxGeometry(1.2, 1.2, 1.2), new THREE.MeshStandardMaterial());
+      caster.position.set(0.8, ground(0.8, -4) + 0.6, -4);
+      const shot = () => {
+        meadow.render(camera, 5);
+        const px = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return px;
+      };
+      out.grassBefore = meadow.grassAt(0.8, -4).density;
+      const plain = shot();
+      out.casterIds = meadow.addObject(caster).length;
+      const shaded = shot();
+      out.grassUnder = meadow.grassAt(0.8, -4).density;
+      let darker = 0;
+      for (let i = 0; i < plain.length; i += 4) {
+        const a = plain[i] + plain[i + 1] + plain[i + 2], b = shaded[i] + shaded[i + 1] + shaded[i + 2];
+        if (b < 0.75 * a) darker++;
+      }
+      out.darkerShare = darker / (w * h);
+      meadow.removeObject(caster);
+      const after = shot();
+      let back = 0;
+      for (let i = 0; i < plain.length; i += 4) if (Math.abs(plain[i] - after[i]) > 24) back++;
+      out.afterRemovedShare = back / (w * h);
+      out.grassAfter = meadow.grassAt(0.8, -4).density;
       out.finalError = gl.getError();
       return out;
     });
@@ -110,6 +138,13 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
     bound('the meadow in three\'s render target: the sky\'s blue over its red', r.rtSky[2] - r.rtSky[0], '>', 30, JSON.stringify(r.rtSky));
     bound('the meadow in three\'s render target: the ground\'s green over its blue', r.rtGround[1] - r.rtGround[2], '>', 5, JSON.stringify(r.rtGround));
     bound('applyLighting: the sphere\'s sunlit side over its shaded side', r.sunSide - r.shadeSide, '>', 40, `${r.sunSide} against ${r.shadeSide}`);
+    // addObject: the box's shadow on the grass and the ground, its footprint cleared, both gone with it.
+    assert.equal(r.casterIds, 1);
+    assert.equal(r.grassBefore, 1);
+    assert.equal(r.grassUnder, 0, 'no grass under the box');
+    assert.equal(r.grassAfter, 1, 'the grass back once the box is removed');
+    bound('addObject: share of the picture darker by a quarter (its shadow, its bare footprint)', r.darkerShare, '>', 0.01);
+    bound('removeObject: share of the picture still unlike before', r.afterRemovedShare, '<', 0.005);
 
     // Ten layers made and disposed on the renderer; a renderer it cannot work with refused.
     const again = await page.evaluate(async () => {
