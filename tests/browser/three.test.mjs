@@ -100,18 +100,19 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       // The box as a shadow caster (addObject): the meadow's own picture gains its shadow and loses
       // the grass under its footprint; three has not drawn it here at all.
       const caster = new THREE.Mesh(new THREE.BoxGeometry(1.2, 1.2, 1.2), new THREE.MeshStandardMaterial());
-      caster.position.set(0.8, ground(0.8, -4) + 0.6, -4);
+      // (Beside the example's own objects, which are casters too: the crate at (0.8, -4), the ball.)
+      caster.position.set(-1.2, ground(-1.2, -4.5) + 0.6, -4.5);
       const shot = () => {
         meadow.render(camera, 5);
         const px = new Uint8Array(w * h * 4);
         gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
         return px;
       };
-      out.grassBefore = meadow.grassAt(0.8, -4).density;
+      out.grassBefore = meadow.grassAt(-1.2, -4.5).density;
       const plain = shot();
       out.casterIds = meadow.addObject(caster).length;
       const shaded = shot();
-      out.grassUnder = meadow.grassAt(0.8, -4).density;
+      out.grassUnder = meadow.grassAt(-1.2, -4.5).density;
       let darker = 0;
       for (let i = 0; i < plain.length; i += 4) {
         const a = plain[i] + plain[i + 1] + plain[i + 2], b = shaded[i] + shaded[i + 1] + shaded[i + 2];
@@ -123,7 +124,7 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       let back = 0;
       for (let i = 0; i < plain.length; i += 4) if (Math.abs(plain[i] - after[i]) > 24) back++;
       out.afterRemovedShare = back / (w * h);
-      out.grassAfter = meadow.grassAt(0.8, -4).density;
+      out.grassAfter = meadow.grassAt(-1.2, -4.5).density;
       out.finalError = gl.getError();
       return out;
     });
