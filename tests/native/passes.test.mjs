@@ -34,11 +34,13 @@ test('the new passes draw the picture of the legacy passes', async (t) => {
     const k = JSON.stringify(c);
     bound(`${k}: luma standard deviation (not blank)`, lumaStdDev(now.image), '>', 10);
     // The same G-buffer, shaded with 4 shadow taps instead of 9 and searched by FXAA over 6 rounds
-    // instead of 10: soft shadow edges and a few long edges move by a level or two (measured with
-    // FXAA at scale 1: 0.21 mean, 0.63 % of the pixels over 8). A pass left out or drawn wrong
-    // changes whole regions.
-    bound(`${k}: new against legacy passes, mean difference`, d.meanAbs, '<', 0.6);
-    bound(`${k}: new against legacy passes, share of pixels over 8`, d.fractionOver, '<', 0.02);
+    // instead of 10: soft shadow edges and a few long edges move by a level or two. Measured with
+    // FXAA at scale 1: 0.52 mean and 1.34 % of the pixels over 8, and 0.64 and 2.13 % at 1,000,000
+    // blades, since the lighting reads the depth at full precision (every sampler highp; before,
+    // when the shadows and the haze past about 100 m were looked up at the wrong place alike in
+    // both, 0.21 and 0.63 %). A pass left out or drawn wrong changes whole regions (tens of levels).
+    bound(`${k}: new against legacy passes, mean difference`, d.meanAbs, '<', 1.0);
+    bound(`${k}: new against legacy passes, share of pixels over 8`, d.fractionOver, '<', 0.04);
   }
 });
 
