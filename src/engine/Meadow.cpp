@@ -184,11 +184,11 @@ class Meadow::Impl {
   // renderScale=auto).
   std::optional<double> lastClock;
   double lastWall = -1.0;
-  // The last frame's view, for pick(): render space's inverse view-projection (as drawn, jittered),
-  // its origin, the output's and the scene's sizes.
+  // The last frame's view, for pick(): render space's view-projection (as drawn, jittered; inverted
+  // only when a pixel is picked), its origin, the output's and the scene's sizes.
   struct Drawn {
     bool valid = false;
-    glm::dmat4 inverseViewProj{1.0};
+    glm::dmat4 viewProj{1.0};
     glm::dvec3 origin{0.0}, eye{0.0};
     int width = 1, height = 1, sceneWidth = 1, sceneHeight = 1;
   } drawn;
@@ -913,7 +913,7 @@ Pick Meadow::pick(double x, double y) {
   const double depth = m.renderer.depthAt(sx, row);
   if (depth < 0.0 || depth >= 1.0) return out;
   const glm::dvec4 ndc((sx + 0.5) / d.sceneWidth * 2.0 - 1.0, (row + 0.5) / d.sceneHeight * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  const glm::dvec4 p = d.inverseViewProj * ndc;
+  const glm::dvec4 p = glm::inverse(d.viewProj) * ndc;
   if (std::abs(p.w) < 1e-300) return out;
   const glm::dvec3 world = glm::dvec3(p) / p.w + d.origin;
   out.hit = true;
@@ -1009,7 +1009,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   gfx::Framebuffer::setOutput(target.framebuffer);
   m.renderer.render(ctx, w, h, &m.capture);
-  m.drawn = {true, glm::inverse(glm::dmat4(ctx.viewProj)), m.origin, world.eye, w, h, sw, sh};
+  m.drawn = {true, glm::dmat4(ctx.viewProj), m.origin, world.eye, w, h, sw, sh};
   // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling
   // or scissor, depth writes on, no program or vertex array bound.
   gfx::Framebuffer::bindDefault();
