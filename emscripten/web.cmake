@@ -22,7 +22,7 @@ set(WEB_EXPORTS
   _gm_malloc _gm_free _gm_set_heightmap_png _gm_set_heightmap_array _gm_clear_heightmap _gm_land
   _gm_set_grass_map_png _gm_set_grass_map_array _gm_clear_grass_map _gm_grass_map_png _gm_grass_map_png_ptr
   _gm_add_clearing _gm_remove_clearing _gm_paint_grass _gm_grass_at _gm_pick _gm_adopt_framebuffer _gm_render_view _gm_lighting _gm_add_mesh _gm_set_mesh_transform
-  _gm_set_mesh_visible _gm_remove_mesh)
+  _gm_set_mesh_visible _gm_remove_mesh _gm_set_tramplers)
 list(JOIN WEB_EXPORTS "," WEB_EXPORTS_CSV)
 target_link_options(grass PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
@@ -51,9 +51,11 @@ add_custom_target(web_page ALL
 set(THREE_DIR "${GRASS_ROOT}/node_modules/three")
 if(EXISTS "${THREE_DIR}/build/three.module.js")
   add_custom_target(web_three ALL
-    COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/vendor/three" "${GRASS_OUTPUT_DIR}/examples/embed-three"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${GRASS_OUTPUT_DIR}/vendor/three/addons/controls" "${GRASS_OUTPUT_DIR}/examples/embed-three"
     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${THREE_DIR}/build/three.module.js" "${THREE_DIR}/build/three.core.js"
             "${THREE_DIR}/LICENSE" "${GRASS_OUTPUT_DIR}/vendor/three/"
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different "${THREE_DIR}/examples/jsm/controls/OrbitControls.js"
+            "${GRASS_OUTPUT_DIR}/vendor/three/addons/controls/"
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${EMBED_THREE_FILES} "${GRASS_OUTPUT_DIR}/examples/embed-three/"
     COMMENT "Copying three.js (node_modules) and examples/embed-three into ${GRASS_OUTPUT_DIR}")
 endif()

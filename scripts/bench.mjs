@@ -35,7 +35,7 @@
 // fog off and on, rain off and on;
 // with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
-//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements|land]
+//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements|land|layer]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -265,6 +265,7 @@ async function benchWeb() {
     if (!only || only === 'land') results.push(await benchWebLandLoad(browser, server));
     if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
     if (!only || only === 'elements') results.push(await benchWebElements(browser, server));
+    if (!only || only === 'layer') results.push(await benchWebLayer(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
     if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
@@ -371,6 +372,91 @@ async function benchWebElements(browser, server) {
     };
     console.log(`web elements: one of ${WIDTH}x${HEIGHT} ${result.oneMs} ms a frame, two of ${WIDTH / 2}x${HEIGHT} ` +
       `${result.twoMs} ms (blocks: ${r.times.one.map((t) => t.toFixed(1)).join(' ')} / ${r.times.two.map((t) => t.toFixed(1)).join(' ')})`);
+    return result;
+  } finally {
+    await page.close();
+  }
+}
+
+// The three.js layer (web/grass-three.js) against <grass-meadow> on one page, at the same settings,
+// size and camera: alternating blocks of frames, each frame a requestAnimationFrame tick waited for
+// until the GPU has drawn it (the element's benchmark attribute; the layer's frame read back one
+// pixel), the layer's frame being meadow.render() then renderer.render() of an empty scene.
+const LAYER = { bladeCount: 250000, timeOfDay: 15, cloudCover: 0.2, renderScale: 1 };
+async function benchWebLayer(browser, server) {
+  const page = await browser.newPage({ viewport: { width: WIDTH + 20, height: HEIGHT * 2 + 40 }, deviceScaleFactor: 1 });
+  try {
+    await page.goto(`${server.url}examples/embed-three/index.html?still`);
+    await page.waitForFunction(() => window.example, null, { timeout: 120000 });
+    await page.addScriptTag({ type: 'module', content: "import '../../grass-meadow.js'; window.__elementDefined = true;" });
+    await page.waitForFunction(() => window.__elementDefined && customElements.get('grass-meadow'), null, { timeout: 60000 });
+    const r = await page.evaluate(async ({ w, h, rounds, frames, settings }) => {
+      const { THREE, renderer, meadow: exampleLayer, MeadowLayer } = window.example;
+      exampleLayer.dispose();
+      document.body.replaceChildren();
+      document.body.style.cssText = 'margin: 0; padding: 0';
+      const canvas = renderer.domElement;
+      canvas.style.cssText = `width: ${w}px; height: ${h}px; display: block`;
+      renderer.setSize(w, h, false);
+      const el = document.createElement('grass-meadow');
+      el.loading = 'eager';
+      el.setAttribute('benchmark', '');
+      el.style.cssText = `width: ${w}px; height: ${h}px; display: block`;
+      document.body.append(canvas, el);
+      el.set(settings);
+      await new Promise((res) => el.addEventListener('load', res, { once: true }));
+      el.camera({ x: 0, z: 0, yaw: 0, pitch: -6 });
+      await el.frames(4);
+      el.freeze(10);
+      const layer = await MeadowLayer.create(renderer, settings);
+      const scene = new THREE.Scene();
+      layer.applyLighting(scene);
+      // The element's camera: its pose (the walker's eye) and its lens (60 degrees, 0.05 m to 6 km).
+      const pose = el.camera();
+      const camera = new THREE.PerspectiveCamera(60, w / h, 0.05, 6000);
+      const yaw = pose.yaw * Math.PI / 180, pitch = pose.pitch * Math.PI / 180;
+      camera.position.set(pose.x, pose.y, pose.z);
+      camera.lookAt(pose.x + Math.cos(pitch) * Math.sin(yaw), pose.y + Math.sin(pitch), pose.z - Math.cos(pitch) * Math.cos(yaw));
+      const gl = renderer.getContext(), px = new Uint8Array(4);
+      const layerFrames = (n) => new Promise((res) => {
+        let i = 0;
+        const tick = () => {
+          layer.render(camera, 10);
+          renderer.render(scene, camera);
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+          if (++i < n) requestAnimationFrame(tick); else res();
+        };
+        requestAnimationFrame(tick);
+      });
+      const blockLayer = async () => {
+        el.style.display = 'none';
+        await layerFrames(4);
+        const t0 = performance.now();
+        await layerFrames(frames);
+        return (performance.now() - t0) / frames;
+      };
+      const blockElement = async () => {
+        el.style.display = 'block';
+        await el.frames(4);
+        const f0 = el.stats().frame, t0 = performance.now();
+        await el.frames(frames);
+        return (performance.now() - t0) / (el.stats().frame - f0);
+      };
+      const times = { layer: [], element: [] };
+      for (let i = 0; i < rounds; ++i) {
+        times.element.push(await blockElement());
+        times.layer.push(await blockLayer());
+      }
+      const stats = el.stats();
+      layer.dispose();
+      return { times, renderer: stats.renderer, bladesDrawn: stats.bladesDrawn, sceneSize: [stats.sceneWidth, stats.sceneHeight] };
+    }, { w: WIDTH, h: HEIGHT, rounds: quick ? 3 : 6, frames: quick ? 10 : 20, settings: LAYER });
+    const layerMs = median(r.times.layer), elementMs = median(r.times.element);
+    const result = { target: 'web', kind: 'layer', settings: LAYER, layerMs: +layerMs.toFixed(2), elementMs: +elementMs.toFixed(2),
+      ratio: +(layerMs / elementMs).toFixed(3), blocks: r.times, renderer: r.renderer, bladesDrawn: r.bladesDrawn, sceneSize: r.sceneSize };
+    console.log(`web three.js layer: ${result.layerMs} ms a frame against the element's ${result.elementMs} ms at ${WIDTH}x${HEIGHT}, ` +
+      `${LAYER.bladeCount} blades: ${result.ratio}x (blocks: ${r.times.layer.map((t) => t.toFixed(1)).join(' ')} / ` +
+      `${r.times.element.map((t) => t.toFixed(1)).join(' ')})`);
     return result;
   } finally {
     await page.close();

@@ -29,7 +29,7 @@ const version = `${m[1]}.${m[2]}.${m[3]}`;
 
 if (build) execFileSync('bash', [path.join(ROOT, 'scripts/build.sh'), 'web'], { stdio: 'inherit' });
 const WEB = path.join(ROOT, 'build/web');
-const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass-webgl.js', 'grass-three.js', 'grass.js', 'grass.wasm'];
+const FILES = ['grass-meadow.js', 'grass-meadow-settings.js', 'grass-module.js', 'grass-land.js', 'grass-webgl.js', 'grass-three.js', 'grass.js', 'grass.wasm'];
 for (const f of FILES) if (!fs.existsSync(path.join(WEB, f))) fail(`build/web/${f} is missing: build the web target (bash scripts/build.sh web)`);
 
 const stage = path.join(outDir, 'grass-meadow');
@@ -239,7 +239,7 @@ fs.writeFileSync(path.join(stage, 'grass-meadow.d.ts'), dts);
 
 // grass-meadow/webgl: the meadow on a WebGL2 context of the caller's (web/grass-webgl.js).
 fs.writeFileSync(path.join(stage, 'grass-webgl.d.ts'), `// grass-meadow/webgl ${version}: the meadow on a WebGL2 context of yours.
-import type { GrassMeadowSettings } from './grass-meadow.js';
+import type { GrassMeadowSettings, GrassMeadowLand, GrassMeadowClearing, GrassMeadowGrass } from './grass-meadow.js';
 
 /** One frame's view: world to eye (rigid) and a perspective projection, column-major. */
 export interface MeadowView {
@@ -255,17 +255,61 @@ export interface MeadowView {
   depth?: boolean;
 }
 
-export interface WebGLMeadow {
+/** The land's calls, the element's names, on every door. */
+export interface MeadowLandCalls {
+  heightAt(x: number, z: number): number;
+  grassAt(x: number, z: number): GrassMeadowGrass | null;
+  /** Resolves with land() once the heightmap and grass map set() asked for are in. */
+  loaded(): Promise<GrassMeadowLand | null>;
+  land(): GrassMeadowLand | null;
+  setHeightmap(heights: Float32Array, width: number, height: number): Promise<GrassMeadowLand>;
+  setGrassMap(density: Float32Array, width: number, height: number): Promise<boolean>;
+  addClearing(shape: GrassMeadowClearing): number;
+  removeClearing(id: number): boolean;
+  paintGrass(x: number, z: number, radius: number, density: number): void;
+}
+
+export interface WebGLMeadow extends MeadowLandCalls {
   readonly gl: WebGL2RenderingContext;
   /** Draws one frame; false (with a warning for a bad argument) when it drew nothing. */
   render(frame: MeadowView): boolean;
   set(settings: Partial<GrassMeadowSettings>): GrassMeadowSettings;
   settings(): GrassMeadowSettings;
-  heightAt(x: number, z: number): number;
+  /** A mesh of yours in the meadow: its id, or 0 with a warning. */
+  addMesh(mesh: MeadowMesh): number;
+  /** Its world matrix: 16 numbers, column-major. */
+  setMeshTransform(id: number, matrix: Float64Array | Float32Array | number[]): void;
+  setMeshVisible(id: number, visible: boolean): void;
+  removeMesh(id: number): void;
+  /** What bends the grass from the next render() on (replaces the last list). */
+  setTramplers(tramplers: MeadowTrampler[]): void;
   contextLost(): void;
   contextRestored(): boolean;
   /** Frees every GL object the meadow made, and nothing of yours. */
   dispose(): void;
+}
+
+/** A mesh for addMesh: positions and normals 3 floats a vertex; no indices: every three vertices a triangle. */
+export interface MeadowMesh {
+  positions: Float32Array;
+  normals: Float32Array;
+  indices?: Uint32Array | Uint16Array | number[] | null;
+  /** sRGB, 0..1 */
+  albedo?: [number, number, number];
+  roughness?: number;
+  /** No grass under it (true). */
+  clearsGrass?: boolean;
+  /** The meadow draws it (true); false: only its shadow and footprint, you draw it. */
+  drawn?: boolean;
+}
+
+/** Something that bends the grass: world metres; the same id each frame for the same thing. */
+export interface MeadowTrampler {
+  id?: number;
+  x: number;
+  z: number;
+  /** metres (0.6) */
+  radius?: number;
 }
 
 /** Creates a meadow drawing through gl with the element's settings (camelCase names). */
@@ -280,6 +324,10 @@ export interface MeadowLighting {
   exposure: number;
   ambientOcclusion: number;
   moon: boolean;
+  /** The height fog near the camera: per metre (0: none), its light from all round, and the light's glow (times Henyey-Greenstein, g 0.55). */
+  fogExtinction: number;
+  fogColor: [number, number, number];
+  fogGlow: [number, number, number];
 }
 export interface WebGLMeadow {
   lighting(): MeadowLighting;
@@ -288,9 +336,12 @@ export interface WebGLMeadow {
 
 // grass-meadow/three: the meadow as a layer of a three.js scene (web/grass-three.js).
 fs.writeFileSync(path.join(stage, 'grass-three.d.ts'), `// grass-meadow/three ${version}: the meadow as a layer of a three.js scene.
-import type { WebGLRenderer, PerspectiveCamera, Object3D, DirectionalLight, HemisphereLight } from 'three';
+import type { WebGLRenderer, PerspectiveCamera, Object3D, DirectionalLight, HemisphereLight, Fog } from 'three';
 import type { GrassMeadowSettings } from './grass-meadow.js';
-import type { WebGLMeadow, MeadowLighting } from './grass-webgl.js';
+import type { WebGLMeadow, MeadowLighting, MeadowLandCalls } from './grass-webgl.js';
+
+/** The land's calls, as on the element and grass-meadow/webgl. */
+export interface MeadowLayer extends MeadowLandCalls {}
 
 export declare class MeadowLayer {
   /** On the renderer's own WebGL2 context; rejects a logarithmic or reversed depth buffer. */
@@ -299,10 +350,15 @@ export declare class MeadowLayer {
   readonly meadow: WebGLMeadow | null;
   /** The sky, the hills and the grass into the renderer's current target, with depth. */
   render(camera: PerspectiveCamera, time?: number): boolean;
-  /** The meadow's sun and sky as lights of the scene, and its tone curve on the renderer. */
-  applyLighting(scene: Object3D): { sun: DirectionalLight; sky: HemisphereLight } | null;
+  /** The meadow's sun and sky as lights of the scene, its fog as scene.fog, and its tone curve on the renderer. */
+  applyLighting(scene: Object3D): { sun: DirectionalLight; sky: HemisphereLight; fog: Fog } | null;
   lighting(): MeadowLighting | null;
-  heightAt(x: number, z: number): number;
+  /** Its meshes cast shadows on the grass and clear their footprints; three draws them. */
+  addObject(object: Object3D): number[];
+  removeObject(object: Object3D): void;
+  /** It bends the grass where it goes (radius: metres, by default from its size). */
+  addTrampler(object: Object3D, radius?: number): void;
+  removeTrampler(object: Object3D): void;
   set(settings: Partial<GrassMeadowSettings>): GrassMeadowSettings | null;
   settings(): GrassMeadowSettings | null;
   contextLost(): void;
@@ -330,6 +386,11 @@ On a WebGL2 context of your own, \`import { createMeadow } from 'grass-meadow/we
 \`const m = await createMeadow(gl, settings)\`, then each frame
 \`m.render({ view, projection, framebuffer, width, height, time })\` before your own draws, which are
 depth-tested against the meadow.
+
+In a three.js scene, \`import { MeadowLayer } from 'grass-meadow/three'\` (three is its peer):
+\`const meadow = await MeadowLayer.create(renderer, settings)\`, \`meadow.applyLighting(scene)\`, then
+each frame \`meadow.render(camera, seconds)\` before \`renderer.render(scene, camera)\`. With a bundler,
+copy \`grass.wasm\` beside the bundle.
 `);
 
 fs.mkdirSync(outDir, { recursive: true });

@@ -33,6 +33,7 @@
 // removed from the page.
 import { createGrassInstance } from './grass-module.js';
 import { SETTINGS, VIEW_ATTRIBUTES, kebab } from './grass-meadow-settings.js';
+import * as land from './grass-land.js';
 
 // Every setting, its type and what it does (web/grass-meadow-settings.js).
 export { SETTINGS, VIEW_ATTRIBUTES };
@@ -338,18 +339,12 @@ export class GrassMeadowElement extends HTMLElement {
   setHeightmap(heights, width, height) {
     return new Promise((resolve, reject) => {
       const fail = (message) => { this._landFailed(`setHeightmap(): ${message}`); reject(new Error(`${this._describe()}: setHeightmap(): ${message}`)); };
-      if (!(heights instanceof Float32Array)) { fail('the heights must be a Float32Array'); return; }
+      const problem = land.gridProblem(heights, width, height, 'heights');
+      if (problem) { fail(problem); return; }
       const w = Number(width), h = Number(height);
-      if (!Number.isInteger(w) || !Number.isInteger(h) || w < 2 || h < 2) { fail(`the size ${width} x ${height} is not two whole numbers of at least 2`); return; }
-      if (heights.length !== w * h) { fail(`${heights.length} heights do not fill ${w} x ${h} (${w * h})`); return; }
       const apply = () => {
         const token = ++this._landToken;
-        const core = this._core;
-        const ptr = core.ccall('gm_malloc', 'number', ['number'], [heights.byteLength]);
-        if (!ptr) { fail(`no memory for ${heights.byteLength} bytes of heights`); return; }
-        core.HEAPF32.set(heights, ptr >> 2);
-        const r = JSON.parse(this._call('gm_set_heightmap_array', ['number', 'number', 'number'], [ptr, w, h]));
-        core.ccall('gm_free', null, ['number'], [ptr]);
+        const r = land.heightmapFromArray(this._core, (...a) => this._call(...a), heights, w, h);
         this._pendingArray = null;
         if (token !== this._landToken) return;
         if (r.error) { this._landFailed(`setHeightmap(): ${r.error}`); reject(new Error(`${this._describe()}: ${r.error}`)); return; }
@@ -371,16 +366,9 @@ export class GrassMeadowElement extends HTMLElement {
     return new Promise((resolve, reject) => {
       const fail = (message) => { this._landFailed(`setGrassMap(): ${message}`); reject(new Error(`${this._describe()}: setGrassMap(): ${message}`)); };
       if (!this._core) { fail('the meadow has not started yet (wait for load)'); return; }
-      if (!(density instanceof Float32Array)) { fail('the densities must be a Float32Array'); return; }
-      const w = Number(width), h = Number(height);
-      if (!Number.isInteger(w) || !Number.isInteger(h) || w < 2 || h < 2 || density.length !== w * h) {
-        fail(`${density.length} densities do not fill ${width} x ${height} (two whole numbers of at least 2)`); return;
-      }
-      const core = this._core;
-      const ptr = core.ccall('gm_malloc', 'number', ['number'], [density.byteLength]);
-      core.HEAPF32.set(density, ptr >> 2);
-      const r = JSON.parse(this._call('gm_set_grass_map_array', ['number', 'number', 'number', 'number', 'number'], [ptr, w, h, 0, 0]));
-      core.ccall('gm_free', null, ['number'], [ptr]);
+      const problem = land.gridProblem(density, width, height, 'densities');
+      if (problem) { fail(problem); return; }
+      const r = land.grassMapFromArray(this._core, (...a) => this._call(...a), density, Number(width), Number(height));
       if (r.error) { fail(r.error); return; }
       this.dispatchEvent(new CustomEvent('landload', { detail: this.land() }));
       resolve(true);
@@ -399,27 +387,9 @@ export class GrassMeadowElement extends HTMLElement {
   _addClearing(shape) {
     const where = `${this._describe()}: addClearing(${(() => { try { return JSON.stringify(shape); } catch (e) { return String(shape); } })()})`;
     if (!this._core) { console.warn(`${where}: the meadow has not started yet (wait for load)`); return 0; }
-    const kinds = { circle: 0, rect: 1, path: 2 };
-    if (!shape || typeof shape !== 'object' || !(shape.shape in kinds)) {
-      console.warn(`${where}: expected an object whose shape is 'circle', 'rect' or 'path'`);
-      return 0;
-    }
-    const n = (v, d) => (v === undefined ? d : Number(v));
-    let ptr = 0, count = 0;
-    if (shape.shape === 'path') {
-      const pts = Array.isArray(shape.points) ? shape.points : [];
-      count = pts.length;
-      const flat = new Float64Array(Math.max(count, 1) * 2);
-      pts.forEach((p, i) => { flat[i * 2] = Array.isArray(p) ? Number(p[0]) : NaN; flat[i * 2 + 1] = Array.isArray(p) ? Number(p[1]) : NaN; });
-      ptr = this._core.ccall('gm_malloc', 'number', ['number'], [flat.byteLength]);
-      this._core.HEAPF64.set(flat, ptr >> 3);
-    }
-    const id = this._core.ccall('gm_add_clearing', 'number', Array(11).fill('number'),
-      [kinds[shape.shape], n(shape.x, 0), n(shape.z, 0), n(shape.radius, NaN), n(shape.width, shape.shape === 'path' ? 1 : NaN),
-        n(shape.depth, NaN), n(shape.angle, 0), n(shape.width, 1), n(shape.margin, 0.15), ptr, count]);
-    if (ptr) this._core.ccall('gm_free', null, ['number'], [ptr]);
-    if (!id) console.warn(`${where}: ${this._call('gm_error')}; nothing was cleared`);
-    return id;
+    const r = land.addClearing(this._core, (...a) => this._call(...a), shape);
+    if (r.error) console.warn(`${where}: ${r.error}`);
+    return r.id || 0;
   }
   removeClearing(id) {
     const c = this._clearings.get(Number(id));
@@ -430,13 +400,9 @@ export class GrassMeadowElement extends HTMLElement {
   }
   // A soft brush into the grass map towards density (0 bare .. 1 full): mowing, burning, growing back.
   paintGrass(x, z, radius, density) {
-    const args = [x, z, radius, density].map(Number);
     if (!this._core) return;
-    if (args.some((v) => !Number.isFinite(v)) || args[2] <= 0) {
-      console.warn(`${this._describe()}: paintGrass(${[x, z, radius, density].join(', ')}): expected four numbers, a radius above 0`);
-      return;
-    }
-    this._core.ccall('gm_paint_grass', null, ['number', 'number', 'number', 'number'], args);
+    const problem = land.paintGrass(this._core, x, z, radius, density);
+    if (problem) console.warn(`${this._describe()}: paintGrass(${[x, z, radius, density].join(', ')}): ${problem}`);
   }
   // {density, height, trampled} of the grass at (x, z): after every map, rule and clearing.
   grassAt(x, z) {
@@ -464,12 +430,6 @@ export class GrassMeadowElement extends HTMLElement {
     return new Blob([this._core.HEAPU8.slice(ptr, ptr + size)], { type: 'image/png' });
   }
 
-  async _fetchBytes(url) {
-    const response = await fetch(new URL(url, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
-    if (!response.ok) throw new Error(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
-    return new Uint8Array(await response.arrayBuffer());
-  }
-
   // grass-map="URL": fetched and handed to the module; '' takes the map away.
   async _loadGrassMap(url, attr) {
     const token = ++this._grassMapToken;
@@ -480,17 +440,13 @@ export class GrassMeadowElement extends HTMLElement {
     }
     let bytes;
     try {
-      bytes = await this._fetchBytes(url);
+      bytes = await land.fetchBytes(url);
     } catch (e) {
       if (token === this._grassMapToken && this._core) this._landFailed(`${label}: the grass map could not be fetched: ${e.message}; the grass map stays as it was`);
       return;
     }
     if (token !== this._grassMapToken || !this._core) return;
-    const core = this._core;
-    const ptr = core.ccall('gm_malloc', 'number', ['number'], [Math.max(bytes.length, 1)]);
-    core.HEAPU8.set(bytes, ptr);
-    const r = JSON.parse(this._call('gm_set_grass_map_png', ['number', 'number', 'string'], [ptr, bytes.length, url]));
-    core.ccall('gm_free', null, ['number'], [ptr]);
+    const r = land.grassMapFromBytes(this._core, (...a) => this._call(...a), bytes, url);
     if (r.error) { this._landFailed(`${label}: ${r.error}`); return; }
     this.dispatchEvent(new CustomEvent('landload', { detail: this.land() }));
   }
@@ -509,9 +465,7 @@ export class GrassMeadowElement extends HTMLElement {
     let bytes;
     this._landFetching = true;
     try {
-      const response = await fetch(new URL(url, document.baseURI), { mode: 'cors', credentials: 'same-origin' });
-      if (!response.ok) throw new Error(`the server answered ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
-      bytes = new Uint8Array(await response.arrayBuffer());
+      bytes = await land.fetchBytes(url);
     } catch (e) {
       if (token === this._landToken) {
         this._landFetching = false;
@@ -525,12 +479,7 @@ export class GrassMeadowElement extends HTMLElement {
     if (token !== this._landToken || !this._core) return;  // a newer land was asked for, or the meadow stopped
     this._landFetching = false;
     this._flushLandParts();  // the format and range given with this map
-    const core = this._core;
-    const ptr = core.ccall('gm_malloc', 'number', ['number'], [Math.max(bytes.length, 1)]);
-    if (!ptr) { this._landFailed(`${label}: no memory for the file's ${bytes.length} bytes; the land stays as it was`); return; }
-    core.HEAPU8.set(bytes, ptr);
-    const r = JSON.parse(this._call('gm_set_heightmap_png', ['number', 'number', 'string'], [ptr, bytes.length, url]));
-    core.ccall('gm_free', null, ['number'], [ptr]);
+    const r = land.heightmapFromBytes(this._core, (...a) => this._call(...a), bytes, url);
     if (r.error) { this._landFailed(`${label}: ${r.error}`); return; }
     this._landLoaded(r, label);
   }

@@ -14,6 +14,7 @@
 // its cache after it.
 import { createGrassInstance } from './grass-module.js';
 import { SETTINGS } from './grass-meadow-settings.js';
+import * as land from './grass-land.js';
 
 const NAME = 'grass-meadow/webgl';
 const readSettings = (json) => JSON.parse(json, (k, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(7)) : v));
@@ -50,6 +51,7 @@ class Meadow {
     this._lost = false;
     // The two matrices' room in the module's heap, made once.
     this._matrices = core._gm_malloc(16 * 8 + 16 * 4);
+    this._fetches = new Map();  // heightmap / grassMap -> {token, promise} of the file on its way
   }
 
   // Sets settings by name ({cloudCover: 0.6}); a name it does not know or a value it cannot use
@@ -61,8 +63,12 @@ class Meadow {
       return this.settings();
     }
     for (const [name, value] of Object.entries(values)) {
-      if (!(name in SETTINGS) || name === 'heightmap' || name === 'grassMap' || name === 'ui') {
-        console.warn(`${NAME}: set(): ${name in SETTINGS ? `'${name}' is not taken on this door yet` : `there is no setting '${name}'`}`);
+      if (!(name in SETTINGS) || name === 'ui') {
+        console.warn(`${NAME}: set(): ${name in SETTINGS ? `'${name}' is the element's own panel, which this door does not draw` : `there is no setting '${name}'`}`);
+        continue;
+      }
+      if (name === 'heightmap' || name === 'grassMap') {
+        this._loadFile(name, value === null || value === undefined ? '' : String(value).trim());
         continue;
       }
       const r = JSON.parse(this._call('gm_set', ['string'], [`${name}=${value}`]));
@@ -72,6 +78,121 @@ class Meadow {
   }
 
   settings() { return this._core ? readSettings(this._call('gm_settings')) : null; }
+
+  // --- the land (the element's names: docs/EMBEDDING.md, "Your own land") ------------------
+
+  // set({heightmap: URL}) and set({grassMap: URL}): the file fetched (CORS from another origin) and
+  // put in; '' goes back to the hills or takes the grass map away. A newer one wins over one still
+  // on its way. A file that cannot be fetched or read warns and leaves the land as it was.
+  _loadFile(name, url) {
+    const token = (this._fetches.get(name)?.token ?? 0) + 1;
+    const what = name === 'heightmap' ? 'heightmap' : 'grass map';
+    const label = `set(): ${name}=${JSON.stringify(url)}`;
+    const put = (r) => {
+      if (r.error) console.warn(`${NAME}: ${label}: ${r.error}`);
+      return !r.error;
+    };
+    const promise = (async () => {
+      if (!url) {
+        if (!this._core) return false;
+        if (name === 'heightmap') return put(JSON.parse(this._call('gm_clear_heightmap')));
+        this._core.ccall('gm_clear_grass_map', null, [], []);
+        return true;
+      }
+      let bytes;
+      try {
+        bytes = await land.fetchBytes(url);
+      } catch (e) {
+        if (this._core && this._fetches.get(name)?.token === token)
+          console.warn(`${NAME}: ${label}: the ${what} could not be fetched: ${e.message}; it stays as it was`);
+        return false;
+      }
+      if (!this._core || this._fetches.get(name)?.token !== token) return false;  // disposed, or a newer file asked for
+      return put(name === 'heightmap' ? land.heightmapFromBytes(this._core, this._call, bytes, url)
+        : land.grassMapFromBytes(this._core, this._call, bytes, url));
+    })();
+    this._fetches.set(name, { token, promise });
+  }
+
+  // Resolves with land() once every heightmap and grass map asked for by set() is in (or has
+  // failed, which warned).
+  async loaded() {
+    let waited;
+    do {
+      waited = [...this._fetches.values()].map((f) => f.promise);
+      await Promise.all(waited);
+    } while ([...this._fetches.values()].some((f) => !waited.includes(f.promise)));  // one asked for meanwhile
+    return this.land();
+  }
+
+  // Heights in metres from code (row 0 the north), width x height of them. Resolves with land()
+  // once in use; rejects with why it cannot be.
+  async setHeightmap(heights, width, height) {
+    if (!this._core) throw new Error(`${NAME}: setHeightmap(): the meadow was disposed`);
+    const problem = land.gridProblem(heights, width, height, 'heights');
+    if (problem) throw new Error(`${NAME}: setHeightmap(): ${problem}`);
+    const r = land.heightmapFromArray(this._core, this._call, heights, Number(width), Number(height));
+    if (r.error) throw new Error(`${NAME}: setHeightmap(): ${r.error}`);
+    return r.land;
+  }
+  // Densities 0..1 from code (row 0 the north): the grass map. Resolves once in use.
+  async setGrassMap(density, width, height) {
+    if (!this._core) throw new Error(`${NAME}: setGrassMap(): the meadow was disposed`);
+    const problem = land.gridProblem(density, width, height, 'densities');
+    if (problem) throw new Error(`${NAME}: setGrassMap(): ${problem}`);
+    const r = land.grassMapFromArray(this._core, this._call, density, Number(width), Number(height));
+    if (r.error) throw new Error(`${NAME}: setGrassMap(): ${r.error}`);
+    return true;
+  }
+  // The land in use: {source, width, height, size, lo, hi, ...}, or null on the procedural hills.
+  land() { return this._core ? JSON.parse(this._call('gm_land')) : null; }
+  // A clearing (the element's shapes): its id, or 0 with a warning.
+  addClearing(shape) {
+    if (!this._core) return 0;
+    const r = land.addClearing(this._core, this._call, shape);
+    if (r.error) console.warn(`${NAME}: addClearing(${(() => { try { return JSON.stringify(shape); } catch (e) { return String(shape); } })()}): ${r.error}`);
+    return r.id || 0;
+  }
+  removeClearing(id) {
+    if (!this._core) return false;
+    const ok = this._core.ccall('gm_remove_clearing', 'number', ['number'], [Number(id)]) === 1;
+    if (!ok) console.warn(`${NAME}: removeClearing(${id}): there is no clearing ${id}`);
+    return ok;
+  }
+  // A soft brush into the grass map towards density (0 bare .. 1 full).
+  paintGrass(x, z, radius, density) {
+    if (!this._core) return;
+    const problem = land.paintGrass(this._core, x, z, radius, density);
+    if (problem) console.warn(`${NAME}: paintGrass(${[x, z, radius, density].join(', ')}): ${problem}`);
+  }
+
+  // What bends the grass from the next render() on: [{id, x, z, radius}] (world metres; radius
+  // 0.6 by default; the same id each frame for the same thing, so that the stretch it moved is
+  // trampled too), replacing the last list. Only those within 10 m of the camera leave a trail; the
+  // setting trampling turns it all off.
+  setTramplers(list = []) {
+    if (!this._core) return;
+    if (!Array.isArray(list)) {
+      console.warn(`${NAME}: setTramplers(): expected an array of {id, x, z, radius}`);
+      return;
+    }
+    const good = [];
+    list.forEach((t, i) => {
+      const x = Number(t?.x), z = Number(t?.z), radius = t?.radius === undefined ? 0.6 : Number(t.radius);
+      const id = t?.id === undefined ? i + 1 : Number(t.id);
+      if (![x, z, radius].every(Number.isFinite) || !(radius > 0) || !Number.isInteger(id) || id < 0 || id > 0xffffffff) {
+        console.warn(`${NAME}: setTramplers(): entry ${i} (${(() => { try { return JSON.stringify(t); } catch (e) { return String(t); } })()}) ` +
+          'is not {id (a whole number), x, z (metres), radius (above 0)}; left out');
+        return;
+      }
+      good.push(id, x, z, radius);
+    });
+    const core = this._core;
+    const p = core._gm_malloc(Math.max(good.length, 1) * 8);
+    core.HEAPF64.set(good, p >> 3);
+    core.ccall('gm_set_tramplers', null, ['number', 'number'], [p, good.length / 4]);
+    core._gm_free(p);
+  }
 
   // A mesh of the caller's in the meadow (grass::Meadow::addMesh): {positions, normals (Float32Array,
   // 3 a vertex), indices (Uint32Array or Uint16Array; none: every three vertices), albedo ([r, g, b]
@@ -171,5 +292,6 @@ class Meadow {
     core.ccall('gm_free', null, ['number'], [this._matrices]);
     core.ccall('gm_destroy', null, [], []);  // the meadow's GL objects; the context stays the caller's
     this._core = null;
+    this._fetches.clear();
   }
 }

@@ -116,11 +116,20 @@ struct Pick {
 struct Lighting {
   float direction[3] = {0, 1, 0};  // world, towards the light: the sun, or the moon at night
   float color[3] = {1, 1, 1};      // the light's radiance at the ground (a surface facing it gets color x albedo / pi)
-  float sky[3] = {0, 0, 0};        // the sky's light from above on a level surface, over pi (approximate: the atmosphere's is on the GPU)
+  float sky[3] = {0, 0, 0};        // the sky's light from above on a level surface, over pi (the atmosphere's, read back from the GPU after the frames that follow a first call; until then estimated)
   float ground[3] = {0, 0, 0};     // the lit meadow's from below, over pi
   float exposure = 1.0f;
   float ambientOcclusion = 1.0f;   // settings().ambientOcclusion: the indirect light's strength
   bool moon = false;               // the moon lights the meadow (night)
+  // The height fog's (the fog and rain settings) near the last frame's camera: its extinction per
+  // metre along a level line half way down to the ground (0: no fog) and the light it scatters towards the eye (exposed,
+  // linear): fogColor from all round, plus fogGlow times the Henyey-Greenstein phase function
+  // (g = 0.55) of the angle between the view and `direction`, the light's forward glow. A thing d
+  // metres away keeps exp(-fogExtinction d) of its own colour and takes the rest of that light.
+  // The clear air's own haze (under 2 % at 100 m) is not in it.
+  float fogExtinction = 0.0f;
+  float fogColor[3] = {0, 0, 0};
+  float fogGlow[3] = {0, 0, 0};
 };
 
 // What the last frame drew, for a readout.

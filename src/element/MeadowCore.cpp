@@ -388,6 +388,18 @@ EMSCRIPTEN_KEEPALIVE void gm_remove_mesh(double id) {
   if (core) core->meadow.removeMesh(static_cast<grass::MeshId>(id));
 }
 
+// What bends the grass from the next frame on (grass::Meadow::setTramplers): `count` of them,
+// four doubles each (id, x, z, radius), replacing the last list.
+EMSCRIPTEN_KEEPALIVE void gm_set_tramplers(const double* data, int count) {
+  if (!core) return;
+  std::vector<grass::Trampler> list;
+  for (int i = 0; data && i < count; ++i) {
+    const double* t = data + i * 4;
+    list.push_back({static_cast<std::uint32_t>(t[0]), t[1], t[2], static_cast<float>(t[3])});
+  }
+  core->meadow.setTramplers(list.data(), list.size());
+}
+
 // The meadow's light now (grass::Meadow::lightingJson), for the caller's renderer.
 EMSCRIPTEN_KEEPALIVE const char* gm_lighting() { return out(core ? core->meadow.lightingJson() : "null"); }
 

@@ -183,6 +183,7 @@ class Meadow::Impl {
   // The clocks: the caller's animation clock at the last frame, and the wall clock (for
   // renderScale=auto).
   std::optional<double> lastClock;
+  glm::dvec3 lastEye{0.0, 2.0, 0.0};  // the last frame's camera, world metres (lighting()'s fog)
   double lastWall = -1.0;
   // The last frame's view, for pick(): render space's view-projection (as drawn, jittered; inverted
   // only when a pixel is picked), its origin, the output's and the scene's sizes.
@@ -964,6 +965,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   const int sh = std::clamp(static_cast<int>(std::lround(h * scale)), 1, m.renderer.maxFramebufferSize());
 
   const scene::Camera world = cameraOf(view);
+  m.lastEye = world.eye;
   const std::vector<scene::MeadowTile>& tiles = m.follow(world.eye);
   const scene::Camera camera = world.relativeTo(m.origin);
   render::FrameContext ctx{m.settings, camera, *m.terrain, m.layout, tiles, m.clipmap, m.origin,
@@ -974,12 +976,12 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   ctx.growthShares = m.growth.sharesGeneration();
   ctx.writeDepth = target.depth;
   m.renderer.updateGrowth(m.growth, world.eye.x, world.eye.z);
+  ctx.stamps = m.stamps(world.eye);
   // What trampled lately, for grassAt() (a push springs back to under 1 % in five spring times).
-  for (const render::TrailStamp& st : ctx.stamps) m.pastStamps.push_back({st, clock});
   m.pastStamps.erase(std::remove_if(m.pastStamps.begin(), m.pastStamps.end(),
                                     [&](const Impl::PastStamp& p) { return clock - p.clock > 5.0 * scene::kTrailSpringTime || p.clock > clock; }),
                      m.pastStamps.end());
-  ctx.stamps = m.stamps(world.eye);
+  for (const render::TrailStamp& st : ctx.stamps) m.pastStamps.push_back({st, clock});
   ctx.screenDensity = scene::ScreenDensity::forScreen(m.layout.density(), sh, camera.fovY);
   // The view in render space: the caller's (double) view with the origin moved into it.
   glm::dmat4 v;
@@ -1121,7 +1123,15 @@ Lighting Meadow::lighting() const {
   // sun's colours are) over pi, in the clear sky's blue, greyer as the rain's overcast closes it.
   const float overcast = scene::overcastOf(m.settings.rain);
   const glm::vec3 tint = glm::mix(glm::vec3(0.78f, 0.92f, 1.3f), glm::vec3(1.0f), overcast);
-  const glm::vec3 skyLight = tint * ((sky.skyIlluminance + sky.twilightFill) * sky.exposure * m.settings.lightIntensity / 3.14159265f);
+  glm::vec3 skyLight = tint * ((sky.skyIlluminance + sky.twilightFill) * sky.exposure * m.settings.lightIntensity / 3.14159265f);
+  // Better, once the GPU has worked it out: the atmosphere's own (the sky's colour as it lights the
+  // meadow), under the overcast as sky.glsl's skyAmbient() has it, plus the twilight's fill.
+  glm::vec3 clear;
+  if (m.graphicsReady && m.renderer.atmosphere().readAmbient(&clear)) {
+    const scene::Overcast deck = scene::overcastFor(m.settings, sky);
+    skyLight = glm::mix(clear, deck.zenith * (5.0f / 6.0f), deck.amount) +
+               glm::vec3(0.80f, 1.01f, 1.45f) * (sky.twilightFill * sky.exposure / 3.14159265f);
+  }
   // From below: the lit meadow, as lighting.frag has it (its green, a sixth of what falls on it).
   const glm::vec3 groundLight = (skyLight + color * std::max(dir.y, 0.0f) / 3.14159265f) * glm::vec3(0.16f, 0.18f, 0.08f);
   for (int i = 0; i < 3; ++i) {
@@ -1133,6 +1143,22 @@ Lighting Meadow::lighting() const {
   l.exposure = sky.exposure;
   l.ambientOcclusion = m.settings.ambientOcclusion;
   l.moon = sky.moonLights;
+  // The height fog as shaders/fog.glsl has it, along a level line near the camera: the mist thinning
+  // every 3 m above its base, the haze every 120 m; its light the sky's from all round and the
+  // light's (3 % of it all round, the rest by the phase function), dimmed under the overcast.
+  // The height taken: half way down from the camera to the ground under it (at most 1.5 m down),
+  // where the line to a thing standing near the camera runs.
+  const scene::HeightFog fog = scene::heightFog(m.settings, *m.terrain, m.lastEye);
+  const double below = std::max(m.lastEye.y - m.terrain->heightAt(m.lastEye.x, m.lastEye.z), 0.0);
+  const double h0 = m.lastEye.y - std::min(below * 0.5, 1.5) - fog.base;
+  l.fogExtinction = static_cast<float>(fog.mist * std::exp(std::clamp(-h0 / 3.0, -60.0, 10.0)) +
+                                       fog.haze * std::exp(std::clamp(-h0 / 120.0, -60.0, 10.0)));
+  const scene::Overcast deck = scene::overcastFor(m.settings, sky);
+  const glm::vec3 glow = color * ((dir.y > 0.0f ? 1.0f : 0.0f) * (1.0f - deck.block * deck.amount));
+  for (int i = 0; i < 3; ++i) {
+    l.fogColor[i] = skyLight[i] + 0.03f * glow[i];
+    l.fogGlow[i] = glow[i];
+  }
   return l;
 }
 
@@ -1141,7 +1167,8 @@ std::string Meadow::lightingJson() const {
   const auto v3 = [](const float* v) { return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]"; };
   return "{\"direction\":" + v3(l.direction) + ",\"color\":" + v3(l.color) + ",\"sky\":" + v3(l.sky) + ",\"ground\":" +
          v3(l.ground) + ",\"exposure\":" + num(l.exposure) + ",\"ambientOcclusion\":" + num(l.ambientOcclusion) +
-         ",\"moon\":" + (l.moon ? "true" : "false") + "}";
+         ",\"moon\":" + (l.moon ? "true" : "false") + ",\"fogExtinction\":" + num(l.fogExtinction) +
+         ",\"fogColor\":" + v3(l.fogColor) + ",\"fogGlow\":" + v3(l.fogGlow) + "}";
 }
 
 std::string Meadow::statsJson() const {

@@ -172,6 +172,32 @@ void AtmospherePass::render(FrameContext& ctx) {
     gfx::VertexArray::unbind();
     gfx::Framebuffer::bindDefault();
     glDepthMask(GL_TRUE);
+    ambientStale_ = true;
+  }
+  // The ambient texel read back for readAmbient(): only when asked for, once the sky has changed,
+  // at most twice a second (a clock set back reads at once).
+  if (ambientWanted_ && ambientStale_ &&
+      (!haveAmbient_ || ctx.time - ambientReadAt_ >= 0.5f || ctx.time < ambientReadAt_)) {
+    ambientTarget_.bind();
+    glm::vec3 v(0.0f);
+    if (float_) {
+      float px[4] = {0, 0, 0, 0};
+      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+      v = glm::vec3(px[0], px[1], px[2]);
+    } else {
+      // RGBA8, encoded as atmosphere.glsl's encodeLut (sqrt(x / (1 + x))).
+      std::uint8_t px[4] = {0, 0, 0, 0};
+      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+      for (int i = 0; i < 3; ++i) {
+        const float q = (px[i] / 255.0f) * (px[i] / 255.0f);
+        v[i] = q / std::max(1.0f - q, 1e-4f);
+      }
+    }
+    gfx::Framebuffer::bindDefault();
+    ambientRead_ = v;
+    haveAmbient_ = true;
+    ambientStale_ = false;
+    ambientReadAt_ = ctx.time;
   }
   weather_.bind(kWeatherUnit);
   clouds_.bind(kCloudUnit);
@@ -232,13 +258,10 @@ void AtmospherePass::setSkyUniforms(const gfx::Program& p, const FrameContext& c
   }
   const float airBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 4000.0).x : 0.0f;
   p.set("uAirBase", airBase - static_cast<float>(ctx.origin.y));
-  // The height fog (fog.glsl): the mist's and the haze's densities at the base, and the base.
-  const float fog = std::clamp(s.fog, 0.0f, 1.0f);
-  // Rain thickens the haze; under its overcast the light's glow through the fog goes.
-  const float haze = scene::kFogHaze * fog + scene::kRainHaze * std::clamp(s.rain, 0.0f, 1.0f);
-  // The fog pools in the valleys: over a land, its valleys near the camera.
-  const float fogBase = ctx.terrain.land() ? ctx.terrain.rangeAround(eyeWorld.x, eyeWorld.z, 1500.0).x + 1.0f : scene::kFogBase;
-  p.set("uFog", glm::vec3(scene::kFogDensity * fog, haze, fogBase - static_cast<float>(ctx.origin.y)));
+  // The height fog (fog.glsl): the mist's and the haze's densities at the base, and the base;
+  // under the rain's overcast the light's glow through the fog goes.
+  const scene::HeightFog fog = scene::heightFog(s, ctx.terrain, glm::dvec3(eyeWorld));
+  p.set("uFog", glm::vec3(fog.mist, fog.haze, fog.base - static_cast<float>(ctx.origin.y)));
   p.set("uFogLight", ctx.light.radiance * (1.0f - overcast.block * overcast.amount));
   p.set("uFogLightDir", ctx.light.direction);
 }

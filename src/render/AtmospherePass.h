@@ -47,6 +47,15 @@ class AtmospherePass {
     std::uint64_t air = 0, sky = 0;
   };
   const Counts& counts() const { return counts_; }
+  // The clear sky's light on a level surface as the GPU worked it out (sky.glsl's skyAmbient()
+  // before the overcast; exposed, E / pi), for a caller's renderer to light its things alike
+  // (grass::Meadow::lighting). Asking starts a 1-pixel read-back after each change of the sky (at
+  // most twice a second of the clock); false until the first has been read.
+  bool readAmbient(glm::vec3* out) const {
+    ambientWanted_ = true;
+    if (haveAmbient_ && out) *out = ambientRead_;
+    return haveAmbient_;
+  }
 
  private:
   void setAirUniforms(const gfx::Program& p, const scene::Atmosphere& a) const;
@@ -65,6 +74,11 @@ class AtmospherePass {
   glm::vec4 skyKey_[3];
   bool haveSky_ = false;
   Counts counts_;
+  // readAmbient()'s: asked for, the value read, when (the clock), and whether the sky changed since.
+  mutable bool ambientWanted_ = false;
+  bool haveAmbient_ = false, ambientStale_ = true;
+  glm::vec3 ambientRead_{0.0f};
+  float ambientReadAt_ = 0.0f;
 };
 
 }  // namespace render

@@ -60,4 +60,14 @@ float wetnessAfter(float wet, float rain, double seconds) {
   return std::clamp(target + (wet - target) * keep, 0.0f, 1.0f);
 }
 
+HeightFog heightFog(const Settings& s, const Terrain& terrain, const glm::dvec3& eye) {
+  const float fog = std::clamp(s.fog, 0.0f, 1.0f);
+  HeightFog f;
+  f.mist = kFogDensity * fog;
+  // Rain thickens the haze.
+  f.haze = kFogHaze * fog + kRainHaze * std::clamp(s.rain, 0.0f, 1.0f);
+  f.base = terrain.land() ? terrain.rangeAround(eye.x, eye.z, 1500.0).x + 1.0f : kFogBase;
+  return f;
+}
+
 }  // namespace scene

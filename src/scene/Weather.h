@@ -7,6 +7,7 @@
 
 #include "scene/Settings.h"
 #include "scene/Sky.h"
+#include "scene/Terrain.h"
 
 #include <glm/glm.hpp>
 
@@ -49,5 +50,14 @@ inline constexpr float kWettingSeconds = 12.0f;
 inline constexpr float kDryingSeconds = 75.0f;
 float wetnessFor(float rain);
 float wetnessAfter(float wet, float rain, double seconds);
+
+// The height fog (shaders/fog.glsl) for a camera at `eye` (world metres): per metre at its base,
+// the mist (the fog setting) and the haze (the fog's and the rain's), and the base's world height:
+// in the valleys, on a land those near the camera.
+struct HeightFog {
+  float mist = 0.0f, haze = 0.0f;
+  float base = 0.0f;
+};
+HeightFog heightFog(const Settings& s, const Terrain& terrain, const glm::dvec3& eye);
 
 }  // namespace scene

@@ -1,6 +1,7 @@
 // The npm package as a site that is not ours takes it: `npm run package`'s tarball installed by path
 // into a scratch project (npm install, offline), imported by name through an import map, and its
-// page shows two meadows with different attributes. The package's TypeScript declaration types a
+// page shows two meadows with different attributes; a program of three.js and the layer bundled
+// with esbuild draws three's box in the meadow. The package's TypeScript declaration types a
 // program that uses the element, and rejects one that misuses it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -102,11 +103,67 @@ test('a scratch project imports it by name and its page shows two different mead
   }
 });
 
+test('a scratch project bundles the three.js layer with esbuild: three\'s box stands in the meadow', { skip }, async () => {
+  // The page's program: three from npm (this project's devDependency), the layer by its package name.
+  fs.writeFileSync(path.join(site, 'layer.js'), `import * as THREE from 'three';
+import { MeadowLayer } from 'grass-meadow/three';
+const canvas = document.querySelector('canvas');
+const renderer = new THREE.WebGLRenderer({ canvas });
+const camera = new THREE.PerspectiveCamera(60, canvas.width / canvas.height, 0.05, 6000);
+const meadow = await MeadowLayer.create(renderer, { bladeCount: 40000, timeOfDay: 12 });
+const scene = new THREE.Scene();
+meadow.applyLighting(scene);
+const box = new THREE.Mesh(new THREE.BoxGeometry(1, 1, 1), new THREE.MeshBasicMaterial({ color: 0xff00ff, toneMapped: false }));
+box.position.set(0, meadow.heightAt(0, -5) + 0.8, -5);
+scene.add(box);
+camera.position.set(0, meadow.heightAt(0, 0) + 1.7, 0);
+camera.lookAt(0, meadow.heightAt(0, -6) + 0.6, -6);
+meadow.render(camera, 5);
+renderer.render(scene, camera);
+const gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+const px = new Uint8Array(w * h * 4);
+gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+let magenta = 0;
+for (let i = 0; i < px.length; i += 4) if (px[i] === 255 && px[i + 1] === 0 && px[i + 2] === 255) magenta++;
+const row = (y) => [0, 1, 2].map((c) => { let s = 0; for (let x = 0; x < w; x++) s += px[(y * w + x) * 4 + c]; return s / w; });
+window.result = { magenta, sky: row(h - 3), ground: row(3), error: gl.getError() };
+`);
+  const esbuild = await import(path.join(ROOT, 'node_modules/esbuild/lib/main.js'));
+  const built = await esbuild.build({ entryPoints: [path.join(site, 'layer.js')], bundle: true, format: 'esm', target: 'es2022',
+    outfile: path.join(site, 'dist/layer.js'), nodePaths: [path.join(ROOT, 'node_modules')], logLevel: 'silent' });
+  assert.deepEqual(built.errors, []);
+  // The one step a bundle needs (docs/EMBEDDING.md): grass.wasm beside it.
+  fs.copyFileSync(path.join(site, 'node_modules/grass-meadow/grass.wasm'), path.join(site, 'dist/grass.wasm'));
+  fs.writeFileSync(path.join(site, 'bundled.html'), `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>bundled</title>
+<link rel="icon" href="data:,"></head><body style="margin: 0"><canvas width="320" height="180"></canvas>
+<script type="module" src="dist/layer.js"></script></body></html>`);
+  const browser = await launchBrowser();
+  const server = await startServer('/', site);
+  try {
+    const page = await browser.newPage({ viewport: { width: 320, height: 180 } });
+    const messages = [];
+    page.on('console', (m) => { if (m.type() === 'warning' || m.type() === 'error') messages.push(`${m.type()}: ${m.text()}`); });
+    page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
+    await page.goto(server.url + 'bundled.html');
+    await page.waitForFunction(() => window.result, null, { timeout: 120000 });
+    const r = await page.evaluate(() => window.result);
+    assert.equal(r.error, 0);
+    bound('bundled layer: three\'s box in the meadow: pixels', r.magenta, '>', 100);
+    bound('bundled layer: the sky\'s blue over its red', r.sky[2] - r.sky[0], '>', 30, JSON.stringify(r.sky));
+    bound('bundled layer: the ground\'s green over its blue', r.ground[1] - r.ground[2], '>', 5, JSON.stringify(r.ground));
+    assert.deepEqual(messages, []);
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+});
+
 test("the package's TypeScript declaration types the element, and rejects its misuse", { skip }, async () => {
   const tsc = path.join(ROOT, 'node_modules/.bin/tsc');
   const flags = ['--noEmit', '--strict', '--target', 'es2020', '--module', 'esnext', '--moduleResolution', 'bundler',
     '--lib', 'es2020,dom'];
   fs.writeFileSync(path.join(site, 'good.ts'), `import 'grass-meadow';
+import { createMeadow } from 'grass-meadow/webgl';
 import type { GrassMeadowElement, GrassMeadowSettings } from 'grass-meadow';
 const m: GrassMeadowElement = document.createElement('grass-meadow');
 m.timeOfDay = 18;
@@ -126,6 +183,16 @@ m.paintGrass(1, 2, 0.5, 0);
 const g = m.grassAt(1, 2);
 if (g) console.log(g.density + g.height + g.trampled);
 m.setHeightmap(new Float32Array(4), 2, 2).then((land) => console.log(land.spacing));
+const gl = document.createElement('canvas').getContext('webgl2');
+if (gl) createMeadow(gl, { bladeCount: 1000 }).then((w) => {
+  w.set({ heightmap: 'land.png', heightmapSize: 8000 });
+  w.setTramplers([{ id: 1, x: 0, z: 0, radius: 0.5 }]);
+  const id: number = w.addMesh({ positions: new Float32Array(9), normals: new Float32Array(9), drawn: false });
+  w.setMeshTransform(id, new Float64Array(16));
+  const l = w.lighting();
+  console.log(l.fogExtinction, l.fogColor[0], w.grassAt(0, 0)?.trampled);
+  return w.loaded();
+}).then((land) => console.log(land?.spacing));
 `);
   ok(await run(tsc, [...flags, 'good.ts'], site), 'tsc on a program that uses the element');
   fs.writeFileSync(path.join(site, 'bad.ts'), `import 'grass-meadow';

@@ -4,8 +4,10 @@
 // (a box's foot hidden in the grass, a buried box hidden), three's own render target pass after the
 // meadow, the meadow drawn into a WebGLRenderTarget, the scene lit by the meadow's sun
 // (applyLighting: its sunlit side brighter than its shaded one), a box's shadow on the grass and
-// its footprint cleared (addObject), no GL error, a renderer the
-// layer cannot work with refused with why, and ten layers made and disposed with no warning.
+// its footprint cleared (addObject), a box lit by the layer's lights looking as the same box the
+// meadow draws itself (in clear weather and in fog), a ball trampling the grass (addTrampler), the
+// context lost and restored, no GL error, a renderer the layer cannot work with refused with why,
+// and ten layers made and disposed with no warning.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, openPage } from '../lib/harness.mjs';
@@ -125,6 +127,63 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       for (let i = 0; i < plain.length; i += 4) if (Math.abs(plain[i] - after[i]) > 24) back++;
       out.afterRemovedShare = back / (w * h);
       out.grassAfter = meadow.grassAt(-1.2, -4.5).density;
+      // A box of three's (MeshStandardMaterial) lit by applyLighting's lights beside the same box
+      // drawn by the meadow itself (addMesh, drawn), 12 m off: their sunlit (+x) faces and their
+      // shaded fronts, in clear air and in the fog (scene.fog), 5 x 5 pixels each.
+      place(20);  // the ball out of the way
+      meadow.set({ cloudCover: 0 });
+      const side = new THREE.Scene();
+      meadow.applyLighting(side);
+      const geo = new THREE.BoxGeometry(1, 1, 1);
+      const albedo = [0.55, 0.5, 0.45];
+      const threeBox = new THREE.Mesh(geo, new THREE.MeshStandardMaterial({ roughness: 0.6, metalness: 0 }));
+      threeBox.material.color.setRGB(albedo[0], albedo[1], albedo[2], THREE.SRGBColorSpace);
+      threeBox.position.set(-2.2, ground(-2.2, -12) + 0.9, -12);
+      side.add(threeBox);
+      const ownAt = new THREE.Vector3(-4.2, ground(-4.2, -12) + 0.9, -12);
+      const own = meadow.meadow.addMesh({ positions: geo.attributes.position.array, normals: geo.attributes.normal.array,
+        indices: geo.index.array, albedo, roughness: 0.6, clearsGrass: false, drawn: true });
+      meadow.meadow.setMeshTransform(own, new THREE.Matrix4().makeTranslation(ownAt.x, ownAt.y, ownAt.z).elements);
+      const patch = (p, face) => {
+        const v = new THREE.Vector3(p.x + (face === 'side' ? 0.5 : 0), p.y + 0.1, p.z + (face === 'side' ? 0 : 0.5)).project(camera);
+        const x = Math.round((v.x * 0.5 + 0.5) * (w - 1)), y = Math.round((v.y * 0.5 + 0.5) * (h - 1));
+        const q = new Uint8Array(5 * 5 * 4);
+        gl.readPixels(x - 2, y - 2, 5, 5, gl.RGBA, gl.UNSIGNED_BYTE, q);
+        const m = [0, 0, 0];
+        for (let i = 0; i < 25; i++) for (let c = 0; c < 3; c++) m[c] += q[i * 4 + c] / 25;
+        return m;
+      };
+      const boxes = () => {
+        meadow.render(camera, 5);
+        renderer.render(side, camera);
+        return { three: patch(threeBox.position, 'side'), meadow: patch(ownAt, 'side'),
+          threeFront: patch(threeBox.position, 'front'), meadowFront: patch(ownAt, 'front') };
+      };
+      meadow.render(camera, 5);  // the sky's light read back from the GPU for lighting()
+      out.clearBoxes = boxes();
+      meadow.set({ fog: 1 });
+      meadow.render(camera, 5);
+      out.fogBoxes = boxes();
+      out.fogRate = -side.fog.near;
+      meadow.set({ fog: 0, cloudCover: 0.2 });
+      meadow.meadow.removeMesh(own);
+      // The ball as a trampler (the example's addTrampler): rolled across 2.5 m in front of the
+      // camera, it leaves the grass pushed over on its line and nowhere else; once removed, nothing.
+      const rolling = window.example.objects.ball;
+      const roll = (z, t0) => {
+        for (let i = 0; i <= 8; i++) {
+          const x = -1.5 + (3 * i) / 8;
+          rolling.position.set(x, ground(x, z) + 0.35, z);
+          meadow.render(camera, t0 + i * 0.05);
+        }
+      };
+      roll(-2.5, 6);
+      out.trampledOn = meadow.grassAt(0, -2.5).trampled;
+      out.trampledOff = meadow.grassAt(0, -1.0).trampled;
+      meadow.removeTrampler(rolling);
+      roll(-1.0, 6.5);
+      out.trampledAfterRemoved = meadow.grassAt(0, -1.0).trampled;
+      meadow.addTrampler(rolling);
       out.finalError = gl.getError();
       return out;
     });
@@ -146,10 +205,46 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
     assert.equal(r.grassAfter, 1, 'the grass back once the box is removed');
     bound('addObject: share of the picture darker by a quarter (its shadow, its bare footprint)', r.darkerShare, '>', 0.01);
     bound('removeObject: share of the picture still unlike before', r.afterRemovedShare, '<', 0.005);
+    // One light: three's box as the meadow's own, channel by channel (levels of 255).
+    const apart = (a, b) => Math.max(...a.map((v, i) => Math.abs(v - b[i])));
+    const boxes = JSON.stringify({ clear: r.clearBoxes, fog: r.fogBoxes });
+    bound('one light: three\'s box and the meadow\'s, sunlit faces, clear air: levels apart', apart(r.clearBoxes.three, r.clearBoxes.meadow), '<', 12, boxes);
+    bound('one light: ... in the fog: levels apart', apart(r.fogBoxes.three, r.fogBoxes.meadow), '<', 12, boxes);
+    bound('one light: ... shaded fronts, clear air: levels apart', apart(r.clearBoxes.threeFront, r.clearBoxes.meadowFront), '<', 15, boxes);
+    bound('one light: ... shaded fronts in the fog: levels apart', apart(r.fogBoxes.threeFront, r.fogBoxes.meadowFront), '<', 15, boxes);
+    bound('the fog on three\'s front: brighter than in clear air by', r.fogBoxes.threeFront[2] - r.clearBoxes.threeFront[2], '>', 30, boxes);
+    bound('the scene\'s fog rate (per metre)', r.fogRate, '>', 0.005);
+    // addTrampler: pushed over on the ball's line, not 1.5 m beside it, nothing once removed.
+    bound('addTrampler: trampled on the ball\'s line', r.trampledOn, '>', 0.3);
+    bound('addTrampler: trampled 1.5 m beside it', r.trampledOff, '<', 0.05);
+    bound('removeTrampler: trampled where it rolled after', r.trampledAfterRemoved, '<', 0.05);
 
     // Ten layers made and disposed on the renderer; a renderer it cannot work with refused.
     const again = await page.evaluate(async () => {
       const { THREE, renderer, meadow, MeadowLayer, camera } = window.example;
+      // The context lost and restored (WEBGL_lose_context): three and the layer hear it on the
+      // canvas; the meadow draws again after, the sky above the ground.
+      const gl = renderer.getContext();
+      const lose = gl.getExtension('WEBGL_lose_context');
+      const event = (name) => new Promise((res, rej) => {
+        renderer.domElement.addEventListener(name, res, { once: true });
+        setTimeout(() => rej(new Error(`no ${name} event within 10 s`)), 10000);
+      });
+      const lost = event('webglcontextlost');
+      lose.loseContext();
+      await lost;
+      // (The browser allows a restore once the event has been dispatched, after its listeners.)
+      await new Promise((res) => setTimeout(res, 50));
+      const drawnLost = meadow.render(camera, 7);
+      const restored = event('webglcontextrestored');
+      lose.restoreContext();
+      await restored;
+      const drawnRestored = meadow.render(camera, 7);
+      const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+      const px = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const rowMean = (y) => { const s = [0, 0, 0]; for (let x = 0; x < w; x++) for (let c = 0; c < 3; c++) s[c] += px[(y * w + x) * 4 + c] / w; return s; };
+      const restoredPicture = { sky: rowMean(h - 3), ground: rowMean(5), error: gl.getError() };
       meadow.dispose();
       let drawn = 0;
       for (let i = 0; i < 10; ++i) {
@@ -162,8 +257,14 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       let refused = null;
       try { await MeadowLayer.create(log); } catch (e) { refused = e.message; }
       log.dispose();
-      return { drawn, error: renderer.getContext().getError(), lost: renderer.getContext().isContextLost(), refused };
+      return { drawn, error: renderer.getContext().getError(), lost: renderer.getContext().isContextLost(), refused,
+        drawnLost, drawnRestored, restoredPicture };
     });
+    assert.equal(again.drawnLost, false, 'nothing drawn while the context is lost');
+    assert.equal(again.drawnRestored, true, 'drawn again on the restored context');
+    assert.equal(again.restoredPicture.error, 0);
+    bound('restored: the sky\'s blue over its red', again.restoredPicture.sky[2] - again.restoredPicture.sky[0], '>', 30, JSON.stringify(again.restoredPicture));
+    bound('restored: the ground\'s green over its blue', again.restoredPicture.ground[1] - again.restoredPicture.ground[2], '>', 5, JSON.stringify(again.restoredPicture));
     assert.equal(again.drawn, 10);
     assert.equal(again.error, 0);
     assert.equal(again.lost, false);

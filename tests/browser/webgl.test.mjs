@@ -129,6 +129,60 @@ test('a WebGL2 context of the page\'s: the meadow under the page\'s own draws, d
     assert.ok(warnings.some((w) => /render\(\): width and height must be above 0, got 0 x 540/.test(w)), JSON.stringify(warnings));
     assert.ok(warnings.some((w) => /render\(\): framebuffer must be a WebGLFramebuffer or null/.test(w)), JSON.stringify(warnings));
 
+    // The land through this door, with the element's names: a heightmap and a grass map by URL,
+    // heights from code, a clearing, the brush, tramplers; a file that is not there warned about.
+    const land = await page.evaluate(async () => {
+      const { meadow } = window.example;
+      const out = { hills: meadow.heightAt(0, 0) };
+      meadow.set({ heightmapRange: '300,2150', heightmapSize: 8000, heightmapCenter: '0,0', heightmap: 'valley.png' });
+      const l = await meadow.loaded();
+      out.land = l && { heightmap: l.heightmap, width: l.width, height: l.height, across: Math.abs(l.east - l.west) };
+      out.valley = meadow.heightAt(0, 0);
+      out.rim = meadow.heightAt(3900, 0);
+      // A grass map from code: full in its left half (the image's left is the land's +x), bare in
+      // its right (over the land's 8 km).
+      const density = new Float32Array(64 * 64);
+      for (let y = 0; y < 64; y++) for (let x = 0; x < 32; x++) density[y * 64 + x] = 1;
+      await meadow.setGrassMap(density, 64, 64);
+      out.bare = meadow.grassAt(-500, 0).density;
+      out.full = meadow.grassAt(500, 0).density;
+      const id = meadow.addClearing({ shape: 'circle', x: 500, z: 0, radius: 10 });
+      out.cleared = meadow.grassAt(500, 0).density;
+      out.removed = meadow.removeClearing(id);
+      out.back = meadow.grassAt(500, 0).density;
+      meadow.paintGrass(1000, 0, 400, 0);  // the map's cells are 125 m
+      out.painted = meadow.grassAt(1000, 0).density;
+      await meadow.setHeightmap(new Float32Array([10, 10, 10, 10]), 2, 2);
+      out.flat = meadow.heightAt(5, 5);
+      out.missing = null;
+      meadow.set({ heightmap: 'no-such-land.png' });
+      await meadow.loaded();
+      out.stillFlat = meadow.heightAt(5, 5);
+      try { await meadow.setHeightmap(new Float32Array(3), 2, 2); } catch (e) { out.badArray = e.message; }
+      meadow.setTramplers([{ id: 1, x: 0, z: 0 }, { x: 'a' }]);
+      meadow.set({ heightmap: '' });
+      await meadow.loaded();
+      out.hillsAgain = meadow.heightAt(0, 0);
+      return out;
+    });
+    assert.deepEqual(land.land, { heightmap: true, width: 513, height: 513, across: 8000 });
+    bound('webgl door: the valley\'s floor (m)', land.valley, '<', 700);
+    bound('webgl door: the valley\'s rim (m)', land.rim, '>', 1000);
+    assert.equal(land.bare, 0, 'the grass map\'s bare half');
+    assert.equal(land.full, 1, 'the grass map\'s full half');
+    assert.equal(land.cleared, 0, 'the clearing');
+    assert.equal(land.removed, true);
+    assert.equal(land.back, 1, 'the clearing removed');
+    bound('webgl door: painted bare', land.painted, '<', 0.2);
+    // (10 m everywhere, and the land's fine detail on it.)
+    bound('webgl door: heights from code: off 10 m by', Math.abs(land.flat - 10), '<', 1);
+    assert.equal(land.stillFlat, land.flat, 'a heightmap that cannot be fetched leaves the land as it was');
+    assert.match(land.badArray, /grass-meadow\/webgl: setHeightmap\(\): 3 heights do not fill 2 x 2 \(4\)/);
+    assert.equal(land.hillsAgain, land.hills, 'heightmap "" goes back to the hills');
+    const landWarnings = messages.filter((m) => m.startsWith('warning:')).slice(3);
+    assert.ok(landWarnings.some((w) => /set\(\): heightmap="no-such-land.png": the heightmap could not be fetched: the server answered 404/.test(w)), JSON.stringify(landWarnings));
+    assert.ok(landWarnings.some((w) => /setTramplers\(\): entry 1 .* left out/.test(w)), JSON.stringify(landWarnings));
+
     // Ten more meadows made and disposed on the same context: no warning, no error, the context kept.
     const again = await page.evaluate(async () => {
       const { gl, meadow } = window.example;
@@ -153,7 +207,7 @@ test('a WebGL2 context of the page\'s: the meadow under the page\'s own draws, d
     assert.match(again.bad, /^TypeError: grass-meadow\/webgl: createMeadow\(gl\): expected a WebGL2RenderingContext/);
     const rest = messages.filter((m) => !/favicon|Failed to load resource/.test(m));
     assert.equal(rest.filter((m) => !m.startsWith('warning:')).length, 0, JSON.stringify(rest));
-    assert.equal(rest.filter((m) => m.startsWith('warning:')).length, 3, JSON.stringify(rest));
+    assert.equal(rest.filter((m) => m.startsWith('warning:')).length, 5, JSON.stringify(rest));
   } finally {
     await p.close();
   }
