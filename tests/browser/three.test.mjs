@@ -130,7 +130,9 @@ test('three.js: its objects in the meadow\'s depth, its render target pass after
       // A box of three's (MeshStandardMaterial) lit by applyLighting's lights beside the same box
       // drawn by the meadow itself (addMesh, drawn), 12 m off: their sunlit (+x) faces and their
       // shaded fronts, in clear air and in the fog (scene.fog), 5 x 5 pixels each.
-      place(20);  // the ball out of the way
+      place(20);  // the ball out of the way, and the example's house and tower (the meadow's casters)
+      meadow.removeObject(window.example.objects.house);
+      meadow.removeObject(window.example.objects.tower);
       meadow.set({ cloudCover: 0 });
       const side = new THREE.Scene();
       meadow.applyLighting(side);
