@@ -27,6 +27,7 @@ uniform sampler2D uNormalMap;  // tangent-space normal * 0.5 + 0.5; roughness in
 uniform vec3 uCameraPos;
 uniform float uGrassTint;  // 0..1: how much far ground takes the grass's colour (0: bare, reference)
 uniform float uGrassDistance;  // metres: where the last blades are drawn
+uniform float uFloorCover;     // 0..1: how much of the ground under the blades is the meadow's floor
 uniform vec4 uTexOrigin;   // the render origin / each repeat (3 m: xy, 21.9 m: zw), fractional part
 uniform sampler2D uPatchMap;   // the meadow's patches (scene/Clumps.h), as the grass reads them
 uniform vec4 uMapOrigin;       // the render origin's phase in the patch map's period (zw)
@@ -50,7 +51,7 @@ void main() {
   vec3 albedo = vec3(0.1, 0.18, 0.06);
   vec3 mapped = normalize(n + vec3(0.0, 1.5, 0.0));
   float rough = 0.42, ao = 0.7;
-  float far = 1.0, canopy = 1.0;
+  float far = 1.0, canopy = 1.0, floorCover = 1.0;
 #else
   vec2 uv = vWorld.xz / kTileMetres + uTexOrigin.xy;
   vec2 uvLarge = vWorld.xz / (kTileMetres * 7.3) + uTexOrigin.zw + 0.31;
@@ -67,8 +68,14 @@ void main() {
   b = -b;  // v grows towards +z
   vec3 mapped = normalize(t * tn.x + b * tn.y + n * tn.z);
 #ifdef TERRAIN_BARE
-  float far = 0.0, canopy = 0.0;
+  float far = 0.0, canopy = 0.0, floorCover = 0.0;
 #else
+  // The meadow's floor: under the blades the ground is thatch, dead blades and moss, not bare soil
+  // (bare soil shows only where the land's maps, rules and clearings leave no grass, and in the
+  // reference renderer). The soil map's light and dark carry on through it, so it keeps its grain.
+  float soilLight = clamp(dot(albedo, vec3(0.3, 0.6, 0.1)) / 0.11, 0.55, 1.6);
+  float floorCover = uFloorCover * growth;
+  albedo = mix(albedo, vec3(0.05, 0.16, 0.012) * soilLight, floorCover);
   // Far away the thinned grass no longer hides the soil; tint the soil towards the meadow's mean
   // colour there, so the hills stay green.
   float far = smoothstep(14.0, 45.0, d) * uGrassTint * growth;
@@ -85,22 +92,25 @@ void main() {
 #endif
 #endif
 #ifndef TERRAIN_BARE
-  // The meadow's patches tint the far ground as they tint the blades (grass.vert: the same map and
-  // the same lie-of-the-land terms), so drier and lusher patches carry on past the blades.
+  // The meadow's patches tint its floor and the far ground as they tint the blades (grass.vert: the
+  // same map and the same lie-of-the-land terms), so drier and lusher patches carry on under and
+  // past the blades.
   vec2 patchTexel = texture(uPatchMap, (vWorld.xz + uMapOrigin.zw) / PATCH_METRES).rg;
   float steep = clamp(length(n.xz) / max(n.y, 0.2) * 1.6, 0.0, 1.0);
   float lush = clamp(patchTexel.g + 0.04 * uRelief * (-vWorld.y) - 0.25 * steep, 0.0, 1.0);
   float dry = clamp(patchTexel.r + 0.015 * uRelief * vWorld.y + 0.2 * steep, 0.0, 1.0);
-  float meadow = max(far, canopy);
-  albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * meadow);
+  float meadow = max(max(far, canopy), floorCover);
+  // (The floor's low growth stays greener than a dry patch's tips: half their drying.)
+  albedo = mix(albedo, vec3(0.16, 0.13, 0.05), smoothstep(0.52, 0.8, dry) * uVariety * 0.6 * max(max(far, canopy), 0.5 * floorCover));
   albedo = mix(albedo, albedo * vec3(0.78, 1.04, 0.72), smoothstep(0.45, 0.75, lush) * uVariety * 0.6 * meadow);
-  // The season turns the far meadow as it turns the blades (season.glsl), as an average blade does.
+  // The season turns the floor and the far meadow as it turns the blades (season.glsl), as an
+  // average blade does.
   vec4 turn = seasonTurn(0.0, 0.5, 0.5);
   albedo = mix(albedo, turn.rgb * dot(albedo, vec3(0.3, 0.6, 0.1)) * 1.9, turn.a * meadow);
 
   // Gusts (wind.glsl) roll through the far meadow as patches of bent, paler grass: the blades lie
   // over and show their sheen. Calm wind shows none.
-  float gust = gustAt(vWorld.xz) * uGustiness * smoothstep(0.5, 3.0, uWindSpeed) * meadow;
+  float gust = gustAt(vWorld.xz) * uGustiness * smoothstep(0.5, 3.0, uWindSpeed) * max(far, canopy);
   albedo *= 1.0 + 0.55 * gust;
   mapped = normalize(mapped + vec3(uWindDir.x, 0.0, uWindDir.y) * (0.6 * gust * canopy));
 #endif

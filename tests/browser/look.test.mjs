@@ -174,3 +174,22 @@ test('no highlight blows out: at most 0.2 % near-white pixels in the near grass'
   bound('near grass: share of near-white pixels', white.fraction, '<=', 0.002, `${white.n} px`);
   assert.deepEqual(p.messages, []);
 });
+
+// The meadow's floor (terrain.frag): between few blades the ground reads as grass, not bare soil.
+// At noon, the share of grass-green pixels in the lower third at 100,000 and 250,000 blades on the
+// 100 m field, against 1,000,000 (before the floor: 0.095 and 0.191 against 0.436 in an element of
+// 640 x 360 at its default view, which reads as tufts on brown soil), and no green where the
+// meadow is cleared.
+test('a dense look at any count: the near floor between few blades is green, as between many', async (t) => {
+  const green = (img) => count(img, { x0: 0, y0: 0.67, x1: 1, y1: 1 }, (r, g, b) => g - Math.max(r, b) > 25).fraction;
+  const at = async (bladeCount) => green(await shot({ bladeCount, terrainSize: 100, timeOfDay: 12 }, { ...GOLDEN.camera, pitch: -12 }));
+  const dense = await at(1000000), mid = await at(250000), sparse = await at(100000);
+  t.diagnostic(`green share of the lower third: ${sparse.toFixed(3)} at 100,000, ${mid.toFixed(3)} at 250,000, ${dense.toFixed(3)} at 1,000,000`);
+  bound('floor: green share at 1,000,000', dense, '>', 0.2);
+  bound('floor: green share at 250,000 over that at 1,000,000', mid / dense, '>=', 0.85);
+  bound('floor: green share at 100,000 over that at 1,000,000', sparse / dense, '>=', 0.85);
+  // No blades drawn (reference mode's bare field, blade count 0): the soil's own colour, no floor.
+  const bare = green(await shot({ bladeCount: 0, terrainSize: 100, timeOfDay: 12 }, { ...GOLDEN.camera, pitch: -12 }));
+  bound('floor: green share with no blades', bare, '<', 0.02);
+  await shot({ bladeCount: GOLDEN.settings.bladeCount, terrainSize: GOLDEN.settings.terrainSize, timeOfDay: GOLDEN.settings.timeOfDay ?? 9 });
+});
