@@ -35,7 +35,7 @@
 // fog off and on, rain off and on;
 // with --baseline also the earlier build's default view (before the atmosphere: the analytic dome).
 //   node scripts/bench.mjs [--target web|native|both] [--quick] [--baseline DIR]
-//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements|land|layer]
+//                          [--only image|features|passes|fixed|cache|sky|cap|startup|walking|auto|elements|land|layer|floor]
 //                          [--out build/bench/bench.json]
 import fs from 'node:fs';
 import os from 'node:os';
@@ -266,6 +266,7 @@ async function benchWeb() {
     if (!only || only === 'auto') results.push(await benchWebAuto(browser, server));
     if (!only || only === 'elements') results.push(await benchWebElements(browser, server));
     if (!only || only === 'layer') results.push(await benchWebLayer(browser, server));
+    if (only === 'floor') results.push(...await benchWebFloor(browser, server));
     // Count change: the longest of the two frames after it against the settled frames at the new count.
     if (only) return results;
     const page = await openBenchPage(browser, server, settingsOf(CHANGE, 'optimized'));
@@ -461,6 +462,81 @@ async function benchWebLayer(browser, server) {
   } finally {
     await page.close();
   }
+}
+
+// The meadow's floor at few blades (terrain.frag): an element of 640 x 360 at noon at its default
+// view, at 100,000, 250,000 and 1,000,000 blades, in this build and (with --baseline DIR) that
+// build's build/web: the share of grass-green pixels (green over red and blue by more than 25
+// levels) in its lower third and its frame, in alternating rounds of fresh pages.
+const FLOOR = { counts: [100000, 250000, 1000000], width: 640, height: 360, frames: quick ? 4 : 8 };
+async function benchWebFloor(browser, server) {
+  const builds = [['this', server]];
+  let baseServer = null;
+  if (baselineDir) {
+    baseServer = await startServer('/', path.join(baselineDir, 'build/web'));
+    builds.push(['baseline', baseServer]);
+  }
+  const out = {};
+  try {
+    for (let round = 0; round < (quick ? 1 : 2); ++round)
+      for (const bladeCount of FLOOR.counts)
+        for (const [name, srv] of builds) {
+          const page = await browser.newPage({ viewport: { width: FLOOR.width + 40, height: FLOOR.height + 40 }, deviceScaleFactor: 1 });
+          try {
+            await page.goto(`${srv.url}examples/embed-web/dynamic.html`);
+            await page.waitForFunction(() => customElements.get('grass-meadow') && document.getElementById('grid'), null, { timeout: 60000 });
+            const r = await page.evaluate(async ({ bladeCount, w, h, frames }) => {
+              document.getElementById('grid').replaceChildren();
+              const m = document.createElement('grass-meadow');
+              m.style.cssText = `width: ${w}px; height: ${h}px`;
+              m.setAttribute('loading', 'eager');
+              m.setAttribute('benchmark', '');
+              m.setAttribute('time-of-day', '12');
+              m.setAttribute('blade-count', String(bladeCount));
+              document.getElementById('grid').append(m);
+              await new Promise((res) => m.addEventListener('load', res, { once: true }));
+              m.freeze(5);
+              await m.frames(3);
+              const f0 = m.stats().frame, t0 = performance.now();
+              await m.frames(frames);
+              const ms = (performance.now() - t0) / (m.stats().frame - f0);
+              const c = await m.capture();
+              let green = 0, n = 0;
+              for (let y = Math.floor(c.height * 0.67); y < c.height; y++)
+                for (let x = 0; x < c.width; x++, n++) {
+                  const i = (y * c.width + x) * 4;
+                  if (c.data[i + 1] - Math.max(c.data[i], c.data[i + 2]) > 25) green++;
+                }
+              return { ms, green: green / n };
+            }, { bladeCount, w: FLOOR.width, h: FLOOR.height, frames: FLOOR.frames });
+            const key = `${bladeCount}`;
+            out[key] = out[key] || {};
+            out[key][name] = out[key][name] || { ms: [], green: [] };
+            out[key][name].ms.push(+r.ms.toFixed(1));
+            out[key][name].green.push(+r.green.toFixed(3));
+          } finally {
+            await page.close();
+          }
+        }
+  } finally {
+    if (baseServer) await baseServer.close();
+  }
+  const results = [];
+  const dense = out['1000000'].this.green;
+  for (const bladeCount of FLOOR.counts) {
+    const e = out[`${bladeCount}`];
+    const r = { target: 'web', kind: 'floor', bladeCount, ms: e.this.ms, green: e.this.green, greenOfDense: +(median(e.this.green) / median(dense)).toFixed(3) };
+    if (e.baseline) {
+      r.baselineMs = e.baseline.ms;
+      r.baselineGreen = e.baseline.green;
+      r.frameRatio = +(median(e.this.ms) / median(e.baseline.ms)).toFixed(3);
+    }
+    console.log(`web floor, ${bladeCount} blades: green share ${e.this.green.join(', ')} (${r.greenOfDense}x that at 1,000,000), ` +
+      `frame ${e.this.ms.join(', ')} ms` + (e.baseline ? `; baseline: green ${e.baseline.green.join(', ')}, frame ${e.baseline.ms.join(', ')} ms ` +
+      `(this / baseline ${r.frameRatio}x)` : ''));
+    results.push(r);
+  }
+  return results;
 }
 
 // The walking run: `frames` frames of scene::walkingPose, every one waited for.

@@ -43,6 +43,7 @@ export const SETTINGS = Object.freeze({
   clumping: ['number', 'number', 'how much blades gather in clumps, 0 to 1'],
   flowers: ['number', 'number', 'the share of flowers, 0 to 1'],
   colorVariation: ['number', 'number', 'colour variation between blades, 0 to 1'],
+  groundCover: ['number', 'number', 'how much of the ground between the blades is green growth, 0 (bare soil) to 1'],
   contactShadows: ['boolean', 'boolean', 'screen-space contact shadows'],
   legacyPasses: ['boolean', 'boolean', 'the benchmark\'s yardstick passes'],
   heightmapFormat: ['string', "'auto' | 'gray16' | 'terrain-rgb' | 'terrarium'", 'how the heightmap PNG encodes heights (auto: by its type)'],

@@ -90,6 +90,7 @@ struct Settings {
   float clumping = 0.7f;                         // 0..1: how strongly blades gather in tufts that share facing, lean, height, hue
   float flowers = 0.4f;                          // 0..1: how many wildflowers grow (0: none)
   float colorVariation = 0.7f;                   // 0..1: patches of drier and lusher grass, clump and blade hues
+  float groundCover = 0.9f;                      // 0..1: how much of the ground between the blades is low green growth (0: bare soil)
   bool contactShadows = true;                    // screen-space shadows of the blades on each other and the ground
   // The land (docs/EMBEDDING.md, "Your own land"): a heightmap instead of the procedural hills.
   std::string heightmap;                         // a PNG's URL (page, element) or file path (natively); empty: the hills

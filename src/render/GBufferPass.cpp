@@ -78,11 +78,6 @@ const gfx::Program& GBufferPass::cachedProgram(const scene::Settings& s) const {
   return s.multiDraw && grassCachedMulti_ ? grassCachedMulti_ : grassCached_;
 }
 
-namespace {
-// The share of the ground under the blades that is thatch and moss rather than bare soil.
-constexpr float kFloorCover = 0.92f;
-}  // namespace
-
 float GBufferPass::grassTint(const scene::Settings& s) {
   if (s.reference) return 0.0f;
   const double perSquareMetre = scene::GrassLayout(s.bladeCount, s.terrainSize, 0).density();
@@ -203,7 +198,7 @@ void GBufferPass::render(FrameContext& ctx, const GBuffer& gbuffer, const Terrai
     // the soil), and far away the ground wears the meadow's look where blades are no longer drawn.
     t.set("uGrassTint", tint);
     // Wherever blades grow, the ground under them is the meadow's floor (terrain.frag).
-    t.set("uFloorCover", tint > 0.0f ? kFloorCover : 0.0f);
+    t.set("uFloorCover", tint > 0.0f ? std::clamp(ctx.settings.groundCover, 0.0f, 1.0f) : 0.0f);
     t.set("uGrassDistance", ctx.reference() ? 1e30f : scene::kGrassDistance);
     field.bindMaterials();
     grass.setPatchUniforms(t, 6, ctx.settings, ctx.origin);

@@ -30,7 +30,7 @@ bool Settings::operator==(const Settings& o) const {
          antiAliasing == o.antiAliasing && bladeTransparency == o.bladeTransparency && renderScale == o.renderScale &&
          renderScaleAuto == o.renderScaleAuto && targetFrameMs == o.targetFrameMs &&
          shadowCascades == o.shadowCascades && shadowDebug == o.shadowDebug && trampling == o.trampling &&
-         clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation &&
+         clumping == o.clumping && flowers == o.flowers && colorVariation == o.colorVariation && groundCover == o.groundCover &&
          contactShadows == o.contactShadows && legacyPasses == o.legacyPasses && timeOfDay == o.timeOfDay &&
          latitude == o.latitude && dayOfYear == o.dayOfYear && daySpeed == o.daySpeed && cloudCover == o.cloudCover &&
          gustiness == o.gustiness && fog == o.fog && rain == o.rain && heightmap == o.heightmap &&
@@ -326,6 +326,7 @@ const std::vector<Field>& fields() {
       floatField("clumping", &Settings::clumping, 0.0, 1.0),
       floatField("flowers", &Settings::flowers, 0.0, 1.0),
       floatField("colorVariation", &Settings::colorVariation, 0.0, 1.0),
+      floatField("groundCover", &Settings::groundCover, 0.0, 1.0),
       boolField("contactShadows", &Settings::contactShadows),
       boolField("legacyPasses", &Settings::legacyPasses),
       // The land. Its parts come before the map itself: a link or a record that gives them all

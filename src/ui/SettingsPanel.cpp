@@ -326,6 +326,7 @@ PanelAction SettingsPanel::draw(grass::Settings& s, PaintTool& paint, const Pane
     ImGui::SliderFloat("Clumping", &s.clumping, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Flowers", &s.flowers, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Colour variation", &s.colorVariation, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Ground cover", &s.groundCover, 0.0f, 1.0f, "%.2f");
     ImGui::Checkbox("Reference mode (the report's finite field)", &s.reference);
     int seed = static_cast<int>(s.seed);
     if (ImGui::InputInt("Seed", &seed)) s.seed = std::clamp<std::int64_t>(seed, 0, grass::kMaxSeed);

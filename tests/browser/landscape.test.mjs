@@ -49,7 +49,7 @@ function slow(ft, still) {
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
 
 async function open(settings, camera = GOLDEN.camera, extra = '') {
-  const url = `${env.server.url}?probe=false&benchmark=true&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0 })}` +
+  const url = `${env.server.url}?probe=false&benchmark=true&time=${GOLDEN.time}&${query({ ...GOLDEN.settings, colorVariation: 0, ...settings })}` +
     `&camera=${camera.x},0,${camera.z},${camera.yaw},${camera.pitch}${extra}`;
   return openPage(env.browser, url, { width: W, height: H });
 }
@@ -166,9 +166,10 @@ async function nearGreen(page, x, z) {
 const NEAR = { x0: 0, y0: 0.4, x1: 1, y1: 1 };
 
 test('100 km from the start the near blades look like those at the start and hold still', async (t) => {
-  // The meadow's dry and lush patches (colorVariation) make places differ on purpose: off here, so
-  // the blades themselves are compared.
-  const p = await open({ colorVariation: 0 });
+  // The meadow's dry and lush patches (colorVariation) make places differ on purpose, and so does
+  // the green ground between the blades (groundCover), lit as the slope there lies: both off here,
+  // so the blades themselves are compared.
+  const p = await open({ colorVariation: 0, groundCover: 0 });
   try {
     const { page } = p;
     const g0 = await nearGreen(page, GOLDEN.camera.x, GOLDEN.camera.z);

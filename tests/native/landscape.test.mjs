@@ -9,9 +9,10 @@ import { GOLDEN, setArgs } from '../lib/scenes.mjs';
 import { bound } from '../lib/bounds.mjs';
 
 const size = { width: GOLDEN.width, height: GOLDEN.height, frames: 3 };
-// The meadow's dry and lush patches (colorVariation) make places differ on purpose: off here, so
-// the blades themselves are compared.
-const SETTINGS = { ...GOLDEN.settings, colorVariation: 0 };
+// The meadow's dry and lush patches (colorVariation) make places differ on purpose, and so does
+// the green ground between the blades (groundCover), lit as the slope there lies: both off here,
+// so the blades themselves are compared.
+const SETTINGS = { ...GOLDEN.settings, colorVariation: 0, groundCover: 0 };
 const args = (x) => ['--camera', `${GOLDEN.camera.x + x},0,${GOLDEN.camera.z},${GOLDEN.camera.yaw},${GOLDEN.camera.pitch}`,
   '--time', String(GOLDEN.time), ...setArgs(SETTINGS)];
 

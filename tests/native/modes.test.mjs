@@ -15,7 +15,8 @@ const lowerPart = (img, y0) => {
 };
 
 test('near the camera the optimized meadow matches the reference meadow', async () => {
-  const opt = await runNative(base, size);
+  // (The report's renderer has bare soil between its blades: so has the optimized meadow here.)
+  const opt = await runNative([...base, '--set', 'groundCover=0'], size);
   const ref = await runNative([...base, '--set', 'reference=true'], size);
   assert.equal(opt.code, 0, opt.stderr);
   assert.equal(ref.code, 0, ref.stderr);
