@@ -125,6 +125,7 @@ add_library(grass_library STATIC
   src/render/AtmospherePass.cpp
   src/render/LightingPass.cpp
   src/render/PostPass.cpp
+  src/render/PreviewPass.cpp
   src/render/Meshes.cpp
   src/engine/Meadow.cpp
   "${EMBEDDED_SHADERS}")

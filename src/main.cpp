@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   if (cmd.camera) application->setCamera(*cmd.camera);
   if (cmd.time) application->freeze(*cmd.time);
   application->setEagerShaders(cmd.eagerShaders);
+  application->meadow().setProgressiveStart(cmd.progressiveStart);
+  application->meadow().setStartLog(cmd.startLog);
   application->setTouchUi(cmd.touch);
   application->setCameraPath(cmd.walkPath     ? app::App::CameraPath::Walk
                              : cmd.cameraPath ? app::App::CameraPath::Circle

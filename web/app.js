@@ -6,7 +6,10 @@
 //   storage.js   the stored settings and the URL's          probe.js    the start-up probe
 //   overlays.js  status, notices, controls card, toolbar   input.js    pointers, touch stick, the page as an app
 // window.grass:
-//   ready            Promise, resolved after the first frame was drawn
+//   ready            Promise, resolved after the first frame was drawn (the start's picture: the
+//                    sky and the ground, while the meadow's programs compile)
+//   meadowReady      Promise, resolved once the full meadow is in (its blades grown in); a
+//                    'meadowready' event on window says the same
 //   probed           Promise of the start-up probe's result {ran, reason, quality, medianMs, bladeCount,
 //                    tried: [{quality, medianMs}]}
 //   qualityLevels()  the quality levels, cheapest first (scene/Quality.h)
@@ -19,16 +22,20 @@
 //   stats()          {frame, frameMs, instancesDrawn, verticesDrawn, drawCalls, renderer, ...}
 //   frameTimes()     milliseconds between frame starts since the last call
 //   heightAt(x, z)   terrain height in metres
-//   capture({ui})    Promise of {width, height, data: Uint8Array RGBA, rows top first}
+//   capture({ui})    Promise of {width, height, data: Uint8Array RGBA, rows top first}, from the
+//                    first frame of the full meadow (or with {start: true} the next frame drawn)
 //   capture({coverage: true})  ... of the G-buffer's albedo at the scene resolution: alpha 255 on
 //                    geometry, 0 where the sky shows through (holes in the terrain)
 //   link()           a URL with every changed setting and the camera
 //   screenshot()     Promise of a PNG Blob of the scene without the panel
 //   glErrors()       GL errors raised since the last call (names)
 //   memory()         {heapBytes, usedBytes} of the WebAssembly heap
-//   timing()         {runtimeMs, firstFrameMs, stages}: milliseconds from navigation to the
-//                    module's runtime being up, to the first frame drawn, and to the start of each
-//                    start-up stage the status names (download, compile, prepare, shaders)
+//   timing()         {runtimeMs, firstFrameMs, meadowMs, stages}: milliseconds from navigation to
+//                    the module's runtime being up, to the first frame drawn, to the full meadow,
+//                    and to the start of each start-up stage the status names (download, compile,
+//                    prepare, shaders)
+//   startLog()       with the URL's startLog=1: the start's frames (grass::Meadow::startLogJson:
+//                    kind, ms, grow, top and bottom thirds' mean RGB, black share), else []
 //   uiLayout()       {windows: [{name, x, y, w, h}], folded, items: [{label, x, y, w, h}]}: the
 //                    panel's windows and some of its controls as drawn last frame, CSS pixels
 //   input()          {touch, gamepad}: whether the interface is sized for fingers, a gamepad is seen
@@ -45,6 +52,9 @@ let resolveReady, rejectReady, resolveProbed;
 const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
 ready.catch(() => {});  // failures are shown in the page; callers that await still see them
 const probed = new Promise((res) => { resolveProbed = res; });
+let resolveMeadow;
+const meadowReady = new Promise((res) => { resolveMeadow = res; });
+let meadowMs = null;    // the full meadow in
 const frameWaiters = [];
 let frameCount = 0;
 let firstFrameMs = null;
@@ -89,6 +99,7 @@ const round = (v, d) => Number(Number(v).toFixed(d));
 
 const grass = {
   ready,
+  meadowReady,
   probed,
   settings() { return JSON.parse(call('grass_settings')); },
   defaults() { return JSON.parse(call('grass_defaults')); },
@@ -126,10 +137,15 @@ const grass = {
   frameTimes() { return JSON.parse(call('grass_frame_times')); },
   heightAt(x, z) { return mod.ccall('grass_height_at', 'number', ['number', 'number'], [x, z]); },
   async capture(options) {
-    const mode = options && options.coverage ? 2 : options && options.ui ? 1 : 0;
+    const mode = (options && options.coverage ? 2 : options && options.ui ? 1 : 0) + (options && options.start ? 4 : 0);
     mod.ccall('grass_request_capture', null, ['number'], [mode]);
-    await grass.frames(1);
-    const ptr = mod.ccall('grass_capture_ptr', 'number', [], []);
+    // Taken from the first frame of the full meadow (the start's picture comes before it), or with
+    // `start` from the next frame drawn.
+    let ptr = 0;
+    for (let i = 0; i < 1200 && !ptr; ++i) {
+      await grass.frames(1);
+      ptr = mod.ccall('grass_capture_ptr', 'number', [], []);
+    }
     const width = mod.ccall('grass_capture_width', 'number', [], []);
     const height = mod.ccall('grass_capture_height', 'number', [], []);
     if (!ptr) throw new Error('grass.capture: no frame was captured');
@@ -195,7 +211,8 @@ const grass = {
   qualityLevels() { return JSON.parse(call('grass_quality_levels')); },
   glErrors() { return JSON.parse(call('grass_gl_errors')); },
   memory() { return JSON.parse(call('grass_memory')); },
-  timing() { return { runtimeMs, firstFrameMs, stages: { ...stages } }; },
+  timing() { return { runtimeMs, firstFrameMs, meadowMs, stages: { ...stages } }; },
+  startLog() { return JSON.parse(call('grass_start_log')); },
   uiLayout() { return JSON.parse(call('grass_ui_layout')); },
   input() { return { ...inputState }; },
 };
@@ -317,7 +334,6 @@ function start() {
         overlays.updateCard({ shown: true, walking: !!document.pointerLockElement });
         overlays.showToolbar(true);
         resolveReady(grass);
-        probe().then(resolveProbed, (e) => resolveProbed({ ran: false, reason: String(e) })).then(persist);
       }
       if (n % 30 === 0) checkError();
       for (let i = frameWaiters.length - 1; i >= 0; --i) {
@@ -326,6 +342,14 @@ function start() {
           frameWaiters.splice(i, 1);
         }
       }
+    },
+    // The full meadow is in: the probe (it measures the meadow's frames) starts now.
+    onMeadowReady() {
+      if (meadowMs !== null) return;
+      meadowMs = performance.now();
+      resolveMeadow(grass);
+      window.dispatchEvent(new Event('meadowready'));
+      probe().then(resolveProbed, (e) => resolveProbed({ ran: false, reason: String(e) })).then(persist);
     },
     // A setting changed in this frame (the panel, grass.set, a reset): stored now.
     onSettingsChanged: persist,

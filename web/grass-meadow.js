@@ -22,8 +22,11 @@
 //                          setHeightmap(Float32Array, width, height) land()
 //                          setGrassMap(Float32Array, width, height) addClearing(shape) removeClearing(id)
 //                          paintGrass(x, z, radius, density) grassAt(x, z) grassMapPng() pick(x, y)
-//   loaded, events         `loaded` turns true with the first frame; `load`, `error` (detail.message);
-//                          `landload` (a new land is in use), `landerror` (detail.message)
+//   loaded, events         `loaded` turns true with the first frame (the start's picture: the sky and
+//                          the ground while the meadow's programs compile), `meadowReady` once the
+//                          full meadow is in (its blades grown in); `load`, `meadowready`, `error`
+//                          (detail.message); `landload` (a new land is in use), `landerror` (detail.message)
+//   start-log              (attribute, before the start) records the start's frames: startLog()
 // The land (heightmap="URL"): fetched (from another origin with CORS), decoded in the module, and
 // used once ready; until then the land it replaces stays drawn, and one that cannot be used warns,
 // fires landerror and leaves the land as it was.
@@ -92,6 +95,7 @@ export class GrassMeadowElement extends HTMLElement {
     this._core = null;          // the module instance, once loaded
     this._state = 'idle';       // idle | loading | running | failed
     this._loaded = false;
+    this._meadowReady = false;
     this._visible = false;      // on screen
     this._raf = 0;
     this._waiters = [];         // frames(n): [frame to reach, resolve]
@@ -190,6 +194,9 @@ export class GrassMeadowElement extends HTMLElement {
     else this.setAttribute('auto-turn', v === true ? '' : String(v));
   }
   get loaded() { return this._loaded; }
+  get meadowReady() { return this._meadowReady; }
+  // The start's frames (with the start-log attribute set before the meadow started), else [].
+  startLog() { return this._core ? JSON.parse(this._call('gm_start_log_json')) : []; }
 
   // --- the automation interface (as the project page's window.grass) ------------------------
 
@@ -600,6 +607,7 @@ export class GrassMeadowElement extends HTMLElement {
     this._core = core;
     this._frames = 0;
     this._defaults = readSettings(this._call('gm_defaults'));
+    if (this.hasAttribute('start-log')) core.ccall('gm_start_log', null, ['number'], [1]);
     if (!core.ccall('gm_create', 'number', ['string'], [''])) {
       const why = this._call('gm_error');
       this._core = null;
@@ -686,6 +694,7 @@ export class GrassMeadowElement extends HTMLElement {
     this._drag = null;
     if (this._state !== 'failed') this._state = 'idle';
     this._loaded = false;
+    this._meadowReady = false;
   }
 
   _schedule() {
@@ -739,6 +748,10 @@ export class GrassMeadowElement extends HTMLElement {
         this._loaded = true;
         this._showMessage('');
         this.dispatchEvent(new Event('load'));
+      }
+      if (!this._meadowReady && this._core.ccall('gm_meadow_ready', 'number', [], [])) {
+        this._meadowReady = true;
+        this.dispatchEvent(new Event('meadowready'));
       }
       const frames = this._frames;
       this._waiters = this._waiters.filter(([target, resolve]) => (frames >= target ? (resolve(frames), false) : true));

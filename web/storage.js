@@ -8,7 +8,7 @@ export const NOT_STORED = new Set(['ui']);
 // Parameters that are not settings: they steer the page itself.
 // probeFrameMs=N (tests only): the probe reads every frame as taking N ms, whatever it took, to
 // stand in for a machine of that speed at every level.
-const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'probeFrameMs', 'benchmark', 'cameraPath', 'shaders']);
+const PAGE_PARAMS = new Set(['camera', 'time', 'probe', 'probeFrameMs', 'benchmark', 'cameraPath', 'shaders', 'start', 'startLog']);
 const MAX_PARAM_LENGTH = 2048;
 
 export function isPlainObject(v) { return v !== null && typeof v === 'object' && !Array.isArray(v); }
@@ -85,6 +85,11 @@ export function moduleArguments(params, stored) {
     } else if (name === 'shaders') {
       if (value === 'eager' || value === 'lazy') args.push('--shaders', value);
       else console.warn("grass: ignored shaders '" + clip(value).slice(0, 40) + "': expected lazy or eager");
+    } else if (name === 'start') {
+      if (value === 'progressive' || value === 'full') args.push('--start', value);
+      else console.warn("grass: ignored start '" + clip(value).slice(0, 40) + "': expected progressive or full");
+    } else if (name === 'startLog') {
+      if (value === '1' || value === 'true') args.push('--start-log');
     } else if (name === 'cameraPath') {
       if (value === 'bench') args.push('--camera-path');
       else if (value === 'walk') args.push('--walk-path');

@@ -142,6 +142,11 @@ struct Stats {
   // where the context has EXT_disjoint_timer_query(_webgl2).
   bool gpuTimers = false;
   float gpuMs[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+  // The start (docs/EMBEDDING.md, "The start"): frames of the start's picture drawn so far (the sky
+  // and the ground while the meadow's programs compile), and whether the full meadow is in (its
+  // blades grown in).
+  int startFrames = 0;
+  bool meadowReady = false;
 };
 
 // A read-back of a frame, for screenshots and tests: RGBA8, row 0 at the top.
@@ -161,6 +166,13 @@ class Meadow {
   // the shader programs the first frame needs. false, with *error set, where the context lacks
   // what the meadow needs; call it again after destroy() or contextLost() to start over.
   bool create(std::string* error = nullptr);
+  // The progressive start (on by default; set it before create()): the first frames draw the sky
+  // and the ground with two small programs while the meadow's own compile (in the background where
+  // the driver can), then the meadow's frame takes over and the blades grow in over about half a
+  // second (at most a few frames); stats().meadowReady turns true once they are in. A frame asked to
+  // write depth (Target::depth), the reference renderer and `false` here draw the full meadow from
+  // the first frame, as before.
+  void setProgressiveStart(bool on);
   // Deletes every GL object (the context must be current). The settings and the camera stay.
   void destroy();
   // The context was lost (WebGL's webglcontextlost): lets go of every GL object (deleting the
@@ -290,7 +302,9 @@ class Meadow {
   // anti-aliasing, before anything the caller draws over it) or, with `coverage`, the G-buffer's
   // albedo at the scene resolution, whose alpha is 1 where geometry was drawn and 0 where the sky
   // shows.
-  void requestCapture(bool coverage = false);
+  // A capture is taken from the first frame of the full meadow (stats().meadowReady) unless
+  // `anyFrame` takes the next frame drawn, the start's picture too.
+  void requestCapture(bool coverage = false, bool anyFrame = false);
   // The capture, once the frame after requestCapture() was drawn (nullptr before).
   const Capture* capture() const;
   // Moves the capture into *out (its pixels are then the caller's) and forgets it; false when
@@ -304,6 +318,13 @@ class Meadow {
   Lighting lighting() const;
   std::string lightingJson() const;
   std::string bladeCacheJson() const;
+  // The start's frames, for tests (set before create()): each frame from the first until three
+  // after the meadow is in, at most 64, as JSON [{"frame", "ms" (since create()), "kind"
+  // ("start", "growing" or "meadow"), "grow" (0..1), "top" and "bottom" (the mean RGB of the
+  // output's top and bottom thirds), "black" (the share of its pixels darker than 8 of 255 in every
+  // channel)}]; each frame logged reads the output back (a GPU round trip).
+  void setStartLog(bool on);
+  std::string startLogJson() const;
   // Shader programs built when first drawn with (the default) or all at create().
   static void setEagerShaders(bool eager);
 

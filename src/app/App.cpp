@@ -193,7 +193,9 @@ bool App::frame(const FrameInput& in) {
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
-  if (stats_.frame > 0) {
+  // Frame times count from the full meadow on (the start's picture and the frames the blades grow
+  // in are not the meadow's).
+  if (stats_.frame > 0 && meadow_.stats().meadowReady) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
     if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);
@@ -222,7 +224,8 @@ bool App::frame(const FrameInput& in) {
   // The settings panel edits the meadow's settings directly; the meadow rebuilds what changed.
   ui_.newFrame();
   ImGui::NewFrame();
-  if (settings_.ui) {
+  // The panel comes with the full meadow (the start's picture stands alone).
+  if (settings_.ui && meadow_.stats().meadowReady) {
     // The first readout with a frame time in it comes at once, not a refresh later.
     const bool first = readout_.frameMs <= 0.0f && stats_.frameMs > 0.0f;
     const bool due = first || (in.seconds - readoutSeconds_ >= kReadoutSeconds &&
@@ -281,7 +284,7 @@ bool App::frame(const FrameInput& in) {
   // The walker's feet trample the grass; the meadow draws the frame from the walker's eyes.
   const grass::Trampler feet{0, camera_.pose.x, camera_.pose.z, 0.6f};
   meadow_.setTramplers(&feet, 1);
-  if (capture_.requested && !capture_.withUi) meadow_.requestCapture(capture_.coverage);
+  if (capture_.requested && !capture_.withUi) meadow_.requestCapture(capture_.coverage, capture_.anyFrame);
   const float daySpeed = settings_.daySpeed;
   meadow_.render(camera_.view(static_cast<float>(w) / static_cast<float>(h), meadow_.horizon()), {0, w, h}, time_);
   // The clock moving the sun (daySpeed) is not a change of settings: nothing is stored for it.
@@ -303,7 +306,7 @@ bool App::frame(const FrameInput& in) {
 
   // The settings panel over the meadow (from its cache, redrawn only when it changed).
   ui_.render(!settings_.legacyPasses, w, h);
-  if (capture_.requested && capture_.withUi) readBackWithUi(w, h);
+  if (capture_.requested && capture_.withUi && (meadow_.stats().meadowReady || capture_.anyFrame)) readBackWithUi(w, h);
 
   stats_.width = w;
   stats_.height = h;

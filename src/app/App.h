@@ -55,6 +55,7 @@ struct Capture {
   bool requested = false;
   bool withUi = false;
   bool coverage = false;
+  bool anyFrame = false;
   bool ready = false;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
@@ -145,7 +146,8 @@ class App {
   float heightAt(double x, double z) const { return meadow_.heightAt(x, z); }
   // Where the walker may go: the reference field, or the whole world.
   WalkArea walkArea() const;
-  void requestCapture(bool withUi, bool coverage = false);
+  // From the first frame of the full meadow, or with `anyFrame` the next frame drawn.
+  void requestCapture(bool withUi, bool coverage = false, bool anyFrame = false);
   const Capture& capture() const { return capture_; }
 
   const grass::Settings& settings() const { return meadow_.settings(); }

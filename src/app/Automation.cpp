@@ -45,8 +45,9 @@ void App::freeze(std::optional<float> t) {
   if (t) time_ = *t;
 }
 
-void App::requestCapture(bool withUi, bool coverage) {
+void App::requestCapture(bool withUi, bool coverage, bool anyFrame) {
   capture_.requested = true;
+  capture_.anyFrame = anyFrame;
   capture_.withUi = withUi && !coverage;
   capture_.coverage = coverage;
   capture_.ready = false;
@@ -81,7 +82,7 @@ std::string App::statsJson() const {
   return "{\"frame\":" + std::to_string(stats_.frame) + ",\"frameMs\":" + num(stats_.frameMs) +
          ",\"cpuMs\":" + num(stats_.cpuMs) + ",\"uiRedraws\":" + std::to_string(ui_.redraws()) +
          ",\"camera\":" + cameraJson() + ",\"width\":" + std::to_string(stats_.width) +
-         ",\"height\":" + std::to_string(stats_.height) + ",\"land\":" + meadow_.landJson() + "," + meadow.substr(1);
+         ",\"height\":" + std::to_string(stats_.height) + ",\"land\":" + meadow_.landJson() + ",\"startLog\":" + meadow_.startLogJson() + "," + meadow.substr(1);
 }
 
 }  // namespace app

@@ -86,6 +86,9 @@ const char* usageText() {
          "  --pick x,y            the world point the last frame drew at window pixel (x, y) and the\n"
          "                        ground's height there, into --stats as \"picks\" (repeatable)\n"
          "  --shaders lazy|eager  build shader programs when first drawn with (default) or all up front\n"
+         "  --start progressive|full  the sky and the ground first while the meadow's programs compile\n"
+         "                        (default), or the full meadow from the first frame\n"
+         "  --start-log           record the start's frames (the page's startLog(); --stats prints them)\n"
          "  --touch               size the interface for fingers; the panel starts folded (the page\n"
          "                        passes it on touch screens)\n"
          "  --gamepad lx,ly,rx,ry[,run]  hold a stand-in gamepad's sticks (-1..1, +y down) and RB (run 1)\n"
@@ -110,6 +113,15 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--camera-path") out.cameraPath = true;
     else if (a == "--walk-path") out.walkPath = true;
     else if (a == "--touch") out.touch = true;
+    else if (a == "--start-log") out.startLog = true;
+    else if (a == "--start") {
+      if (!value(v)) return false;
+      if (v != "progressive" && v != "full") {
+        error = "--start expects progressive or full, got '" + v + "'";
+        return false;
+      }
+      out.progressiveStart = v == "progressive";
+    }
     else if (a == "--gamepad") {
       if (!value(v)) return false;
       GamepadState pad;

@@ -24,6 +24,8 @@ struct CommandLine {
   bool cameraPath = false;           // --camera-path: follow the benchmark's camera path (a circle)
   bool walkPath = false;             // --walk-path: the benchmark's straight run east (app::walkingPose)
   bool eagerShaders = false;         // --shaders eager: build every shader program up front (default lazy)
+  bool progressiveStart = true;     // --start full: the full meadow from the first frame (no start's picture)
+  bool startLog = false;            // --start-log: log the start's frames (grass::Meadow::startLogJson)
   bool touch = false;                // --touch: the interface sized for fingers, the panel starting folded
   // --gamepad lx,ly,rx,ry[,run]: a stand-in gamepad held so for the whole run, in place of any GLFW
   // finds (tests: the desktop's path from a pad to the camera); run 1 holds RB.

@@ -211,7 +211,7 @@ EMSCRIPTEN_KEEPALIVE int gm_frame(int width, int height, double seconds, double 
   const grass::Trampler feet{0, core->walker.pose.x, core->walker.pose.z, 0.6f};
   core->meadow.setTramplers(&feet, 1);
   core->meadow.render(view, {0, width, height}, seconds);
-  if (!core->meadow.shaderError().empty() && core->frame == 0) {
+  if (!core->meadow.shaderError().empty() && !core->meadow.stats().meadowReady) {
     core->error = core->meadow.shaderError();
     return -1;
   }
@@ -230,6 +230,15 @@ EMSCRIPTEN_KEEPALIVE const char* gm_stats() {
   return out("{\"frame\":" + std::to_string(core->frame) + ",\"renderer\":" + quoted(core->meadow.rendererName()) +
              (s.size() > 2 ? "," + s.substr(1) : "}"));
 }
+
+// Whether the full meadow is in (the start's picture came first; grass::Stats::meadowReady).
+EMSCRIPTEN_KEEPALIVE int gm_meadow_ready() { return core && core->meadow.stats().meadowReady ? 1 : 0; }
+// The start's frames (grass::Meadow::startLogJson), recorded when gm_start_log(1) came before gm_create.
+EMSCRIPTEN_KEEPALIVE void gm_start_log(int on) {
+  if (!core) core = new Core();
+  core->meadow.setStartLog(on != 0);
+}
+EMSCRIPTEN_KEEPALIVE const char* gm_start_log_json() { return out(core ? core->meadow.startLogJson() : std::string("[]")); }
 
 EMSCRIPTEN_KEEPALIVE double gm_height_at(double x, double z) { return core ? core->meadow.heightAt(x, z) : 0.0; }
 

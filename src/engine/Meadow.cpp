@@ -208,7 +208,19 @@ class Meadow::Impl {
   std::vector<Trampler> tramplers;
   std::map<std::uint32_t, glm::dvec2> trampled;
   bool warnedView = false;
+  // The start (setProgressiveStart): whether it is progressive, whether a frame of the full meadow
+  // has been drawn, how far its blades have grown in, the start's frames and when it began.
+  bool progressive = true;
+  bool started = false;
+  float grown = 1.0f;
+  double createdAt = 0.0, startedPreviewAt = -1.0;
+  std::string startError;
+  bool captureAnyFrame = false;
+  bool startLog = false;
+  std::string startLogEntries;
+  int startLogCount = 0, framesSinceReady = 0;
 
+  void logStart(const char* kind, float grow, int w, int h);
   void syncScene();
   void ensureTerrain();
   void dropLand();
@@ -545,7 +557,15 @@ bool Meadow::create(std::string* error) {
   Impl& m = *impl_;
   destroy();
   std::string why;
-  if (!m.renderer.create(m.settings, why)) {
+  m.createdAt = nowSeconds();
+  m.started = false;
+  m.startError.clear();
+  m.stats.startFrames = 0;
+  m.stats.meadowReady = false;
+  m.startedPreviewAt = -1.0;
+  m.startLogEntries.clear();
+  m.startLogCount = m.framesSinceReady = 0;
+  if (!m.renderer.create(m.settings, why, m.progressive && !m.settings.reference)) {
     m.renderer.release();
     if (error) *error = why;
     return false;
@@ -598,6 +618,8 @@ bool Meadow::ready(const View* view) {
     m.follow(cameraOf(*view).eye);
   }
   // Without background compiles there is nothing to wait for: render() builds what it needs.
+  // Before the full renderer exists, the start's picture is the next frame.
+  if (!m.renderer.full()) return m.renderer.previewReady() || !gfx::Program::compilesInBackground();
   return m.renderer.prepare(m.settings) || !gfx::Program::compilesInBackground();
 }
 
@@ -1010,8 +1032,56 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   gfx::Framebuffer::setOutput(target.framebuffer);
-  m.renderer.render(ctx, w, h, &m.capture);
-  m.drawn = {true, glm::dmat4(ctx.viewProj), m.origin, world.eye, w, h, sw, sh};
+  // The start (setProgressiveStart): the first frame is the start's picture (render/PreviewPass.h);
+  // the next makes the full renderer's objects and starts its programs' compiles, and shows the
+  // picture again; it stays while the driver compiles in the background (at most 8 s); then the
+  // meadow's frame takes over and its blades grow in.
+  bool preview = false;
+  if (!m.started) {
+    const bool wanted = m.progressive && !target.depth && !m.settings.reference && m.startError.empty();
+    if (!wanted || m.stats.startFrames > 0) {
+      std::string why;
+      if (!m.renderer.full() && !m.renderer.startFull(m.settings, why)) {
+        if (m.startError != why) std::fprintf(stderr, "[grass] the meadow's renderer could not be made: %s\n", why.c_str());
+        m.startError = why;
+        gfx::Framebuffer::setOutput(0);
+        return;
+      }
+    }
+    if (wanted) {
+      if (m.startedPreviewAt < 0.0) m.startedPreviewAt = wall;
+      const bool waiting = m.stats.startFrames < 2 ||
+                           (gfx::Program::compilesInBackground() && !m.renderer.prepare(m.settings) && wall - m.startedPreviewAt < 8.0);
+      preview = waiting;
+    }
+  }
+  const bool wantCapture = m.capture.requested;
+  if (preview) {
+    if (!m.renderer.renderPreview(ctx, w, h)) {
+      // No start's picture (its target could not be made): the full meadow from now on.
+      std::fprintf(stderr, "[grass] the start's picture could not be drawn: %s\n", m.renderer.error().c_str());
+      m.startError = m.renderer.error();
+    }
+    ++m.stats.startFrames;
+    if (wantCapture && m.captureAnyFrame) m.renderer.readOutput(m.capture, w, h);
+    m.logStart("start", 0.0f, w, h);
+  } else {
+    if (!m.started) {
+      m.started = true;
+      m.grown = m.stats.startFrames > 0 ? 0.0f : 1.0f;
+    }
+    // The blades grow in over about half a second of the wall clock, in at most a few frames of a
+    // slow one (a frame of its own for each step of at most a half).
+    const float grow = m.grown * m.grown * (3.0f - 2.0f * m.grown);
+    ctx.growIn = grow;
+    const bool full = m.grown >= 1.0f;
+    m.renderer.render(ctx, w, h, full || m.captureAnyFrame ? &m.capture : nullptr);
+    m.logStart(full ? "meadow" : "growing", grow, w, h);
+    if (!full) m.grown = std::min(1.0f, m.grown + std::clamp(frameMs / 600.0f, 1.0f / 40.0f, 0.5f));
+    if (full && m.stats.meadowReady) ++m.framesSinceReady;
+    if (full) m.stats.meadowReady = true;
+    m.drawn = {true, glm::dmat4(ctx.viewProj), m.origin, world.eye, w, h, sw, sh};
+  }
   // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling
   // or scissor, depth writes on, no program or vertex array bound.
   gfx::Framebuffer::bindDefault();
@@ -1056,14 +1126,50 @@ const std::string& Meadow::rendererName() const { return impl_->renderer.rendere
 int Meadow::maxFramebufferSize() const { return impl_->renderer.maxFramebufferSize(); }
 const std::string& Meadow::error() const {
   const Impl& m = *impl_;
+  if (!m.startError.empty() && !m.renderer.full()) return m.startError;
   if (!m.renderer.shaderError().empty()) return m.renderer.shaderError();
   if (!m.grassError.empty()) return m.grassError;
   return m.meshes.error().empty() ? m.noError : m.meshes.error();
 }
 const std::string& Meadow::shaderError() const { return impl_->renderer.shaderError(); }
 
-void Meadow::requestCapture(bool coverage) {
+void Meadow::setProgressiveStart(bool on) { impl_->progressive = on; }
+void Meadow::setStartLog(bool on) { impl_->startLog = on; }
+std::string Meadow::startLogJson() const { return "[" + impl_->startLogEntries + "]"; }
+
+void Meadow::Impl::logStart(const char* kind, float grow, int w, int h) {
+  if (!startLog || startLogCount >= 64 || framesSinceReady >= 3) return;
+  ++startLogCount;
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 4);
+  gfx::Framebuffer::bindDefault();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  // GL's rows start at the bottom: the top third is the last rows.
+  double top[3] = {0, 0, 0}, bottom[3] = {0, 0, 0};
+  std::size_t nTop = 0, nBottom = 0, black = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = px.data() + (static_cast<std::size_t>(y) * w + x) * 4;
+      if (p[0] < 8 && p[1] < 8 && p[2] < 8) ++black;
+      double* sum = y >= h - h / 3 ? top : y < h / 3 ? bottom : nullptr;
+      if (!sum) continue;
+      for (int c = 0; c < 3; ++c) sum[c] += p[c];
+      ++(sum == top ? nTop : nBottom);
+    }
+  const auto rgb = [](const double* v, std::size_t n) {
+    const double d = static_cast<double>(std::max<std::size_t>(n, 1));
+    return "[" + num(v[0] / d) + "," + num(v[1] / d) + "," + num(v[2] / d) + "]";
+  };
+  if (!startLogEntries.empty()) startLogEntries += ",";
+  startLogEntries += "{\"frame\":" + std::to_string(startLogCount - 1) + ",\"ms\":" + num((nowSeconds() - createdAt) * 1000.0) +
+                     ",\"kind\":\"" + kind + "\",\"grow\":" + num(grow) + ",\"top\":" + rgb(top, nTop) +
+                     ",\"bottom\":" + rgb(bottom, nBottom) + ",\"black\":" +
+                     num(static_cast<double>(black) / static_cast<double>(std::max(w * h, 1))) + "}";
+}
+
+void Meadow::requestCapture(bool coverage, bool anyFrame) {
   Impl& m = *impl_;
+  m.captureAnyFrame = anyFrame;
   m.capture.requested = true;
   m.capture.coverage = coverage;
   m.capture.ready = false;
@@ -1207,6 +1313,7 @@ std::string Meadow::statsJson() const {
          ",\"renderer\":\"" + renderer + "\"" + ",\"programsCompiled\":" + u(gfx::Program::compiledCount()) +
          ",\"shaders\":\"" + (gfx::Program::eager() ? "eager" : "lazy") + "\"" +
          ",\"parallelShaderCompile\":" + (gfx::Program::compilesInBackground() ? "true" : "false") +
+         ",\"startFrames\":" + std::to_string(s.startFrames) + ",\"meadowReady\":" + (s.meadowReady ? "true" : "false") +
          ",\"error\":" + (error().empty() ? "null" : quoted(error())) + "}";
 }
 

@@ -198,6 +198,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   bool buttonWasDown = false, painting = false;  // the left button, and whether its press paints
 
   int exitCode = 0;
+  int appliedFrame = -1;
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
     glfwPollEvents();
     ImGui_ImplGlfw_NewFrame();
@@ -249,10 +250,13 @@ int run(app::App& app, const app::CommandLine& cmd) {
       in.pointer.y = static_cast<float>(y * in.height / std::max(winH, 1));
     }
 
+    // (A frame of the start's picture does not count: its number comes again.)
+    const bool fresh = frame != appliedFrame;
+    appliedFrame = frame;
     for (const auto& c : cmd.changes)
-      if (c.frame == frame) app.applySettings(c.pair, false);
+      if (fresh && c.frame == frame) app.applySettings(c.pair, false);
     for (const int n : cmd.clearAt)
-      if (n == frame) {
+      if (fresh && n == frame) {
         const app::CameraPose& pose = app.camera().pose;
         const double yaw = pose.yaw * 3.14159265358979 / 180.0;
         grass::Clearing c;
@@ -274,6 +278,12 @@ int run(app::App& app, const app::CommandLine& cmd) {
     }
     if (cmd.benchmark) glFinish();  // the frame is drawn before its time is taken
     glfwSwapBuffers(window);
+    // The start's picture and the frames the blades grow in are shown, not counted: --frames counts
+    // the full meadow's.
+    if (!app.meadow().stats().meadowReady) {
+      --frame;
+      continue;
+    }
 
     if (last) {
       if (!cmd.screenshot.empty()) {

@@ -66,6 +66,7 @@ struct WebState {
   float cssToPixels = 1.0f;  // canvas pixels per CSS pixel, last frame
   bool gamepadConnected = false;
   int panelFolded = -1;  // as last told to the page
+  bool meadowReported = false;  // the page was told the full meadow is in (Module.onMeadowReady)
   int width = 0, height = 0;
   std::uint64_t frame = 0;
   bool benchmark = false;
@@ -236,13 +237,14 @@ void frame(void*) {
   const std::uint64_t settingsBefore = g.app->settingsVersion();
 
   if (!g.app->frame(in)) return;  // nothing drawn yet: the page keeps its status ('Preparing shaders')
-  if (g.frame == 0 && !g.app->shaderError().empty()) {
+  const bool meadowIn = g.app->meadow().stats().meadowReady;
+  if (!g.meadowReported && !g.app->shaderError().empty()) {
     // The first frame's programs did not build: a failed start, not a black page.
     EM_ASM({ if (Module.onFatal) Module.onFatal(UTF8ToString($0)); }, g.app->shaderError().c_str());
     emscripten_cancel_main_loop();
     return;
   }
-  if (g.benchmark || g.probing || g.frame == 0) {
+  if (g.benchmark || g.probing || g.frame == 0 || (meadowIn && !g.meadowReported)) {
     // glFinish only flushes in browsers; reading a pixel back waits until the frame is drawn, so
     // the next frame's start time measures this one (and the first frame counts as drawn, for
     // grass.timing(), when it is).
@@ -252,6 +254,11 @@ void frame(void*) {
     if (g.probing && g.busyMs.size() < 1024) g.busyMs.push_back(static_cast<float>(emscripten_get_now() - start));
   }
   ++g.frame;
+  // The full meadow is in (the start's picture came first): the page's meadowReady.
+  if (meadowIn && !g.meadowReported) {
+    g.meadowReported = true;
+    EM_ASM({ if (Module.onMeadowReady) Module.onMeadowReady($0); }, static_cast<double>(g.frame));
+  }
   if (const int folded = g.app->panelFolded() ? 1 : 0; folded != g.panelFolded) {
     g.panelFolded = folded;
     EM_ASM({ if (Module.onPanel) Module.onPanel($0); }, folded);
@@ -426,6 +433,7 @@ EMSCRIPTEN_KEEPALIVE void grass_freeze(int frozen, double t) {
   theApp().freeze(frozen ? std::optional<float>(static_cast<float>(t)) : std::nullopt);
 }
 EMSCRIPTEN_KEEPALIVE const char* grass_stats() { return out(theApp().statsJson()); }
+EMSCRIPTEN_KEEPALIVE const char* grass_start_log() { return out(theApp().meadow().startLogJson()); }
 EMSCRIPTEN_KEEPALIVE const char* grass_frame_times() { return out(theApp().takeFrameTimesJson()); }
 EMSCRIPTEN_KEEPALIVE double grass_height_at(double x, double z) {
   return theApp().heightAt(x, z);
@@ -470,7 +478,8 @@ EMSCRIPTEN_KEEPALIVE double grass_grass_at(double x, double z, int what) {
   return what == 0 ? g.density : what == 1 ? g.height : g.trampled;
 }
 // mode: 0 the scene, 1 with the panel, 2 the G-buffer coverage (Capture::coverage).
-EMSCRIPTEN_KEEPALIVE void grass_request_capture(int mode) { theApp().requestCapture(mode == 1, mode == 2); }
+// mode 0: the picture, 1: with the panel, 2: coverage; + 4: from the next frame drawn, the start's too.
+EMSCRIPTEN_KEEPALIVE void grass_request_capture(int mode) { theApp().requestCapture((mode & 3) == 1, (mode & 3) == 2, (mode & 4) != 0); }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* grass_capture_ptr() {
   const auto& c = theApp().capture();
   return c.ready ? c.rgba.data() : nullptr;

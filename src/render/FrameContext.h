@@ -68,6 +68,7 @@ struct FrameContext {
   std::uint64_t terrainGeneration = 0;  // a new number for each new ground (the blade cache's roots follow it)
   std::uint64_t growthShares = 0;       // a new number for each grass map (the cached blades' kinds follow it)
   bool writeDepth = false;              // the depth into the output framebuffer too (grass::Target::depth)
+  float growIn = 1.0f;                  // 0..1: the blades' share of their height as they grow in after the start
 
   bool reference() const { return settings.reference; }
 };

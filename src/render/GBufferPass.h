@@ -23,13 +23,14 @@ class GBufferPass {
   void render(FrameContext& ctx, const GBuffer& gbuffer, const TerrainMesh& field, const ClipmapTerrain& clipmap,
               GrassRenderer& grass);
 
+  // How much the ground takes the meadow's look (terrain.frag's uGrassTint), 0..1: about 30 blades
+  // a square metre hide the soil.
+  static float grassTint(const scene::Settings& s);
+
  private:
   // The variants a frame with these settings draws with.
   const gfx::Program& grassProgram(const scene::Settings& s) const;
   const gfx::Program& cachedProgram(const scene::Settings& s) const;
-  // How much the ground takes the meadow's look (terrain.frag's uGrassTint), 0..1: about 30 blades
-  // a square metre hide the soil.
-  static float grassTint(const scene::Settings& s);
   // The endless terrain's programs for a frame: `near` for the blocks within kMeadowOnly of the
   // camera, `far` for the others (the same program where the ground needs every term everywhere).
   struct Ground {

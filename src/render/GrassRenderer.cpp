@@ -200,7 +200,7 @@ void GrassRenderer::setUniforms(const gfx::Program& p, const scene::Settings& s,
                                 static_cast<float>(std::fmod(travel * 0.41 + origin.x * 0.05, twoPi))));
   p.set("uWindSpeed", s.windSpeed);
   AtmospherePass::setGustUniforms(p, s, time, origin);
-  p.set("uBladeHeight", scene::kBladeBaseHeight);
+  p.set("uBladeHeight", scene::kBladeBaseHeight * growIn_);
   p.set("uBladeWidth", scene::kBladeBaseWidth);
   p.set("uTrail", kTrailUnit);
   p.set("uTrample", trail_ && s.trampling ? scene::kTrailMaxBend : 0.0f);

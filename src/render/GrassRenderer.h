@@ -70,6 +70,8 @@ class GrassRenderer {
   // metres), 0 over a land, whose heights in metres say nothing of what is valley near the walker.
   void setRelief(float relief) { relief_ = relief; }
   void setWetness(float wet) { wet_ = wet; }
+  // 0..1: how far the blades have grown in after the start's picture (their height's share).
+  void setGrowIn(float g) { growIn_ = g; }
   // Optimized-mode uniforms that stay for the frame (seed, camera, density); the heights come from
   // ClipmapTerrain::bind.
   void setPlacementUniforms(const gfx::Program& p, const scene::GrassLayout& layout, const scene::ScreenDensity& screen) const;
@@ -117,6 +119,7 @@ class GrassRenderer {
   glm::vec2 trailOrigin_{0.0f};
   float wet_ = 0.0f;
   float relief_ = 1.0f;
+  float growIn_ = 1.0f;
   // The season (scene::seasonOf) and the wetness (shaders/season.glsl).
   void setSeasonUniforms(const gfx::Program& p, const scene::Settings& s) const;
   std::string error_;

@@ -9,7 +9,7 @@
 
 namespace render {
 
-bool Renderer::create(const scene::Settings& first, std::string& error) {
+bool Renderer::create(const scene::Settings& first, std::string& error, bool progressive) {
   gfx::resetExtensionCache();
   gfx::Program::resetBuildLog();
   const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -23,21 +23,38 @@ bool Renderer::create(const scene::Settings& first, std::string& error) {
   floatNormals_ = gfx::hasExtension("EXT_color_buffer_float");
   if (!floatNormals_)
     std::printf("[renderer] EXT_color_buffer_float missing: G-buffer normals and the atmosphere's LUTs fall back to RGBA8\n");
+  full_ = false;
+  seed_.reset();
+  // What the start's picture needs: the terrain's heights and two small programs.
+  clipmap_.create();
+  preview_.create();
+  if (progressive) {
+    preview_.prepare();
+    glFlush();
+    return true;
+  }
+  return startFull(first, error);
+}
 
+bool Renderer::startFull(const scene::Settings& first, std::string& error) {
+  if (full_) return true;
   if (!atmosphere_.create(floatNormals_, error) || !trail_.create(floatNormals_, error) || !shadow_.create(error) || !gbufferPass_.create(floatNormals_, error) ||
       !water_.create(floatNormals_, error) || !depthOut_.create(error) ||
       !lighting_.create(floatNormals_, error) || !rain_.create(error) || !post_.create(error))
     return false;
+  full_ = true;
   prepare(first);
   terrain_.createMaterials();
-  clipmap_.create();
   growth_.create();
   grass_.create();
+  if (seed_) grass_.setSeed(*seed_);
   timer_.init({"shadow", "gbuffer", "lighting", "post"});
   return true;
 }
 
 void Renderer::release() {
+  full_ = false;
+  preview_.release();
   timer_.release();
   atmosphere_.release();
   trail_.release();
@@ -118,6 +135,7 @@ gfx::ProgramList Renderer::programs(const scene::Settings& s) const {
 }
 
 bool Renderer::prepare(const scene::Settings& s) const {
+  if (!full_) return false;
   const gfx::ProgramList programs = this->programs(s);
   // Every compile is started before any status is asked for.
   for (const gfx::Program* p : programs) p->request();
@@ -127,7 +145,16 @@ bool Renderer::prepare(const scene::Settings& s) const {
   return ready;
 }
 
+bool Renderer::renderPreview(const FrameContext& ctx, int outWidth, int outHeight) {
+  if (!preview_.render(ctx, clipmap_, outWidth, outHeight)) {
+    error_ = preview_.error();
+    return false;
+  }
+  return true;
+}
+
 void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture) {
+  preview_.dropTarget();
   // Every program of the frame is built (and its uniforms looked up) before the first draw: in a
   // browser, asking about a program waits until the GPU process has done all that was queued
   // before the question, so asking between passes would wait for the earlier passes to be drawn.
@@ -146,6 +173,7 @@ void Renderer::render(FrameContext& ctx, int outWidth, int outHeight, Capture* c
   grass_.setTrail(trail_.current(), trail_.origin());
   grass_.setWetness(ctx.wetness);
   grass_.setRelief(ctx.terrain.land() ? 0.0f : 1.0f);
+  grass_.setGrowIn(std::clamp(ctx.growIn, 0.0f, 1.0f));
   grass_.setGrowth(&growth_);
 
   // 1. The blade cache: tiles coming into reach get their blades' placement and look computed once.

@@ -38,6 +38,7 @@
 #include "render/GrassRenderer.h"
 #include "render/LightingPass.h"
 #include "render/PostPass.h"
+#include "render/PreviewPass.h"
 #include "render/ShadowPass.h"
 #include "render/RainPass.h"
 #include "render/TrailPass.h"
@@ -45,6 +46,7 @@
 #include "render/TerrainMesh.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,14 +68,26 @@ class Renderer {
  public:
   // Creates every GL object that does not depend on the scene, and starts building the shader
   // programs a first frame with `first` draws with (the driver compiles them while the CPU builds
-  // the materials and the scene). Returns false with `error` set.
-  bool create(const scene::Settings& first, std::string& error);
+  // the materials and the scene). Returns false with `error` set. `progressive`: only what the
+  // start's picture needs (the clipmap and render/PreviewPass.h); startFull() makes the rest.
+  bool create(const scene::Settings& first, std::string& error, bool progressive = false);
+  // Makes every pass's objects and starts building the programs a frame with `first` draws with
+  // (a no-op once done). False with `error` set.
+  bool startFull(const scene::Settings& first, std::string& error);
+  // Whether startFull() has run: render() may be called.
+  bool full() const { return full_; }
+  // Starts compiling the start picture's two programs; true when they can be used without waiting.
+  bool previewReady() const { return preview_.prepare(); }
+  // The start's picture (sky and ground) into the output; false with error() set if it could not.
+  bool renderPreview(const FrameContext& ctx, int outWidth, int outHeight);
   void release();
 
   // Reference mode: the field's mesh (nullptr: none, optimized mode).
   void setField(const scene::HeightGrid* grid);
   // Where the grass grows: the window round the camera at world (x, z) rasterised where needed.
-  void updateGrowth(scene::GrowthField& field, double x, double z) { growth_.update(field, x, z); }
+  void updateGrowth(scene::GrowthField& field, double x, double z) {
+    if (full_) growth_.update(field, x, z);
+  }
   const GrowthTexture& growth() const { return growth_; }
   // The endless terrain: refills the clipmap samples a move made new (all after invalidate()).
   void updateClipmap(const scene::Terrain& terrain, const scene::Clipmap& clipmap, const std::vector<scene::SampleRect>& dirty) {
@@ -81,7 +95,10 @@ class Renderer {
   }
   const ClipmapTerrain& clipmap() const { return clipmap_; }
   // The meadow's clump and patch maps for a seed (kept while it stays).
-  void setMeadowSeed(std::uint32_t seed) { grass_.setSeed(seed); }
+  void setMeadowSeed(std::uint32_t seed) {
+    seed_ = seed;
+    if (full_) grass_.setSeed(seed);
+  }
   // The embedding program's meshes (drawn by the shadow and G-buffer passes); nullptr: none.
   void setMeshes(const Meshes* meshes) { meshes_ = meshes; }
   // Reference mode needs the per-blade buffer; optimized mode frees it (and needs nothing).
@@ -96,6 +113,11 @@ class Renderer {
   // The programs a frame with these settings draws with, as the passes list them.
   gfx::ProgramList programs(const scene::Settings& s) const;
   void render(FrameContext& ctx, int outWidth, int outHeight, Capture* capture);
+  // Reads the output framebuffer back into `c` (the start's picture, for a capture of any frame).
+  void readOutput(Capture& c, int w, int h) const {
+    gfx::Framebuffer::bindDefault();
+    readBack(c, w, h);
+  }
   // The last frame's window depth at G-buffer texel (x, y) from its bottom left (1 on the sky, -1
   // outside it or when it cannot be read); a GPU round trip (DepthProbe.h), built when first asked.
   double depthAt(int x, int y);
@@ -118,6 +140,8 @@ class Renderer {
   void readBack(Capture& c, int w, int h) const;
 
   bool floatNormals_ = true;
+  bool full_ = false;
+  std::optional<std::uint32_t> seed_;  // the meadow's seed, kept until the grass renderer exists
   int maxFramebufferSize_ = 4096;
   std::string rendererName_;
   std::string error_;
@@ -137,6 +161,7 @@ class Renderer {
   LightingPass lighting_;
   RainPass rain_;
   PostPass post_;
+  PreviewPass preview_;
   gfx::GpuTimer timer_;
   const Meshes* meshes_ = nullptr;
 };
