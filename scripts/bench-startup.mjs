@@ -1,6 +1,7 @@
 // Time to first frame in the browser: fresh browser contexts (no cache), the page loaded from the
-// local static server, timed from navigation start to the first frame drawn (window.grass.timing),
-// and to the end of the start-up probe. Part of `npm run bench`; alone:
+// local static server, timed from navigation start to the first frame drawn (window.grass.timing:
+// the start's picture), to the full meadow (timing().meadowMs; a build without a progressive start
+// has its first frame for both), and to the end of the start-up probe. Part of `npm run bench`; alone:
 //   node scripts/bench-startup.mjs [--runs 5] [--params shaders=eager] [--dir build/web]
 // --dir serves another build of the page (to compare builds in one run); --params adds URL
 // parameters. Each run also reports the page's start-up stages (timing().stages: milliseconds
@@ -15,7 +16,7 @@ const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.fl
 export async function measureStartup({ runs = 5, width = 1280, height = 720, params = '', dir = WEB_DIR } = {}) {
   const server = await startServer('/', dir);
   const browser = await launchBrowser();
-  const first = [], probed = [], runtime = [], stages = [];
+  const first = [], meadow = [], probed = [], runtime = [], stages = [];
   let probe = null, programs = null;
   try {
     for (let i = 0; i < runs; ++i) {
@@ -24,10 +25,12 @@ export async function measureStartup({ runs = 5, width = 1280, height = 720, par
       await page.goto(server.url + (params ? '?' + params : ''));
       await page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout: 120000 });
       await page.evaluate(() => window.grass.ready);
+      await page.evaluate(() => window.grass.meadowReady);
       probe = await page.evaluate(() => window.grass.probed);
       const t = await page.evaluate(() => ({ ...window.grass.timing(), now: performance.now() }));
       programs = await page.evaluate(() => window.grass.stats().programsCompiled);
       first.push(t.firstFrameMs);
+      meadow.push(t.meadowMs ?? t.firstFrameMs);
       runtime.push(t.runtimeMs);
       probed.push(t.now);
       if (t.stages) stages.push(Object.fromEntries(Object.entries(t.stages).map(([k, v]) => [k, +v.toFixed(0)])));
@@ -40,7 +43,7 @@ export async function measureStartup({ runs = 5, width = 1280, height = 720, par
   const wasmBytes = fs.statSync(path.join(dir, 'grass.wasm')).size;
   const jsBytes = fs.statSync(path.join(dir, 'grass.js')).size;
   return { kind: 'startup', width, height, runs, params, firstFrameMsMedian: +median(first).toFixed(0),
-    firstFrameMs: first.map((v) => +v.toFixed(0)), runtimeMsMedian: +median(runtime).toFixed(0), probedMsMedian: +median(probed).toFixed(0), lastProbe: probe,
+    firstFrameMs: first.map((v) => +v.toFixed(0)), meadowMsMedian: +median(meadow).toFixed(0), meadowMs: meadow.map((v) => +v.toFixed(0)), runtimeMsMedian: +median(runtime).toFixed(0), probedMsMedian: +median(probed).toFixed(0), lastProbe: probe,
     programsCompiled: programs, stages, wasmBytes, jsBytes };
 }
 

@@ -146,6 +146,7 @@ struct Stats {
   // and the ground while the meadow's programs compile), and whether the full meadow is in (its
   // blades grown in).
   int startFrames = 0;
+  bool meadowDrawn = false;  // a frame of the meadow's own was drawn (the blades may still be growing in)
   bool meadowReady = false;
 };
 

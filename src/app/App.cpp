@@ -224,8 +224,12 @@ bool App::frame(const FrameInput& in) {
   // The settings panel edits the meadow's settings directly; the meadow rebuilds what changed.
   ui_.newFrame();
   ImGui::NewFrame();
-  // The panel comes with the full meadow (the start's picture stands alone).
-  if (settings_.ui && meadow_.stats().meadowReady) {
+  // The panel comes with the meadow's own frames (the start's picture stands alone; it is laid out
+  // while the blades grow in), and stays from then on (a context restored starts the meadow over,
+  // not the panel).
+  if (meadow_.stats().meadowDrawn) panelShown_ = true;
+  panelFrames_ = settings_.ui && panelShown_ ? panelFrames_ + 1 : 0;
+  if (settings_.ui && panelShown_) {
     // The first readout with a frame time in it comes at once, not a refresh later.
     const bool first = readout_.frameMs <= 0.0f && stats_.frameMs > 0.0f;
     const bool due = first || (in.seconds - readoutSeconds_ >= kReadoutSeconds &&
@@ -306,7 +310,9 @@ bool App::frame(const FrameInput& in) {
 
   // The settings panel over the meadow (from its cache, redrawn only when it changed).
   ui_.render(!settings_.legacyPasses, w, h);
-  if (capture_.requested && capture_.withUi && (meadow_.stats().meadowReady || capture_.anyFrame)) readBackWithUi(w, h);
+  // With the panel: once it has been laid out (ImGui shows a new window from its second frame).
+  if (capture_.requested && capture_.withUi && ((meadow_.stats().meadowReady && (!settings_.ui || panelFrames_ >= 2)) || capture_.anyFrame))
+    readBackWithUi(w, h);
 
   stats_.width = w;
   stats_.height = h;

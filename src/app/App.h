@@ -174,6 +174,8 @@ class App {
   Capture capture_;
   FrameStats stats_;
   bool graphicsReady_ = false;
+  bool panelShown_ = false;  // the panel came with the first full meadow and stays
+  int panelFrames_ = 0;      // frames in a row the panel was drawn
   std::optional<float> frozenTime_;
   double startSeconds_ = -1.0, lastSeconds_ = -1.0;
   float time_ = 0.0f;

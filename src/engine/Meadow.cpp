@@ -562,6 +562,7 @@ bool Meadow::create(std::string* error) {
   m.startError.clear();
   m.stats.startFrames = 0;
   m.stats.meadowReady = false;
+  m.stats.meadowDrawn = false;
   m.startedPreviewAt = -1.0;
   m.startLogEntries.clear();
   m.startLogCount = m.framesSinceReady = 0;
@@ -1080,6 +1081,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
     if (!full) m.grown = std::min(1.0f, m.grown + std::clamp(frameMs / 600.0f, 1.0f / 40.0f, 0.5f));
     if (full && m.stats.meadowReady) ++m.framesSinceReady;
     if (full) m.stats.meadowReady = true;
+    m.stats.meadowDrawn = true;
     m.drawn = {true, glm::dmat4(ctx.viewProj), m.origin, world.eye, w, h, sw, sh};
   }
   // What the caller finds (docs/EMBEDDING.md): its target bound, no blending, depth test, culling

@@ -198,7 +198,7 @@ int run(app::App& app, const app::CommandLine& cmd) {
   bool buttonWasDown = false, painting = false;  // the left button, and whether its press paints
 
   int exitCode = 0;
-  int appliedFrame = -1;
+  int appliedFrame = -1, waitedForCapture = 0;
   for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
     glfwPollEvents();
     ImGui_ImplGlfw_NewFrame();
@@ -285,6 +285,11 @@ int run(app::App& app, const app::CommandLine& cmd) {
       continue;
     }
 
+    // The panel's capture waits for it to be laid out (App::frame): a few frames more at most.
+    if (last && !cmd.screenshot.empty() && !app.capture().ready && ++waitedForCapture < 30) {
+      --frame;
+      continue;
+    }
     if (last) {
       if (!cmd.screenshot.empty()) {
         const auto& c = app.capture();

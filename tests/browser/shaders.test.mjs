@@ -33,9 +33,10 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(stats.lazy.error, null);
   assert.equal(stats.eager.error, null);
   // The default frame: the atmosphere's four LUTs, trail, the blade cache's build, shadow terrain
-  // + grass, G-buffer grass + terrain, lighting, the sky, FXAA, present; eager builds every variant (reference mode, point light, TAA, ...).
-  bound('lazy: programs compiled for the default frame (low)', stats.lazy.programsCompiled, '>=', 6);
-  bound('lazy: programs compiled for the default frame (high)', stats.lazy.programsCompiled, '<=', 16);
+  // + grass, G-buffer grass + terrain, lighting, the sky, FXAA, present, and the start picture's
+  // two; eager builds every variant (reference mode, point light, TAA, ...).
+  bound('lazy: programs compiled for the default frame (low)', stats.lazy.programsCompiled, '>=', 8);
+  bound('lazy: programs compiled for the default frame (high)', stats.lazy.programsCompiled, '<=', 18);
   // Eager builds every variant the frame does not draw with (measured natively: 31 against 16).
   bound('eager: programs compiled against lazy + 10', stats.eager.programsCompiled, '>=', stats.lazy.programsCompiled + 10,
     `eager ${stats.eager.programsCompiled} vs lazy ${stats.lazy.programsCompiled}`);
