@@ -85,7 +85,7 @@ async function openPageOnce(browser, url, { width = 320, height = 180, timeout =
       await p.page.waitForFunction(() => window.grass && window.grass.ready, null, { timeout });
       await p.page.evaluate(() => window.grass.ready);
       // The first frame is the start's picture: the tests look at the full meadow.
-      await p.page.evaluate(() => window.grass.meadowReady);
+      await p.page.waitForFunction(() => window.grass.timing().meadowMs !== null, null, { timeout });
     }
   } catch (e) {
     await p.close();
