@@ -193,9 +193,7 @@ bool App::frame(const FrameInput& in) {
   const double t0 = nowSeconds();
   if (startSeconds_ < 0.0) startSeconds_ = lastSeconds_ = in.seconds;
   const float dt = static_cast<float>(std::clamp(in.seconds - lastSeconds_, 0.0, 0.25));
-  // Frame times count from the full meadow on (the start's picture and the frames the blades grow
-  // in are not the meadow's).
-  if (stats_.frame > 0 && meadow_.stats().meadowReady) {
+  if (stats_.frame > 0) {
     float ms = static_cast<float>((in.seconds - lastSeconds_) * 1000.0);
     stats_.frameMs = stats_.frame == 1 ? ms : stats_.frameMs * 0.9f + ms * 0.1f;
     if (frameTimes_.size() < 4096) frameTimes_.push_back(ms);

@@ -18,8 +18,9 @@ test('lazy shader programs draw the picture eager ones do, and fewer are compile
   assert.equal(lazy.stats.shaders, 'lazy');
   assert.equal(eager.stats.shaders, 'eager');
   assert.equal(lazy.stats.error, null);
-  bound('lazy: programs compiled (low)', lazy.stats.programsCompiled, '>=', 6);
-  bound('lazy: programs compiled (high)', lazy.stats.programsCompiled, '<=', 16);
+  // (Two of them the start's picture's: render/PreviewPass.h.)
+  bound('lazy: programs compiled (low)', lazy.stats.programsCompiled, '>=', 8);
+  bound('lazy: programs compiled (high)', lazy.stats.programsCompiled, '<=', 18);
   // Eager builds every variant the frame does not draw with (measured: 31 against 16).
   bound('eager: programs compiled, against lazy', eager.stats.programsCompiled, '>=', lazy.stats.programsCompiled + 10,
     `eager ${eager.stats.programsCompiled} vs lazy ${lazy.stats.programsCompiled}`);

@@ -55,7 +55,9 @@ test('daySpeed lets the day pass: the sun moves and the sky is redrawn', async (
   // gives 0, one counted in hours a second 60.
   const seconds = steppedSeconds(run.stats.frameTimes);
   const detail = `${(sky.timeOfDay - 17).toFixed(4)} h in ${seconds.toFixed(3)} s over ${run.stats.frameTimes.length} steps`;
-  bound('daySpeed 6: steps timed in 40 frames', run.stats.frameTimes.length, '==', 39, detail);
+  // (Every frame drawn steps: the 40 counted and the start's before them, grass::Stats::startFrames.)
+  bound('daySpeed 6: steps timed in 40 frames and the start\'s', run.stats.frameTimes.length, '==', run.stats.frame - 1, detail);
+  bound('daySpeed 6: frames drawn, against the 40 counted', run.stats.frame, '>=', 40);
   bound('daySpeed 6: hours passed a second, over 0.1 (low)', (sky.timeOfDay - 17) / seconds / 0.1, '>', 0.9, detail);
   bound('daySpeed 6: hours passed a second, over 0.1 (high)', (sky.timeOfDay - 17) / seconds / 0.1, '<', 1.1, detail);
   bound('daySpeed 6: sky-view redraws in 40 frames', sky.skyLuts, '>=', 20);

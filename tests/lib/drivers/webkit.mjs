@@ -260,7 +260,11 @@ export async function newPage(browser, { url, width, height, deviceScaleFactor, 
     // quit() of a broken session may never answer: at most 20 s.
     await Promise.race([driver.quit().catch(() => {}), new Promise((r) => setTimeout(r, 20000).unref())]);
     try { process.kill(-server.proc.pid, 'SIGKILL'); } catch { /* the group has ended already */ }
-    await server.exited;
+    try { server.proc.kill('SIGKILL'); } catch { /* it has ended already */ }
+    // A driver that outlives its kill (seen once: WebKitWebDriver still up after its group's
+    // SIGKILL) must not hold the test: at most 10 s, then on with a warning.
+    const gone = await Promise.race([server.exited.then(() => true), new Promise((r) => setTimeout(() => r(false), 10000).unref())]);
+    if (!gone) process.emitWarning(`webkit driver: WebKitWebDriver (pid ${server.proc.pid}) did not end after SIGKILL`);
     // The browser's helper processes may still be writing there for a moment.
     try { fs.rmSync(home, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 }); } catch (e) {
       process.emitWarning(`webkit driver: could not remove ${home}: ${e.message}`);
