@@ -154,8 +154,10 @@ export interface GrassMeadowPick {
 }
 
 export interface GrassMeadowEventMap extends Omit<HTMLElementEventMap, 'load' | 'error'> {
-  /** The first frame was drawn. */
+  /** The first frame was drawn (the start's picture: the sky and the ground). */
   load: Event;
+  /** The full meadow is in: its programs built, its blades grown in. */
+  meadowready: Event;
   /** The meadow cannot be shown (no WebGL2, the module failed to load, a shader failed). */
   error: CustomEvent<{ message: string }>;
   /** A new land or grass map is in use. */
@@ -177,8 +179,13 @@ ${settingProps}
   alt: string;
   /** Degrees a second of slow automatic turn (0: none). */
   autoTurn: number;
-  /** True once the first frame was drawn. */
+  /** True once the first frame was drawn (the start's picture). */
   readonly loaded: boolean;
+  /** True once the full meadow is in (its blades grown in). */
+  readonly meadowReady: boolean;
+  /** With the start-log attribute set before the start: the start's frames (else []). */
+  startLog(): Array<{ frame: number; ms: number; kind: 'start' | 'growing' | 'meadow'; grow: number;
+    top: [number, number, number]; bottom: [number, number, number]; black: number }>;
 
   /** The current settings (before the meadow starts: the attributes given). */
   settings(): Partial<GrassMeadowSettings>;
