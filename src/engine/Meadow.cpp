@@ -1039,7 +1039,7 @@ void Meadow::render(const View& view, const Target& target, double seconds) {
   // meadow's frame takes over and its blades grow in.
   bool preview = false;
   if (!m.started) {
-    const bool wanted = m.progressive && !target.depth && !m.settings.reference && m.startError.empty();
+    const bool wanted = m.progressive && !target.depth && !m.settings.reference && m.startError.empty() && m.renderer.canPreview();
     if (!wanted || m.stats.startFrames > 0) {
       std::string why;
       if (!m.renderer.full() && !m.renderer.startFull(m.settings, why)) {

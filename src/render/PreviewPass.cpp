@@ -17,6 +17,7 @@ void PreviewPass::create() {
 }
 
 void PreviewPass::release() {
+  askedAny_ = false;
   sky_ = gfx::Program(gfx::NoCreate);
   ground_ = gfx::Program(gfx::NoCreate);
   empty_ = gfx::VertexArray(gfx::NoCreate);
@@ -34,6 +35,18 @@ bool PreviewPass::prepare() const {
   sky_.request();
   ground_.request();
   return sky_.ready() && ground_.ready();
+}
+
+bool PreviewPass::canDrawToOutput() {
+  const GLuint output = gfx::Framebuffer::output();
+  if (askedAny_ && output == askedOutput_) return outputOk_;
+  gfx::Framebuffer::bindDefault();
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+  askedAny_ = true;
+  askedOutput_ = output;
+  outputOk_ = samples == 0;
+  return outputOk_;
 }
 
 bool PreviewPass::resize(int w, int h) {

@@ -27,6 +27,9 @@ class PreviewPass {
   // The sky and the ground into the output framebuffer (gfx::Framebuffer::bindDefault), out x out
   // pixels. False (nothing drawn) when its target could not be made.
   bool render(const FrameContext& ctx, const ClipmapTerrain& clipmap, int outWidth, int outHeight);
+  // Whether the picture can be stretched over the output framebuffer (gfx::Framebuffer::output()):
+  // not over a multisampled one, which a blit cannot write (asked once per framebuffer).
+  bool canDrawToOutput();
   // Frees the target (the full frame needs it no more).
   void dropTarget();
   const std::string& error() const { return error_; }
@@ -40,6 +43,8 @@ class PreviewPass {
   gfx::VertexArray empty_{gfx::NoCreate};
   int width_ = 0, height_ = 0;
   std::string error_;
+  GLuint askedOutput_ = 0;
+  bool askedAny_ = false, outputOk_ = true;
 };
 
 }  // namespace render

@@ -78,6 +78,8 @@ class Renderer {
   bool full() const { return full_; }
   // Starts compiling the start picture's two programs; true when they can be used without waiting.
   bool previewReady() const { return preview_.prepare(); }
+  // Whether the start's picture can be drawn over the output framebuffer (not a multisampled one).
+  bool canPreview() { return preview_.canDrawToOutput(); }
   // The start's picture (sky and ground) into the output; false with error() set if it could not.
   bool renderPreview(const FrameContext& ctx, int outWidth, int outHeight);
   void release();
