@@ -107,6 +107,17 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
       v = args[++i];
       return true;
     };
+    // One of two words: *first is whether it was the first.
+    auto choice = [&](const char* one, const char* other, bool* first) {
+      std::string w;
+      if (!value(w)) return false;
+      if (w != one && w != other) {
+        error = a + " expects " + one + " or " + other + ", got '" + w + "'";
+        return false;
+      }
+      *first = w == one;
+      return true;
+    };
     std::string v;
     if (a == "--help" || a == "-h") out.help = true;
     else if (a == "--benchmark") out.benchmark = true;
@@ -115,12 +126,7 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
     else if (a == "--touch") out.touch = true;
     else if (a == "--start-log") out.startLog = true;
     else if (a == "--start") {
-      if (!value(v)) return false;
-      if (v != "progressive" && v != "full") {
-        error = "--start expects progressive or full, got '" + v + "'";
-        return false;
-      }
-      out.progressiveStart = v == "progressive";
+      if (!choice("progressive", "full", &out.progressiveStart)) return false;
     }
     else if (a == "--gamepad") {
       if (!value(v)) return false;
@@ -132,12 +138,9 @@ bool parseCommandLine(const std::vector<std::string>& args, CommandLine& out, st
       out.gamepad = pad;
     }
     else if (a == "--shaders") {
-      if (!value(v)) return false;
-      if (v != "lazy" && v != "eager") {
-        error = "--shaders expects lazy or eager, got '" + v + "'";
-        return false;
-      }
-      out.eagerShaders = v == "eager";
+      bool lazy = true;
+      if (!choice("lazy", "eager", &lazy)) return false;
+      out.eagerShaders = !lazy;
     } else if (a == "--set") {
       if (!value(v)) return false;
       if (v.find('=') == std::string::npos) {
